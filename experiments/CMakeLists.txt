@@ -1,0 +1,19 @@
+add_library(mapmaker_experiments
+  cli.cpp
+  memory_estimate.cpp
+  parse_spec.cpp
+  problem.cpp
+  progress.cpp
+  runner.cpp
+  tsv_table.cpp
+  yaml_section.cpp)
+target_include_directories(mapmaker_experiments PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(mapmaker_experiments PRIVATE
+  MAPMAKER_VERSION="${PROJECT_VERSION}"
+  MAPMAKER_SOURCE_ROOT="${MAPMAKER_SOURCE_ROOT}")
+target_link_libraries(mapmaker_experiments
+  PUBLIC mapmaker_sim mapmaker_solver mapmaker_plots ${MAPMAKER_YAML_TARGET} spdlog::spdlog
+  PRIVATE mapmaker_warnings)
+
+add_executable(mapmaker mapmaker_main.cpp)
+target_link_libraries(mapmaker PRIVATE mapmaker_experiments mapmaker_warnings)

@@ -1,0 +1,191 @@
+#include "experiments/cli.hpp"
+
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+#include <stdexcept>
+
+#include "experiments/memory_estimate.hpp"
+#include "experiments/parse_spec.hpp"
+#include "experiments/runner.hpp"
+#include "experiments/spec_error.hpp"
+
+#ifndef MAPMAKER_VERSION
+#define MAPMAKER_VERSION "unknown"
+#endif
+#ifndef MAPMAKER_SOURCE_ROOT
+#define MAPMAKER_SOURCE_ROOT ""
+#endif
+
+namespace mm::exp {
+
+namespace {
+
+const char* kMainHelp = R"(mapmaker: CMB map-making with two-level preconditioners
+
+usage: mapmaker [--log-level LEVEL] <command> [options]
+       mapmaker --version | --help
+
+commands:
+  run FILE.yaml     simulate and solve every run of an experiment, write tables and plots
+  check FILE.yaml   validate an experiment, list its runs and their memory; run nothing
+
+global options:
+  --log-level LEVEL  trace | debug | info | warn | error | off (default info)
+  --version          print the version and exit
+  --help, -h         this text; `mapmaker <command> --help` for a command
+
+exit status: 0 success, 1 failure while running, 2 bad usage or bad experiment file.
+Experiment keys are documented in docs/experiments.md.
+)";
+
+const char* kRunHelp = R"(usage: mapmaker run FILE.yaml [--out DIR] [--set key.path=value]...
+
+Simulates and solves every point of the experiment's sweep and writes, under
+results/NAME/ (or DIR): runs.tsv (one row per run), history.tsv (residual per
+iteration), spec.yaml (the description as run) and convergence.png.
+
+options:
+  --out DIR               write results to DIR instead of results/NAME
+  --set key.path=value    override one key (repeatable), typed and checked like the
+                          file, e.g. --set noise.fknee_hz=0.5 --set 'sweep.solver.lambda_t=[1024,8192]'
+  --help, -h              this text
+
+Progress (run k of n, iteration, residual) is shown when stderr is a terminal.
+)";
+
+const char* kCheckHelp = R"(usage: mapmaker check FILE.yaml [--set key.path=value]...
+
+Validates the experiment (every key, type, range and file), prints the expanded
+list of runs with their sizes and an estimate of their peak memory, and runs nothing.
+Exits 2 naming the bad key if the description is invalid.
+
+options:
+  --set key.path=value    override one key (repeatable), as for `mapmaker run`
+  --help, -h              this text
+)";
+
+struct Parsed {
+  std::string file, out;
+  std::vector<std::string> sets;
+  bool help = false;
+};
+
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+Parsed parse_command_args(const std::vector<std::string>& a, std::size_t i, bool allow_out) {
+  Parsed p;
+  for (; i < a.size(); ++i) {
+    const std::string& s = a[i];
+    auto value = [&](const std::string& opt) -> std::string {
+      if (i + 1 >= a.size()) throw UsageError(opt + " needs a value");
+      return a[++i];
+    };
+    if (s == "--help" || s == "-h") p.help = true;
+    else if (s == "--set") p.sets.push_back(value(s));
+    else if (s.rfind("--set=", 0) == 0) p.sets.push_back(s.substr(6));
+    else if (allow_out && s == "--out") p.out = value(s);
+    else if (allow_out && s.rfind("--out=", 0) == 0) p.out = s.substr(6);
+    else if (!s.empty() && s[0] == '-') throw UsageError("unknown option " + s);
+    else if (p.file.empty()) p.file = s;
+    else throw UsageError("unexpected argument " + s + " (one experiment file per call)");
+  }
+  if (!p.help && p.file.empty()) throw UsageError("missing the experiment file (FILE.yaml)");
+  return p;
+}
+
+int cmd_check(const Parsed& p) {
+  const ExperimentSpec spec = load_experiment(p.file, p.sets, MAPMAKER_SOURCE_ROOT);
+  std::printf("%s: valid, %zu run%s\n", p.file.c_str(), spec.runs.size(), spec.runs.size() == 1 ? "" : "s");
+  std::printf("%-4s  %-8s  %-9s  %12s  %9s  %10s  %s\n", "run", "scan", "polariser", "samples", "pixels~",
+              "peak mem", "label");
+  double worst = 0;
+  for (const auto& r : spec.runs) {
+    const auto m = estimate_memory(r);
+    worst = std::max(worst, m.peak_bytes);
+    std::printf("%-4d  %-8s  %-9s  %12zu  %9zu  %10s  %s\n", r.index, r.scan.type.c_str(),
+                sim::to_string(r.scan.polariser).c_str(), m.size.samples, m.size.pixels_estimate,
+                human_bytes(m.peak_bytes).c_str(), r.label.c_str());
+  }
+  std::printf("runs execute one after another: peak memory about %s\n", human_bytes(worst).c_str());
+  return 0;
+}
+
+int cmd_run(const Parsed& p) {
+  const ExperimentSpec spec = load_experiment(p.file, p.sets, MAPMAKER_SOURCE_ROOT);
+  RunnerOptions opt;
+  opt.out_dir = p.out;
+  opt.progress = ::isatty(STDERR_FILENO) != 0;
+  const auto out = run_experiment(spec, opt);
+  std::printf("table: %s\nhistory: %s\n", out.runs_tsv.c_str(), out.history_tsv.c_str());
+  if (!out.convergence_png.empty()) std::printf("plot: %s\n", out.convergence_png.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int cli_main(const std::vector<std::string>& args) {
+  auto logger = spdlog::stderr_color_mt("mapmaker");
+  spdlog::set_default_logger(logger);
+  spdlog::set_pattern("[%H:%M:%S] %^%l%$ %v");
+  try {
+    std::size_t i = 0;
+    for (; i < args.size(); ++i) {
+      const std::string& s = args[i];
+      if (s == "--version") {
+        std::printf("mapmaker %s\n", MAPMAKER_VERSION);
+        return 0;
+      }
+      if (s == "--help" || s == "-h") {
+        std::fputs(kMainHelp, stdout);
+        return 0;
+      }
+      if (s == "--log-level" || s.rfind("--log-level=", 0) == 0) {
+        std::string level;
+        if (s == "--log-level") {
+          if (i + 1 >= args.size()) throw UsageError("--log-level needs a value");
+          level = args[++i];
+        } else {
+          level = s.substr(12);
+        }
+        const auto l = spdlog::level::from_str(level);
+        if (l == spdlog::level::off && level != "off")
+          throw UsageError("--log-level: expected trace | debug | info | warn | error | off, got " + level);
+        spdlog::set_level(l);
+        continue;
+      }
+      break;
+    }
+    if (i >= args.size()) throw UsageError("missing a command (run or check)");
+    const std::string cmd = args[i];
+    if (cmd == "run") {
+      const Parsed p = parse_command_args(args, i + 1, true);
+      if (p.help) return std::fputs(kRunHelp, stdout), 0;
+      return cmd_run(p);
+    }
+    if (cmd == "check") {
+      const Parsed p = parse_command_args(args, i + 1, false);
+      if (p.help) return std::fputs(kCheckHelp, stdout), 0;
+      return cmd_check(p);
+    }
+    if (cmd == "help") return std::fputs(kMainHelp, stdout), 0;
+    throw UsageError("unknown command " + cmd + " (expected run or check)");
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "mapmaker: %s\nTry 'mapmaker --help'.\n", e.what());
+    return 2;
+  } catch (const SpecError& e) {
+    std::fprintf(stderr, "mapmaker: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mapmaker: error: %s\n", e.what());
+    return 1;
+  }
+}
+
+}  // namespace mm::exp

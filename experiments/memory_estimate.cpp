@@ -1,0 +1,49 @@
+#include "experiments/memory_estimate.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace mm::exp {
+
+sim::ScanSize scan_size(const ScanSpec& scan) { return sim::grid_scan_size(scan.grid, scan.polariser); }
+
+MemoryEstimate estimate_memory(const RunSpec& run) {
+  MemoryEstimate m;
+  m.size = scan_size(run.scan);
+  const double n = static_cast<double>(m.size.samples);
+  const double longest = n / static_cast<double>(std::max<std::size_t>(1, m.size.intervals));
+  const int n_stokes = run.scan.polariser == sim::Polariser::none ? 1 : 3;
+  // Scan: int64 pixel + double angle; TOD: double. The noise of the longest
+  // interval is drawn on 2n real samples plus n complex bins.
+  m.simulation_bytes = 24 * n + 32 * longest;
+  const double pointing = (4 + (n_stokes == 3 ? 16 : 0)) * n;
+  const double pixels = static_cast<double>(m.size.pixels_estimate) * 1.1;  // edge pixels
+  // PCG's x, r, z, p, q, b and M_BD's blocks and inverse, per pixel.
+  const double pixel_domain = pixels * (6 * n_stokes + 2 * (n_stokes == 3 ? 6 : 1) + 1) * 8;
+  const double fft = 2.0 * 24 * (1 << 20) * run.solver.threads;
+  const double dense_index = 4.0 * 12 * run.scan.grid.nside * run.scan.grid.nside;
+  m.solver_bytes = pointing + pixel_domain + fft + dense_index;
+  if (run.sky.enabled) {
+    const double nside = run.sky.nside;
+    const double lmax = run.sky.lmax > 0 ? run.sky.lmax : 2 * nside;
+    m.sky_bytes = 3 * (lmax + 1) * (lmax + 2) / 2 * 16 + 2 * 3 * 12 * nside * nside * 8;
+  }
+  // Phases: sky, then simulation (the sky maps at the map's nside stay), then
+  // the solver while the observation is still held.
+  m.peak_bytes = std::max({m.sky_bytes, m.simulation_bytes, 24 * n + m.solver_bytes});
+  return m;
+}
+
+std::string human_bytes(double bytes) {
+  const char* units[] = {"B", "KiB", "MiB", "GiB", "TiB"};
+  int u = 0;
+  while (bytes >= 1024 && u < 4) {
+    bytes /= 1024;
+    ++u;
+  }
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f %s", bytes, units[u]);
+  return buf;
+}
+
+}  // namespace mm::exp

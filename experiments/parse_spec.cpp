@@ -1,0 +1,258 @@
+#include "experiments/parse_spec.hpp"
+
+#include <filesystem>
+#include <sstream>
+
+#include "experiments/yaml_section.hpp"
+
+namespace mm::exp {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<std::string> split_path(const std::string& path) {
+  std::vector<std::string> parts;
+  std::stringstream ss(path);
+  std::string p;
+  while (std::getline(ss, p, '.')) parts.push_back(p);
+  return parts;
+}
+
+// Sets root[a][b]… = value, creating maps on the way.
+void set_path(YAML::Node& root, const std::string& path, const YAML::Node& value, const std::string& file) {
+  const auto parts = split_path(path);
+  if (parts.empty() || path.front() == '.' || path.back() == '.')
+    throw SpecError(file, path, "not a key path (expected e.g. noise.fknee_hz)");
+  std::vector<YAML::Node> chain{root};
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    YAML::Node cur = chain.back();
+    if (parts[i].empty()) throw SpecError(file, path, "empty key in key path");
+    YAML::Node next = cur[parts[i]];
+    if (next.IsDefined() && !next.IsNull() && !next.IsMap())
+      throw SpecError(file, path, "'" + parts[i] + "' is not a section");
+    if (!next.IsDefined() || next.IsNull()) {
+      cur[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      next = cur[parts[i]];
+    }
+    chain.push_back(next);
+  }
+  chain.back()[parts.back()] = value;
+}
+
+std::string resolve_file(YamlSection& s, const std::string& key, const std::string& value,
+                         const std::string& data_root) {
+  if (fs::exists(value)) return value;
+  if (fs::path(value).is_relative() && !data_root.empty()) {
+    const fs::path alt = fs::path(data_root) / value;
+    if (fs::exists(alt)) return alt.string();
+  }
+  s.fail(key, "file not found: " + value);
+}
+
+ScanSpec parse_scan(YamlSection s) {
+  ScanSpec scan;
+  scan.type = s.one_of("type", scan.type, {"grid"});
+  try {
+    scan.polariser = sim::polariser_from_string(s.get<std::string>("polariser", "fast"));
+  } catch (const std::invalid_argument& e) {
+    s.fail("polariser", std::string(e.what()) + ", got \"" + s.get<std::string>("polariser", "") + "\"");
+  }
+  auto& g = scan.grid;
+  g.nside = s.int_at_least("nside", g.nside, 1);
+  if ((g.nside & (g.nside - 1)) != 0 || g.nside > 8192)
+    s.fail("nside", "must be a power of two up to 8192, got " + std::to_string(g.nside));
+  g.sample_rate_hz = s.positive("sample_rate_hz", g.sample_rate_hz);
+  g.scan_speed_deg_s = s.positive("scan_speed_deg_s", g.scan_speed_deg_s);
+  YamlSection grid = s.section("grid");
+  g.patch_deg = grid.positive("patch_deg", g.patch_deg);
+  if (g.patch_deg > 90) grid.fail("patch_deg", "must be <= 90, got " + std::to_string(g.patch_deg));
+  g.center_lon_deg = grid.get<double>("center_lon_deg", g.center_lon_deg);
+  g.center_lat_deg = grid.get<double>("center_lat_deg", g.center_lat_deg);
+  if (std::abs(g.center_lat_deg) + g.patch_deg / 2 > 89)
+    grid.fail("center_lat_deg", "the patch must stay 1 degree clear of the poles, got " +
+                                    std::to_string(g.center_lat_deg));
+  g.lines = grid.int_at_least("lines", g.lines, 1);
+  g.passes = grid.int_at_least("passes", g.passes, 1);
+  grid.finish();
+  s.finish();
+  return scan;
+}
+
+NoiseSpec parse_noise(YamlSection s) {
+  NoiseSpec n;
+  n.enabled = s.get<bool>("enabled", n.enabled);
+  n.sigma2_k2 = s.positive("sigma2_k2", n.sigma2_k2);
+  n.fknee_hz = s.positive("fknee_hz", n.fknee_hz);
+  n.realisation = s.get<uint64_t>("realisation", n.realisation);
+  s.finish();
+  return n;
+}
+
+SkySpec parse_sky(YamlSection s, const std::string& data_root) {
+  SkySpec k;
+  k.enabled = s.get<bool>("enabled", k.enabled);
+  k.nside = s.int_at_least("nside", k.nside, 1);
+  if ((k.nside & (k.nside - 1)) != 0 || k.nside > 8192)
+    s.fail("nside", "must be a power of two up to 8192, got " + std::to_string(k.nside));
+  k.lmax = s.int_at_least("lmax", k.lmax, 0);
+  k.fwhm_arcmin = s.non_negative("fwhm_arcmin", k.fwhm_arcmin);
+  k.seed = s.get<uint64_t>("seed", k.seed);
+  k.cl_file = s.get<std::string>("cl_file", k.cl_file);
+  if (k.enabled) k.cl_file = resolve_file(s, "cl_file", k.cl_file, data_root);
+  s.finish();
+  return k;
+}
+
+SolverSpec parse_solver(YamlSection s) {
+  SolverSpec v;
+  v.preconditioner = s.one_of("preconditioner", v.preconditioner, {"bd"});
+  v.tolerance = s.positive("tolerance", v.tolerance);
+  if (v.tolerance >= 1) s.fail("tolerance", "must be < 1, got " + std::to_string(v.tolerance));
+  v.max_iterations = s.int_at_least("max_iterations", v.max_iterations, 1);
+  v.lambda_t = s.int_at_least("lambda_t", v.lambda_t, 0);
+  v.apodize = s.get<bool>("apodize", v.apodize);
+  v.rcond_threshold = s.non_negative("rcond_threshold", v.rcond_threshold);
+  if (v.rcond_threshold >= 1) s.fail("rcond_threshold", "must be < 1, got " + std::to_string(v.rcond_threshold));
+  v.fft_block = s.int_at_least("fft_block", v.fft_block, 0);
+  if (v.fft_block != 0 && ((v.fft_block & (v.fft_block - 1)) != 0 || v.fft_block <= 2 * v.lambda_t))
+    s.fail("fft_block", "must be 0 (automatic) or a power of two above 2·lambda_t = " + std::to_string(2 * v.lambda_t) +
+                            ", got " + std::to_string(v.fft_block));
+  v.fft_planning = s.one_of("fft_planning", v.fft_planning, {"estimate", "measure"});
+  v.fft_wisdom = s.get<std::string>("fft_wisdom", v.fft_wisdom);
+  v.threads = s.int_at_least("threads", v.threads, 1);
+  s.finish();
+  return v;
+}
+
+// Parses the run-level sections of a tree (sweep already applied).
+RunSpec parse_run(const YAML::Node& root, const std::string& file, const std::string& data_root) {
+  YamlSection top(root, "", file);
+  RunSpec r;
+  r.seed = top.get<uint64_t>("seed", 1);
+  r.scan = parse_scan(top.section("scan"));
+  r.noise = parse_noise(top.section("noise"));
+  r.sky = parse_sky(top.section("sky"), data_root);
+  if (r.sky.seed == 0) r.sky.seed = r.seed;
+  if (r.sky.enabled && r.sky.nside < r.scan.grid.nside)
+    throw SpecError(file, "sky.nside", "must be >= scan.nside = " + std::to_string(r.scan.grid.nside) + ", got " +
+                                           std::to_string(r.sky.nside));
+  r.solver = parse_solver(top.section("solver"));
+  return r;
+}
+
+std::string scalar_text(const YAML::Node& n) {
+  if (n.IsScalar()) return n.Scalar();
+  YAML::Emitter e;
+  e << YAML::Flow << n;
+  return e.c_str();
+}
+
+}  // namespace
+
+std::string case_of(const std::string& scan_type) {
+  if (scan_type == "grid") return "1";
+  return "-";
+}
+
+void apply_override(YAML::Node& root, const std::string& assignment, const std::string& file) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw SpecError(file, "", "--set expects key.path=value, got \"" + assignment + "\"");
+  const std::string path = assignment.substr(0, eq);
+  YAML::Node value;
+  try {
+    value = YAML::Load(assignment.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    throw SpecError(file, path, "value is not valid YAML: " + e.msg);
+  }
+  set_path(root, path, value, file);
+}
+
+ExperimentSpec parse_experiment(YAML::Node root, const std::string& file, const std::string& data_root) {
+  if (!root.IsMap()) throw SpecError(file, "", "expected a mapping at the top level");
+  ExperimentSpec spec;
+  spec.source_file = file;
+  YamlSection top(root, "", file);
+  spec.name = top.get<std::string>("name", "");
+  if (spec.name.empty()) top.fail("name", "missing: every experiment needs a name (its results folder)");
+  if (spec.name.find_first_of("/\\") != std::string::npos || spec.name == "." || spec.name == "..")
+    top.fail("name", "must be a plain folder name, got \"" + spec.name + "\"");
+  spec.description = top.get<std::string>("description", "");
+  YamlSection out = top.section("output");
+  spec.output.plots = out.get<bool>("plots", spec.output.plots);
+  out.finish();
+
+  // The run-level sections are parsed once per point of the sweep.
+  YAML::Node base = YAML::Clone(root);
+  base.remove("sweep");
+  base.remove("name");
+  base.remove("description");
+  base.remove("output");
+  top.get<uint64_t>("seed", 1);  // marks the run-level keys as known to this section
+  for (const char* s : {"scan", "noise", "sky", "solver"}) top.section(s);
+  std::vector<std::pair<std::string, std::vector<YAML::Node>>> axes;
+  if (top.has("sweep")) {
+    const YAML::Node sw = root["sweep"];
+    if (!sw.IsMap()) throw SpecError(file, "sweep", "expected a mapping of key path → list of values");
+    for (const auto& kv : sw) {
+      const std::string key = kv.first.as<std::string>();
+      const std::string kpath = "sweep." + key;
+      const auto head = split_path(key).front();
+      if (head != "scan" && head != "noise" && head != "sky" && head != "solver" && head != "seed")
+        throw SpecError(file, kpath, "only scan, noise, sky, solver keys and seed can be swept");
+      if (!kv.second.IsSequence() || kv.second.size() == 0)
+        throw SpecError(file, kpath, "expected a non-empty list of values, got " + scalar_text(kv.second));
+      std::vector<YAML::Node> values(kv.second.begin(), kv.second.end());
+      axes.emplace_back(key, values);
+      spec.swept_keys.push_back(key);
+    }
+  }
+  top.finish();
+
+  std::size_t total = 1;
+  for (const auto& a : axes) total *= a.second.size();
+  std::vector<std::size_t> idx(axes.size(), 0);
+  for (std::size_t k = 0; k < total; ++k) {
+    YAML::Node tree = YAML::Clone(base);
+    std::string label;
+    for (std::size_t a = 0; a < axes.size(); ++a) {
+      set_path(tree, axes[a].first, axes[a].second[idx[a]], file);
+      label += (label.empty() ? "" : " ") + axes[a].first + "=" + scalar_text(axes[a].second[idx[a]]);
+    }
+    RunSpec run;
+    try {
+      run = parse_run(tree, file, data_root);
+    } catch (const SpecError& e) {
+      if (label.empty()) throw;
+      throw SpecError(file, e.key_path(), e.message() + " (in the sweep point " + label + ")");
+    }
+    run.index = static_cast<int>(k) + 1;
+    run.label = label.empty() ? spec.name : label;
+    spec.runs.push_back(run);
+    for (std::size_t a = axes.size(); a-- > 0;) {  // last key fastest
+      if (++idx[a] < axes[a].second.size()) break;
+      idx[a] = 0;
+    }
+  }
+
+  YAML::Emitter e;
+  e << root;
+  spec.resolved_yaml = e.c_str();
+  return spec;
+}
+
+ExperimentSpec load_experiment(const std::string& file, const std::vector<std::string>& overrides,
+                               const std::string& data_root) {
+  if (!fs::exists(file)) throw SpecError(file, "", "no such file");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const YAML::Exception& e) {
+    throw SpecError(file, "", "not valid YAML: " + e.msg + " (line " + std::to_string(e.mark.line + 1) + ")");
+  }
+  for (const auto& o : overrides) apply_override(root, o, file);
+  return parse_experiment(root, file, data_root);
+}
+
+}  // namespace mm::exp

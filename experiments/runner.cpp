@@ -1,0 +1,173 @@
+#include "experiments/runner.hpp"
+
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <optional>
+
+#include "experiments/memory_estimate.hpp"
+#include "experiments/parse_spec.hpp"
+#include "experiments/problem.hpp"
+#include "experiments/progress.hpp"
+#include "experiments/tsv_table.hpp"
+#include "plots/gnuplot.hpp"
+#include "sim/cmb_sky.hpp"
+#include "sim/grid_scan.hpp"
+#include "sim/observation.hpp"
+
+namespace mm::exp {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The sky is the slowest thing to simulate and rarely varies across a sweep:
+// keep the last one, keyed by everything it depends on.
+class SkyCache {
+ public:
+  const sim::SkyMaps& get(const SkySpec& s, int map_nside) {
+    const std::string key = s.cl_file + "|" + std::to_string(s.nside) + "|" + std::to_string(s.lmax) + "|" +
+                            fmt_double(s.fwhm_arcmin) + "|" + std::to_string(s.seed) + "|" + std::to_string(map_nside) +
+                            "|" + (s.enabled ? "1" : "0");
+    if (key == key_) return maps_;
+    if (s.enabled) {
+      const auto t0 = std::chrono::steady_clock::now();
+      sim::SkyParams p{s.cl_file, s.nside, s.lmax, s.fwhm_arcmin, s.seed};
+      maps_ = sim::degrade(sim::simulate_cmb(p), map_nside);
+      spdlog::debug("sky: nside {} → {} in {:.2f} s", s.nside, map_nside, seconds_since(t0));
+    } else {
+      const auto np = static_cast<std::size_t>(12) * map_nside * map_nside;
+      maps_ = sim::SkyMaps{map_nside, std::vector<double>(np), std::vector<double>(np), std::vector<double>(np)};
+    }
+    key_ = key;
+    return maps_;
+  }
+
+ private:
+  std::string key_;
+  sim::SkyMaps maps_;
+};
+
+sim::Scan make_scan(const ScanSpec& s) { return sim::grid_scan(s.grid, s.polariser); }
+
+// RMS of solution − input over the solved pixels, μK: (I, sqrt((Q² + U²)/2)).
+std::pair<double, double> map_errors(const PixelDomain& d, std::span<const double> x, const sim::SkyMaps& sky) {
+  const auto pix = d.sky_pixels();
+  const int ns = d.n_stokes();
+  double ei = 0, equ = 0;
+  for (std::size_t p = 0; p < pix.size(); ++p) {
+    const auto s = static_cast<std::size_t>(pix[p]);
+    const double di = x[p * ns] - sky.i[s];
+    ei += di * di;
+    if (ns == 3) {
+      const double dq = x[p * 3 + 1] - sky.q[s], du = x[p * 3 + 2] - sky.u[s];
+      equ += 0.5 * (dq * dq + du * du);
+    }
+  }
+  const double n = static_cast<double>(pix.size());
+  return {1e6 * std::sqrt(ei / n), ns == 3 ? 1e6 * std::sqrt(equ / n) : std::nan("")};
+}
+
+}  // namespace
+
+const std::vector<std::string>& run_columns() {
+  static const std::vector<std::string> c{
+      "run",        "case",       "scan",          "polariser",      "preconditioner",   "coarse_space",
+      "dim_z",      "lambda_t",   "fknee_hz",      "intervals",      "ranks",            "threads",
+      "samples",    "pixels",     "excluded_pixels", "iterations",   "converged",        "reason",
+      "rel_residual", "true_rel_residual", "map_err_i_uk", "map_err_qu_uk", "sim_s", "setup_s",
+      "solve_s",    "iter_s",     "label"};
+  return c;
+}
+
+ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions& options) {
+  ExperimentOutputs out;
+  out.dir = options.out_dir.empty() ? (fs::path("results") / spec.name).string() : options.out_dir;
+  fs::create_directories(out.dir);
+  const fs::path dir(out.dir);
+  out.runs_tsv = (dir / "runs.tsv").string();
+  out.history_tsv = (dir / "history.tsv").string();
+  out.spec_yaml = (dir / "spec.yaml").string();
+  write_file_atomically(out.spec_yaml, spec.resolved_yaml + "\n");
+
+  TsvTable runs(run_columns());
+  TsvTable history({"run", "iter", "rel_residual"});
+  SerialCommunicator comm;
+  SkyCache skies;
+  const int n_runs = static_cast<int>(spec.runs.size());
+  std::vector<std::pair<int, std::string>> legend;
+
+  for (const RunSpec& run : spec.runs) {
+    spdlog::info("run {}/{}: {}", run.index, n_runs, run.label);
+    const auto mem = estimate_memory(run);
+    spdlog::debug("run {}: {} samples, about {} at peak", run.index, mem.size.samples, human_bytes(mem.peak_bytes));
+
+    const auto t_sim = std::chrono::steady_clock::now();
+    const int n_stokes = run.scan.polariser == sim::Polariser::none ? 1 : 3;
+    const sim::SkyMaps& sky = skies.get(run.sky, run.scan.grid.nside);
+    sim::Scan scan = make_scan(run.scan);
+    const sim::NoiseParams noise{run.noise.sigma2_k2, run.noise.fknee_hz, run.scan.grid.sample_rate_hz};
+    std::vector<sim::NoiseParams> noises(scan.n_intervals(), noise);
+    std::optional<sim::Observation> obs =
+        sim::observe(std::move(scan), sky, std::move(noises), n_stokes,
+                     sim::TodOptions{run.seed, run.noise.realisation, run.sky.enabled, run.noise.enabled});
+    const double sim_s = seconds_since(t_sim);
+
+    const auto t_setup = std::chrono::steady_clock::now();
+    Problem pb = assemble_problem(*obs, run.solver, comm);
+    const std::size_t samples = obs->scan.n_samples(), intervals = obs->scan.n_intervals();
+    obs.reset();  // the solve needs only the Problem's compressed pointing
+    const double setup_s = seconds_since(t_setup);
+    if (pb.excluded_pixels > 0)
+      spdlog::info("run {}: excluded {} of {} observed pixels (rcond < {})", run.index, pb.excluded_pixels,
+                   pb.observed_pixels, run.solver.rcond_threshold);
+
+    const auto t_solve = std::chrono::steady_clock::now();
+    ProgressLine progress(options.progress, run.index, n_runs, run.label);
+    const StoppingCriterion stop{run.solver.tolerance, run.solver.max_iterations};
+    const SolveResult res = pcg(*pb.a, *pb.bd, pb.b, *pb.domain, stop, &progress);
+    const double solve_s = seconds_since(t_solve);
+    const auto [err_i, err_qu] = map_errors(*pb.domain, res.x, sky);
+    const double iter_s = res.iterations > 0 ? solve_s / (res.iterations + 1) : 0.0;  // +1: the final true residual
+    spdlog::info("run {}: {} after {} iterations, residual {:.3e} (true {:.3e}), {:.2f} s, map error I {:.3f} uK",
+                 run.index, to_string(res.reason), res.iterations, res.rel_residual.back(), res.true_rel_residual,
+                 solve_s, err_i);
+
+    runs.add({std::to_string(run.index), case_of(run.scan.type), run.scan.type, sim::to_string(run.scan.polariser),
+              pb.bd->name(), "none", "0", std::to_string(run.solver.lambda_t), fmt_double(run.noise.fknee_hz),
+              std::to_string(intervals), std::to_string(comm.size()), std::to_string(run.solver.threads),
+              std::to_string(samples), std::to_string(pb.domain->n_pixels()), std::to_string(pb.excluded_pixels),
+              std::to_string(res.iterations), res.converged() ? "true" : "false", to_string(res.reason),
+              fmt_double(res.rel_residual.back()), fmt_double(res.true_rel_residual), fmt_double(err_i),
+              fmt_double(err_qu), fmt_seconds(sim_s), fmt_seconds(setup_s), fmt_seconds(solve_s),
+              fmt_double(iter_s), run.label});
+    for (std::size_t i = 0; i < res.rel_residual.size(); ++i)
+      history.add({std::to_string(run.index), std::to_string(i), fmt_double(res.rel_residual[i])});
+    legend.emplace_back(run.index, run.label);
+    runs.write(out.runs_tsv + ".partial");
+    history.write(out.history_tsv + ".partial");
+  }
+  fs::rename(out.runs_tsv + ".partial", out.runs_tsv);
+  fs::rename(out.history_tsv + ".partial", out.history_tsv);
+
+  if (spec.output.plots) {
+    if (!plots::gnuplot_available()) {
+      spdlog::warn("gnuplot not found: no plots drawn");
+    } else {
+      const std::string title = spec.name + (spec.description.empty() ? "" : ": " + spec.description);
+      plots::run_gnuplot((dir / "convergence.gp").string(),
+                         plots::convergence_script("convergence.png", title, "history.tsv", legend));
+      out.convergence_png = (dir / "convergence.png").string();
+    }
+  }
+  return out;
+}
+
+}  // namespace mm::exp

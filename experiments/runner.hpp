@@ -1,0 +1,32 @@
+#pragma once
+// Runs every point of an experiment's sweep: simulate → assemble → solve, and
+// writes under the output folder
+//   runs.tsv     one row per solver run
+//   history.tsv  run, iter, rel_residual
+//   spec.yaml    the description as run (overrides applied)
+//   convergence.png (+ convergence.gp) when plots are on
+// Tables are rewritten atomically after each run as *.partial and renamed over
+// the final names only when the whole sweep has finished, so an interrupted
+// experiment never damages the complete result of an earlier one.
+#include <string>
+
+#include "experiments/spec.hpp"
+#include "solver/pcg.hpp"
+
+namespace mm::exp {
+
+struct RunnerOptions {
+  std::string out_dir;    // results/<name> when empty
+  bool progress = false;  // show run k of n, iteration and residual on stderr (a terminal)
+};
+
+struct ExperimentOutputs {
+  std::string dir, runs_tsv, history_tsv, spec_yaml, convergence_png;  // png empty when not drawn
+};
+
+ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions& options);
+
+// The columns of runs.tsv, in order.
+const std::vector<std::string>& run_columns();
+
+}  // namespace mm::exp

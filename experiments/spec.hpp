@@ -1,0 +1,74 @@
+#pragma once
+// The typed form of an experiment description (one struct per YAML section,
+// defaults and units in the member comments). docs/experiments.md documents
+// every key; parse_spec.hpp turns YAML into these structs.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sim/grid_scan.hpp"
+#include "sim/polariser.hpp"
+
+namespace mm::exp {
+
+struct ScanSpec {
+  std::string type = "grid";                   // grid (case 1)
+  sim::Polariser polariser = sim::Polariser::fast;
+  sim::GridScanParams grid;                    // nside, patch and rates live here for the grid
+};
+
+struct NoiseSpec {
+  bool enabled = true;        // add noise to the TOD
+  double sigma2_k2 = 8.8e-10; // white-noise variance per sample, K²
+  double fknee_hz = 1.0;      // knee frequency, Hz
+  uint64_t realisation = 0;   // noise realisation index (Monte-Carlo)
+};
+
+struct SkySpec {
+  bool enabled = true;                               // add the CMB signal P x to the TOD
+  std::string cl_file = "data/FFP10_wdipole_lensedCls.dat";  // CAMB D_ℓ table, relative to the repository
+  int nside = 512;                                   // resolution the sky is drawn at
+  int lmax = 0;                                      // 0: 2·nside
+  double fwhm_arcmin = 10.0;                         // Gaussian beam
+  uint64_t seed = 0;                                 // 0: the experiment's seed
+};
+
+struct SolverSpec {
+  std::string preconditioner = "bd";  // bd
+  double tolerance = 1e-6;            // stop on ‖b − A x‖/‖b‖ below this
+  int max_iterations = 1000;
+  int lambda_t = 8192;                // half bandwidth of N⁻¹, samples
+  bool apodize = false;               // Gaussian apodization of the N⁻¹ rows
+  double rcond_threshold = 1e-3;      // pixels whose 3×3 block has rcond below this are excluded
+  int fft_block = 0;                  // overlap-save FFT length, 0 = automatic
+  std::string fft_planning = "estimate";  // estimate | measure
+  std::string fft_wisdom;             // FFTW wisdom file ("" = none)
+  int threads = 1;                    // OpenMP threads per process
+};
+
+struct OutputSpec {
+  bool plots = true;  // draw PNG plots with gnuplot
+};
+
+// One solver run: everything needed to simulate and solve, sweep applied.
+struct RunSpec {
+  int index = 0;                     // 1-based position in the sweep
+  std::string label;                 // what the sweep set, e.g. "noise.fknee_hz=0.5"
+  uint64_t seed = 1;                 // master seed of the experiment
+  ScanSpec scan;
+  NoiseSpec noise;
+  SkySpec sky;
+  SolverSpec solver;
+};
+
+struct ExperimentSpec {
+  std::string name;          // results go to results/<name>/ unless --out
+  std::string description;
+  std::string source_file;   // the YAML file read
+  std::string resolved_yaml; // the description as run: overrides applied, defaults filled
+  OutputSpec output;
+  std::vector<std::string> swept_keys;
+  std::vector<RunSpec> runs;  // the sweep's cartesian product, first key slowest
+};
+
+}  // namespace mm::exp

@@ -1,0 +1,33 @@
+#pragma once
+// Tab-separated tables, written atomically: the rows go to a temporary file
+// beside the target, which is then renamed over it, so a reader (or a crash)
+// never sees half a table.
+#include <string>
+#include <vector>
+
+namespace mm::exp {
+
+// Writes contents to path via path.tmp + rename.
+void write_file_atomically(const std::string& path, const std::string& contents);
+
+class TsvTable {
+ public:
+  explicit TsvTable(std::vector<std::string> columns) : columns_(std::move(columns)) {}
+  const std::vector<std::string>& columns() const { return columns_; }
+  std::size_t size() const { return rows_.size(); }
+
+  // A row: one cell per column, in order (throws on a count mismatch).
+  void add(std::vector<std::string> cells);
+  std::string str() const;
+  void write(const std::string& path) const { write_file_atomically(path, str()); }
+
+ private:
+  std::vector<std::string> columns_;
+  std::vector<std::vector<std::string>> rows_;
+};
+
+// Formatting helpers with enough digits to round-trip.
+std::string fmt_double(double v);
+std::string fmt_seconds(double v);
+
+}  // namespace mm::exp

@@ -1,0 +1,105 @@
+#include "experiments/yaml_section.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace mm::exp {
+
+namespace {
+template <class T>
+const char* type_name() {
+  if constexpr (std::is_same_v<T, bool>) return "true or false";
+  else if constexpr (std::is_same_v<T, int> || std::is_same_v<T, uint64_t>) return "an integer";
+  else if constexpr (std::is_same_v<T, double>) return "a number";
+  else return "a string";
+}
+
+std::string show(const YAML::Node& n) {
+  if (n.IsScalar()) return n.Scalar();
+  YAML::Emitter e;
+  e << YAML::Flow << n;
+  return e.c_str();
+}
+}  // namespace
+
+YamlSection::YamlSection(YAML::Node node, std::string path, std::string file)
+    : node_(std::move(node)), path_(std::move(path)), file_(std::move(file)) {
+  if (node_.IsDefined() && !node_.IsNull() && !node_.IsMap())
+    throw SpecError(file_, path_, "expected a mapping of keys, got " + show(node_));
+}
+
+bool YamlSection::has(const std::string& key) const {
+  known_.insert(key);
+  return node_.IsMap() && node_[key].IsDefined() && !node_[key].IsNull();
+}
+
+template <class T>
+T YamlSection::get(const std::string& key, T fallback) {
+  if (!has(key)) return fallback;
+  const YAML::Node v = node_[key];
+  if (!v.IsScalar()) fail(key, std::string("expected ") + type_name<T>() + ", got " + show(v));
+  try {
+    if constexpr (std::is_same_v<T, uint64_t>) {
+      // yaml-cpp would wrap "-1" around; reject a sign explicitly.
+      if (!v.Scalar().empty() && v.Scalar()[0] == '-') throw YAML::BadConversion(v.Mark());
+    }
+    T out = v.as<T>();
+    if constexpr (std::is_same_v<T, double>) {
+      if (!std::isfinite(out)) fail(key, "must be a finite number, got " + v.Scalar());
+    }
+    return out;
+  } catch (const YAML::BadConversion&) {
+    fail(key, std::string("expected ") + type_name<T>() + ", got " + show(v));
+  }
+}
+
+template bool YamlSection::get<bool>(const std::string&, bool);
+template int YamlSection::get<int>(const std::string&, int);
+template uint64_t YamlSection::get<uint64_t>(const std::string&, uint64_t);
+template double YamlSection::get<double>(const std::string&, double);
+template std::string YamlSection::get<std::string>(const std::string&, std::string);
+
+YamlSection YamlSection::section(const std::string& key) {
+  known_.insert(key);
+  return YamlSection(node_.IsMap() ? node_[key] : YAML::Node(), path_of(key), file_);
+}
+
+double YamlSection::positive(const std::string& key, double fallback) {
+  const double v = get<double>(key, fallback);
+  if (!(v > 0)) fail(key, "must be > 0, got " + node_[key].Scalar());
+  return v;
+}
+
+double YamlSection::non_negative(const std::string& key, double fallback) {
+  const double v = get<double>(key, fallback);
+  if (!(v >= 0)) fail(key, "must be >= 0, got " + node_[key].Scalar());
+  return v;
+}
+
+int YamlSection::int_at_least(const std::string& key, int fallback, int minimum) {
+  const int v = get<int>(key, fallback);
+  if (v < minimum) fail(key, "must be >= " + std::to_string(minimum) + ", got " + std::to_string(v));
+  return v;
+}
+
+std::string YamlSection::one_of(const std::string& key, std::string fallback, const std::vector<std::string>& allowed) {
+  const std::string v = get<std::string>(key, std::move(fallback));
+  for (const auto& a : allowed)
+    if (v == a) return v;
+  std::string list;
+  for (const auto& a : allowed) list += (list.empty() ? "" : " | ") + a;
+  fail(key, "expected " + list + ", got \"" + v + "\"");
+}
+
+void YamlSection::finish() const {
+  if (!node_.IsMap()) return;
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.as<std::string>();
+    if (known_.count(key)) continue;
+    std::string list;
+    for (const auto& k : known_) list += (list.empty() ? "" : ", ") + k;
+    throw SpecError(file_, path_of(key), "unknown key (this section accepts: " + list + ")");
+  }
+}
+
+}  // namespace mm::exp

@@ -1,0 +1,4 @@
+add_library(mapmaker_plots gnuplot.cpp)
+target_include_directories(mapmaker_plots PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(mapmaker_plots PRIVATE MAPMAKER_GNUPLOT="${GNUPLOT_EXECUTABLE}")
+target_link_libraries(mapmaker_plots PRIVATE mapmaker_warnings)

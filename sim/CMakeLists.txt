@@ -1,0 +1,10 @@
+add_library(mapmaker_sim
+  cmb_sky.cpp
+  grid_scan.cpp
+  noise.cpp
+  observation.cpp
+  polariser.cpp)
+target_include_directories(mapmaker_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mapmaker_sim
+  PUBLIC PkgConfig::HEALPIX PkgConfig::CFITSIO
+  PRIVATE mapmaker_fftw mapmaker_warnings)

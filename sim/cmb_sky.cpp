@@ -1,0 +1,97 @@
+#include "sim/cmb_sky.hpp"
+
+#include <healpix_cxx/alm.h>
+#include <healpix_cxx/alm_healpix_tools.h>
+#include <healpix_cxx/alm_powspec_tools.h>
+#include <healpix_cxx/healpix_map.h>
+#include <healpix_cxx/planck_rng.h>
+#include <healpix_cxx/powspec.h>
+
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+namespace mm::sim {
+
+PowerSpectra read_camb_spectra(const std::string& path, int lmax) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open C_ell table");
+  PowerSpectra s;
+  s.tt.assign(static_cast<std::size_t>(lmax) + 1, 0.0);
+  s.ee = s.bb = s.te = s.tt;
+  std::string line;
+  int max_seen = 0, lineno = 0;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ls(line);
+    double l, tt, ee, bb, te;
+    if (!(ls >> l >> tt >> ee >> bb >> te))
+      throw std::runtime_error(path + ":" + std::to_string(lineno) + ": expected 5 columns L TT EE BB TE");
+    const int ell = static_cast<int>(l);
+    if (ell < 2 || ell > lmax) continue;  // no monopole or dipole in the sky
+    const double to_cl = 2 * std::numbers::pi / (ell * (ell + 1.0)) * 1e-12;  // D_ℓ μK² → C_ℓ K²
+    const auto e = static_cast<std::size_t>(ell);
+    s.tt[e] = tt * to_cl;
+    s.ee[e] = ee * to_cl;
+    s.bb[e] = bb * to_cl;
+    s.te[e] = te * to_cl;
+    max_seen = std::max(max_seen, ell);
+  }
+  if (max_seen < lmax)
+    throw std::runtime_error(path + ": table stops at L = " + std::to_string(max_seen) + ", lmax " +
+                             std::to_string(lmax) + " asked");
+  return s;
+}
+
+namespace {
+std::vector<double> to_vector(const Healpix_Map<double>& m) {
+  return std::vector<double>(m.Map().begin(), m.Map().end());
+}
+Healpix_Map<double> to_map(const std::vector<double>& v) {
+  arr<double> a(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) a[i] = v[i];
+  return Healpix_Map<double>(a, RING);
+}
+}  // namespace
+
+SkyMaps simulate_cmb(const SkyParams& params) {
+  const int lmax = params.lmax > 0 ? params.lmax : 2 * params.nside;
+  PowerSpectra cl = read_camb_spectra(params.cl_file, lmax);
+  arr<double> tt(cl.tt.size()), ee(cl.tt.size()), bb(cl.tt.size()), te(cl.tt.size());
+  for (std::size_t l = 0; l < cl.tt.size(); ++l) {
+    tt[l] = cl.tt[l];
+    ee[l] = cl.ee[l];
+    bb[l] = cl.bb[l];
+    te[l] = cl.te[l];
+  }
+  PowSpec ps(4, lmax);
+  ps.Set(tt, ee, bb, te);
+
+  // planck_rng takes 32-bit seeds: split the 64-bit seed.
+  planck_rng rng(static_cast<unsigned>(params.seed & 0xffffffffu), static_cast<unsigned>(params.seed >> 32) + 1u);
+  Alm<xcomplex<double>> t(lmax, lmax), g(lmax, lmax), c(lmax, lmax);
+  create_alm_pol(ps, t, g, c, rng);
+  smoothWithGauss(t, g, c, params.fwhm_arcmin / 60.0 * std::numbers::pi / 180.0);
+
+  Healpix_Map<double> mi(params.nside, RING, SET_NSIDE), mq(params.nside, RING, SET_NSIDE),
+      mu(params.nside, RING, SET_NSIDE);
+  alm2map_pol(t, g, c, mi, mq, mu);
+  return SkyMaps{params.nside, to_vector(mi), to_vector(mq), to_vector(mu)};
+}
+
+SkyMaps degrade(const SkyMaps& sky, int nside) {
+  if (nside == sky.nside) return sky;
+  if (nside > sky.nside)
+    throw std::invalid_argument("degrade: map nside " + std::to_string(nside) + " finer than the sky's " +
+                                std::to_string(sky.nside));
+  auto one = [&](const std::vector<double>& v) {
+    Healpix_Map<double> out(nside, RING, SET_NSIDE);
+    out.Import_degrade(to_map(v));
+    return to_vector(out);
+  };
+  return SkyMaps{nside, one(sky.i), one(sky.q), one(sky.u)};
+}
+
+}  // namespace mm::sim

@@ -1,0 +1,69 @@
+#include "sim/grid_scan.hpp"
+
+#include <healpix_cxx/healpix_base.h>
+#include <healpix_cxx/pointing.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace mm::sim {
+
+namespace {
+constexpr double deg = std::numbers::pi / 180.0;
+}
+
+std::size_t samples_per_line(const GridScanParams& p) {
+  const double step_deg = p.scan_speed_deg_s / p.sample_rate_hz;
+  return static_cast<std::size_t>(std::max(1.0, std::round(p.patch_deg / step_deg)));
+}
+
+ScanSize grid_scan_size(const GridScanParams& p, Polariser polariser) {
+  ScanSize s;
+  s.samples = static_cast<std::size_t>(scan_repetitions(polariser)) * static_cast<std::size_t>(p.passes) *
+              static_cast<std::size_t>(p.lines) * samples_per_line(p);
+  s.intervals = 1;
+  // Solid angle of the lon/lat patch over the pixel solid angle.
+  const double half = 0.5 * p.patch_deg * deg;
+  const double lat0 = p.center_lat_deg * deg;
+  const double area = 2 * half * (std::sin(lat0 + half) - std::sin(lat0 - half));
+  const double pixel_area = 4 * std::numbers::pi / (12.0 * p.nside * p.nside);
+  s.pixels_estimate = static_cast<std::size_t>(area / pixel_area);
+  return s;
+}
+
+Scan grid_scan(const GridScanParams& p, Polariser polariser) {
+  const Healpix_Base hp(p.nside, RING, SET_NSIDE);
+  const std::size_t per_line = samples_per_line(p);
+  const int reps = scan_repetitions(polariser);
+  Scan scan;
+  scan.nside = p.nside;
+  const std::size_t total = grid_scan_size(p, polariser).samples;
+  scan.pixels.reserve(total);
+  scan.psi_rad.reserve(total);
+
+  const double half = 0.5 * p.patch_deg;
+  const double spacing = p.patch_deg / p.lines;
+  const double step = p.patch_deg / static_cast<double>(per_line);
+  std::size_t t = 0, segment = 0;
+  for (int rep = 0; rep < reps; ++rep)
+    for (int pass = 0; pass < p.passes; ++pass)
+      for (int line = 0; line < p.lines; ++line, ++segment) {
+        const double across = -half + (line + 0.5) * spacing;
+        const bool forward = (line % 2) == 0;
+        for (std::size_t i = 0; i < per_line; ++i, ++t) {
+          const double k = forward ? static_cast<double>(i) : static_cast<double>(per_line - 1 - i);
+          const double along = -half + (k + 0.5) * step;
+          const bool rows = (pass % 2) == 0;  // rows: constant latitude
+          const double lon = p.center_lon_deg + (rows ? along : across);
+          const double lat = p.center_lat_deg + (rows ? across : along);
+          double phi = lon * deg;
+          if (phi < 0) phi += 2 * std::numbers::pi;
+          scan.pixels.push_back(hp.ang2pix(pointing(std::numbers::pi / 2 - lat * deg, phi)));
+          scan.psi_rad.push_back(polariser_angle(polariser, t, segment, rep));
+        }
+      }
+  scan.interval_begin = {0, scan.pixels.size()};
+  return scan;
+}
+
+}  // namespace mm::sim

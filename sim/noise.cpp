@@ -1,0 +1,51 @@
+#include "sim/noise.hpp"
+
+#include <fftw3.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace mm::sim {
+
+double NoiseParams::psd(double f_hz) const {
+  const double t_samp = 1.0 / sample_rate_hz;
+  if (fknee_hz == 0.0) return sigma2_k2 * t_samp;
+  if (f_hz == 0.0) return std::numeric_limits<double>::infinity();
+  const double r = fknee_hz / f_hz;
+  return sigma2_k2 * t_samp * (1.0 + r * r);
+}
+
+std::vector<double> simulate_noise(const NoiseParams& params, std::size_t n, const RandomStream& stream) {
+  if (n == 0) return {};
+  std::size_t m = 2;
+  while (m < 2 * n) m <<= 1;
+  double* buf = fftw_alloc_real(m);
+  fftw_complex* spec = fftw_alloc_complex(m / 2 + 1);
+  if (!buf || !spec) throw std::bad_alloc();
+  for (std::size_t i = 0; i < m / 2; ++i) stream.normal_pair(i, buf[2 * i], buf[2 * i + 1]);
+
+  const int len = static_cast<int>(m);
+  fftw_plan fwd = fftw_plan_dft_r2c_1d(len, buf, spec, FFTW_ESTIMATE);
+  fftw_plan bwd = fftw_plan_dft_c2r_1d(len, spec, buf, FFTW_ESTIMATE);
+  fftw_execute(fwd);
+  // Unit white noise has PSD t_samp; scale each bin by sqrt(P(f) / t_samp).
+  const double t_samp = 1.0 / params.sample_rate_hz;
+  const double norm = 1.0 / static_cast<double>(m);  // FFTW transforms are unnormalised
+  for (std::size_t k = 0; k <= m / 2; ++k) {
+    const double f = static_cast<double>(k) / (static_cast<double>(m) * t_samp);
+    const double p = params.psd(f);
+    const double g = std::isinf(p) ? 0.0 : std::sqrt(p / t_samp) * norm;
+    spec[k][0] *= g;
+    spec[k][1] *= g;
+  }
+  fftw_execute(bwd);
+  std::vector<double> out(buf, buf + n);
+  fftw_destroy_plan(fwd);
+  fftw_destroy_plan(bwd);
+  fftw_free(buf);
+  fftw_free(spec);
+  return out;
+}
+
+}  // namespace mm::sim

@@ -1,0 +1,27 @@
+#pragma once
+// Stationary 1/f + white noise, P(f) = σ² t_samp (1 + (f_knee / f)²)
+// (paper eq. 13), and its Gaussian realisations.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "sim/random_stream.hpp"
+
+namespace mm::sim {
+
+struct NoiseParams {
+  double sigma2_k2 = 8.8e-10;   // white-noise variance per sample σ², K²
+  double fknee_hz = 1.0;        // knee frequency, Hz (0: white noise)
+  double sample_rate_hz = 200;  // 1 / t_samp, Hz
+
+  // P(f) in K² s; infinite at f = 0 when f_knee > 0.
+  double psd(double f_hz) const;
+};
+
+// n samples with PSD params.psd. Drawn on a periodic grid of M = 2^⌈log2 2n⌉
+// samples, of which the first n are kept, so the interval's two ends are not
+// correlated through the wrap. The f = 0 bin is set to zero (the 1/f PSD has no
+// finite value there), so each M-sample draw has zero mean.
+std::vector<double> simulate_noise(const NoiseParams& params, std::size_t n, const RandomStream& stream);
+
+}  // namespace mm::sim

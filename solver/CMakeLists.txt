@@ -1,0 +1,13 @@
+add_library(mapmaker_solver
+  band_toeplitz.cpp
+  block_diagonal.cpp
+  fft_plans.cpp
+  inverse_noise.cpp
+  pcg.cpp
+  pixel_domain.cpp
+  pointing.cpp
+  system_matrix.cpp)
+target_include_directories(mapmaker_solver PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mapmaker_solver
+  PUBLIC mapmaker_fftw Eigen3::Eigen OpenMP::OpenMP_CXX
+  PRIVATE mapmaker_warnings)

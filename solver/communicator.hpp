@@ -1,0 +1,26 @@
+#pragma once
+// The one place where processes talk to each other. Algorithms take a
+// Communicator by reference; SerialCommunicator serves tests and single-process
+// runs, the MPI implementation (design.md section 6) slots in behind the same
+// interface.
+#include <span>
+
+namespace mm {
+
+class Communicator {
+ public:
+  virtual ~Communicator() = default;
+  virtual int rank() const = 0;
+  virtual int size() const = 0;
+  // In-place element-wise sum over all processes.
+  virtual void allreduce_sum(std::span<double> values) const = 0;
+};
+
+class SerialCommunicator final : public Communicator {
+ public:
+  int rank() const override { return 0; }
+  int size() const override { return 1; }
+  void allreduce_sum(std::span<double>) const override {}
+};
+
+}  // namespace mm

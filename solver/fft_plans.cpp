@@ -1,0 +1,73 @@
+#include "solver/fft_plans.hpp"
+
+#include <mutex>
+#include <new>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace mm {
+
+namespace {
+// FFTW's planner and wisdom are process-global; every plan cache shares this lock.
+std::mutex& planner_mutex() {
+  static std::mutex m;
+  return m;
+}
+}  // namespace
+
+FftBuffer::FftBuffer(std::size_t n)
+    : n_(n),
+      real_(fftw_alloc_real(n)),
+      spectrum_(fftw_alloc_complex(n / 2 + 1)) {
+  if (!real_ || !spectrum_) throw std::bad_alloc();
+}
+
+FftBuffer::FftBuffer(FftBuffer&& o) noexcept
+    : n_(std::exchange(o.n_, 0)), real_(std::exchange(o.real_, nullptr)), spectrum_(std::exchange(o.spectrum_, nullptr)) {}
+
+FftBuffer& FftBuffer::operator=(FftBuffer&& o) noexcept {
+  std::swap(n_, o.n_);
+  std::swap(real_, o.real_);
+  std::swap(spectrum_, o.spectrum_);
+  return *this;
+}
+
+FftBuffer::~FftBuffer() {
+  fftw_free(real_);
+  fftw_free(spectrum_);
+}
+
+FftPlanCache::FftPlanCache(FftPlanning planning, std::string wisdom_file)
+    : planning_(planning), wisdom_file_(std::move(wisdom_file)) {
+  if (!wisdom_file_.empty()) {
+    std::lock_guard lock(planner_mutex());
+    fftw_import_wisdom_from_filename(wisdom_file_.c_str());  // a missing file is fine
+  }
+}
+
+FftPlanCache::~FftPlanCache() {
+  std::lock_guard lock(planner_mutex());
+  if (!wisdom_file_.empty() && planning_ == FftPlanning::measure)
+    fftw_export_wisdom_to_filename(wisdom_file_.c_str());
+  for (auto& [n, p] : plans_) {
+    fftw_destroy_plan(p.forward);
+    fftw_destroy_plan(p.backward);
+  }
+}
+
+const FftPlanCache::Plans& FftPlanCache::get(std::size_t n) {
+  if (auto it = plans_.find(n); it != plans_.end()) return it->second;
+  std::lock_guard lock(planner_mutex());
+  const unsigned flags = planning_ == FftPlanning::measure ? FFTW_MEASURE : FFTW_ESTIMATE;
+  // MEASURE overwrites the arrays it plans with, so plan on scratch buffers of
+  // the same alignment as every FftBuffer.
+  FftBuffer scratch(n);
+  const int len = static_cast<int>(n);
+  Plans p{fftw_plan_dft_r2c_1d(len, scratch.real(), scratch.spectrum(), flags),
+          fftw_plan_dft_c2r_1d(len, scratch.spectrum(), scratch.real(), flags | FFTW_DESTROY_INPUT)};
+  if (!p.forward || !p.backward) throw std::runtime_error("FFTW could not plan a real transform of length " + std::to_string(n));
+  return plans_.emplace(n, p).first->second;
+}
+
+}  // namespace mm

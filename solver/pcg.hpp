@@ -1,0 +1,48 @@
+#pragma once
+// Preconditioned conjugate gradient from x₀ = 0.
+//
+// per iteration: 1 A-product, 1 M application, 2 pixel-space reductions
+// (pᵀAp, then ‖r‖² and rᵀz fused), 3 axpy-like updates.
+#include <span>
+#include <string>
+#include <vector>
+
+#include "solver/linear_operator.hpp"
+#include "solver/pixel_domain.hpp"
+#include "solver/preconditioner.hpp"
+
+namespace mm {
+
+// Stop when ‖b − A xᵢ‖₂ / ‖b‖₂ < tolerance (the recursively updated residual;
+// the true residual is recomputed once at the end), or after max_iterations.
+struct StoppingCriterion {
+  double tolerance = 1e-6;
+  int max_iterations = 1000;
+};
+
+enum class StopReason { converged, max_iterations, breakdown };
+std::string to_string(StopReason r);
+
+struct SolveResult {
+  std::vector<double> x;            // (n) the solution
+  int iterations = 0;
+  StopReason reason = StopReason::max_iterations;
+  bool converged() const { return reason == StopReason::converged; }
+  std::vector<double> rel_residual;  // (iterations + 1) ‖rᵢ‖/‖b‖, entry 0 is 1
+  double true_rel_residual = 0;      // ‖b − A x‖/‖b‖ recomputed at the end
+  // PCG's Lanczos coefficients: αᵢ, βᵢ of each iteration (the tridiagonal of
+  // M A's Lanczos process follows from them).
+  std::vector<double> alpha, beta;
+};
+
+// Sees every iteration (progress displays, history writers); solvers never print.
+class IterationObserver {
+ public:
+  virtual ~IterationObserver() = default;
+  virtual void on_iteration(int iteration, double rel_residual) = 0;
+};
+
+SolveResult pcg(const LinearOperator& a, const Preconditioner& m, std::span<const double> b, const PixelDomain& domain,
+                const StoppingCriterion& stop, IterationObserver* observer = nullptr);
+
+}  // namespace mm

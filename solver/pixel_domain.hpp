@@ -1,0 +1,45 @@
+#pragma once
+// The pixel-domain vector space of the unknowns: which sky pixels are solved for,
+// how many Stokes parameters each has, and the two operations that need other
+// processes: the sum of partial maps and the dot product. Every pixel-space
+// reduction of the solver goes through here.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "solver/communicator.hpp"
+
+namespace mm {
+
+class PixelDomain {
+ public:
+  // sky_pixels: (n_pixels) HEALPix index of each solved pixel, ascending.
+  // weights: (n_pixels) factor of each pixel in dot products, 1 / (number of
+  // processes holding it); empty means all ones (serial).
+  PixelDomain(std::vector<int64_t> sky_pixels, int n_stokes, const Communicator& comm,
+              std::vector<double> weights = {});
+
+  int n_stokes() const { return n_stokes_; }
+  std::size_t n_pixels() const { return sky_pixels_.size(); }
+  std::size_t size() const { return sky_pixels_.size() * static_cast<std::size_t>(n_stokes_); }
+  std::span<const int64_t> sky_pixels() const { return sky_pixels_; }
+  const Communicator& comm() const { return *comm_; }
+
+  // Sums partial maps of all processes in place (one reduction).
+  void reduce(std::span<double> map) const { comm_->allreduce_sum(map); }
+
+  double dot(std::span<const double> a, std::span<const double> b) const;
+  // Two dot products, ⟨a,b⟩ and ⟨c,d⟩, in one reduction.
+  std::pair<double, double> dot2(std::span<const double> a, std::span<const double> b, std::span<const double> c,
+                                 std::span<const double> d) const;
+
+ private:
+  double local_dot(std::span<const double> a, std::span<const double> b) const;
+
+  std::vector<int64_t> sky_pixels_;
+  int n_stokes_;
+  const Communicator* comm_;
+  std::vector<double> weights_;
+};
+
+}  // namespace mm

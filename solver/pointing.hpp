@@ -1,0 +1,55 @@
+#pragma once
+// The pointing matrix P (n_samples × n_stokes·n_pixels): row t has one non-zero
+// (1) for total intensity, three (1, cos 2ψ_t, sin 2ψ_t) for I, Q, U. Pixels are
+// compressed to the observed ones; samples of excluded pixels have an all-zero
+// row (index −1).
+//
+// Memory per sample: 4 B pixel index, plus 16 B (cos 2ψ, sin 2ψ) for IQU.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "solver/linear_operator.hpp"
+
+namespace mm {
+
+class Pointing final : public LinearOperator {
+ public:
+  // sky_pixel: (n_samples) HEALPix index of each sample, in [0, n_sky_pixels).
+  // psi_rad:   (n_samples) polariser angle, read only when n_stokes == 3.
+  static Pointing build(std::span<const int64_t> sky_pixel, std::span<const double> psi_rad, int n_stokes,
+                        int64_t n_sky_pixels);
+
+  std::size_t rows() const override { return pixel_.size(); }
+  std::size_t cols() const override { return sky_pixels_.size() * static_cast<std::size_t>(n_stokes_); }
+
+  int n_stokes() const { return n_stokes_; }
+  std::size_t n_samples() const { return pixel_.size(); }
+  std::size_t n_pixels() const { return sky_pixels_.size(); }
+  // (n_pixels) HEALPix index of each column block, ascending.
+  const std::vector<int64_t>& sky_pixels() const { return sky_pixels_; }
+  // (n_samples) local pixel index of each sample, −1 where excluded.
+  std::span<const int32_t> pixel_index() const { return pixel_; }
+  // (n_samples × 2) cos 2ψ, sin 2ψ interleaved; empty for total intensity.
+  std::span<const double> weights() const { return weights_; }
+
+  // out[t − begin] = (P map)_t for t in [begin, end).  map: (n_pixels × n_stokes).
+  void depoint(std::span<const double> map, std::size_t begin, std::size_t end, double* out) const;
+  // map += Pᵀ restricted to samples [begin, end); tod[t − begin] is sample t.
+  void point_add(const double* tod, std::size_t begin, std::size_t end, std::span<double> map) const;
+
+  // Drops the pixels with drop[p] != 0 (p in the current numbering): their
+  // samples get index −1 and the remaining pixels are renumbered in order.
+  void remove_pixels(std::span<const char> drop);
+
+ private:
+  void apply_impl(std::span<const double> map, std::span<double> tod) const override;
+  void apply_transpose_impl(std::span<const double> tod, std::span<double> map) const override;
+
+  int n_stokes_ = 1;
+  std::vector<int32_t> pixel_;
+  std::vector<double> weights_;
+  std::vector<int64_t> sky_pixels_;
+};
+
+}  // namespace mm

@@ -1,0 +1,77 @@
+#pragma once
+// A = Pᵀ N⁻¹ P applied matrix-free, and b = Pᵀ N⁻¹ d.
+//
+// The product runs block by block of the overlap-save Toeplitz product: each
+// block de-points the map straight into the FFT buffer, convolves, and points
+// the valid outputs back, so no time-stream-length temporary exists. Blocks of
+// all intervals are shared out over the threads; each thread accumulates its
+// own partial map, and one reduction through the PixelDomain sums processes.
+//
+// per product: de-pointing of n_samples·(1 + 2λ/B) samples, 2 FFTs of length L
+// per block, pointing of n_samples, 1 pixel-space reduction.
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "solver/fft_plans.hpp"
+#include "solver/inverse_noise.hpp"
+#include "solver/linear_operator.hpp"
+#include "solver/pixel_domain.hpp"
+#include "solver/pointing.hpp"
+
+namespace mm {
+
+// Seconds spent in each part of the products made so far (thread 0's view for
+// the parts inside the parallel loop).
+struct ProductTimings {
+  double depoint_s = 0;
+  double fft_s = 0;  // forward FFT, spectrum product, backward FFT
+  double point_s = 0;
+  double reduce_s = 0;
+  std::size_t products = 0;
+};
+
+class SystemMatrix final : public LinearOperator {
+ public:
+  // The three objects must outlive the matrix. threads: OpenMP threads per product.
+  SystemMatrix(const Pointing& pointing, const InverseNoise& noise, const PixelDomain& domain, int threads = 1);
+
+  std::size_t rows() const override { return domain_->size(); }
+  std::size_t cols() const override { return rows(); }
+
+  // b = Pᵀ N⁻¹ d (reduced over processes).  tod: (n_samples), b: (n_pixels × n_stokes).
+  void rhs(std::span<const double> tod, std::span<double> b) const;
+
+  const Pointing& pointing() const { return *pointing_; }
+  const InverseNoise& noise() const { return *noise_; }
+  const PixelDomain& domain() const { return *domain_; }
+  int threads() const { return threads_; }
+
+  // Time each product's parts (adds per-part clocks to the hot loop: benchmarks only).
+  void set_timing(bool on) const { timing_ = on; }
+  const ProductTimings& timings() const { return timings_; }
+
+ private:
+  void apply_impl(std::span<const double> x, std::span<double> y) const override;
+
+  // y = Pᵀ N⁻¹ s where s is produced by gather(interval, i0, i1, dst), the
+  // interval's samples [i0, i1) (interval-local indices).
+  template <class Gather>
+  void weighted_transpose(Gather&& gather, std::span<double> y) const;
+
+  struct WorkItem {
+    std::size_t interval, block;
+  };
+
+  const Pointing* pointing_;
+  const InverseNoise* noise_;
+  const PixelDomain* domain_;
+  int threads_;
+  std::vector<WorkItem> items_;
+  mutable std::vector<FftBuffer> buffers_;          // one per thread
+  mutable std::vector<std::vector<double>> partial_;  // one partial map per thread beyond the first
+  mutable bool timing_ = false;
+  mutable ProductTimings timings_;
+};
+
+}  // namespace mm
