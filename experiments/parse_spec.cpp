@@ -166,6 +166,13 @@ void apply_override(YAML::Node& root, const std::string& assignment, const std::
   } catch (const YAML::Exception& e) {
     throw SpecError(file, path, "value is not valid YAML: " + e.msg);
   }
+  // Sweep keys are whole key paths: "sweep.noise.fknee_hz" sets sweep["noise.fknee_hz"].
+  if (path.rfind("sweep.", 0) == 0 && path.size() > 6) {
+    YAML::Node sweep = root["sweep"];
+    if (sweep.IsDefined() && !sweep.IsNull() && !sweep.IsMap()) throw SpecError(file, "sweep", "is not a section");
+    root["sweep"][path.substr(6)] = value;
+    return;
+  }
   set_path(root, path, value, file);
 }
 

@@ -58,20 +58,26 @@ class SkyCache {
 sim::Scan make_scan(const ScanSpec& s) { return sim::grid_scan(s.grid, s.polariser); }
 
 // RMS of solution − input over the solved pixels, μK: (I, sqrt((Q² + U²)/2)).
+// The I error is taken after removing its mean: 1/f noise leaves the map's
+// monopole almost unconstrained (A 1_I ≈ 0, the paper's eq. 10), and an offset
+// says nothing about the map.
 std::pair<double, double> map_errors(const PixelDomain& d, std::span<const double> x, const sim::SkyMaps& sky) {
   const auto pix = d.sky_pixels();
-  const int ns = d.n_stokes();
+  const auto ns = static_cast<std::size_t>(d.n_stokes());
+  const double n = static_cast<double>(pix.size());
+  double mean_i = 0;
+  for (std::size_t p = 0; p < pix.size(); ++p) mean_i += x[p * ns] - sky.i[static_cast<std::size_t>(pix[p])];
+  mean_i /= n;
   double ei = 0, equ = 0;
   for (std::size_t p = 0; p < pix.size(); ++p) {
     const auto s = static_cast<std::size_t>(pix[p]);
-    const double di = x[p * ns] - sky.i[s];
+    const double di = x[p * ns] - sky.i[s] - mean_i;
     ei += di * di;
     if (ns == 3) {
       const double dq = x[p * 3 + 1] - sky.q[s], du = x[p * 3 + 2] - sky.u[s];
       equ += 0.5 * (dq * dq + du * du);
     }
   }
-  const double n = static_cast<double>(pix.size());
   return {1e6 * std::sqrt(ei / n), ns == 3 ? 1e6 * std::sqrt(equ / n) : std::nan("")};
 }
 

@@ -1,8 +1,10 @@
 #pragma once
 // Case 1 of the paper: a square patch scanned along rows, then along columns,
 // alternately, back and forth (boustrophedon). Defaults give the paper's table 1
-// sizes: 8 passes × 128 lines × 977 samples = 1.0e6 samples, ≈ 7.8e3 pixels at
-// nside 256.
+// sizes: 8 passes × 128 lines × 1000 samples = 1.02e6 samples, 7762 pixels at
+// nside 256. At 50 Hz and 1°/s a line takes 20 s, slow against f_knee = 1 Hz:
+// the block-diagonal solver then needs a few hundred iterations with a plateau
+// near 1e-3, the paper's regime (docs/method.md, "Scan speed and sampling").
 #include "sim/polariser.hpp"
 #include "sim/scan.hpp"
 
@@ -15,8 +17,8 @@ struct GridScanParams {
   double center_lat_deg = 0.0;     // patch centre, latitude, degrees
   int lines = 128;                 // lines per pass, evenly spaced across the patch
   int passes = 8;                  // passes; even passes run along rows, odd along columns
-  double sample_rate_hz = 200.0;   // samples per second
-  double scan_speed_deg_s = 4.094; // speed along a line, degrees per second
+  double sample_rate_hz = 50.0;    // samples per second
+  double scan_speed_deg_s = 1.0;    // speed along a line, degrees per second
 };
 
 // round(patch / (speed / rate)), at least 1.

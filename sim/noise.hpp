@@ -12,7 +12,7 @@ namespace mm::sim {
 struct NoiseParams {
   double sigma2_k2 = 8.8e-10;   // white-noise variance per sample σ², K²
   double fknee_hz = 1.0;        // knee frequency, Hz (0: white noise)
-  double sample_rate_hz = 200;  // 1 / t_samp, Hz
+  double sample_rate_hz = 50;   // 1 / t_samp, Hz
 
   // P(f) in K² s; infinite at f = 0 when f_knee > 0.
   double psd(double f_hz) const;

@@ -1,0 +1,49 @@
+# GoogleTest suites mirroring the source folders. Labels: `unit` (default, fast),
+# `cli` (runs build/bin/mapmaker end to end). Heavy studies carry the `study`
+# label and are excluded from the default run (see README).
+include(GoogleTest)
+
+function(mapmaker_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main mapmaker_warnings)
+  target_compile_definitions(${name} PRIVATE MAPMAKER_SOURCE_ROOT="${PROJECT_SOURCE_DIR}"
+                                             MAPMAKER_BINARY="$<TARGET_FILE:mapmaker>")
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  if(NOT T_LABELS)
+    set(T_LABELS unit)
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+mapmaker_test(solver_tests
+  SOURCES
+    solver/band_toeplitz_test.cpp
+    solver/block_diagonal_test.cpp
+    solver/inverse_noise_test.cpp
+    solver/pcg_test.cpp
+    solver/pixel_domain_test.cpp
+    solver/pointing_test.cpp
+    solver/system_matrix_test.cpp
+  LIBS mapmaker_solver)
+
+mapmaker_test(sim_tests
+  SOURCES
+    sim/cmb_sky_test.cpp
+    sim/grid_scan_test.cpp
+    sim/noise_test.cpp
+    sim/observation_test.cpp
+    sim/polariser_test.cpp
+  LIBS mapmaker_sim)
+
+mapmaker_test(experiments_tests
+  SOURCES
+    experiments/parse_spec_test.cpp
+    experiments/tsv_table_test.cpp
+  LIBS mapmaker_experiments)
+
+mapmaker_test(cli_tests
+  SOURCES experiments/cli_test.cpp
+  LIBS mapmaker_experiments
+  LABELS cli)
+add_dependencies(cli_tests mapmaker)
