@@ -1,5 +1,6 @@
 #include "solver/band_toeplitz.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -16,17 +17,27 @@ std::size_t next_pow2(std::size_t n) {
 }
 }  // namespace
 
+namespace {
+// Relative cost of one real FFT pair of length L: L log2 L, times a penalty for
+// transforms that spill out of cache (FFTW's time per sample roughly doubles
+// from 2^14 to 2^19 on the 2-core EPYC machines, stack-notes.md).
+double fft_pair_cost(std::size_t L) {
+  const double lg = std::log2(static_cast<double>(L));
+  return static_cast<double>(L) * lg * (1.0 + 0.15 * std::max(0.0, lg - 15.0));
+}
+}  // namespace
+
 std::size_t BandToeplitz::choose_block_length(std::size_t n, std::size_t lambda) {
   if (lambda == 0) return std::min<std::size_t>(std::max<std::size_t>(n, 1), 1u << 16);
   // One block covering everything, or the power of two minimising
-  // (number of blocks) × L log2 L, the flop count of the FFT pairs.
+  // (number of blocks) × cost of one FFT pair.
   const std::size_t single = next_pow2(n + 2 * lambda);
   std::size_t best = single;
-  double best_cost = static_cast<double>(single) * std::log2(static_cast<double>(single));
+  double best_cost = fft_pair_cost(single);
   for (std::size_t L = next_pow2(2 * lambda + 2); L < single && L <= (std::size_t{1} << 24); L <<= 1) {
     const std::size_t step = L - 2 * lambda;
     const double blocks = std::ceil(static_cast<double>(n) / static_cast<double>(step));
-    const double cost = blocks * static_cast<double>(L) * std::log2(static_cast<double>(L));
+    const double cost = blocks * fft_pair_cost(L);
     if (cost < best_cost) {
       best_cost = cost;
       best = L;
