@@ -11,6 +11,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// A number as a user would write it (std::to_string prints 1.000000).
+std::string fmt_number(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
 std::vector<std::string> split_path(const std::string& path) {
   std::vector<std::string> parts;
   std::stringstream ss(path);
@@ -66,12 +73,12 @@ ScanSpec parse_scan(YamlSection s) {
   g.scan_speed_deg_s = s.positive("scan_speed_deg_s", g.scan_speed_deg_s);
   YamlSection grid = s.section("grid");
   g.patch_deg = grid.positive("patch_deg", g.patch_deg);
-  if (g.patch_deg > 90) grid.fail("patch_deg", "must be <= 90, got " + std::to_string(g.patch_deg));
+  if (g.patch_deg > 90) grid.fail("patch_deg", "must be <= 90, got " + fmt_number(g.patch_deg));
   g.center_lon_deg = grid.get<double>("center_lon_deg", g.center_lon_deg);
   g.center_lat_deg = grid.get<double>("center_lat_deg", g.center_lat_deg);
   if (std::abs(g.center_lat_deg) + g.patch_deg / 2 > 89)
-    grid.fail("center_lat_deg", "the patch must stay 1 degree clear of the poles, got " +
-                                    std::to_string(g.center_lat_deg));
+    grid.fail("center_lat_deg", "|center_lat_deg| + patch_deg / 2 must be <= 89 (the patch stays clear of the "
+                                "poles), got " + fmt_number(std::abs(g.center_lat_deg) + g.patch_deg / 2));
   g.lines = grid.int_at_least("lines", g.lines, 1);
   g.passes = grid.int_at_least("passes", g.passes, 1);
   grid.finish();
@@ -83,7 +90,7 @@ NoiseSpec parse_noise(YamlSection s) {
   NoiseSpec n;
   n.enabled = s.get<bool>("enabled", n.enabled);
   n.sigma2_k2 = s.positive("sigma2_k2", n.sigma2_k2);
-  n.fknee_hz = s.positive("fknee_hz", n.fknee_hz);
+  n.fknee_hz = s.non_negative("fknee_hz", n.fknee_hz);  // 0: white noise
   n.realisation = s.get<uint64_t>("realisation", n.realisation);
   s.finish();
   return n;
@@ -108,12 +115,12 @@ SolverSpec parse_solver(YamlSection s) {
   SolverSpec v;
   v.preconditioner = s.one_of("preconditioner", v.preconditioner, {"bd"});
   v.tolerance = s.positive("tolerance", v.tolerance);
-  if (v.tolerance >= 1) s.fail("tolerance", "must be < 1, got " + std::to_string(v.tolerance));
+  if (v.tolerance >= 1) s.fail("tolerance", "must be < 1, got " + fmt_number(v.tolerance));
   v.max_iterations = s.int_at_least("max_iterations", v.max_iterations, 1);
   v.lambda_t = s.int_at_least("lambda_t", v.lambda_t, 0);
   v.apodize = s.get<bool>("apodize", v.apodize);
   v.rcond_threshold = s.non_negative("rcond_threshold", v.rcond_threshold);
-  if (v.rcond_threshold >= 1) s.fail("rcond_threshold", "must be < 1, got " + std::to_string(v.rcond_threshold));
+  if (v.rcond_threshold >= 1) s.fail("rcond_threshold", "must be < 1, got " + fmt_number(v.rcond_threshold));
   v.fft_block = s.int_at_least("fft_block", v.fft_block, 0);
   if (v.fft_block != 0 && ((v.fft_block & (v.fft_block - 1)) != 0 || v.fft_block <= 2 * v.lambda_t))
     s.fail("fft_block", "must be 0 (automatic) or a power of two above 2·lambda_t = " + std::to_string(2 * v.lambda_t) +

@@ -101,7 +101,6 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
   out.runs_tsv = (dir / "runs.tsv").string();
   out.history_tsv = (dir / "history.tsv").string();
   out.spec_yaml = (dir / "spec.yaml").string();
-  write_file_atomically(out.spec_yaml, spec.resolved_yaml + "\n");
 
   TsvTable runs(run_columns());
   TsvTable history({"run", "iter", "rel_residual"});
@@ -160,6 +159,8 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
     runs.write(out.runs_tsv + ".partial");
     history.write(out.history_tsv + ".partial");
   }
+  // The sweep is complete: publish the description and the tables together.
+  write_file_atomically(out.spec_yaml, spec.resolved_yaml + "\n");
   fs::rename(out.runs_tsv + ".partial", out.runs_tsv);
   fs::rename(out.history_tsv + ".partial", out.history_tsv);
 

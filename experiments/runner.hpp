@@ -6,8 +6,9 @@
 //   spec.yaml    the description as run (overrides applied)
 //   convergence.png (+ convergence.gp) when plots are on
 // Tables are rewritten atomically after each run as *.partial and renamed over
-// the final names only when the whole sweep has finished, so an interrupted
-// experiment never damages the complete result of an earlier one.
+// the final names (spec.yaml written beside them) only when the whole sweep has
+// finished, so an interrupted experiment never damages the tables and spec of
+// an earlier complete one. (Plots are redrawn after the tables.)
 #include <string>
 
 #include "experiments/spec.hpp"

@@ -20,7 +20,7 @@ struct ScanSpec {
 struct NoiseSpec {
   bool enabled = true;        // add noise to the TOD
   double sigma2_k2 = 8.8e-10; // white-noise variance per sample, K²
-  double fknee_hz = 1.0;      // knee frequency, Hz
+  double fknee_hz = 1.0;      // knee frequency, Hz; 0 gives white noise
   uint64_t realisation = 0;   // noise realisation index (Monte-Carlo)
 };
 
@@ -65,7 +65,7 @@ struct ExperimentSpec {
   std::string name;          // results go to results/<name>/ unless --out
   std::string description;
   std::string source_file;   // the YAML file read
-  std::string resolved_yaml; // the description as run: overrides applied, defaults filled
+  std::string resolved_yaml; // the description as run: the file's tree with the --set overrides applied
   OutputSpec output;
   std::vector<std::string> swept_keys;
   std::vector<RunSpec> runs;  // the sweep's cartesian product, first key slowest

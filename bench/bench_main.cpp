@@ -1,0 +1,189 @@
+// mapmaker-bench: ns per sample of every kernel of the standard solver on the
+// paper's case 1, each beside a floor measured in the same process. Writes
+// results/bench/bench.tsv and bench_noise.png; see docs/performance.md.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+#include <spdlog/spdlog.h>
+
+#include "bench/kernels.hpp"
+#include "bench/timer.hpp"
+#include "experiments/parse_spec.hpp"
+#include "experiments/memory_estimate.hpp"
+#include "experiments/problem.hpp"
+#include "experiments/tsv_table.hpp"
+#include "plots/gnuplot.hpp"
+#include "sim/cmb_sky.hpp"
+#include "sim/grid_scan.hpp"
+#include "sim/observation.hpp"
+
+namespace {
+
+const char* kHelp = R"(usage: mapmaker-bench [--out DIR] [--repeats N] [--planning estimate|measure]
+                      [--wisdom FILE] [--lambda-max N] [--quick]
+
+Times, in ns per sample and as the median of N repetitions (default 7), the
+kernels of the standard map-making solver on the paper's case 1 (grid scan,
+1.0e6 samples, I Q U, lambda_t = 8192 unless --quick), each beside a floor
+measured in the same run: stream triad bandwidth, FFT pairs alone. Writes
+DIR/bench.tsv (default results/bench) and DIR/bench_noise.png.
+
+  --planning MODE   FFTW planning (default measure; plans kept in --wisdom)
+  --wisdom FILE     FFTW wisdom file (default DIR/fftw.wisdom)
+  --lambda-max N    largest lambda_t of the N^-1 sweep (default 524288 = 2^19)
+  --quick           a small problem and short sweep (a smoke test, seconds)
+)";
+
+double current_rss_bytes() {
+  std::ifstream in("/proc/self/statm");
+  double pages = 0, rss = 0;
+  in >> pages >> rss;
+  return rss * 4096.0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace mm;
+  std::string out = "results/bench", wisdom;
+  bench::Settings settings;
+  std::size_t lambda_max = std::size_t{1} << 19;
+  bool quick = false;
+  try {
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      auto value = [&]() -> std::string {
+        if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
+        return argv[++i];
+      };
+      if (a == "--help" || a == "-h") {
+        std::cout << kHelp;
+        return 0;
+      } else if (a == "--out") out = value();
+      else if (a == "--repeats") settings.repeats = std::max(1, std::stoi(value()));
+      else if (a == "--wisdom") wisdom = value();
+      else if (a == "--lambda-max") lambda_max = std::stoul(value());
+      else if (a == "--quick") quick = true;
+      else if (a == "--planning") {
+        const std::string v = value();
+        if (v != "estimate" && v != "measure") throw std::invalid_argument("--planning: expected estimate | measure, got " + v);
+        settings.planning = v == "measure" ? FftPlanning::measure : FftPlanning::estimate;
+      } else throw std::invalid_argument("unknown option " + a);
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "mapmaker-bench: " << e.what() << "\n" << kHelp;
+    return 2;
+  }
+  try {
+    std::filesystem::create_directories(out);
+    settings.wisdom = wisdom.empty() ? out + "/fftw.wisdom" : wisdom;
+    if (quick) lambda_max = std::min<std::size_t>(lambda_max, 1 << 12);
+
+    // Case 1 as the quickstart runs it (or a small grid for --quick).
+    YAML::Node spec = YAML::Load("name: bench\n");
+    if (quick) {
+      spec["scan"]["nside"] = 64;
+      spec["scan"]["grid"]["lines"] = 32;
+      spec["scan"]["grid"]["passes"] = 2;
+      spec["sky"]["nside"] = 64;
+      spec["solver"]["lambda_t"] = 512;
+    }
+    spec["solver"]["fft_planning"] = settings.planning == FftPlanning::measure ? "measure" : "estimate";
+    spec["solver"]["fft_wisdom"] = settings.wisdom;
+    const exp::RunSpec run = exp::parse_experiment(spec, "bench", MAPMAKER_SOURCE_ROOT).runs.at(0);
+
+    spdlog::info("simulating case 1 ({} samples)", exp::scan_size(run.scan).samples);
+    const auto sky = sim::degrade(sim::simulate_cmb({run.sky.cl_file, run.sky.nside, run.sky.lmax, run.sky.fwhm_arcmin,
+                                                     run.sky.seed}),
+                                  run.scan.grid.nside);
+    const sim::NoiseParams np{run.noise.sigma2_k2, run.noise.fknee_hz, run.scan.grid.sample_rate_hz};
+    auto scan = sim::grid_scan(run.scan.grid, run.scan.polariser);
+    std::vector<sim::NoiseParams> noises(scan.n_intervals(), np);
+    auto obs = std::make_unique<sim::Observation>(
+        sim::observe(std::move(scan), sky, std::move(noises), 3, {run.seed, 0, true, true}));
+    SerialCommunicator comm;
+    spdlog::info("assembling the problem (FFTW {} plans)", run.solver.fft_planning);
+    const double rss_before = current_rss_bytes();
+    exp::Problem pb = exp::assemble_problem(*obs, run.solver, comm);
+    const std::size_t n = obs->scan.n_samples();
+    obs.reset();
+    const double rss_solve = current_rss_bytes();
+
+    std::vector<bench::Row> rows;
+    spdlog::info("triad");
+    const std::size_t triad_n = quick ? (1u << 20) : (1u << 24);
+    const double bw1 = bench::triad_gbs(triad_n, 1, settings.repeats);
+    const double bw2 = bench::triad_gbs(triad_n, 2, settings.repeats);
+    rows.push_back({"triad", "GB/s", 1, triad_n, bw1, "", 0});
+    rows.push_back({"triad", "GB/s", 2, triad_n, bw2, "", 0});
+
+    spdlog::info("FFT floor at the problem's block length");
+    FftPlanCache plans(settings.planning, settings.wisdom);
+    const auto& blk = pb.noise->block(0);
+    const double pair_s = bench::fft_pair_seconds(blk.block_length(), plans, settings.repeats);
+    const double fft_floor = pair_s * static_cast<double>(blk.n_blocks()) / static_cast<double>(n) * 1e9;
+    rows.push_back({"FFT pairs alone", "L=" + std::to_string(blk.block_length()) + " blocks=" +
+                                           std::to_string(blk.n_blocks()), 1, n, fft_floor, "", 0});
+
+    spdlog::info("pointing kernels");
+    for (auto& r : bench::pointing_rows(*pb.pointing, bw1, settings)) rows.push_back(r);
+    {
+      // The same scan, total intensity only.
+      auto iscan = sim::grid_scan(run.scan.grid, sim::Polariser::none);
+      const Pointing ip = Pointing::build(iscan.pixels, iscan.psi_rad, 1, 12ll * run.scan.grid.nside * run.scan.grid.nside);
+      for (auto& r : bench::pointing_rows(ip, bw1, settings)) rows.push_back(r);
+    }
+
+    spdlog::info("A*x, M_BD and PCG iterations");
+    for (int t : {1, 2})
+      for (auto& r : bench::system_rows(pb, t, fft_floor, settings)) rows.push_back(r);
+
+    spdlog::info("N^-1 y for lambda_t = 2^10 ... {}", lambda_max);
+    std::vector<std::size_t> lambdas;
+    for (std::size_t l = quick ? 256 : 1024; l <= lambda_max; l <<= 1) lambdas.push_back(l);
+    for (auto& r : bench::inverse_noise_rows(n, lambdas, run.scan.grid.sample_rate_hz, settings)) rows.push_back(r);
+
+    rows.push_back({"resident during solve", "bytes per sample", 1, n, rss_solve / static_cast<double>(n), "", 0});
+    rows.push_back({"resident before assembly", "bytes per sample", 1, n, rss_before / static_cast<double>(n), "", 0});
+    rows.push_back({"peak RSS", "bytes per sample", 1, n, bench::peak_rss_bytes() / static_cast<double>(n), "", 0});
+
+    exp::TsvTable table({"kernel", "variant", "processes", "threads", "samples", "ns_per_sample", "floor",
+                         "floor_ns_per_sample", "ratio_to_floor", "median_of", "fft_planning", "commit", "flags"});
+    std::ostringstream noise_dat;
+    noise_dat << "lambda_t\tns_per_sample\tfloor_ns_per_sample\n";
+    std::printf("%-34s %-28s %4s %12s %12s %8s\n", "kernel", "variant", "thr", "ns/sample", "floor", "ratio");
+    for (const auto& r : rows) {
+      const double ratio = r.floor_ns_per_sample > 0 ? r.ns_per_sample / r.floor_ns_per_sample : 0;
+      table.add({r.kernel, r.variant, "1", std::to_string(r.threads), std::to_string(r.samples),
+                 exp::fmt_double(r.ns_per_sample), r.floor_name, exp::fmt_double(r.floor_ns_per_sample),
+                 ratio > 0 ? exp::fmt_double(ratio) : "", std::to_string(settings.repeats),
+                 settings.planning == FftPlanning::measure ? "measure" : "estimate", MAPMAKER_COMMIT, MAPMAKER_FLAGS});
+      std::printf("%-34s %-28s %4d %12.3f %12.3f %8.2f\n", r.kernel.c_str(), r.variant.c_str(), r.threads,
+                  r.ns_per_sample, r.floor_ns_per_sample, ratio);
+      if (r.kernel == "N^-1 y")
+        noise_dat << r.variant.substr(9, r.variant.find(' ') - 9) << "\t" << r.ns_per_sample << "\t"
+                  << r.floor_ns_per_sample << "\n";
+    }
+    table.write(out + "/bench.tsv");
+    exp::write_file_atomically(out + "/bench_noise.tsv", noise_dat.str());
+    if (plots::gnuplot_available()) {
+      std::ostringstream gp;
+      gp << "set encoding utf8\nset terminal pngcairo size 900,600 font 'Sans,11'\nset output 'bench_noise.png'\n"
+         << "set title " << plots::quote(std::string("N⁻¹ y on ") + std::to_string(n) + " samples, commit " +
+                                         MAPMAKER_COMMIT) << " noenhanced\n"
+         << "set xlabel 'λ_T (samples)'\nset ylabel 'ns per sample'\nset logscale x 2\nset format x '2^{%L}'\n"
+         << "set grid\nset key top left\nset datafile separator '\\t'\n"
+         << "plot 'bench_noise.tsv' skip 1 using 1:2 with linespoints lw 2 title 'N⁻¹ y (overlap-save)', "
+         << "'' skip 1 using 1:3 with linespoints lw 2 dt 2 title 'its FFT pairs alone'\n";
+      plots::run_gnuplot(out + "/bench_noise.gp", gp.str());
+    }
+    std::printf("wrote %s/bench.tsv (commit %s)\n", out.c_str(), MAPMAKER_COMMIT);
+  } catch (const std::exception& e) {
+    std::cerr << "mapmaker-bench: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

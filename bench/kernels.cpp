@@ -1,0 +1,111 @@
+#include "bench/kernels.hpp"
+
+#include <omp.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "bench/timer.hpp"
+#include "solver/pcg.hpp"
+
+namespace mm::bench {
+
+double triad_gbs(std::size_t n, int threads, int repeats) {
+  std::vector<double> a(n, 0.0), b(n, 1.0), c(n, 2.0);
+  const double s = 0.5;
+  const auto ni = static_cast<long>(n);
+  const Timing t = time_median(
+      [&] {
+#pragma omp parallel for num_threads(threads) schedule(static)
+        for (long i = 0; i < ni; ++i) a[static_cast<std::size_t>(i)] = b[static_cast<std::size_t>(i)] + s * c[static_cast<std::size_t>(i)];
+      },
+      repeats);
+  return 24.0 * static_cast<double>(n) / t.median_s / 1e9;
+}
+
+double fft_pair_seconds(std::size_t L, FftPlanCache& plans, int repeats) {
+  const auto& p = plans.get(L);
+  FftBuffer buf(L);
+  for (std::size_t i = 0; i < L; ++i) buf.real()[i] = std::sin(0.1 * static_cast<double>(i));
+  // Time enough pairs per repetition that a short transform is not lost in clock noise.
+  const int inner = static_cast<int>(std::max<std::size_t>(1, (std::size_t{1} << 22) / L));
+  const Timing t = time_median(
+      [&] {
+        for (int k = 0; k < inner; ++k) {
+          fftw_execute_dft_r2c(p.forward, buf.real(), buf.spectrum());
+          fftw_execute_dft_c2r(p.backward, buf.spectrum(), buf.real());
+          buf.real()[0] *= 1e-6;  // keep values bounded
+        }
+      },
+      repeats);
+  return t.median_s / inner;
+}
+
+std::vector<Row> pointing_rows(const Pointing& p, double triad_gbs_1, const Settings& s) {
+  const std::size_t n = p.n_samples();
+  std::vector<double> tod(n, 1.0), map(p.cols(), 1.0);
+  const double ns = 1e9 / static_cast<double>(n);
+  // Bytes streamed per sample: int32 index + weights (16 B for IQU) + the TOD
+  // value (read or written); the map itself stays in cache.
+  const double bytes = 4.0 + (p.n_stokes() == 3 ? 16.0 : 0.0) + 8.0;
+  const double floor = bytes / triad_gbs_1;  // GB/s = bytes per ns
+  const std::string v = p.n_stokes() == 3 ? "IQU" : "I";
+  const Timing dep = time_median([&] { p.depoint(map, 0, n, tod.data()); }, s.repeats);
+  const Timing pt = time_median([&] { p.point_add(tod.data(), 0, n, map); }, s.repeats);
+  return {{"P x (de-pointing)", v, 1, n, dep.median_s * ns, "stream bytes / triad", floor},
+          {"P^T y (pointing)", v, 1, n, pt.median_s * ns, "stream bytes / triad", floor}};
+}
+
+std::vector<Row> inverse_noise_rows(std::size_t n, const std::vector<std::size_t>& lambdas, double sample_rate_hz,
+                                    const Settings& s) {
+  std::vector<Row> rows;
+  FftPlanCache plans(s.planning, s.wisdom);
+  const double fknee = 1.0, sigma2 = 8.8e-10, t_samp = 1.0 / sample_rate_hz;
+  const auto psd = [&](double f) { return f == 0 ? std::numeric_limits<double>::infinity() : sigma2 * t_samp * (1 + (fknee / f) * (fknee / f)); };
+  std::vector<double> x(n), y(n);
+  for (std::size_t i = 0; i < n; ++i) x[i] = std::cos(0.01 * static_cast<double>(i));
+  for (std::size_t lam : lambdas) {
+    auto row = inverse_noise_row(psd, sample_rate_hz, n, {lam, false});
+    const InverseNoise noise({0, n}, {std::move(row)}, plans);
+    const std::size_t L = noise.block(0).block_length();
+    const double pair = fft_pair_seconds(L, plans, s.repeats);
+    const double floor = pair * static_cast<double>(noise.block(0).n_blocks()) / static_cast<double>(n) * 1e9;
+    const Timing t = time_median([&] { noise.apply(x, y); }, s.repeats);
+    rows.push_back({"N^-1 y", "lambda_t=" + std::to_string(lam) + " L=" + std::to_string(L), 1, n,
+                    t.median_s / static_cast<double>(n) * 1e9, "its FFT pairs alone", floor});
+  }
+  return rows;
+}
+
+std::vector<Row> system_rows(const exp::Problem& pb, int threads, double fft_floor_ns, const Settings& s) {
+  std::vector<Row> rows;
+  const std::size_t n = pb.pointing->n_samples();
+  const double per = 1e9 / static_cast<double>(n);
+  const std::string v = "IQU threads=" + std::to_string(threads);
+  const SystemMatrix a(*pb.pointing, *pb.noise, *pb.domain, threads);
+  std::vector<double> x(a.cols(), 1e-5), y(a.cols());
+  const Timing ta = time_median([&] { a.apply(x, y); }, s.repeats);
+  rows.push_back({"A*x", v, threads, n, ta.median_s * per, "FFT pairs alone (1 thread)", fft_floor_ns});
+
+  // The split, from a separate timed pass (the clocks cost a little).
+  a.set_timing(true);
+  for (int r = 0; r < s.repeats; ++r) a.apply(x, y);
+  const auto& tm = a.timings();
+  const double k = per / static_cast<double>(tm.products);
+  rows.push_back({"A*x part: de-pointing", v, threads, n, tm.depoint_s * k, "", 0});
+  rows.push_back({"A*x part: N^-1 (FFT + spectrum)", v, threads, n, tm.fft_s * k, "FFT pairs alone (1 thread)", fft_floor_ns});
+  rows.push_back({"A*x part: pointing", v, threads, n, tm.point_s * k, "", 0});
+
+  const Timing tm_bd = time_median([&] { pb.bd->apply(x, y); }, s.repeats);
+  rows.push_back({"M_BD r", v, threads, n, tm_bd.median_s * per, "A*x", ta.median_s * per});
+
+  // Full PCG iterations: a tolerance it cannot reach, a fixed iteration count.
+  const int iters = 20;
+  const Timing tp = time_median([&] { (void)pcg(a, *pb.bd, pb.b, *pb.domain, {1e-30, iters}); }, std::max(3, s.repeats / 2));
+  // Each call makes iters + 1 A-products (the final true residual): count iterations as such.
+  rows.push_back({"PCG iteration", v, threads, n, tp.median_s / (iters + 1) * per, "A*x", ta.median_s * per});
+  return rows;
+}
+
+}  // namespace mm::bench

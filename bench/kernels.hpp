@@ -1,0 +1,44 @@
+#pragma once
+// The measured kernels and their floors. Each returns rows for the benchmark
+// table: what was timed, its ns per sample, and the floor measured beside it.
+#include <string>
+#include <vector>
+
+#include "experiments/problem.hpp"
+#include "solver/fft_plans.hpp"
+
+namespace mm::bench {
+
+struct Row {
+  std::string kernel;   // e.g. "A*x", "N^-1 y", "fft pair"
+  std::string variant;  // e.g. "IQU", "lambda_t=8192", "threads=2"
+  int threads = 1;
+  std::size_t samples = 0;     // samples the ns/sample figure is per
+  double ns_per_sample = 0;
+  std::string floor_name;      // what ns_per_sample is compared with
+  double floor_ns_per_sample = 0;
+};
+
+struct Settings {
+  int repeats = 7;
+  FftPlanning planning = FftPlanning::measure;
+  std::string wisdom;
+};
+
+// Stream triad a = b + s·c over n doubles; returns GB/s.
+double triad_gbs(std::size_t n, int threads, int repeats);
+
+// One r2c + c2r pair of length L, seconds (median).
+double fft_pair_seconds(std::size_t L, FftPlanCache& plans, int repeats);
+
+// De-pointing and pointing of a problem's samples, with a bandwidth floor.
+std::vector<Row> pointing_rows(const Pointing& p, double triad_gbs_1, const Settings& s);
+
+// N⁻¹ y on one interval of n samples for each λ_T, beside its FFTs alone.
+std::vector<Row> inverse_noise_rows(std::size_t n, const std::vector<std::size_t>& lambdas, double sample_rate_hz,
+                                    const Settings& s);
+
+// A·x (with its split), M_BD and one PCG iteration of an assembled problem.
+std::vector<Row> system_rows(const exp::Problem& pb, int threads, double fft_floor_ns, const Settings& s);
+
+}  // namespace mm::bench

@@ -1,0 +1,147 @@
+// The mapmaker binary end to end, on a tiny experiment (a few seconds).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+  int status;
+  std::string output;  // stdout and stderr
+};
+
+// Runs the binary with the given arguments (each single-quoted for the shell).
+Outcome mapmaker(const std::vector<std::string>& args, const fs::path& cwd) {
+  std::string cmd = "cd '" + cwd.string() + "' && '" MAPMAKER_BINARY "'";
+  for (const auto& a : args) cmd += " '" + a + "'";
+  cmd += " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  const int st = pclose(p);
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<std::vector<std::string>> read_tsv(const fs::path& p) {
+  std::vector<std::vector<std::string>> rows;
+  std::ifstream in(p);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ls(line);
+    std::string c;
+    while (std::getline(ls, c, '\t')) cells.push_back(c);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("mapmaker_cli_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    std::ofstream(dir_ / "tiny.yaml") << "name: tiny\n"
+                                         "seed: 5\n"
+                                         "scan: {nside: 32, polariser: fast, grid: {lines: 24, passes: 2}}\n"
+                                         "sky: {nside: 32, cl_file: " MAPMAKER_SOURCE_ROOT "/data/FFP10_wdipole_lensedCls.dat}\n"
+                                         "solver: {lambda_t: 128}\n"
+                                         "sweep:\n  noise.fknee_hz: [0.5, 1.0]\n";
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(Cli, RunWritesTablesHistoryTheSpecAndAPlot) {
+  const auto r = mapmaker({"run", "tiny.yaml", "--out", "out"}, dir_);
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* f : {"runs.tsv", "history.tsv", "spec.yaml", "convergence.png"})
+    EXPECT_TRUE(fs::exists(dir_ / "out" / f)) << f;
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "runs.tsv.partial"));
+  const auto runs = read_tsv(dir_ / "out" / "runs.tsv");
+  ASSERT_EQ(runs.size(), 3u);
+  const auto& h = runs[0];
+  for (const char* col : {"run", "case", "scan", "polariser", "preconditioner", "coarse_space", "dim_z", "lambda_t",
+                          "fknee_hz", "intervals", "ranks", "threads", "samples", "pixels", "iterations", "converged",
+                          "rel_residual", "setup_s", "solve_s", "iter_s"})
+    EXPECT_NE(std::find(h.begin(), h.end(), col), h.end()) << col;
+  auto col = [&](const std::string& name) { return std::find(h.begin(), h.end(), name) - h.begin(); };
+  std::size_t expected_history = 1;  // header
+  for (std::size_t i = 1; i < runs.size(); ++i) {
+    EXPECT_EQ(runs[i][static_cast<std::size_t>(col("converged"))], "true");
+    EXPECT_EQ(runs[i][static_cast<std::size_t>(col("preconditioner"))], "bd");
+    EXPECT_LT(std::stod(runs[i][static_cast<std::size_t>(col("rel_residual"))]), 1e-6);
+    expected_history += std::stoul(runs[i][static_cast<std::size_t>(col("iterations"))]) + 1;
+  }
+  EXPECT_EQ(runs[1][static_cast<std::size_t>(col("fknee_hz"))], "0.5");
+  EXPECT_EQ(read_tsv(dir_ / "out" / "history.tsv").size(), expected_history);
+  EXPECT_NE(r.output.find("table: out/runs.tsv"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, CheckNamesAMistypedKeyAndExitsNonZero) {
+  std::ofstream(dir_ / "bad.yaml") << "name: bad\nnoise: {fknee: 1}\n";
+  const auto r = mapmaker({"check", "bad.yaml"}, dir_);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("bad.yaml: noise.fknee: unknown key"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, CheckListsTheRunsAndTheirMemoryWithoutRunning) {
+  const auto r = mapmaker({"check", "tiny.yaml"}, dir_);
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("2 runs"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("noise.fknee_hz=1.0"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("MiB"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "results"));
+}
+
+TEST_F(Cli, BadOverrideStopsBeforeAnyWork) {
+  const auto r = mapmaker({"run", "tiny.yaml", "--set", "solver.tolerance=-1", "--out", "out"}, dir_);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("solver.tolerance: must be > 0, got -1"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
+TEST_F(Cli, AFailedRunLeavesTheEarlierCompleteResultIntact) {
+  ASSERT_EQ(mapmaker({"run", "tiny.yaml", "--out", "out"}, dir_).status, 0);
+  const std::string before = slurp(dir_ / "out" / "runs.tsv");
+  // A C_ell table that parses as a file but stops short fails during simulation.
+  std::ofstream(dir_ / "short.dat") << "# L TT EE BB TE\n2 1 1 1 1\n";
+  const auto r = mapmaker({"run", "tiny.yaml", "--out", "out", "--set", "sky.cl_file=short.dat"}, dir_);
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("short.dat: table stops at L = 2"), std::string::npos) << r.output;
+  EXPECT_EQ(slurp(dir_ / "out" / "runs.tsv"), before);
+}
+
+TEST_F(Cli, HelpAndVersionAnswerWithoutAFile) {
+  const auto v = mapmaker({"--version"}, dir_);
+  EXPECT_EQ(v.status, 0);
+  EXPECT_EQ(v.output.rfind("mapmaker ", 0), 0u) << v.output;
+  const auto h = mapmaker({"run", "--help"}, dir_);
+  EXPECT_EQ(h.status, 0);
+  EXPECT_NE(h.output.find("--set key.path=value"), std::string::npos);
+  const auto c = mapmaker({"check", "--help"}, dir_);
+  EXPECT_NE(c.output.find("runs nothing"), std::string::npos) << c.output;
+  const auto u = mapmaker({"frobnicate"}, dir_);
+  EXPECT_EQ(u.status, 2);
+  EXPECT_NE(u.output.find("unknown command frobnicate"), std::string::npos);
+  EXPECT_EQ(mapmaker({"--log-level", "loud", "check", "tiny.yaml"}, dir_).status, 2);
+}
+
+}  // namespace

@@ -1,0 +1,189 @@
+#include "experiments/parse_spec.hpp"
+
+#include <gtest/gtest.h>
+
+#include "experiments/spec_error.hpp"
+
+namespace mm::exp {
+namespace {
+
+const std::string kRoot = MAPMAKER_SOURCE_ROOT;
+
+ExperimentSpec parse(const std::string& text, const std::vector<std::string>& sets = {}) {
+  YAML::Node root = YAML::Load(text);
+  for (const auto& s : sets) apply_override(root, s, "t.yaml");
+  return parse_experiment(root, "t.yaml", kRoot);
+}
+
+// The message of the SpecError that parsing throws ("" if none).
+std::string error_of(const std::string& text, const std::vector<std::string>& sets = {}) {
+  try {
+    parse(text, sets);
+  } catch (const SpecError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ParseSpec, FillsDefaultsForAMinimalDescription) {
+  const auto s = parse("name: x\n");
+  ASSERT_EQ(s.runs.size(), 1u);
+  const RunSpec& r = s.runs[0];
+  EXPECT_EQ(r.scan.type, "grid");
+  EXPECT_EQ(r.scan.polariser, sim::Polariser::fast);
+  EXPECT_EQ(r.scan.grid.nside, 256);
+  EXPECT_DOUBLE_EQ(r.noise.fknee_hz, 1.0);
+  EXPECT_DOUBLE_EQ(r.noise.sigma2_k2, 8.8e-10);
+  EXPECT_EQ(r.solver.lambda_t, 8192);
+  EXPECT_DOUBLE_EQ(r.solver.tolerance, 1e-6);
+  EXPECT_EQ(r.sky.seed, r.seed);  // sky seed 0 means the experiment's seed
+  EXPECT_NE(r.sky.cl_file.find("FFP10"), std::string::npos);
+}
+
+TEST(ParseSpec, ReadsEveryKeyOfEverySection) {
+  const auto s = parse(R"(
+name: full
+description: all keys
+seed: 7
+scan: {type: grid, polariser: medium, nside: 128, sample_rate_hz: 20, scan_speed_deg_s: 0.5,
+       grid: {patch_deg: 10, center_lon_deg: 30, center_lat_deg: -20, lines: 64, passes: 4}}
+noise: {enabled: false, sigma2_k2: 1e-9, fknee_hz: 0.25, realisation: 3}
+sky: {enabled: true, nside: 256, lmax: 300, fwhm_arcmin: 20, seed: 9}
+solver: {preconditioner: bd, tolerance: 1e-8, max_iterations: 50, lambda_t: 1024, apodize: true,
+         rcond_threshold: 0.01, fft_block: 4096, fft_planning: measure, fft_wisdom: w.dat, threads: 2}
+output: {plots: false}
+)");
+  const RunSpec& r = s.runs.at(0);
+  EXPECT_EQ(s.description, "all keys");
+  EXPECT_FALSE(s.output.plots);
+  EXPECT_EQ(r.seed, 7u);
+  EXPECT_EQ(r.scan.polariser, sim::Polariser::medium);
+  EXPECT_EQ(r.scan.grid.nside, 128);
+  EXPECT_DOUBLE_EQ(r.scan.grid.sample_rate_hz, 20);
+  EXPECT_DOUBLE_EQ(r.scan.grid.scan_speed_deg_s, 0.5);
+  EXPECT_DOUBLE_EQ(r.scan.grid.patch_deg, 10);
+  EXPECT_DOUBLE_EQ(r.scan.grid.center_lon_deg, 30);
+  EXPECT_DOUBLE_EQ(r.scan.grid.center_lat_deg, -20);
+  EXPECT_EQ(r.scan.grid.lines, 64);
+  EXPECT_EQ(r.scan.grid.passes, 4);
+  EXPECT_FALSE(r.noise.enabled);
+  EXPECT_DOUBLE_EQ(r.noise.sigma2_k2, 1e-9);
+  EXPECT_DOUBLE_EQ(r.noise.fknee_hz, 0.25);
+  EXPECT_EQ(r.noise.realisation, 3u);
+  EXPECT_EQ(r.sky.nside, 256);
+  EXPECT_EQ(r.sky.lmax, 300);
+  EXPECT_DOUBLE_EQ(r.sky.fwhm_arcmin, 20);
+  EXPECT_EQ(r.sky.seed, 9u);
+  EXPECT_DOUBLE_EQ(r.solver.tolerance, 1e-8);
+  EXPECT_EQ(r.solver.max_iterations, 50);
+  EXPECT_EQ(r.solver.lambda_t, 1024);
+  EXPECT_TRUE(r.solver.apodize);
+  EXPECT_DOUBLE_EQ(r.solver.rcond_threshold, 0.01);
+  EXPECT_EQ(r.solver.fft_block, 4096);
+  EXPECT_EQ(r.solver.fft_planning, "measure");
+  EXPECT_EQ(r.solver.fft_wisdom, "w.dat");
+  EXPECT_EQ(r.solver.threads, 2);
+}
+
+TEST(ParseSpec, UnknownKeyIsNamedWithItsPathAndTheAcceptedKeys) {
+  const std::string e = error_of("name: x\nnoise: {fknee: 1}\n");
+  EXPECT_NE(e.find("t.yaml: noise.fknee: unknown key"), std::string::npos) << e;
+  EXPECT_NE(e.find("fknee_hz"), std::string::npos) << e;
+  EXPECT_NE(error_of("name: x\nscan: {grid: {line: 3}}\n").find("scan.grid.line: unknown key"), std::string::npos);
+  EXPECT_NE(error_of("name: x\nsolvr: {}\n").find("solvr: unknown key"), std::string::npos);
+}
+
+TEST(ParseSpec, OutOfRangeValueIsNamedWithTheRuleAndTheValue) {
+  EXPECT_EQ(error_of("name: x\nnoise: {fknee_hz: -1}\n"), "t.yaml: noise.fknee_hz: must be >= 0, got -1");
+  EXPECT_NE(error_of("name: x\nscan: {nside: 100}\n").find("scan.nside: must be a power of two"), std::string::npos);
+  EXPECT_NE(error_of("name: x\nsolver: {tolerance: 2}\n").find("solver.tolerance: must be < 1"), std::string::npos);
+  EXPECT_NE(error_of("name: x\nsolver: {max_iterations: 0}\n").find("solver.max_iterations: must be >= 1, got 0"),
+            std::string::npos);
+  EXPECT_NE(error_of("name: x\nsolver: {lambda_t: 100, fft_block: 128}\n").find("solver.fft_block"),
+            std::string::npos);
+  EXPECT_NE(error_of("name: x\nscan: {nside: 512}\nsky: {nside: 256}\n").find("sky.nside: must be >= scan.nside"),
+            std::string::npos);
+}
+
+TEST(ParseSpec, WrongTypeIsNamedWithTheExpectedType) {
+  EXPECT_EQ(error_of("name: x\nsolver: {max_iterations: 1.5}\n"),
+            "t.yaml: solver.max_iterations: expected an integer, got 1.5");
+  EXPECT_EQ(error_of("name: x\nnoise: {fknee_hz: fast}\n"), "t.yaml: noise.fknee_hz: expected a number, got fast");
+  EXPECT_EQ(error_of("name: x\nnoise: {enabled: maybe}\n"), "t.yaml: noise.enabled: expected true or false, got maybe");
+  EXPECT_NE(error_of("name: x\nnoise: [1, 2]\n").find("noise: expected a mapping"), std::string::npos);
+  EXPECT_NE(error_of("name: x\nnoise: {realisation: -2}\n").find("noise.realisation: expected an integer"),
+            std::string::npos);
+}
+
+TEST(ParseSpec, ChoicesListTheAllowedValues) {
+  EXPECT_EQ(error_of("name: x\nsolver: {preconditioner: bj2}\n"),
+            "t.yaml: solver.preconditioner: expected bd, got \"bj2\"");
+  EXPECT_NE(error_of("name: x\nscan: {polariser: spinning}\n").find("scan.polariser: expected fast | medium | slow | none"),
+            std::string::npos);
+}
+
+TEST(ParseSpec, MissingFileIsNamedWithItsKey) {
+  EXPECT_EQ(error_of("name: x\nsky: {cl_file: no/such/file.dat}\n"),
+            "t.yaml: sky.cl_file: file not found: no/such/file.dat");
+  // A disabled sky needs no table.
+  EXPECT_EQ(error_of("name: x\nsky: {enabled: false, cl_file: no/such/file.dat}\n"), "");
+}
+
+TEST(ParseSpec, NameIsRequiredAndMustBeAFolderName) {
+  EXPECT_NE(error_of("seed: 1\n").find("name: missing"), std::string::npos);
+  EXPECT_NE(error_of("name: ../up\n").find("name: must be a plain folder name"), std::string::npos);
+}
+
+TEST(ParseSpec, SweepExpandsTheCartesianProductFirstKeySlowest) {
+  const auto s = parse("name: x\nsweep:\n  noise.fknee_hz: [0.5, 1.0]\n  solver.lambda_t: [256, 1024, 4096]\n");
+  ASSERT_EQ(s.runs.size(), 6u);
+  EXPECT_EQ(s.swept_keys, (std::vector<std::string>{"noise.fknee_hz", "solver.lambda_t"}));
+  EXPECT_DOUBLE_EQ(s.runs[0].noise.fknee_hz, 0.5);
+  EXPECT_EQ(s.runs[0].solver.lambda_t, 256);
+  EXPECT_EQ(s.runs[2].solver.lambda_t, 4096);
+  EXPECT_DOUBLE_EQ(s.runs[3].noise.fknee_hz, 1.0);
+  EXPECT_EQ(s.runs[3].solver.lambda_t, 256);
+  EXPECT_EQ(s.runs[5].index, 6);
+  EXPECT_EQ(s.runs[4].label, "noise.fknee_hz=1.0 solver.lambda_t=1024");
+}
+
+TEST(ParseSpec, SweepValuesAreCheckedLikeTheFile) {
+  const std::string e = error_of("name: x\nsweep:\n  noise.fknee_hz: [0.5, -1]\n");
+  EXPECT_NE(e.find("noise.fknee_hz: must be >= 0, got -1 (in the sweep point noise.fknee_hz=-1)"), std::string::npos)
+      << e;
+  EXPECT_NE(error_of("name: x\nsweep:\n  noise.fknee: [1]\n").find("noise.fknee: unknown key"), std::string::npos);
+  EXPECT_NE(error_of("name: x\nsweep:\n  noise.fknee_hz: 1\n").find("sweep.noise.fknee_hz: expected a non-empty list"),
+            std::string::npos);
+  EXPECT_NE(error_of("name: x\nsweep:\n  name: [a, b]\n").find("sweep.name: only scan, noise, sky, solver"),
+            std::string::npos);
+}
+
+TEST(ParseSpec, OverridesAreTypedAndCheckedLikeTheFile) {
+  const auto s = parse("name: x\nnoise: {fknee_hz: 1}\n", {"noise.fknee_hz=0.25", "solver.apodize=true"});
+  EXPECT_DOUBLE_EQ(s.runs[0].noise.fknee_hz, 0.25);
+  EXPECT_TRUE(s.runs[0].solver.apodize);
+  EXPECT_EQ(error_of("name: x\n", {"noise.fknee_hz=-3"}), "t.yaml: noise.fknee_hz: must be >= 0, got -3");
+  EXPECT_NE(error_of("name: x\n", {"noise.fnee=1"}).find("noise.fnee: unknown key"), std::string::npos);
+  EXPECT_NE(error_of("name: x\n", {"noise.fknee_hz"}).find("--set expects key.path=value"), std::string::npos);
+  EXPECT_NE(error_of("name: x\n", {"name.sub=1"}).find("'name' is not a section"), std::string::npos);
+}
+
+TEST(ParseSpec, OverrideCanAddASweepAxis) {
+  const auto s = parse("name: x\n", {"sweep.noise.fknee_hz=[0.5, 2]"});
+  ASSERT_EQ(s.runs.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.runs[1].noise.fknee_hz, 2.0);
+}
+
+TEST(ParseSpec, ResolvedYamlRecordsTheOverrides) {
+  const auto s = parse("name: x\n", {"noise.fknee_hz=0.125"});
+  const YAML::Node back = YAML::Load(s.resolved_yaml);
+  EXPECT_DOUBLE_EQ(back["noise"]["fknee_hz"].as<double>(), 0.125);
+}
+
+TEST(LoadExperiment, MissingOrBrokenFilesAreErrors) {
+  EXPECT_THROW(load_experiment("/nonexistent/x.yaml", {}, kRoot), SpecError);
+  EXPECT_NO_THROW(load_experiment(kRoot + "/experiments/quickstart.yaml", {}, kRoot));
+}
+
+}  // namespace
+}  // namespace mm::exp
