@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake pkg-config libopenmpi-dev openmpi-bin libfftw3-dev libeigen3-dev
   libhealpix-cxx-dev libcfitsio-dev libyaml-cpp-dev libspdlog-dev libfmt-dev libgtest-dev libgmock-dev
-  libbenchmark-dev gnuplot-nox)
+  gnuplot-nox)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -3,6 +3,7 @@
 // realisation, interval, purpose), never by process or thread: sample i of a
 // stream is a pure function of its key and i, so an interval's noise does not
 // depend on how intervals are shared out (the idea of TOAST's keyed streams).
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -22,10 +23,12 @@ class RandomStream {
   RandomStream(uint64_t seed, uint64_t realisation, uint64_t interval, uint64_t purpose)
       : key_(mix64(mix64(mix64(mix64(seed) ^ realisation) ^ interval) ^ purpose)) {}
 
-  // The i-th uniform in (0, 1) of this stream (53 random bits, never 0).
+  // The i-th uniform in (0, 1) of this stream (53 random bits, never 0 nor 1).
   double uniform(uint64_t i) const {
     const uint64_t bits = mix64(key_ ^ mix64(i)) >> 11;
-    return (static_cast<double>(bits) + 0.5) * 0x1.0p-53;
+    // bits + 0.5 is exact below 2^52 and rounds to an integer above; for
+    // bits = 2^53 − 1 it rounds to 2^53, which would give 1.0: clamp that value.
+    return std::min((static_cast<double>(bits) + 0.5) * 0x1.0p-53, 0x1.fffffffffffffp-1);
   }
 
   // The i-th pair of independent standard normals (Box–Muller on uniforms 2i, 2i+1).

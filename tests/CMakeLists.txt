@@ -35,6 +35,8 @@ mapmaker_test(sim_tests
     sim/observation_test.cpp
     sim/polariser_test.cpp
   LIBS mapmaker_sim)
+# The noise test takes periodograms with FFTW directly (mapmaker_sim links it privately).
+target_link_libraries(sim_tests PRIVATE mapmaker_fftw)
 
 mapmaker_test(experiments_tests
   SOURCES
