@@ -3,6 +3,7 @@
 // results/bench/bench.tsv and bench_noise.png; see docs/performance.md.
 #include <filesystem>
 #include <fstream>
+#include <malloc.h>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -37,7 +38,10 @@ DIR/bench.tsv (default results/bench) and DIR/bench_noise.png.
   --quick           a small problem and short sweep (a smoke test, seconds)
 )";
 
+// Resident set size now, after returning freed heap pages to the system (so
+// the figure counts live data, not what malloc keeps for reuse).
 double current_rss_bytes() {
+  malloc_trim(0);
   std::ifstream in("/proc/self/statm");
   double pages = 0, rss = 0;
   in >> pages >> rss;
@@ -128,6 +132,12 @@ int main(int argc, char** argv) {
     rows.push_back({"FFT pairs alone", "L=" + std::to_string(blk.block_length()) + " blocks=" +
                                            std::to_string(blk.n_blocks()), 1, n, fft_floor, "", 0});
 
+    spdlog::info("FFT pairs by length");
+    for (std::size_t L = quick ? (1u << 10) : (1u << 12); L <= (quick ? (1u << 14) : (1u << 21)); L <<= 1) {
+      const double t = bench::fft_pair_seconds(L, plans, settings.repeats);
+      rows.push_back({"FFT pair (r2c + c2r)", "L=" + std::to_string(L), 1, L, t / static_cast<double>(L) * 1e9, "", 0});
+    }
+
     spdlog::info("pointing kernels");
     for (auto& r : bench::pointing_rows(*pb.pointing, bw1, settings)) rows.push_back(r);
     {
@@ -141,11 +151,33 @@ int main(int argc, char** argv) {
     for (int t : {1, 2})
       for (auto& r : bench::system_rows(pb, t, fft_floor, settings)) rows.push_back(r);
 
+    if (!quick) {
+      spdlog::info("A*x by FFT length");
+      std::vector<std::vector<double>> noise_rows;
+      for (std::size_t j = 0; j < pb.noise->n_intervals(); ++j) {
+        const auto r = pb.noise->block(j).row();
+        noise_rows.emplace_back(r.begin(), r.end());
+      }
+      const std::size_t lam = pb.noise->block(0).lambda();
+      std::vector<std::size_t> lengths{0};
+      for (std::size_t L = 1u << 15; L <= (1u << 19); L <<= 1)
+        if (L > 2 * lam) lengths.push_back(L);
+      for (auto& r : bench::block_length_rows(pb, lengths, noise_rows, settings)) rows.push_back(r);
+    }
+
     spdlog::info("N^-1 y for lambda_t = 2^10 ... {}", lambda_max);
     std::vector<std::size_t> lambdas;
     for (std::size_t l = quick ? 256 : 1024; l <= lambda_max; l <<= 1) lambdas.push_back(l);
     for (auto& r : bench::inverse_noise_rows(n, lambdas, run.scan.grid.sample_rate_hz, settings)) rows.push_back(r);
 
+    // What the solve holds, counted from the data structures: the compressed
+    // pointing, one FFT buffer per thread, and the pixel-domain vectors.
+    const double pointing_bytes = 4.0 * static_cast<double>(n) + 8.0 * static_cast<double>(pb.pointing->weights().size());
+    const double fft_bytes = 8.0 * 1.5 * static_cast<double>(pb.noise->max_block_length());
+    const double pixel_bytes = 8.0 * static_cast<double>(pb.domain->size()) * (6 + 2 + 1);  // PCG vectors, M_BD
+    rows.push_back({"solve data: pointing", "bytes per sample", 1, n, pointing_bytes / static_cast<double>(n), "", 0});
+    rows.push_back({"solve data: FFT buffer + pixel domain", "bytes per sample", 1, n,
+                    (fft_bytes + pixel_bytes) / static_cast<double>(n), "", 0});
     rows.push_back({"resident during solve", "bytes per sample", 1, n, rss_solve / static_cast<double>(n), "", 0});
     rows.push_back({"resident before assembly", "bytes per sample", 1, n, rss_before / static_cast<double>(n), "", 0});
     rows.push_back({"peak RSS", "bytes per sample", 1, n, bench::peak_rss_bytes() / static_cast<double>(n), "", 0});

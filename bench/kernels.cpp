@@ -78,6 +78,24 @@ std::vector<Row> inverse_noise_rows(std::size_t n, const std::vector<std::size_t
   return rows;
 }
 
+std::vector<Row> block_length_rows(const exp::Problem& pb, const std::vector<std::size_t>& lengths,
+                                   const std::vector<std::vector<double>>& noise_rows, const Settings& s) {
+  std::vector<Row> out;
+  FftPlanCache plans(s.planning, s.wisdom);
+  const std::size_t n = pb.pointing->n_samples();
+  std::vector<std::size_t> begin(pb.noise->n_intervals() + 1);
+  for (std::size_t j = 0; j < pb.noise->n_intervals(); ++j) begin[j + 1] = pb.noise->interval_end(j);
+  for (std::size_t L : lengths) {
+    const InverseNoise noise(begin, noise_rows, plans, L);
+    const SystemMatrix a(*pb.pointing, noise, *pb.domain, 1);
+    std::vector<double> x(a.cols(), 1e-5), y(a.cols());
+    const Timing t = time_median([&] { a.apply(x, y); }, s.repeats);
+    out.push_back({"A*x by FFT length", "L=" + std::to_string(noise.block(0).block_length()) + (L ? "" : " (auto)"), 1,
+                   n, t.median_s / static_cast<double>(n) * 1e9, "", 0});
+  }
+  return out;
+}
+
 std::vector<Row> system_rows(const exp::Problem& pb, int threads, double fft_floor_ns, const Settings& s) {
   std::vector<Row> rows;
   const std::size_t n = pb.pointing->n_samples();

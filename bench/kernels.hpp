@@ -38,6 +38,11 @@ std::vector<Row> pointing_rows(const Pointing& p, double triad_gbs_1, const Sett
 std::vector<Row> inverse_noise_rows(std::size_t n, const std::vector<std::size_t>& lambdas, double sample_rate_hz,
                                     const Settings& s);
 
+// A·x on one thread for each FFT length in lengths (0 = the automatic choice),
+// to check the block-length model.
+std::vector<Row> block_length_rows(const exp::Problem& pb, const std::vector<std::size_t>& lengths,
+                                   const std::vector<std::vector<double>>& rows, const Settings& s);
+
 // A·x (with its split), M_BD and one PCG iteration of an assembled problem.
 std::vector<Row> system_rows(const exp::Problem& pb, int threads, double fft_floor_ns, const Settings& s);
 

@@ -18,26 +18,35 @@ std::size_t next_pow2(std::size_t n) {
 }  // namespace
 
 namespace {
-// Relative cost of one real FFT pair of length L: L log2 L, times a penalty for
-// transforms that spill out of cache (FFTW's time per sample roughly doubles
-// from 2^14 to 2^19 on the 2-core EPYC machines, stack-notes.md).
-double fft_pair_cost(std::size_t L) {
-  const double lg = std::log2(static_cast<double>(L));
-  return static_cast<double>(L) * lg * (1.0 + 0.15 * std::max(0.0, lg - 15.0));
+// Cost in ns of processing one block of length L: an r2c + c2r pair plus
+// filling the window (the caller's gather, e.g. de-pointing, ~1 ns a sample).
+// The FFT costs per sample are FFTW MEASURE plans on the 2-core EPYC machine
+// kind, from `mapmaker-bench` ("FFT pair" rows, docs/performance.md); they grow
+// faster than log2 L once a transform leaves the caches.
+double block_cost_ns(std::size_t L) {
+  static constexpr double fft_ns_per_sample[] = {1.77, 2.25, 2.54, 3.02, 3.28, 3.75, 4.06, 4.88, 6.26, 7.30};
+  constexpr int first = 12, last = 21;  // log2 L of the table's ends
+  const int lg = static_cast<int>(std::lround(std::log2(static_cast<double>(L))));
+  double per_sample;
+  if (lg < first) per_sample = fft_ns_per_sample[0] * std::max(1, lg) / first;
+  else if (lg > last) per_sample = fft_ns_per_sample[last - first] * std::pow(1.2, lg - last);
+  else per_sample = fft_ns_per_sample[lg - first];
+  constexpr double gather_ns_per_sample = 1.0;
+  return static_cast<double>(L) * (per_sample + gather_ns_per_sample);
 }
 }  // namespace
 
 std::size_t BandToeplitz::choose_block_length(std::size_t n, std::size_t lambda) {
   if (lambda == 0) return std::min<std::size_t>(std::max<std::size_t>(n, 1), 1u << 16);
   // One block covering everything, or the power of two minimising
-  // (number of blocks) × cost of one FFT pair.
+  // (number of blocks) × cost of one block.
   const std::size_t single = next_pow2(n + 2 * lambda);
   std::size_t best = single;
-  double best_cost = fft_pair_cost(single);
+  double best_cost = block_cost_ns(single);
   for (std::size_t L = next_pow2(2 * lambda + 2); L < single && L <= (std::size_t{1} << 24); L <<= 1) {
     const std::size_t step = L - 2 * lambda;
     const double blocks = std::ceil(static_cast<double>(n) / static_cast<double>(step));
-    const double cost = blocks * fft_pair_cost(L);
+    const double cost = blocks * block_cost_ns(L);
     if (cost < best_cost) {
       best_cost = cost;
       best = L;

@@ -49,46 +49,65 @@ Pointing Pointing::build(std::span<const int64_t> sky_pixel, std::span<const dou
 }
 
 void Pointing::depoint(std::span<const double> map, std::size_t begin, std::size_t end, double* out) const {
+  // IQU: run by run of equal pixel index, as point_add: the map values are
+  // loaded once per run and the inner loop is a plain streaming multiply-add.
   const int32_t* pix = pixel_.data();
   const double* m = map.data();
-  if (n_stokes_ == 1) {
+  if (n_stokes_ == 1) {  // a plain gather is faster than runs here (mapmaker-bench)
     for (std::size_t t = begin; t < end; ++t) {
       const int32_t p = pix[t];
       out[t - begin] = p >= 0 ? m[p] : 0.0;
     }
     return;
   }
+  std::size_t t = begin;
   const double* w = weights_.data();
-  for (std::size_t t = begin; t < end; ++t) {
+  while (t < end) {
     const int32_t p = pix[t];
-    if (p < 0) {
-      out[t - begin] = 0.0;
-      continue;
+    double m0 = 0.0, m1 = 0.0, m2 = 0.0;
+    if (p >= 0) {
+      const double* mp = m + 3 * static_cast<std::ptrdiff_t>(p);
+      m0 = mp[0];
+      m1 = mp[1];
+      m2 = mp[2];
     }
-    const double* mp = m + 3 * static_cast<std::ptrdiff_t>(p);
-    out[t - begin] = mp[0] + w[2 * t] * mp[1] + w[2 * t + 1] * mp[2];
+    for (; t < end && pix[t] == p; ++t) out[t - begin] = m0 + w[2 * t] * m1 + w[2 * t + 1] * m2;
   }
 }
 
 void Pointing::point_add(const double* tod, std::size_t begin, std::size_t end, std::span<double> map) const {
+  // Consecutive samples often see the same pixel (tens of samples per pixel
+  // crossing): sum each run in registers and touch the map once per run. A
+  // read-modify-write per sample would chain every sample of a run through
+  // store-to-load forwarding.
   const int32_t* pix = pixel_.data();
   double* m = map.data();
   if (n_stokes_ == 1) {
-    for (std::size_t t = begin; t < end; ++t) {
+    std::size_t t = begin;
+    while (t < end) {
       const int32_t p = pix[t];
-      if (p >= 0) m[p] += tod[t - begin];
+      double a = 0.0;
+      for (; t < end && pix[t] == p; ++t) a += tod[t - begin];
+      if (p >= 0) m[p] += a;
     }
     return;
   }
   const double* w = weights_.data();
-  for (std::size_t t = begin; t < end; ++t) {
+  std::size_t t = begin;
+  while (t < end) {
     const int32_t p = pix[t];
+    double a0 = 0.0, a1 = 0.0, a2 = 0.0;
+    for (; t < end && pix[t] == p; ++t) {
+      const double y = tod[t - begin];
+      a0 += y;
+      a1 += w[2 * t] * y;
+      a2 += w[2 * t + 1] * y;
+    }
     if (p < 0) continue;
-    const double y = tod[t - begin];
     double* mp = m + 3 * static_cast<std::ptrdiff_t>(p);
-    mp[0] += y;
-    mp[1] += w[2 * t] * y;
-    mp[2] += w[2 * t + 1] * y;
+    mp[0] += a0;
+    mp[1] += a1;
+    mp[2] += a2;
   }
 }
 
