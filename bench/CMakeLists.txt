@@ -1,9 +1,10 @@
 # mapmaker-bench: kernel timings in ns per sample beside their floors.
-execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                OUTPUT_VARIABLE MAPMAKER_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT MAPMAKER_COMMIT)
-  set(MAPMAKER_COMMIT unknown)
-endif()
+# The commit is looked up at every build (not only at configure time), so each
+# figure names the code that produced it.
+add_custom_target(mapmaker_commit_header
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/mapmaker_commit.hpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/WriteCommit.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/mapmaker_commit.hpp)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
 set(MAPMAKER_FLAGS "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bt}}")
 if(MAPMAKER_NATIVE)
@@ -11,7 +12,8 @@ if(MAPMAKER_NATIVE)
 endif()
 
 add_executable(mapmaker-bench bench_main.cpp kernels.cpp timer.cpp)
-target_compile_definitions(mapmaker-bench PRIVATE
-  MAPMAKER_COMMIT="${MAPMAKER_COMMIT}" MAPMAKER_FLAGS="${MAPMAKER_FLAGS}"
+add_dependencies(mapmaker-bench mapmaker_commit_header)
+target_include_directories(mapmaker-bench PRIVATE ${CMAKE_BINARY_DIR}/generated)
+target_compile_definitions(mapmaker-bench PRIVATE MAPMAKER_FLAGS="${MAPMAKER_FLAGS}"
   MAPMAKER_SOURCE_ROOT="${MAPMAKER_SOURCE_ROOT}")
 target_link_libraries(mapmaker-bench PRIVATE mapmaker_experiments mapmaker_warnings)

@@ -11,6 +11,7 @@
 #include <spdlog/spdlog.h>
 
 #include "bench/kernels.hpp"
+#include "mapmaker_commit.hpp"
 #include "bench/timer.hpp"
 #include "experiments/parse_spec.hpp"
 #include "experiments/memory_estimate.hpp"

@@ -49,3 +49,9 @@ mapmaker_test(cli_tests
   LIBS mapmaker_experiments
   LABELS cli)
 add_dependencies(cli_tests mapmaker)
+
+# The benchmark tool itself runs and writes its table (a smoke test; its
+# timings are not asserted: speed is measured in benchmarks, not tests).
+add_test(NAME BenchQuickWritesItsTable
+  COMMAND bash -c "set -e; d=$(mktemp -d); '$<TARGET_FILE:mapmaker-bench>' --quick --repeats 1 --planning estimate --out \"$d\" >/dev/null; grep -q '^A\\*x	IQU threads=1' \"$d/bench.tsv\"; awk -F'\\t' 'NR>1 && $6 !~ /^[0-9.e+-]+$/ {exit 1}' \"$d/bench.tsv\"; rm -rf \"$d\"")
+set_tests_properties(BenchQuickWritesItsTable PROPERTIES LABELS bench)
