@@ -1,12 +1,15 @@
 add_library(mapmaker_solver
   band_toeplitz.cpp
   block_diagonal.cpp
+  coarse_space.cpp
   fft_plans.cpp
   inverse_noise.cpp
   pcg.cpp
   pixel_domain.cpp
   pointing.cpp
-  system_matrix.cpp)
+  ritz.cpp
+  system_matrix.cpp
+  two_level.cpp)
 target_include_directories(mapmaker_solver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mapmaker_solver
   PUBLIC mapmaker_fftw Eigen3::Eigen OpenMP::OpenMP_CXX

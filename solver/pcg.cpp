@@ -15,7 +15,7 @@ std::string to_string(StopReason r) {
 }
 
 SolveResult pcg(const LinearOperator& a, const Preconditioner& m, std::span<const double> b, const PixelDomain& domain,
-                const StoppingCriterion& stop, IterationObserver* observer) {
+                const StoppingCriterion& stop, IterationObserver* observer, const PcgOptions& options) {
   const std::size_t n = b.size();
   if (a.rows() != n || m.rows() != n || domain.size() != n)
     throw std::invalid_argument("pcg: operator, preconditioner, domain and right-hand side sizes differ");
@@ -31,6 +31,14 @@ SolveResult pcg(const LinearOperator& a, const Preconditioner& m, std::span<cons
     res.reason = StopReason::converged;
     return res;
   }
+  auto keep = [&](int i) {
+    if (!options.keep_lanczos_vectors) return;
+    const double scale = (i % 2 ? -1.0 : 1.0) / std::sqrt(rho);
+    std::vector<double> v(z);
+    for (double& x : v) x *= scale;
+    res.lanczos_vectors.push_back(std::move(v));
+  };
+  keep(0);
   p = z;
   for (int it = 1; it <= stop.max_iterations; ++it) {
     a.apply(p, q);
@@ -51,14 +59,15 @@ SolveResult pcg(const LinearOperator& a, const Preconditioner& m, std::span<cons
     res.rel_residual.push_back(rel);
     res.alpha.push_back(alpha);
     if (observer) observer->on_iteration(it, rel);
+    const double beta = rho_new / rho;
+    res.beta.push_back(beta);  // also on the last iteration: the Lanczos residual needs it
+    rho = rho_new;
     if (rel < stop.tolerance) {
       res.reason = StopReason::converged;
       break;
     }
-    const double beta = rho_new / rho;
-    res.beta.push_back(beta);
+    if (it < stop.max_iterations) keep(it);
     for (std::size_t i = 0; i < n; ++i) p[i] = z[i] + beta * p[i];
-    rho = rho_new;
   }
   // The recursive residual drifts from the true one in finite precision: report both.
   a.apply(res.x, q);

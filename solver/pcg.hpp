@@ -33,6 +33,14 @@ struct SolveResult {
   // PCG's Lanczos coefficients: αᵢ, βᵢ of each iteration (the tridiagonal of
   // M A's Lanczos process follows from them).
   std::vector<double> alpha, beta;
+  // With PcgOptions::keep_lanczos_vectors: v_i = (−1)^i z_i / sqrt(r_iᵀ z_i)
+  // (z_i = M r_i), one per iteration; with alpha and beta they give the Lanczos
+  // relation of M A (ritz.hpp).
+  std::vector<std::vector<double>> lanczos_vectors;
+};
+
+struct PcgOptions {
+  bool keep_lanczos_vectors = false;  // costs one pixel vector per iteration
 };
 
 // Sees every iteration (progress displays, history writers); solvers never print.
@@ -43,6 +51,6 @@ class IterationObserver {
 };
 
 SolveResult pcg(const LinearOperator& a, const Preconditioner& m, std::span<const double> b, const PixelDomain& domain,
-                const StoppingCriterion& stop, IterationObserver* observer = nullptr);
+                const StoppingCriterion& stop, IterationObserver* observer = nullptr, const PcgOptions& options = {});
 
 }  // namespace mm

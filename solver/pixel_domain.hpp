@@ -24,6 +24,8 @@ class PixelDomain {
   std::size_t size() const { return sky_pixels_.size() * static_cast<std::size_t>(n_stokes_); }
   std::span<const int64_t> sky_pixels() const { return sky_pixels_; }
   const Communicator& comm() const { return *comm_; }
+  // Factor of pixel p in dot products (1 in serial).
+  double weight(std::size_t p) const { return weights_.empty() ? 1.0 : weights_[p]; }
 
   // Sums partial maps of all processes in place (one reduction).
   void reduce(std::span<double> map) const { comm_->allreduce_sum(map); }

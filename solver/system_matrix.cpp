@@ -30,7 +30,7 @@ SystemMatrix::SystemMatrix(const Pointing& pointing, const InverseNoise& noise, 
 }
 
 template <class Gather>
-void SystemMatrix::weighted_transpose(Gather&& gather, std::span<double> y) const {
+void SystemMatrix::weighted_transpose(Gather&& gather, std::span<double> y, std::span<const char> active) const {
   std::fill(y.begin(), y.end(), 0.0);
   const bool timing = timing_;
   double t_gather = 0, t_fft = 0, t_scatter = 0;
@@ -44,6 +44,7 @@ void SystemMatrix::weighted_transpose(Gather&& gather, std::span<double> y) cons
 #pragma omp for schedule(static, 1)
     for (std::size_t w = 0; w < items_.size(); ++w) {
       const auto [j, k] = items_[w];
+      if (!active.empty() && !active[j]) continue;
       const std::size_t offset = noise_->interval_begin(j);
       if (timing) mark = now_s();
       noise_->block(j).apply_block(
@@ -87,13 +88,22 @@ void SystemMatrix::weighted_transpose(Gather&& gather, std::span<double> y) cons
   }
 }
 
-void SystemMatrix::apply_impl(std::span<const double> x, std::span<double> y) const {
+void SystemMatrix::product(std::span<const double> x, std::span<double> y, std::span<const char> active) const {
   weighted_transpose(
       [&](std::size_t j, std::size_t i0, std::size_t i1, double* dst) {
         const std::size_t offset = noise_->interval_begin(j);
         pointing_->depoint(x, offset + i0, offset + i1, dst);
       },
-      y);
+      y, active);
+}
+
+void SystemMatrix::apply_impl(std::span<const double> x, std::span<double> y) const { product(x, y, {}); }
+
+void SystemMatrix::apply_on_intervals(std::span<const double> x, std::span<double> y,
+                                      std::span<const char> active) const {
+  if (x.size() != cols() || y.size() != rows() || active.size() != noise_->n_intervals())
+    throw std::invalid_argument("SystemMatrix::apply_on_intervals: sizes do not match the problem");
+  product(x, y, active);
 }
 
 void SystemMatrix::rhs(std::span<const double> tod, std::span<double> b) const {

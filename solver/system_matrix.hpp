@@ -39,6 +39,11 @@ class SystemMatrix final : public LinearOperator {
   std::size_t rows() const override { return domain_->size(); }
   std::size_t cols() const override { return rows(); }
 
+  // y = Pᵀ N⁻¹ P x summed over the intervals j with active[j] != 0 only (the
+  // others contribute nothing when P x vanishes on them; used to build A Z for
+  // a sparse Z). Reduced over processes like apply.  active: (n_intervals).
+  void apply_on_intervals(std::span<const double> x, std::span<double> y, std::span<const char> active) const;
+
   // b = Pᵀ N⁻¹ d (reduced over processes).  tod: (n_samples), b: (n_pixels × n_stokes).
   void rhs(std::span<const double> tod, std::span<double> b) const;
 
@@ -53,11 +58,13 @@ class SystemMatrix final : public LinearOperator {
 
  private:
   void apply_impl(std::span<const double> x, std::span<double> y) const override;
+  void product(std::span<const double> x, std::span<double> y, std::span<const char> active) const;
 
   // y = Pᵀ N⁻¹ s where s is produced by gather(interval, i0, i1, dst), the
   // interval's samples [i0, i1) (interval-local indices).
+  // active: (n_intervals) or empty for all.
   template <class Gather>
-  void weighted_transpose(Gather&& gather, std::span<double> y) const;
+  void weighted_transpose(Gather&& gather, std::span<double> y, std::span<const char> active = {}) const;
 
   struct WorkItem {
     std::size_t interval, block;

@@ -22,8 +22,11 @@ struct TinyData {
 };
 
 // n_samples samples on n_sky sky pixels (every pixel hit, at varied angles),
-// split into intervals of the given lengths.
-inline TinyData tiny_data(const std::vector<std::size_t>& lengths, int64_t n_sky, unsigned seed) {
+// split into intervals of the given lengths. dwell = 0: a random pixel per
+// sample; dwell = k: a scan that stays k samples on each pixel and sweeps
+// them in order, so the 1/f noise correlates the pixels (small eigenvalues).
+inline TinyData tiny_data(const std::vector<std::size_t>& lengths, int64_t n_sky, unsigned seed,
+                          std::size_t dwell = 0) {
   TinyData d;
   d.n_sky = n_sky;
   std::mt19937_64 rng(seed);
@@ -33,7 +36,8 @@ inline TinyData tiny_data(const std::vector<std::size_t>& lengths, int64_t n_sky
   for (auto n : lengths) d.interval_begin.push_back(d.interval_begin.back() + n);
   const std::size_t total = d.interval_begin.back();
   for (std::size_t t = 0; t < total; ++t) {
-    d.sky_pixel.push_back(t < static_cast<std::size_t>(n_sky) ? static_cast<int64_t>(t) : pix(rng));
+    if (dwell > 0) d.sky_pixel.push_back(static_cast<int64_t>((t / dwell) % static_cast<std::size_t>(n_sky)));
+    else d.sky_pixel.push_back(t < static_cast<std::size_t>(n_sky) ? static_cast<int64_t>(t) : pix(rng));
     d.psi.push_back(ang(rng));
   }
   return d;
@@ -110,8 +114,8 @@ struct TinyProblem {
   std::unique_ptr<SystemMatrix> a;
 
   TinyProblem(const std::vector<std::size_t>& lengths, int64_t n_sky, int n_stokes, std::size_t lambda,
-              int threads = 1, std::size_t block = 0, unsigned seed = 11)
-      : data(tiny_data(lengths, n_sky, seed)) {
+              int threads = 1, std::size_t block = 0, unsigned seed = 11, std::size_t dwell = 0)
+      : data(tiny_data(lengths, n_sky, seed, dwell)) {
     pointing = std::make_unique<Pointing>(Pointing::build(data.sky_pixel, data.psi, n_stokes, n_sky));
     std::vector<std::vector<double>> rows;
     for (std::size_t j = 0; j < lengths.size(); ++j) {

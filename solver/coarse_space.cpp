@@ -1,0 +1,115 @@
+#include "solver/coarse_space.hpp"
+
+#include <algorithm>
+#include <map>
+#include <stdexcept>
+#include <string>
+
+#include "solver/check.hpp"
+
+namespace mm {
+
+CoarseSpace CoarseSpace::a_priori(const Pointing& pointing, const InverseNoise& noise, std::size_t rank) {
+  const std::size_t k = noise.n_intervals();
+  if (rank == 0 || rank > k) rank = k;
+  CoarseSpace z;
+  z.sparse_ = true;
+  z.n_stokes_ = pointing.n_stokes();
+  z.n_ = pointing.cols();
+  z.dim_ = rank;
+  z.group_of_interval_.resize(k);
+  for (std::size_t j = 0; j < k; ++j) z.group_of_interval_[j] = j * rank / k;  // contiguous, balanced groups
+
+  // hits[p][g]: samples of pixel p in group g. Each pixel is seen by few groups,
+  // so a small ordered map per pixel, flattened to CSR afterwards.
+  const std::size_t np = pointing.n_pixels();
+  std::vector<std::map<uint32_t, double>> hits(np);
+  const auto pix = pointing.pixel_index();
+  for (std::size_t j = 0; j < k; ++j) {
+    const auto g = static_cast<uint32_t>(z.group_of_interval_[j]);
+    for (std::size_t t = noise.interval_begin(j); t < noise.interval_end(j); ++t)
+      if (pix[t] >= 0) hits[static_cast<std::size_t>(pix[t])][g] += 1.0;
+  }
+  z.row_start_.assign(np + 1, 0);
+  for (std::size_t p = 0; p < np; ++p) {
+    double total = 0;
+    for (const auto& [g, h] : hits[p]) total += h;
+    for (const auto& [g, h] : hits[p]) {
+      z.col_.push_back(g);
+      z.val_.push_back(h / total);
+    }
+    z.row_start_[p + 1] = z.col_.size();
+  }
+  return z;
+}
+
+CoarseSpace CoarseSpace::dense(std::vector<std::vector<double>> columns, std::size_t n, int n_stokes) {
+  CoarseSpace z;
+  z.n_ = n;
+  z.n_stokes_ = n_stokes;
+  z.dim_ = columns.size();
+  z.dense_.reserve(n * z.dim_);
+  for (const auto& c : columns) {
+    if (c.size() != n) throw std::invalid_argument("CoarseSpace::dense: a column of " + std::to_string(c.size()) +
+                                                   " entries for " + std::to_string(n) + " rows");
+    z.dense_.insert(z.dense_.end(), c.begin(), c.end());
+  }
+  return z;
+}
+
+void CoarseSpace::apply(std::span<const double> e, std::span<double> out) const {
+  std::fill(out.begin(), out.end(), 0.0);
+  apply_add(e, out);
+}
+
+void CoarseSpace::apply_add(std::span<const double> e, std::span<double> out) const {
+  MM_ASSERT(e.size() == dim_ && out.size() == n_, "coarse-space operand sizes");
+  if (sparse_) {
+    const auto ns = static_cast<std::size_t>(n_stokes_);
+    for (std::size_t p = 0; p + 1 < row_start_.size(); ++p) {
+      double s = 0;
+      for (std::size_t i = row_start_[p]; i < row_start_[p + 1]; ++i) s += val_[i] * e[col_[i]];
+      out[p * ns] += s;
+    }
+    return;
+  }
+  for (std::size_t j = 0; j < dim_; ++j) {
+    const double ej = e[j];
+    const double* c = &dense_[j * n_];
+    for (std::size_t i = 0; i < n_; ++i) out[i] += ej * c[i];
+  }
+}
+
+void CoarseSpace::apply_transpose_local(std::span<const double> v, const PixelDomain& domain,
+                                        std::span<double> c) const {
+  MM_ASSERT(v.size() == n_ && c.size() == dim_, "coarse-space operand sizes");
+  std::fill(c.begin(), c.end(), 0.0);
+  const auto ns = static_cast<std::size_t>(n_stokes_);
+  if (sparse_) {
+    for (std::size_t p = 0; p + 1 < row_start_.size(); ++p) {
+      const double vp = domain.weight(p) * v[p * ns];
+      for (std::size_t i = row_start_[p]; i < row_start_[p + 1]; ++i) c[col_[i]] += val_[i] * vp;
+    }
+    return;
+  }
+  for (std::size_t j = 0; j < dim_; ++j) {
+    const double* col = &dense_[j * n_];
+    double s = 0;
+    for (std::size_t p = 0; p < n_ / ns; ++p) {
+      double sp = 0;
+      for (std::size_t k = 0; k < ns; ++k) sp += col[p * ns + k] * v[p * ns + k];
+      s += domain.weight(p) * sp;
+    }
+    c[j] = s;
+  }
+}
+
+std::vector<double> CoarseSpace::column(std::size_t j) const {
+  MM_ASSERT(j < dim_, "column index");
+  std::vector<double> e(dim_, 0.0), out(n_);
+  e[j] = 1.0;
+  apply(e, out);
+  return out;
+}
+
+}  // namespace mm

@@ -1,0 +1,63 @@
+#pragma once
+// A deflation subspace Z (n × r, n = n_pixels · n_stokes): the columns a
+// two-level preconditioner treats exactly (design.md section 3).
+//
+// Two storages: sparse I-only columns (the a priori Z_S, whose entry (p, j) is
+// the fraction of pixel p's hits in interval group j, so a pixel row holds as
+// many non-zeros as groups that see it), and dense columns (the a posteriori
+// Z_D, Ritz vectors).
+#include <cstddef>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "solver/inverse_noise.hpp"
+#include "solver/pixel_domain.hpp"
+#include "solver/pointing.hpp"
+
+namespace mm {
+
+class CoarseSpace {
+ public:
+  // Z_S: one column per group of consecutive stationary intervals. rank: number
+  // of groups, 0 = one per interval; intervals are split into `rank` groups of
+  // (nearly) equal count. Every row of the I part sums to 1 (Q, U rows are 0).
+  static CoarseSpace a_priori(const Pointing& pointing, const InverseNoise& noise, std::size_t rank = 0);
+  // Dense columns, each of length n.
+  static CoarseSpace dense(std::vector<std::vector<double>> columns, std::size_t n, int n_stokes);
+
+  std::size_t rows() const { return n_; }
+  std::size_t dim() const { return dim_; }
+  bool is_sparse() const { return sparse_; }
+  int n_stokes() const { return n_stokes_; }
+  // Which interval group each interval belongs to (a priori only; empty otherwise).
+  const std::vector<std::size_t>& group_of_interval() const { return group_of_interval_; }
+
+  // out = Z e.  e: (dim), out: (n), overwritten.
+  void apply(std::span<const double> e, std::span<double> out) const;
+  // out += Z e.
+  void apply_add(std::span<const double> e, std::span<double> out) const;
+  // c = Zᵀ W v, W the pixel-domain weights: this process's part of Zᵀ v
+  // (sum c over processes for the whole product).  v: (n), c: (dim).
+  void apply_transpose_local(std::span<const double> v, const PixelDomain& domain, std::span<double> c) const;
+  // Sparse only: the columns with a non-zero in pixel p's I row.
+  std::span<const uint32_t> columns_of_pixel(std::size_t p) const {
+    return std::span<const uint32_t>(col_).subspan(row_start_[p], row_start_[p + 1] - row_start_[p]);
+  }
+  // Column j as a dense vector of length n.
+  std::vector<double> column(std::size_t j) const;
+
+ private:
+  std::size_t n_ = 0, dim_ = 0;
+  int n_stokes_ = 1;
+  bool sparse_ = false;
+  // Sparse: CSR over pixels of the I rows: entries of pixel p in [row_start_[p], row_start_[p+1]).
+  std::vector<std::size_t> row_start_;
+  std::vector<uint32_t> col_;
+  std::vector<double> val_;
+  std::vector<std::size_t> group_of_interval_;
+  // Dense: column-major, dim_ columns of n_.
+  std::vector<double> dense_;
+};
+
+}  // namespace mm

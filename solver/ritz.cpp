@@ -1,0 +1,146 @@
+#include "solver/ritz.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+namespace mm {
+
+namespace {
+
+// Combines basis vectors: u = Σ_i y_i basis[i], normalised.
+std::vector<double> combine(const std::vector<std::vector<double>>& basis, const Eigen::VectorXd& y) {
+  std::vector<double> u(basis.front().size(), 0.0);
+  for (Eigen::Index i = 0; i < y.size(); ++i) {
+    const double yi = y(i);
+    const auto& v = basis[static_cast<std::size_t>(i)];
+    for (std::size_t k = 0; k < u.size(); ++k) u[k] += yi * v[k];
+  }
+  double norm = 0;
+  for (double x : u) norm += x * x;
+  norm = std::sqrt(norm);
+  if (norm > 0)
+    for (double& x : u) x /= norm;
+  return u;
+}
+
+}  // namespace
+
+RitzSpace arnoldi_ritz(const LinearOperator& a, const Preconditioner& m, std::span<const double> b,
+                       const PixelDomain& domain, double tol, int max_steps, const RitzSelection& select) {
+  const std::size_t n = b.size();
+  if (max_steps < 1) throw std::invalid_argument("arnoldi_ritz: max_steps must be >= 1");
+  RitzSpace out;
+  std::vector<std::vector<double>> w;
+  std::vector<double> t(n), q(n);
+  m.apply(b, t);
+  const double beta0 = std::sqrt(domain.dot(t, t));
+  if (beta0 == 0) throw std::invalid_argument("arnoldi_ritz: M b = 0");
+  for (double& x : t) x /= beta0;
+  w.push_back(t);
+
+  const auto ms = static_cast<Eigen::Index>(max_steps);
+  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(ms + 1, ms);
+  // Givens rotations of the GMRES least-squares problem, for the residual estimate.
+  std::vector<double> cs, sn;
+  std::vector<double> g{beta0};
+  int steps = 0;
+  for (int j = 0; j < max_steps; ++j) {
+    a.apply(w[static_cast<std::size_t>(j)], q);
+    m.apply(q, t);
+    const double t_norm = std::sqrt(domain.dot(t, t));
+    // Modified Gram–Schmidt, twice: one pass loses orthogonality once Ritz
+    // vectors converge, and spurious copies of them would enter Z.
+    for (int pass = 0; pass < 2; ++pass)
+      for (int i = 0; i <= j; ++i) {
+        const double hij = domain.dot(t, w[static_cast<std::size_t>(i)]);
+        h(i, j) += hij;
+        const auto& wi = w[static_cast<std::size_t>(i)];
+        for (std::size_t k = 0; k < n; ++k) t[k] -= hij * wi[k];
+      }
+    const double hn = std::sqrt(domain.dot(t, t));
+    h(j + 1, j) = hn;
+    steps = j + 1;
+    // Residual estimate: apply the previous rotations to column j, then a new one.
+    Eigen::VectorXd col = h.col(j).head(j + 2);
+    for (int i = 0; i < j; ++i) {
+      const double x = cs[static_cast<std::size_t>(i)] * col(i) + sn[static_cast<std::size_t>(i)] * col(i + 1);
+      col(i + 1) = -sn[static_cast<std::size_t>(i)] * col(i) + cs[static_cast<std::size_t>(i)] * col(i + 1);
+      col(i) = x;
+    }
+    const double rr = std::hypot(col(j), col(j + 1));
+    cs.push_back(rr > 0 ? col(j) / rr : 1.0);
+    sn.push_back(rr > 0 ? col(j + 1) / rr : 0.0);
+    g.push_back(-sn.back() * g.back());
+    g[static_cast<std::size_t>(j)] *= cs.back();
+    // An invariant subspace (hn ≈ 0 against what was orthogonalised) ends it too.
+    const bool done = std::abs(g.back()) / beta0 < tol || hn <= 1e-12 * t_norm;
+    if (done || j + 1 == max_steps) break;
+    for (double& x : t) x /= hn;
+    w.push_back(t);
+  }
+  out.krylov_dim = static_cast<std::size_t>(steps);
+  out.a_products = steps;
+
+  const auto md = static_cast<Eigen::Index>(steps);
+  Eigen::EigenSolver<Eigen::MatrixXd> eig(h.topLeftCorner(md, md));
+  if (eig.info() != Eigen::Success) throw std::runtime_error("arnoldi_ritz: eigen-decomposition of H_m failed");
+  const Eigen::VectorXcd lam = eig.eigenvalues();
+  const Eigen::MatrixXcd y = eig.eigenvectors();
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(md));
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](auto i, auto k) { return lam(i).real() < lam(k).real(); });
+  const double h_next = h(md, md - 1);
+  std::vector<std::vector<double>> cols;
+  for (auto i : order) {
+    out.all_values.push_back(lam(i).real());
+    if (!(lam(i).real() < select.eps_tol)) continue;
+    if (select.max_dim && cols.size() >= select.max_dim) continue;
+    const double resid = std::abs(h_next) * std::abs(y(md - 1, i)) / y.col(i).norm();
+    if (lam(i).imag() < 0) continue;  // the conjugate's real and imaginary parts are taken with its twin
+    cols.push_back(combine(w, y.col(i).real()));
+    out.values.push_back(lam(i).real());
+    out.residuals.push_back(resid);
+    if (lam(i).imag() > 0 && (!select.max_dim || cols.size() < select.max_dim)) {
+      cols.push_back(combine(w, y.col(i).imag()));
+      out.values.push_back(lam(i).real());
+      out.residuals.push_back(resid);
+    }
+  }
+  out.z = CoarseSpace::dense(std::move(cols), n, domain.n_stokes());
+  return out;
+}
+
+RitzSpace lanczos_ritz(const SolveResult& r, int n_stokes, const RitzSelection& select) {
+  const std::size_t m = r.alpha.size();
+  if (m == 0 || r.lanczos_vectors.size() < m || r.beta.size() < m)
+    throw std::invalid_argument("lanczos_ritz: the PCG result holds no Lanczos information (keep_lanczos_vectors)");
+  const auto md = static_cast<Eigen::Index>(m);
+  Eigen::MatrixXd t = Eigen::MatrixXd::Zero(md, md);
+  for (std::size_t i = 0; i < m; ++i) {
+    const auto ii = static_cast<Eigen::Index>(i);
+    t(ii, ii) = 1.0 / r.alpha[i] + (i > 0 ? r.beta[i - 1] / r.alpha[i - 1] : 0.0);
+    if (i + 1 < m) t(ii, ii + 1) = t(ii + 1, ii) = std::sqrt(r.beta[i]) / r.alpha[i];
+  }
+  const double t_next = std::sqrt(r.beta[m - 1]) / r.alpha[m - 1];  // T_{m+1,m}
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(t);
+  RitzSpace out;
+  out.krylov_dim = m;
+  std::vector<std::vector<double>> basis(r.lanczos_vectors.begin(), r.lanczos_vectors.begin() + static_cast<long>(m));
+  std::vector<std::vector<double>> cols;
+  for (Eigen::Index i = 0; i < md; ++i) {  // ascending
+    const double lam = eig.eigenvalues()(i);
+    out.all_values.push_back(lam);
+    if (!(lam < select.eps_tol)) continue;
+    if (select.max_dim && cols.size() >= select.max_dim) continue;
+    cols.push_back(combine(basis, eig.eigenvectors().col(i)));
+    out.values.push_back(lam);
+    out.residuals.push_back(std::abs(t_next * eig.eigenvectors()(md - 1, i)));
+  }
+  out.z = CoarseSpace::dense(std::move(cols), basis.front().size(), n_stokes);
+  return out;
+}
+
+}  // namespace mm

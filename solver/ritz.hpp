@@ -1,0 +1,45 @@
+#pragma once
+// A posteriori coarse spaces Z_D from approximate eigenvectors of M A with
+// small eigenvalues (paper section 3.3.2; design.md section 3).
+//
+//   arnoldi_ritz: Arnoldi on M A (the Krylov basis W_m and Hessenberg H_m of a
+//     left-preconditioned GMRES solve of A x = b); Ritz pairs (λ, y) of H_m with
+//     Re λ < eps_tol give Z_D = W_m Y. Cost: m A-products, m M applications.
+//   lanczos_ritz: the same from a PCG solve already made, with no extra
+//     A-product: PCG's α, β give the Lanczos tridiagonal T_m of M A and its
+//     Lanczos vectors v_i = ±z_i/√(r_iᵀz_i) the basis (Saad, Iterative Methods,
+//     section 6.7.3).
+#include <span>
+#include <vector>
+
+#include "solver/coarse_space.hpp"
+#include "solver/linear_operator.hpp"
+#include "solver/pcg.hpp"
+#include "solver/pixel_domain.hpp"
+#include "solver/preconditioner.hpp"
+
+namespace mm {
+
+struct RitzSelection {
+  double eps_tol = 0.2;     // keep Ritz values with Re λ < eps_tol
+  std::size_t max_dim = 0;  // keep at most this many (the smallest first); 0 = no cap
+};
+
+struct RitzSpace {
+  CoarseSpace z;                   // Z_D, unit-norm columns
+  std::vector<double> values;      // kept Ritz values (real parts), ascending
+  std::vector<double> residuals;   // estimate of ‖M A u − λ u‖ for each kept unit u
+  std::vector<double> all_values;  // every Ritz value of the Krylov space (real parts), ascending
+  std::size_t krylov_dim = 0;      // m
+  double a_products = 0;           // spent building it
+};
+
+// Arnoldi from w₁ = M b / ‖M b‖, stopping when the GMRES residual estimate
+// ‖M (b − A x_m)‖ / ‖M b‖ < tol or after max_steps.
+RitzSpace arnoldi_ritz(const LinearOperator& a, const Preconditioner& m, std::span<const double> b,
+                       const PixelDomain& domain, double tol, int max_steps, const RitzSelection& select);
+
+// From a PCG result made with PcgOptions::keep_lanczos_vectors.
+RitzSpace lanczos_ritz(const SolveResult& pcg_result, int n_stokes, const RitzSelection& select);
+
+}  // namespace mm

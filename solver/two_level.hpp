@@ -1,0 +1,73 @@
+#pragma once
+// Two-level (deflation) preconditioners, paper section 3.2 and appendix B:
+//
+//   A-DEF1:  M = M_BD (I − A Z E⁻¹ Zᵀ) + Z E⁻¹ Zᵀ          (paper eq. 2)
+//   A-DEF2:  M = (I − Z E⁻¹ Zᵀ A) M_BD + Z E⁻¹ Zᵀ          (appendix B)
+//   E = Zᵀ A Z  (r × r), factorised once.
+//
+// Set-up: A Z (r A-products, fewer for a sparse Z: only the intervals that see
+// a column's pixels are multiplied), E, and its factorisation.
+// per application, A-DEF1: 1 M_BD, Zᵀ r (1 reduction of r values), E⁻¹ (r² flops),
+// A Z e and Z e (n·r flops). A-DEF2: 1 M_BD, (A Z)ᵀ y and Zᵀ r fused in one
+// reduction of 2r values, E⁻¹, Z e.
+#include <Eigen/Dense>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "solver/block_diagonal.hpp"
+#include "solver/coarse_space.hpp"
+#include "solver/preconditioner.hpp"
+#include "solver/system_matrix.hpp"
+
+namespace mm {
+
+enum class DeflationVariant { adef1, adef2 };
+std::string to_string(DeflationVariant v);
+
+struct TwoLevelSetup {
+  double az_s = 0;          // building A Z
+  double factor_s = 0;      // E = Zᵀ A Z and its factorisation
+  double az_a_products = 0; // cost of A Z in units of one full A-product (samples multiplied / n_samples)
+};
+
+class TwoLevel final : public Preconditioner {
+ public:
+  // base, a: must outlive the preconditioner. Throws if E is not positive definite.
+  static std::unique_ptr<TwoLevel> build(const BlockDiagonal& base, CoarseSpace z, const SystemMatrix& a,
+                                         DeflationVariant variant);
+
+  std::size_t rows() const override { return z_.rows(); }
+  std::size_t cols() const override { return z_.rows(); }
+  std::string name() const override { return "two_level"; }
+
+  const CoarseSpace& coarse_space() const { return z_; }
+  DeflationVariant variant() const { return variant_; }
+  const TwoLevelSetup& setup() const { return setup_; }
+  // E = Zᵀ A Z.
+  const Eigen::MatrixXd& coarse_matrix() const { return e_; }
+  // A Z, column j (length n).
+  std::span<const double> az_column(std::size_t j) const {
+    return std::span<const double>(az_).subspan(j * z_.rows(), z_.rows());
+  }
+
+ private:
+  TwoLevel(const BlockDiagonal& base, CoarseSpace z, const SystemMatrix& a, DeflationVariant variant);
+  void apply_impl(std::span<const double> r, std::span<double> out) const override;
+  // c = (A Z)ᵀ W v, this process's part.
+  void az_transpose_local(std::span<const double> v, std::span<double> c) const;
+
+  const BlockDiagonal* base_;
+  CoarseSpace z_;
+  const PixelDomain* domain_;
+  DeflationVariant variant_;
+  std::vector<double> az_;  // (n × r) column-major
+  Eigen::MatrixXd e_;
+  Eigen::LDLT<Eigen::MatrixXd> e_factor_;
+  TwoLevelSetup setup_;
+  mutable std::vector<double> work_;      // (n)
+  mutable std::vector<double> coarse_;    // (2r)
+};
+
+}  // namespace mm

@@ -1,0 +1,124 @@
+#include "solver/ritz.hpp"
+
+#include <gtest/gtest.h>
+
+#include "solver/block_diagonal.hpp"
+#include "solver/two_level.hpp"
+#include "tiny_problem.hpp"
+
+namespace mm {
+namespace {
+
+struct Fixture {
+  // A scan-like problem (8 samples per pixel, pixels swept in order): 1/f noise
+  // leaves M_BD A a few small eigenvalues, as in the paper's figure 1.
+  test::TinyProblem pb{{1600, 1200}, 20, 3, 64, 1, 0, 11, 8};
+  BlockDiagonal bd = BlockDiagonal::from(PixelBlocks::accumulate(*pb.pointing, *pb.noise));
+  std::vector<double> b = test::random_vector(pb.a->rows(), 4);
+
+  // Eigenvalues of M_BD A, ascending (real: similar to M^½ A M^½).
+  Eigen::VectorXd dense_eigenvalues() const {
+    const Eigen::MatrixXd a = pb.dense_a();
+    Eigen::MatrixXd m(a.rows(), a.cols());
+    std::vector<double> e(static_cast<std::size_t>(a.rows())), y(e.size());
+    for (Eigen::Index j = 0; j < a.cols(); ++j) {
+      std::fill(e.begin(), e.end(), 0.0);
+      e[static_cast<std::size_t>(j)] = 1;
+      bd.apply(e, y);
+      m.col(j) = test::as_eigen(y);
+    }
+    Eigen::VectorXd ev = Eigen::EigenSolver<Eigen::MatrixXd>(m * a).eigenvalues().real();
+    std::sort(ev.data(), ev.data() + ev.size());
+    return ev;
+  }
+
+  // ‖M A u − λ u‖ / ‖u‖.
+  double residual(const std::vector<double>& u, double lam) const {
+    std::vector<double> au(u.size()), mau(u.size());
+    pb.a->apply(u, au);
+    bd.apply(au, mau);
+    double r = 0, nu = 0;
+    for (std::size_t i = 0; i < u.size(); ++i) {
+      r += (mau[i] - lam * u[i]) * (mau[i] - lam * u[i]);
+      nu += u[i] * u[i];
+    }
+    return std::sqrt(r / nu);
+  }
+};
+
+TEST(ArnoldiRitz, FullKrylovSpaceGivesTheEigenvaluesOfMbdA) {
+  Fixture f;
+  const auto n = static_cast<int>(f.pb.a->rows());
+  const RitzSpace rs = arnoldi_ritz(*f.pb.a, f.bd, f.b, *f.pb.domain, 0.0, n, {1e9, 0});
+  const Eigen::VectorXd ev = f.dense_eigenvalues();
+  ASSERT_EQ(rs.all_values.size(), static_cast<std::size_t>(n));
+  for (int i = 0; i < 5; ++i) EXPECT_NEAR(rs.all_values[static_cast<std::size_t>(i)], ev(i), 1e-8 * ev(n - 1));
+  EXPECT_NEAR(rs.all_values.back(), ev(n - 1), 1e-8 * ev(n - 1));
+  EXPECT_LT(ev(0), 0.2 * ev(n - 1));  // the problem does have small eigenvalues
+}
+
+TEST(ArnoldiRitz, KeepsRitzVectorsBelowTheThresholdWithHonestResiduals) {
+  Fixture f;
+  const Eigen::VectorXd ev = f.dense_eigenvalues();
+  const double eps = 0.5 * (ev(2) + ev(3));  // keeps the three smallest
+  const RitzSpace rs = arnoldi_ritz(*f.pb.a, f.bd, f.b, *f.pb.domain, 1e-10, 200, {eps, 0});
+  ASSERT_EQ(rs.z.dim(), 3u);
+  for (std::size_t j = 0; j < rs.z.dim(); ++j) {
+    EXPECT_LT(rs.values[j], eps);
+    EXPECT_NEAR(rs.values[j], ev(static_cast<Eigen::Index>(j)), 1e-6 * ev(static_cast<Eigen::Index>(j)));
+    // The Arnoldi estimate |h_{m+1,m} e_mᵀ y| is the true residual of the unit Ritz vector.
+    const double true_res = f.residual(rs.z.column(j), rs.values[j]);
+    EXPECT_NEAR(true_res, rs.residuals[j], 1e-3 * true_res + 1e-9);
+  }
+  EXPECT_EQ(rs.a_products, static_cast<double>(rs.krylov_dim));
+}
+
+TEST(ArnoldiRitz, CapsTheDimension) {
+  Fixture f;
+  const RitzSpace rs = arnoldi_ritz(*f.pb.a, f.bd, f.b, *f.pb.domain, 1e-10, 200, {1e9, 4});
+  EXPECT_EQ(rs.z.dim(), 4u);
+}
+
+TEST(LanczosRitz, PcgCoefficientsGiveTheExtremeEigenvaluesOfMbdA) {
+  Fixture f;
+  PcgOptions opt;
+  opt.keep_lanczos_vectors = true;
+  const auto res = pcg(*f.pb.a, f.bd, f.b, *f.pb.domain, {1e-12, 1000}, nullptr, opt);
+  ASSERT_TRUE(res.converged());
+  ASSERT_EQ(res.lanczos_vectors.size(), static_cast<std::size_t>(res.iterations));
+  const Eigen::VectorXd ev = f.dense_eigenvalues();
+  const RitzSpace rs = lanczos_ritz(res, 3, {0.5 * (ev(1) + ev(2)), 0});
+  const double top = ev(ev.size() - 1);
+  // The extreme Ritz values converge first (PCG stops at 1e-12 long after).
+  EXPECT_NEAR(rs.all_values.front(), ev(0), 1e-8 * top);
+  EXPECT_NEAR(rs.all_values.back(), top, 1e-8 * top);
+  ASSERT_EQ(rs.z.dim(), 2u);
+  for (std::size_t j = 0; j < 2; ++j) {
+    EXPECT_NEAR(rs.values[j], ev(static_cast<Eigen::Index>(j)), 1e-8 * top);
+    EXPECT_LT(f.residual(rs.z.column(j), rs.values[j]), 1e-4 * top);
+  }
+}
+
+TEST(LanczosRitz, DeflatingTheSmallestRitzVectorsCutsIterations) {
+  Fixture f;
+  PcgOptions opt;
+  opt.keep_lanczos_vectors = true;
+  const auto first = pcg(*f.pb.a, f.bd, f.b, *f.pb.domain, {1e-8, 1000}, nullptr, opt);
+  const RitzSpace rs = lanczos_ritz(first, 3, {0.3, 0});
+  ASSERT_GT(rs.z.dim(), 0u);
+  const auto tl = TwoLevel::build(f.bd, rs.z, *f.pb.a, DeflationVariant::adef1);
+  const auto b2 = test::random_vector(f.pb.a->rows(), 77);  // another right-hand side, same A
+  const auto with_bd = pcg(*f.pb.a, f.bd, b2, *f.pb.domain, {1e-8, 1000});
+  const auto with_tl = pcg(*f.pb.a, *tl, b2, *f.pb.domain, {1e-8, 1000});
+  ASSERT_TRUE(with_tl.converged());
+  EXPECT_LT(with_tl.iterations, with_bd.iterations);
+}
+
+TEST(LanczosRitz, RefusesAResultWithoutLanczosVectors) {
+  Fixture f;
+  const auto res = pcg(*f.pb.a, f.bd, f.b, *f.pb.domain, {1e-6, 1000});
+  EXPECT_THROW(lanczos_ritz(res, 3, {}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mm
