@@ -2,6 +2,7 @@ add_library(mapmaker_experiments
   cli.cpp
   memory_estimate.cpp
   parse_spec.cpp
+  preconditioner_setup.cpp
   problem.cpp
   progress.cpp
   runner.cpp

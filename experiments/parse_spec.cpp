@@ -92,6 +92,7 @@ NoiseSpec parse_noise(YamlSection s) {
   n.sigma2_k2 = s.positive("sigma2_k2", n.sigma2_k2);
   n.fknee_hz = s.non_negative("fknee_hz", n.fknee_hz);  // 0: white noise
   n.realisation = s.get<uint64_t>("realisation", n.realisation);
+  n.realisations = s.int_at_least("realisations", n.realisations, 1);
   s.finish();
   return n;
 }
@@ -113,7 +114,20 @@ SkySpec parse_sky(YamlSection s, const std::string& data_root) {
 
 SolverSpec parse_solver(YamlSection s) {
   SolverSpec v;
-  v.preconditioner = s.one_of("preconditioner", v.preconditioner, {"bd"});
+  v.preconditioner = s.one_of("preconditioner", v.preconditioner, {"bd", "two_level"});
+  const bool two_level = v.preconditioner == "two_level";
+  if (two_level && !s.has("coarse_space"))
+    s.fail("coarse_space", "missing: solver.preconditioner two_level needs a_priori | a_posteriori | a_posteriori_cg");
+  v.coarse_space = s.one_of("coarse_space", two_level ? "" : "none",
+                            two_level ? std::vector<std::string>{"a_priori", "a_posteriori", "a_posteriori_cg"}
+                                      : std::vector<std::string>{"none"});
+  v.rank = s.int_at_least("rank", v.rank, 0);
+  v.eps_tol = s.positive("eps_tol", v.eps_tol);
+  v.variant = s.one_of("variant", v.variant, {"adef1", "adef2"});
+  v.krylov_steps = s.int_at_least("krylov_steps", v.krylov_steps, 1);
+  v.reference_tolerance = s.non_negative("reference_tolerance", v.reference_tolerance);
+  if (v.reference_tolerance >= 1)
+    s.fail("reference_tolerance", "must be < 1, got " + fmt_number(v.reference_tolerance));
   v.tolerance = s.positive("tolerance", v.tolerance);
   if (v.tolerance >= 1) s.fail("tolerance", "must be < 1, got " + fmt_number(v.tolerance));
   v.max_iterations = s.int_at_least("max_iterations", v.max_iterations, 1);

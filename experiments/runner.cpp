@@ -10,6 +10,7 @@
 
 #include "experiments/memory_estimate.hpp"
 #include "experiments/parse_spec.hpp"
+#include "experiments/preconditioner_setup.hpp"
 #include "experiments/problem.hpp"
 #include "experiments/progress.hpp"
 #include "experiments/tsv_table.hpp"
@@ -85,13 +86,48 @@ std::pair<double, double> map_errors(const PixelDomain& d, std::span<const doubl
 
 const std::vector<std::string>& run_columns() {
   static const std::vector<std::string> c{
-      "run",        "case",       "scan",          "polariser",      "preconditioner",   "coarse_space",
-      "dim_z",      "lambda_t",   "fknee_hz",      "intervals",      "ranks",            "threads",
-      "samples",    "pixels",     "excluded_pixels", "iterations",   "converged",        "reason",
-      "rel_residual", "true_rel_residual", "map_err_i_uk", "map_err_qu_uk", "sim_s", "setup_s",
-      "solve_s",    "iter_s",     "label"};
+      "run",          "case",         "scan",           "polariser",        "preconditioner",  "coarse_space",
+      "variant",      "dim_z",        "eps_tol",        "lambda_t",         "fknee_hz",        "intervals",
+      "ranks",        "threads",      "samples",        "pixels",           "excluded_pixels", "realisation",
+      "iterations",   "converged",    "reason",         "rel_residual",     "true_rel_residual", "map_err_i_uk",
+      "map_err_qu_uk", "ref_err_uk",  "sim_s",          "setup_s",          "coarse_setup_s",  "setup_a_products",
+      "setup_amortised_s", "solve_s", "iter_s",         "ritz_values",      "label"};
   return c;
 }
+
+namespace {
+
+// The realisation key of the "previous system" an a posteriori coarse space is
+// extracted from: far from any Monte-Carlo index, so never one of the solved ones.
+constexpr uint64_t kPriorRealisation = uint64_t{1} << 40;
+
+// RMS of a − b over the solved pixels after removing the I mean, μK.
+double map_difference_uk(const PixelDomain& d, std::span<const double> a, std::span<const double> b) {
+  const auto ns = static_cast<std::size_t>(d.n_stokes());
+  const std::size_t np = d.n_pixels();
+  double mean_i = 0;
+  for (std::size_t p = 0; p < np; ++p) mean_i += a[p * ns] - b[p * ns];
+  mean_i /= static_cast<double>(np);
+  double s = 0;
+  for (std::size_t p = 0; p < np; ++p)
+    for (std::size_t k = 0; k < ns; ++k) {
+      const double x = a[p * ns + k] - b[p * ns + k] - (k == 0 ? mean_i : 0.0);
+      s += x * x;
+    }
+  return 1e6 * std::sqrt(s / static_cast<double>(np * ns));
+}
+
+std::string join_values(const std::vector<double>& v, std::size_t most) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size() && i < most; ++i) {
+    if (i) s += ',';
+    s += fmt_double(v[i]);
+  }
+  if (v.size() > most) s += ",...";
+  return s.empty() ? "-" : s;
+}
+
+}  // namespace
 
 ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions& options) {
   ExperimentOutputs out;
@@ -108,11 +144,17 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
   SkyCache skies;
   const int n_runs = static_cast<int>(spec.runs.size());
   std::vector<std::pair<int, std::string>> legend;
+  int solve_id = 0;
 
   for (const RunSpec& run : spec.runs) {
     spdlog::info("run {}/{}: {}", run.index, n_runs, run.label);
     const auto mem = estimate_memory(run);
     spdlog::debug("run {}: {} samples, about {} at peak", run.index, mem.size.samples, human_bytes(mem.peak_bytes));
+    const SolverSpec& sv = run.solver;
+    const bool posterior = sv.coarse_space == "a_posteriori" || sv.coarse_space == "a_posteriori_cg";
+    const int n_rhs = run.noise.realisations;
+    // Monte-Carlo with a_posteriori_cg: the first solve (M_BD) yields Z_D for the others.
+    const bool cg_from_first = sv.coarse_space == "a_posteriori_cg" && n_rhs > 1;
 
     const auto t_sim = std::chrono::steady_clock::now();
     const int n_stokes = run.scan.polariser == sim::Polariser::none ? 1 : 3;
@@ -126,38 +168,89 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
     const double sim_s = seconds_since(t_sim);
 
     const auto t_setup = std::chrono::steady_clock::now();
-    Problem pb = assemble_problem(*obs, run.solver, comm);
+    Problem pb = assemble_problem(*obs, sv, comm);
     const std::size_t samples = obs->scan.n_samples(), intervals = obs->scan.n_intervals();
-    obs.reset();  // the solve needs only the Problem's compressed pointing
-    const double setup_s = seconds_since(t_setup);
+    // Every right-hand side from one TOD buffer: take a realisation out, put the next in.
+    std::vector<std::vector<double>> bs{pb.b};
+    for (int k = 1; k < n_rhs; ++k) {
+      const uint64_t r = run.noise.realisation + static_cast<uint64_t>(k);
+      if (run.noise.enabled) {
+        sim::add_noise(obs->tod, obs->scan, obs->noise, run.seed, r - 1, -1.0);
+        sim::add_noise(obs->tod, obs->scan, obs->noise, run.seed, r, +1.0);
+      }
+      bs.emplace_back(pb.domain->size());
+      pb.a->rhs(obs->tod, bs.back());
+    }
+    std::vector<double> prior_b;
+    if (posterior && !cg_from_first) {
+      std::vector<double> prior_tod(samples, 0.0);
+      sim::add_noise(prior_tod, obs->scan, obs->noise, run.seed, kPriorRealisation + run.noise.realisation);
+      prior_b.resize(pb.domain->size());
+      pb.a->rhs(prior_tod, prior_b);
+    }
+    obs.reset();  // the solves need only the Problem's compressed pointing
+    const double operators_s = seconds_since(t_setup);
     if (pb.excluded_pixels > 0)
       spdlog::info("run {}: excluded {} of {} observed pixels (rcond < {})", run.index, pb.excluded_pixels,
-                   pb.observed_pixels, run.solver.rcond_threshold);
+                   pb.observed_pixels, sv.rcond_threshold);
 
-    const auto t_solve = std::chrono::steady_clock::now();
-    ProgressLine progress(options.progress, run.index, n_runs, run.label);
-    const StoppingCriterion stop{run.solver.tolerance, run.solver.max_iterations};
-    const SolveResult res = pcg(*pb.a, *pb.bd, pb.b, *pb.domain, stop, &progress);
-    const double solve_s = seconds_since(t_solve);
-    const auto [err_i, err_qu] = map_errors(*pb.domain, res.x, sky);
-    const double iter_s = res.iterations > 0 ? solve_s / (res.iterations + 1) : 0.0;  // +1: the final true residual
-    spdlog::info("run {}: {} after {} iterations, residual {:.3e} (true {:.3e}), {:.2f} s, map error I {:.3f} uK",
-                 run.index, to_string(res.reason), res.iterations, res.rel_residual.back(), res.true_rel_residual,
-                 solve_s, err_i);
+    PreconditionerSetup pre;
+    if (!cg_from_first) {
+      pre = setup_preconditioner(pb, sv, prior_b);
+      if (pre.dim_z > 0)
+        spdlog::info("run {}: coarse space {} of dimension {} in {:.2f} s ({:.1f} A-products)", run.index,
+                     pre.coarse_space, pre.dim_z, pre.setup_s, pre.a_products);
+    }
+    const StoppingCriterion stop{sv.tolerance, sv.max_iterations};
 
-    runs.add({std::to_string(run.index), case_of(run.scan.type), run.scan.type, sim::to_string(run.scan.polariser),
-              pb.bd->name(), "none", "0", std::to_string(run.solver.lambda_t), fmt_double(run.noise.fknee_hz),
-              std::to_string(intervals), std::to_string(comm.size()), std::to_string(run.solver.threads),
-              std::to_string(samples), std::to_string(pb.domain->n_pixels()), std::to_string(pb.excluded_pixels),
-              std::to_string(res.iterations), res.converged() ? "true" : "false", to_string(res.reason),
-              fmt_double(res.rel_residual.back()), fmt_double(res.true_rel_residual), fmt_double(err_i),
-              fmt_double(err_qu), fmt_seconds(sim_s), fmt_seconds(setup_s), fmt_seconds(solve_s),
-              fmt_double(iter_s), run.label});
-    for (std::size_t i = 0; i < res.rel_residual.size(); ++i)
-      history.add({std::to_string(run.index), std::to_string(i), fmt_double(res.rel_residual[i])});
-    legend.emplace_back(run.index, run.label);
-    runs.write(out.runs_tsv + ".partial");
-    history.write(out.history_tsv + ".partial");
+    for (int k = 0; k < n_rhs; ++k) {
+      ++solve_id;
+      const bool bd_first = cg_from_first && k == 0;
+      const std::string label = run.label + (n_rhs > 1 ? " r=" + std::to_string(run.noise.realisation + static_cast<uint64_t>(k)) : "");
+      const auto t_solve = std::chrono::steady_clock::now();
+      ProgressLine progress(options.progress, run.index, n_runs, label);
+      PcgOptions popt;
+      popt.keep_lanczos_vectors = bd_first;
+      const Preconditioner& m = bd_first ? static_cast<const Preconditioner&>(*pb.bd) : *pre.m;
+      const SolveResult res = pcg(*pb.a, m, bs[static_cast<std::size_t>(k)], *pb.domain, stop, &progress, popt);
+      const double solve_s = seconds_since(t_solve);
+      if (bd_first) {
+        pre = setup_preconditioner(pb, sv, {}, &res);
+        spdlog::info("run {}: coarse space a_posteriori_cg of dimension {} from the first solve, {:.2f} s", run.index,
+                     pre.dim_z, pre.setup_s);
+      }
+      double ref_err = std::nan("");
+      if (sv.reference_tolerance > 0) {
+        const auto ref = pcg(*pb.a, *pb.bd, bs[static_cast<std::size_t>(k)], *pb.domain,
+                             {sv.reference_tolerance, 20 * sv.max_iterations});
+        if (!ref.converged()) spdlog::warn("run {}: the reference solve did not reach {}", run.index, sv.reference_tolerance);
+        ref_err = map_difference_uk(*pb.domain, res.x, ref.x);
+      }
+      const auto [err_i, err_qu] = map_errors(*pb.domain, res.x, sky);
+      const double iter_s = res.iterations > 0 ? solve_s / (res.iterations + 1) : 0.0;  // +1: the final true residual
+      spdlog::info("run {}: {} after {} iterations, residual {:.3e} (true {:.3e}), {:.2f} s, map error I {:.3f} uK",
+                   run.index, to_string(res.reason), res.iterations, res.rel_residual.back(), res.true_rel_residual,
+                   solve_s, err_i);
+      const bool two_level = !bd_first && pre.dim_z > 0;
+      const double setup_s = operators_s + pre.setup_s;
+      runs.add({std::to_string(solve_id), case_of(run.scan.type), run.scan.type, sim::to_string(run.scan.polariser),
+                m.name(), two_level ? pre.coarse_space : "none", two_level ? sv.variant : "-",
+                std::to_string(two_level ? pre.dim_z : 0), posterior ? fmt_double(sv.eps_tol) : "-",
+                std::to_string(sv.lambda_t), fmt_double(run.noise.fknee_hz), std::to_string(intervals),
+                std::to_string(comm.size()), std::to_string(sv.threads), std::to_string(samples),
+                std::to_string(pb.domain->n_pixels()), std::to_string(pb.excluded_pixels),
+                std::to_string(run.noise.realisation + static_cast<uint64_t>(k)), std::to_string(res.iterations),
+                res.converged() ? "true" : "false", to_string(res.reason), fmt_double(res.rel_residual.back()),
+                fmt_double(res.true_rel_residual), fmt_double(err_i), fmt_double(err_qu), fmt_double(ref_err),
+                fmt_seconds(sim_s), fmt_seconds(setup_s), fmt_seconds(pre.setup_s), fmt_double(pre.a_products),
+                fmt_seconds(setup_s / n_rhs), fmt_seconds(solve_s), fmt_double(iter_s),
+                two_level ? join_values(pre.ritz_values, 8) : "-", label});
+      for (std::size_t i = 0; i < res.rel_residual.size(); ++i)
+        history.add({std::to_string(solve_id), std::to_string(i), fmt_double(res.rel_residual[i])});
+      legend.emplace_back(solve_id, label);
+      runs.write(out.runs_tsv + ".partial");
+      history.write(out.history_tsv + ".partial");
+    }
   }
   // The sweep is complete: publish the description and the tables together.
   write_file_atomically(out.spec_yaml, spec.resolved_yaml + "\n");

@@ -22,6 +22,7 @@ struct NoiseSpec {
   double sigma2_k2 = 8.8e-10; // white-noise variance per sample, K²
   double fknee_hz = 1.0;      // knee frequency, Hz; 0 gives white noise
   uint64_t realisation = 0;   // noise realisation index (Monte-Carlo)
+  int realisations = 1;       // right-hand sides solved on the same A: realisation, realisation + 1, …
 };
 
 struct SkySpec {
@@ -34,7 +35,13 @@ struct SkySpec {
 };
 
 struct SolverSpec {
-  std::string preconditioner = "bd";  // bd
+  std::string preconditioner = "bd";  // bd | two_level
+  std::string coarse_space = "none";  // two_level: a_priori | a_posteriori | a_posteriori_cg
+  int rank = 0;                       // a_priori: interval groups (0 = one per interval); a posteriori: cap on dim Z (0 = none)
+  double eps_tol = 0.2;               // a posteriori: keep Ritz values below this
+  std::string variant = "adef1";      // adef1 | adef2
+  int krylov_steps = 500;             // a_posteriori: most Arnoldi steps of the prior solve
+  double reference_tolerance = 0;     // > 0: also solve with M_BD to this tolerance and report the map error against it
   double tolerance = 1e-6;            // stop on ‖b − A x‖/‖b‖ below this
   int max_iterations = 1000;
   int lambda_t = 8192;                // half bandwidth of N⁻¹, samples

@@ -10,6 +10,17 @@ namespace {
 constexpr uint64_t kNoisePurpose = 0x6e6f697365;  // "noise"
 }
 
+void add_noise(std::span<double> tod, const Scan& scan, const std::vector<NoiseParams>& noise, uint64_t seed,
+               uint64_t realisation, double weight) {
+  if (tod.size() != scan.n_samples() || noise.size() != scan.n_intervals())
+    throw std::invalid_argument("add_noise: TOD or noise models do not match the scan");
+  for (std::size_t j = 0; j < scan.n_intervals(); ++j) {
+    const std::size_t b = scan.interval_begin[j], e = scan.interval_begin[j + 1];
+    const auto n = simulate_noise(noise[j], e - b, RandomStream(seed, realisation, j, kNoisePurpose));
+    for (std::size_t i = 0; i < n.size(); ++i) tod[b + i] += weight * n[i];
+  }
+}
+
 Observation observe(Scan scan, const SkyMaps& sky, std::vector<NoiseParams> noise, int n_stokes,
                     const TodOptions& options) {
   if (sky.nside != scan.nside)
@@ -29,13 +40,7 @@ Observation observe(Scan scan, const SkyMaps& sky, std::vector<NoiseParams> nois
       obs.tod[t] = d;
     }
   }
-  if (options.noise) {
-    for (std::size_t j = 0; j < scan.n_intervals(); ++j) {
-      const std::size_t b = scan.interval_begin[j], e = scan.interval_begin[j + 1];
-      const auto n = simulate_noise(noise[j], e - b, RandomStream(options.seed, options.realisation, j, kNoisePurpose));
-      for (std::size_t i = 0; i < n.size(); ++i) obs.tod[b + i] += n[i];
-    }
-  }
+  if (options.noise) add_noise(obs.tod, scan, noise, options.seed, options.realisation);
   obs.scan = std::move(scan);
   obs.noise = std::move(noise);
   return obs;

@@ -2,6 +2,7 @@
 // A simulated observation: the scan, the noise model of each stationary
 // interval, and the time-ordered data d = P x + n.
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "sim/cmb_sky.hpp"
@@ -23,6 +24,13 @@ struct TodOptions {
   bool signal = true;        // add P x
   bool noise = true;         // add n
 };
+
+// tod += weight · n, n the noise realisation `realisation` of every interval
+// (interval j's from the stream keyed (seed, realisation, j)). With weight −1
+// it takes a realisation out again, so one TOD buffer can serve a Monte-Carlo
+// series of right-hand sides.  tod: (n_samples).
+void add_noise(std::span<double> tod, const Scan& scan, const std::vector<NoiseParams>& noise, uint64_t seed,
+               uint64_t realisation, double weight = 1.0);
 
 // sky: at the scan's nside (see degrade). noise: one entry per interval.
 // Interval j's noise comes from the stream keyed (seed, realisation, j).

@@ -95,6 +95,38 @@ TEST_F(Cli, RunWritesTablesHistoryTheSpecAndAPlot) {
   EXPECT_NE(r.output.find("table: out/runs.tsv"), std::string::npos) << r.output;
 }
 
+TEST_F(Cli, TwoLevelRunsReportTheirCoarseSpaceAndBeatBd) {
+  const auto r = mapmaker({"run", "tiny.yaml", "--out", "tl", "--set", "sweep.noise.fknee_hz=[1.0]", "--set",
+                           "sweep.solver.preconditioner=[bd, two_level]", "--set", "solver.coarse_space=a_posteriori_cg",
+                           "--set", "sweep.solver.coarse_space=[none, a_posteriori_cg]", "--set", "noise.fknee_hz=1"},
+                          dir_);
+  // bd with a_posteriori_cg and two_level with none are spec errors: the product is not all valid.
+  EXPECT_EQ(r.status, 2) << r.output;
+  std::ofstream(dir_ / "tl.yaml") << "name: tl\nseed: 5\n"
+                                     "scan: {nside: 32, grid: {lines: 24, passes: 2}}\n"
+                                     "sky: {nside: 32, cl_file: " MAPMAKER_SOURCE_ROOT "/data/FFP10_wdipole_lensedCls.dat}\n"
+                                     "noise: {realisations: 2}\n"
+                                     "solver: {lambda_t: 128, preconditioner: two_level, coarse_space: a_posteriori_cg,"
+                                     " eps_tol: 0.3}\n";
+  const auto t = mapmaker({"run", "tl.yaml", "--out", "tl"}, dir_);
+  ASSERT_EQ(t.status, 0) << t.output;
+  const auto rows = read_tsv(dir_ / "tl" / "runs.tsv");
+  ASSERT_EQ(rows.size(), 3u);  // two realisations
+  const auto& h = rows[0];
+  auto at = [&](std::size_t row, const std::string& c) {
+    return rows[row][static_cast<std::size_t>(std::find(h.begin(), h.end(), c) - h.begin())];
+  };
+  // The first solve (M_BD) yields Z_D for the second.
+  EXPECT_EQ(at(1, "preconditioner"), "bd");
+  EXPECT_EQ(at(2, "preconditioner"), "two_level");
+  EXPECT_EQ(at(2, "coarse_space"), "a_posteriori_cg");
+  EXPECT_GT(std::stoi(at(2, "dim_z")), 0);
+  EXPECT_EQ(at(2, "realisation"), "1");
+  EXPECT_NE(at(2, "ritz_values"), "-");
+  EXPECT_LT(std::stoi(at(2, "iterations")), std::stoi(at(1, "iterations")));
+  EXPECT_EQ(at(2, "converged"), "true");
+}
+
 TEST_F(Cli, CheckNamesAMistypedKeyAndExitsNonZero) {
   std::ofstream(dir_ / "bad.yaml") << "name: bad\nnoise: {fknee: 1}\n";
   const auto r = mapmaker({"check", "bad.yaml"}, dir_);

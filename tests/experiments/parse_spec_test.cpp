@@ -85,6 +85,39 @@ output: {plots: false}
   EXPECT_EQ(r.solver.threads, 2);
 }
 
+TEST(ParseSpec, ReadsTheTwoLevelKeys) {
+  const auto s = parse(R"(
+name: tl
+noise: {realisations: 4}
+solver: {preconditioner: two_level, coarse_space: a_posteriori, rank: 16, eps_tol: 0.3, variant: adef2,
+         krylov_steps: 50, reference_tolerance: 1e-10}
+)");
+  const SolverSpec& v = s.runs.at(0).solver;
+  EXPECT_EQ(v.preconditioner, "two_level");
+  EXPECT_EQ(v.coarse_space, "a_posteriori");
+  EXPECT_EQ(v.rank, 16);
+  EXPECT_DOUBLE_EQ(v.eps_tol, 0.3);
+  EXPECT_EQ(v.variant, "adef2");
+  EXPECT_EQ(v.krylov_steps, 50);
+  EXPECT_DOUBLE_EQ(v.reference_tolerance, 1e-10);
+  EXPECT_EQ(s.runs[0].noise.realisations, 4);
+  EXPECT_EQ(parse("name: x\n").runs[0].solver.coarse_space, "none");
+}
+
+TEST(ParseSpec, TwoLevelNeedsACoarseSpaceAndBdTakesNone) {
+  EXPECT_NE(error_of("name: x\nsolver: {preconditioner: two_level}\n")
+                .find("solver.coarse_space: missing: solver.preconditioner two_level needs a_priori | a_posteriori"),
+            std::string::npos);
+  EXPECT_EQ(error_of("name: x\nsolver: {preconditioner: two_level, coarse_space: eigen}\n"),
+            "t.yaml: solver.coarse_space: expected a_priori | a_posteriori | a_posteriori_cg, got \"eigen\"");
+  EXPECT_EQ(error_of("name: x\nsolver: {coarse_space: a_priori}\n"),
+            "t.yaml: solver.coarse_space: expected none, got \"a_priori\"");
+  EXPECT_NE(error_of("name: x\nsolver: {variant: adef3}\n").find("solver.variant: expected adef1 | adef2"),
+            std::string::npos);
+  EXPECT_NE(error_of("name: x\nnoise: {realisations: 0}\n").find("noise.realisations: must be >= 1, got 0"),
+            std::string::npos);
+}
+
 TEST(ParseSpec, UnknownKeyIsNamedWithItsPathAndTheAcceptedKeys) {
   const std::string e = error_of("name: x\nnoise: {fknee: 1}\n");
   EXPECT_NE(e.find("t.yaml: noise.fknee: unknown key"), std::string::npos) << e;
@@ -117,7 +150,7 @@ TEST(ParseSpec, WrongTypeIsNamedWithTheExpectedType) {
 
 TEST(ParseSpec, ChoicesListTheAllowedValues) {
   EXPECT_EQ(error_of("name: x\nsolver: {preconditioner: bj2}\n"),
-            "t.yaml: solver.preconditioner: expected bd, got \"bj2\"");
+            "t.yaml: solver.preconditioner: expected bd | two_level, got \"bj2\"");
   EXPECT_NE(error_of("name: x\nscan: {polariser: spinning}\n").find("scan.polariser: expected fast | medium | slow | none"),
             std::string::npos);
 }

@@ -1,0 +1,59 @@
+#include "experiments/preconditioner_setup.hpp"
+
+#include <chrono>
+
+#include "solver/ritz.hpp"
+#include "solver/two_level.hpp"
+
+namespace mm::exp {
+
+PreconditionerSetup setup_preconditioner(const Problem& pb, const SolverSpec& spec, std::span<const double> prior_b,
+                                         const SolveResult* lanczos) {
+  PreconditionerSetup out;
+  out.m = pb.bd.get();
+  if (spec.preconditioner == "bd") return out;
+
+  const auto t0 = std::chrono::steady_clock::now();
+  out.coarse_space = spec.coarse_space;
+  const auto variant = spec.variant == "adef2" ? DeflationVariant::adef2 : DeflationVariant::adef1;
+  const RitzSelection select{spec.eps_tol, static_cast<std::size_t>(spec.rank)};
+  CoarseSpace z;
+  if (spec.coarse_space == "a_priori") {
+    z = CoarseSpace::a_priori(*pb.pointing, *pb.noise, static_cast<std::size_t>(spec.rank));
+  } else {
+    RitzSpace rs;
+    if (spec.coarse_space == "a_posteriori") {
+      rs = arnoldi_ritz(*pb.a, *pb.bd, prior_b, *pb.domain, spec.tolerance, spec.krylov_steps, select);
+    } else {  // a_posteriori_cg
+      SolveResult prior;
+      if (!lanczos) {
+        PcgOptions opt;
+        opt.keep_lanczos_vectors = true;
+        prior = pcg(*pb.a, *pb.bd, prior_b, *pb.domain, {spec.tolerance, spec.max_iterations}, nullptr, opt);
+        lanczos = &prior;
+        rs.a_products = prior.iterations + 1;
+      }
+      const double a_products = rs.a_products;
+      rs = lanczos_ritz(*lanczos, pb.domain->n_stokes(), select);
+      rs.a_products = a_products;
+    }
+    out.prior_iterations = static_cast<int>(rs.krylov_dim);
+    out.ritz_values = rs.values;
+    out.ritz_residuals = rs.residuals;
+    out.a_products = rs.a_products;
+    if (rs.z.dim() == 0)
+      throw std::runtime_error("no Ritz value below solver.eps_tol = " + std::to_string(spec.eps_tol) +
+                               " (smallest " + (rs.all_values.empty() ? "none" : std::to_string(rs.all_values.front())) +
+                               "): nothing to deflate");
+    z = std::move(rs.z);
+  }
+  auto tl = TwoLevel::build(*pb.bd, std::move(z), *pb.a, variant);
+  out.a_products += tl->setup().az_a_products;
+  out.dim_z = tl->coarse_space().dim();
+  out.m = tl.get();
+  out.owned = std::move(tl);
+  out.setup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace mm::exp

@@ -1,0 +1,34 @@
+#pragma once
+// Builds the preconditioner a run asks for (solver.preconditioner and
+// solver.coarse_space) on an assembled Problem, and says what it cost.
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "experiments/problem.hpp"
+#include "experiments/spec.hpp"
+#include "solver/pcg.hpp"
+#include "solver/preconditioner.hpp"
+
+namespace mm::exp {
+
+struct PreconditionerSetup {
+  std::unique_ptr<Preconditioner> owned;  // the two-level one; M_BD lives in the Problem
+  const Preconditioner* m = nullptr;      // what PCG uses
+  std::string coarse_space = "none";
+  std::size_t dim_z = 0;
+  std::vector<double> ritz_values, ritz_residuals;  // a posteriori: the kept Ritz pairs
+  double setup_s = 0;       // coarse-space set-up: prior solve, A Z, E
+  double a_products = 0;    // the same in units of one A·x
+  int prior_iterations = 0; // iterations of the prior solve (a posteriori)
+};
+
+// prior_b: the right-hand side of the "previous system" (same A) that the a
+// posteriori coarse spaces are extracted from; unused otherwise.
+// lanczos: for a_posteriori_cg, an earlier PCG result with Lanczos vectors to
+// use instead of a prior solve (the Monte-Carlo case); may be null.
+PreconditionerSetup setup_preconditioner(const Problem& pb, const SolverSpec& spec, std::span<const double> prior_b,
+                                         const SolveResult* lanczos = nullptr);
+
+}  // namespace mm::exp
