@@ -103,8 +103,8 @@ int main(int argc, char** argv) {
     spdlog::info("simulating case 1 ({} samples)", exp::scan_size(run.scan).samples);
     const auto sky = sim::degrade(sim::simulate_cmb({run.sky.cl_file, run.sky.nside, run.sky.lmax, run.sky.fwhm_arcmin,
                                                      run.sky.seed}),
-                                  run.scan.grid.nside);
-    const sim::NoiseParams np{run.noise.sigma2_k2, run.noise.fknee_hz, run.scan.grid.sample_rate_hz};
+                                  run.scan.nside);
+    const sim::NoiseParams np{run.noise.sigma2_k2, run.noise.fknee_hz, run.scan.sample_rate_hz};
     auto scan = sim::grid_scan(run.scan.grid, run.scan.polariser);
     std::vector<sim::NoiseParams> noises(scan.n_intervals(), np);
     auto obs = std::make_unique<sim::Observation>(
@@ -144,7 +144,7 @@ int main(int argc, char** argv) {
     {
       // The same scan, total intensity only.
       auto iscan = sim::grid_scan(run.scan.grid, sim::Polariser::none);
-      const Pointing ip = Pointing::build(iscan.pixels, iscan.psi_rad, 1, 12ll * run.scan.grid.nside * run.scan.grid.nside);
+      const Pointing ip = Pointing::build(iscan.pixels, iscan.psi_rad, 1, 12ll * run.scan.grid.nside * run.scan.nside);
       for (auto& r : bench::pointing_rows(ip, bw1, settings)) rows.push_back(r);
     }
 
@@ -169,7 +169,7 @@ int main(int argc, char** argv) {
     spdlog::info("N^-1 y for lambda_t = 2^10 ... {}", lambda_max);
     std::vector<std::size_t> lambdas;
     for (std::size_t l = quick ? 256 : 1024; l <= lambda_max; l <<= 1) lambdas.push_back(l);
-    for (auto& r : bench::inverse_noise_rows(n, lambdas, run.scan.grid.sample_rate_hz, settings)) rows.push_back(r);
+    for (auto& r : bench::inverse_noise_rows(n, lambdas, run.scan.sample_rate_hz, settings)) rows.push_back(r);
 
     // What the solve holds, counted from the data structures: the compressed
     // pointing, one FFT buffer per thread, and the pixel-domain vectors.

@@ -5,7 +5,10 @@
 
 namespace mm::exp {
 
-sim::ScanSize scan_size(const ScanSpec& scan) { return sim::grid_scan_size(scan.grid, scan.polariser); }
+sim::ScanSize scan_size(const ScanSpec& scan) {
+  if (scan.type == "grid") return sim::grid_scan_size(scan.grid, scan.polariser);
+  return sim::circle_scan_size(scan.circles, scan.polariser);
+}
 
 MemoryEstimate estimate_memory(const RunSpec& run) {
   MemoryEstimate m;
@@ -21,7 +24,7 @@ MemoryEstimate estimate_memory(const RunSpec& run) {
   // PCG's x, r, z, p, q, b and M_BD's blocks and inverse, per pixel.
   const double pixel_domain = pixels * (6 * n_stokes + 2 * (n_stokes == 3 ? 6 : 1) + 1) * 8;
   const double fft = 2.0 * 24 * (1 << 20) * run.solver.threads;
-  const double dense_index = 4.0 * 12 * run.scan.grid.nside * run.scan.grid.nside;
+  const double dense_index = 4.0 * 12 * run.scan.nside * run.scan.nside;
   m.solver_bytes = pointing + pixel_domain + fft + dense_index;
   if (run.sky.enabled) {
     const double nside = run.sky.nside;

@@ -59,17 +59,21 @@ std::string resolve_file(YamlSection& s, const std::string& key, const std::stri
 
 ScanSpec parse_scan(YamlSection s) {
   ScanSpec scan;
-  scan.type = s.one_of("type", scan.type, {"grid"});
+  scan.type = s.one_of("type", scan.type, {"grid", "small_circles", "big_circles"});
   try {
     scan.polariser = sim::polariser_from_string(s.get<std::string>("polariser", "fast"));
   } catch (const std::invalid_argument& e) {
     s.fail("polariser", std::string(e.what()) + ", got \"" + s.get<std::string>("polariser", "") + "\"");
   }
+  scan.circles = scan.type == "big_circles" ? sim::CircleScanParams::big_circles() : sim::CircleScanParams::small_circles();
+  scan.nside = s.int_at_least("nside", scan.type == "grid" ? scan.grid.nside : scan.circles.nside, 1);
+  if ((scan.nside & (scan.nside - 1)) != 0 || scan.nside > 8192)
+    s.fail("nside", "must be a power of two up to 8192, got " + std::to_string(scan.nside));
+  scan.sample_rate_hz = s.positive("sample_rate_hz", scan.sample_rate_hz);
+
   auto& g = scan.grid;
-  g.nside = s.int_at_least("nside", g.nside, 1);
-  if ((g.nside & (g.nside - 1)) != 0 || g.nside > 8192)
-    s.fail("nside", "must be a power of two up to 8192, got " + std::to_string(g.nside));
-  g.sample_rate_hz = s.positive("sample_rate_hz", g.sample_rate_hz);
+  g.nside = scan.nside;
+  g.sample_rate_hz = scan.sample_rate_hz;
   g.scan_speed_deg_s = s.positive("scan_speed_deg_s", g.scan_speed_deg_s);
   YamlSection grid = s.section("grid");
   g.patch_deg = grid.positive("patch_deg", g.patch_deg);
@@ -82,6 +86,21 @@ ScanSpec parse_scan(YamlSection s) {
   g.lines = grid.int_at_least("lines", g.lines, 1);
   g.passes = grid.int_at_least("passes", g.passes, 1);
   grid.finish();
+
+  auto& c = scan.circles;
+  c.nside = scan.nside;
+  YamlSection cs = s.section("circles");
+  c.circles = cs.int_at_least("count", c.circles, 1);
+  c.revolutions = cs.int_at_least("revolutions", c.revolutions, 1);
+  c.samples_per_revolution = static_cast<std::size_t>(
+      cs.int_at_least("samples_per_revolution", static_cast<int>(c.samples_per_revolution), 8));
+  c.radius_deg = cs.positive("radius_deg", c.radius_deg);
+  if (c.radius_deg > 89) cs.fail("radius_deg", "must be <= 89, got " + fmt_number(c.radius_deg));
+  c.centres_span_deg = cs.non_negative("centres_span_deg", c.centres_span_deg);
+  if (c.centres_span_deg > 360) cs.fail("centres_span_deg", "must be <= 360, got " + fmt_number(c.centres_span_deg));
+  c.first_centre_lon_deg = cs.get<double>("first_centre_lon_deg", c.first_centre_lon_deg);
+  c.interval_per_circle = cs.get<bool>("interval_per_circle", c.interval_per_circle);
+  cs.finish();
   s.finish();
   return scan;
 }
@@ -90,7 +109,10 @@ NoiseSpec parse_noise(YamlSection s) {
   NoiseSpec n;
   n.enabled = s.get<bool>("enabled", n.enabled);
   n.sigma2_k2 = s.positive("sigma2_k2", n.sigma2_k2);
-  n.fknee_hz = s.non_negative("fknee_hz", n.fknee_hz);  // 0: white noise
+  n.fknee_list = s.number_list("fknee_hz", {n.fknee_hz});
+  for (double f : n.fknee_list)
+    if (!(f >= 0)) s.fail("fknee_hz", "must be >= 0, got " + fmt_number(f));  // 0: white noise
+  n.fknee_hz = n.fknee_list.front();
   n.realisation = s.get<uint64_t>("realisation", n.realisation);
   n.realisations = s.int_at_least("realisations", n.realisations, 1);
   s.finish();
@@ -118,9 +140,13 @@ SolverSpec parse_solver(YamlSection s) {
   const bool two_level = v.preconditioner == "two_level";
   if (two_level && !s.has("coarse_space"))
     s.fail("coarse_space", "missing: solver.preconditioner two_level needs a_priori | a_posteriori | a_posteriori_cg");
+  // With bd the coarse space is checked but not used, so that a sweep over the
+  // preconditioner can keep one coarse_space for its two_level points.
   v.coarse_space = s.one_of("coarse_space", two_level ? "" : "none",
-                            two_level ? std::vector<std::string>{"a_priori", "a_posteriori", "a_posteriori_cg"}
-                                      : std::vector<std::string>{"none"});
+                            {"none", "a_priori", "a_posteriori", "a_posteriori_cg"});
+  if (two_level && v.coarse_space == "none")
+    s.fail("coarse_space", "two_level needs a_priori | a_posteriori | a_posteriori_cg, got \"none\"");
+  if (!two_level) v.coarse_space = "none";
   v.rank = s.int_at_least("rank", v.rank, 0);
   v.eps_tol = s.positive("eps_tol", v.eps_tol);
   v.variant = s.one_of("variant", v.variant, {"adef1", "adef2"});
@@ -155,8 +181,8 @@ RunSpec parse_run(const YAML::Node& root, const std::string& file, const std::st
   r.noise = parse_noise(top.section("noise"));
   r.sky = parse_sky(top.section("sky"), data_root);
   if (r.sky.seed == 0) r.sky.seed = r.seed;
-  if (r.sky.enabled && r.sky.nside < r.scan.grid.nside)
-    throw SpecError(file, "sky.nside", "must be >= scan.nside = " + std::to_string(r.scan.grid.nside) + ", got " +
+  if (r.sky.enabled && r.sky.nside < r.scan.nside)
+    throw SpecError(file, "sky.nside", "must be >= scan.nside = " + std::to_string(r.scan.nside) + ", got " +
                                            std::to_string(r.sky.nside));
   r.solver = parse_solver(top.section("solver"));
   return r;
@@ -173,6 +199,8 @@ std::string scalar_text(const YAML::Node& n) {
 
 std::string case_of(const std::string& scan_type) {
   if (scan_type == "grid") return "1";
+  if (scan_type == "small_circles") return "2";
+  if (scan_type == "big_circles") return "3";
   return "-";
 }
 

@@ -56,7 +56,10 @@ class SkyCache {
   sim::SkyMaps maps_;
 };
 
-sim::Scan make_scan(const ScanSpec& s) { return sim::grid_scan(s.grid, s.polariser); }
+sim::Scan make_scan(const ScanSpec& s) {
+  if (s.type == "grid") return sim::grid_scan(s.grid, s.polariser);
+  return sim::circle_scan(s.circles, s.polariser);
+}
 
 // RMS of solution − input over the solved pixels, μK: (I, sqrt((Q² + U²)/2)).
 // The I error is taken after removing its mean: 1/f noise leaves the map's
@@ -158,10 +161,12 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
 
     const auto t_sim = std::chrono::steady_clock::now();
     const int n_stokes = run.scan.polariser == sim::Polariser::none ? 1 : 3;
-    const sim::SkyMaps& sky = skies.get(run.sky, run.scan.grid.nside);
+    const sim::SkyMaps& sky = skies.get(run.sky, run.scan.nside);
     sim::Scan scan = make_scan(run.scan);
-    const sim::NoiseParams noise{run.noise.sigma2_k2, run.noise.fknee_hz, run.scan.grid.sample_rate_hz};
-    std::vector<sim::NoiseParams> noises(scan.n_intervals(), noise);
+    std::vector<sim::NoiseParams> noises;
+    for (std::size_t j = 0; j < scan.n_intervals(); ++j)
+      noises.push_back({run.noise.sigma2_k2, run.noise.fknee_list[j % run.noise.fknee_list.size()],
+                        run.scan.sample_rate_hz});
     std::optional<sim::Observation> obs =
         sim::observe(std::move(scan), sky, std::move(noises), n_stokes,
                      sim::TodOptions{run.seed, run.noise.realisation, run.sky.enabled, run.noise.enabled});
@@ -236,7 +241,7 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
       runs.add({std::to_string(solve_id), case_of(run.scan.type), run.scan.type, sim::to_string(run.scan.polariser),
                 m.name(), two_level ? pre.coarse_space : "none", two_level ? sv.variant : "-",
                 std::to_string(two_level ? pre.dim_z : 0), posterior ? fmt_double(sv.eps_tol) : "-",
-                std::to_string(sv.lambda_t), fmt_double(run.noise.fknee_hz), std::to_string(intervals),
+                std::to_string(sv.lambda_t), join_values(run.noise.fknee_list, 8), std::to_string(intervals),
                 std::to_string(comm.size()), std::to_string(sv.threads), std::to_string(samples),
                 std::to_string(pb.domain->n_pixels()), std::to_string(pb.excluded_pixels),
                 std::to_string(run.noise.realisation + static_cast<uint64_t>(k)), std::to_string(res.iterations),

@@ -6,21 +6,28 @@
 #include <string>
 #include <vector>
 
+#include "sim/circle_scan.hpp"
 #include "sim/grid_scan.hpp"
 #include "sim/polariser.hpp"
 
 namespace mm::exp {
 
 struct ScanSpec {
-  std::string type = "grid";                   // grid (case 1)
+  std::string type = "grid";                   // grid (case 1) | small_circles (case 2) | big_circles (case 3)
   sim::Polariser polariser = sim::Polariser::fast;
-  sim::GridScanParams grid;                    // nside, patch and rates live here for the grid
+  int nside = 256;                             // map resolution
+  double sample_rate_hz = 50.0;                // samples per second
+  sim::GridScanParams grid;                    // type grid; its nside and rate mirror the two above
+  sim::CircleScanParams circles;               // the circle types; its nside mirrors the one above
 };
 
 struct NoiseSpec {
   bool enabled = true;        // add noise to the TOD
   double sigma2_k2 = 8.8e-10; // white-noise variance per sample, K²
   double fknee_hz = 1.0;      // knee frequency, Hz; 0 gives white noise
+  // Knee frequencies alternating over the stationary intervals (interval j
+  // gets fknee_list[j mod size]); a single value when fknee_hz is a number.
+  std::vector<double> fknee_list{1.0};
   uint64_t realisation = 0;   // noise realisation index (Monte-Carlo)
   int realisations = 1;       // right-hand sides solved on the same A: realisation, realisation + 1, …
 };

@@ -59,6 +59,24 @@ template uint64_t YamlSection::get<uint64_t>(const std::string&, uint64_t);
 template double YamlSection::get<double>(const std::string&, double);
 template std::string YamlSection::get<std::string>(const std::string&, std::string);
 
+std::vector<double> YamlSection::number_list(const std::string& key, std::vector<double> fallback) {
+  if (!has(key)) return fallback;
+  const YAML::Node v = node_[key];
+  if (v.IsScalar()) return {get<double>(key, 0.0)};
+  if (!v.IsSequence() || v.size() == 0) fail(key, "expected a number or a non-empty list of numbers, got " + show(v));
+  std::vector<double> out;
+  for (const auto& item : v) {
+    try {
+      if (!item.IsScalar()) throw YAML::BadConversion(item.Mark());
+      out.push_back(item.as<double>());
+    } catch (const YAML::BadConversion&) {
+      fail(key, "expected a number or a non-empty list of numbers, got " + show(v));
+    }
+    if (!std::isfinite(out.back())) fail(key, "must be finite numbers, got " + show(v));
+  }
+  return out;
+}
+
 YamlSection YamlSection::section(const std::string& key) {
   known_.insert(key);
   return YamlSection(node_.IsMap() ? node_[key] : YAML::Node(), path_of(key), file_);

@@ -26,6 +26,8 @@ class YamlSection {
   // Reads key as T (bool, int, uint64_t, double, std::string), or returns fallback if absent.
   template <class T>
   T get(const std::string& key, T fallback);
+  // A number or a non-empty list of numbers, as a list.
+  std::vector<double> number_list(const std::string& key, std::vector<double> fallback);
   // A nested mapping.
   YamlSection section(const std::string& key);
 

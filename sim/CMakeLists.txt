@@ -1,4 +1,5 @@
 add_library(mapmaker_sim
+  circle_scan.cpp
   cmb_sky.cpp
   grid_scan.cpp
   noise.cpp

@@ -31,6 +31,7 @@ mapmaker_test(solver_tests
 
 mapmaker_test(sim_tests
   SOURCES
+    sim/circle_scan_test.cpp
     sim/cmb_sky_test.cpp
     sim/grid_scan_test.cpp
     sim/noise_test.cpp

@@ -96,12 +96,6 @@ TEST_F(Cli, RunWritesTablesHistoryTheSpecAndAPlot) {
 }
 
 TEST_F(Cli, TwoLevelRunsReportTheirCoarseSpaceAndBeatBd) {
-  const auto r = mapmaker({"run", "tiny.yaml", "--out", "tl", "--set", "sweep.noise.fknee_hz=[1.0]", "--set",
-                           "sweep.solver.preconditioner=[bd, two_level]", "--set", "solver.coarse_space=a_posteriori_cg",
-                           "--set", "sweep.solver.coarse_space=[none, a_posteriori_cg]", "--set", "noise.fknee_hz=1"},
-                          dir_);
-  // bd with a_posteriori_cg and two_level with none are spec errors: the product is not all valid.
-  EXPECT_EQ(r.status, 2) << r.output;
   std::ofstream(dir_ / "tl.yaml") << "name: tl\nseed: 5\n"
                                      "scan: {nside: 32, grid: {lines: 24, passes: 2}}\n"
                                      "sky: {nside: 32, cl_file: " MAPMAKER_SOURCE_ROOT "/data/FFP10_wdipole_lensedCls.dat}\n"

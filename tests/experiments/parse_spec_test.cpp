@@ -109,9 +109,15 @@ TEST(ParseSpec, TwoLevelNeedsACoarseSpaceAndBdTakesNone) {
                 .find("solver.coarse_space: missing: solver.preconditioner two_level needs a_priori | a_posteriori"),
             std::string::npos);
   EXPECT_EQ(error_of("name: x\nsolver: {preconditioner: two_level, coarse_space: eigen}\n"),
-            "t.yaml: solver.coarse_space: expected a_priori | a_posteriori | a_posteriori_cg, got \"eigen\"");
-  EXPECT_EQ(error_of("name: x\nsolver: {coarse_space: a_priori}\n"),
-            "t.yaml: solver.coarse_space: expected none, got \"a_priori\"");
+            "t.yaml: solver.coarse_space: expected none | a_priori | a_posteriori | a_posteriori_cg, got \"eigen\"");
+  EXPECT_NE(error_of("name: x\nsolver: {preconditioner: two_level, coarse_space: none}\n")
+                .find("solver.coarse_space: two_level needs a_priori"),
+            std::string::npos);
+  // With bd a (valid) coarse space is accepted and not used, so a sweep over the
+  // preconditioner can share it.
+  EXPECT_EQ(parse("name: x\nsolver: {coarse_space: a_priori}\n").runs[0].solver.coarse_space, "none");
+  EXPECT_NE(error_of("name: x\nsolver: {coarse_space: eigen}\n").find("solver.coarse_space: expected none"),
+            std::string::npos);
   EXPECT_NE(error_of("name: x\nsolver: {variant: adef3}\n").find("solver.variant: expected adef1 | adef2"),
             std::string::npos);
   EXPECT_NE(error_of("name: x\nnoise: {realisations: 0}\n").find("noise.realisations: must be >= 1, got 0"),

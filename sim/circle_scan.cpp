@@ -1,0 +1,111 @@
+#include "sim/circle_scan.hpp"
+
+#include <healpix_cxx/healpix_base.h>
+#include <healpix_cxx/vec3.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+namespace mm::sim {
+
+namespace {
+constexpr double deg = std::numbers::pi / 180.0;
+
+// Calls f(revolution index over the whole scan, circle, repetition, direction)
+// for every sample of the scan, in time order.
+template <class F>
+void for_each_sample(const CircleScanParams& p, int repetitions, F&& f) {
+  const std::size_t s = p.samples_per_revolution;
+  const double rho = p.radius_deg * deg;
+  std::size_t revolution = 0;
+  for (int rep = 0; rep < repetitions; ++rep)
+    for (int c = 0; c < p.circles; ++c) {
+      const double lon = circle_centre_lon_deg(p, c) * deg;
+      // Centre on the equator; e1 towards the north pole, e2 eastwards.
+      const vec3 centre(std::cos(lon), std::sin(lon), 0.0), e1(0.0, 0.0, 1.0), e2(-std::sin(lon), std::cos(lon), 0.0);
+      for (int r = 0; r < p.revolutions; ++r, ++revolution)
+        for (std::size_t k = 0; k < s; ++k) {
+          const double phi = 2 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(s);
+          const vec3 dir = centre * std::cos(rho) + (e1 * std::cos(phi) + e2 * std::sin(phi)) * std::sin(rho);
+          f(dir, revolution, c, rep);
+        }
+    }
+}
+}  // namespace
+
+CircleScanParams CircleScanParams::small_circles() { return CircleScanParams{}; }
+
+CircleScanParams CircleScanParams::big_circles() {
+  // The paper's case 3 has 2048 circles of ≈ 1e6 samples (62,500 per
+  // revolution) at nside 512; these defaults keep its structure at a size this
+  // machine solves in seconds: 64 circles × 16 revolutions × 8192 samples =
+  // 8.4e6 at nside 256. (Fewer samples per revolution at nside 512 leave most
+  // pixels crossed by two or three samples, too few angles for I, Q and U.)
+  CircleScanParams p;
+  p.nside = 256;
+  p.circles = 64;
+  p.revolutions = 16;
+  p.samples_per_revolution = 8192;
+  p.radius_deg = 30.0;
+  p.centres_span_deg = 180.0;
+  p.interval_per_circle = true;
+  return p;
+}
+
+double circle_centre_lon_deg(const CircleScanParams& p, int c) {
+  const double step = p.centres_span_deg >= 360.0 ? 360.0 / p.circles
+                                                  : (p.circles > 1 ? p.centres_span_deg / (p.circles - 1) : 0.0);
+  return p.first_centre_lon_deg + step * c;
+}
+
+ScanSize circle_scan_size(const CircleScanParams& p, Polariser polariser) {
+  ScanSize s;
+  const auto reps = static_cast<std::size_t>(scan_repetitions(polariser));
+  s.samples = reps * static_cast<std::size_t>(p.circles) * static_cast<std::size_t>(p.revolutions) *
+              p.samples_per_revolution;
+  s.intervals = p.interval_per_circle ? reps * static_cast<std::size_t>(p.circles) : 1;
+  // A ring one pixel wide per circle, at most the whole band the circles cover.
+  const double pixel = std::sqrt(4 * std::numbers::pi / (12.0 * p.nside * p.nside));
+  const double ring = 2 * std::numbers::pi * std::sin(p.radius_deg * deg) * pixel;
+  const double band = 2 * std::sin(p.radius_deg * deg) *
+                      std::min(2 * std::numbers::pi, (p.centres_span_deg + 2 * p.radius_deg) * deg);
+  s.pixels_estimate = static_cast<std::size_t>(std::min(ring * p.circles, band) / (pixel * pixel));
+  return s;
+}
+
+Scan circle_scan(const CircleScanParams& p, Polariser polariser) {
+  const Healpix_Base hp(p.nside, RING, SET_NSIDE);
+  const int reps = scan_repetitions(polariser);
+  const ScanSize size = circle_scan_size(p, polariser);
+  Scan scan;
+  scan.nside = p.nside;
+  scan.pixels.reserve(size.samples);
+  scan.psi_rad.reserve(size.samples);
+  std::size_t t = 0;
+  for_each_sample(p, reps, [&](const vec3& dir, std::size_t revolution, int, int rep) {
+    scan.pixels.push_back(hp.vec2pix(dir));
+    scan.psi_rad.push_back(polariser_angle(polariser, t++, revolution, rep));
+  });
+  const std::size_t per_circle = static_cast<std::size_t>(p.revolutions) * p.samples_per_revolution;
+  scan.interval_begin = {0};
+  if (p.interval_per_circle)
+    for (std::size_t j = 1; j <= size.intervals; ++j) scan.interval_begin.push_back(j * per_circle);
+  else
+    scan.interval_begin.push_back(scan.pixels.size());
+  return scan;
+}
+
+std::size_t count_observed_pixels(const CircleScanParams& p) {
+  const Healpix_Base hp(p.nside, RING, SET_NSIDE);
+  std::vector<bool> seen(static_cast<std::size_t>(hp.Npix()), false);
+  // Repetitions and revolutions retrace the same directions: one of each suffices.
+  CircleScanParams once = p;
+  once.revolutions = 1;
+  for_each_sample(once, 1, [&](const vec3& dir, std::size_t, int, int) { seen[static_cast<std::size_t>(hp.vec2pix(dir))] = true; });
+  std::size_t n = 0;
+  for (bool b : seen) n += b ? 1 : 0;
+  return n;
+}
+
+}  // namespace mm::sim

@@ -1,0 +1,45 @@
+#pragma once
+// Cases 2 and 3 of the paper: circles on the sky whose centres lie along a
+// great circle (the equator here), scanned one after another ("left to right",
+// increasing longitude of the centre), each several times before moving on.
+//
+//   small circles (case 2): 128 circles of 15° diameter, each scanned 4 times
+//     with 3906 samples a revolution (2.0e6 samples), centres over 75° of the
+//     equator: 20550 pixels at nside 256 (paper: 20585); one stationary interval.
+//   big circles (case 3): 2048 circles of 30° opening angle (radius), each
+//     scanned 16 times with 62,500 samples a revolution (2.0e9 samples), centres
+//     over 180° of the equator: 999,194 pixels at nside 512 (paper: 998,836);
+//     one stationary interval per circle (per circle and repetition with the
+//     slow polariser). big_circles() scales the circles and samples down.
+#include <cstddef>
+
+#include "sim/polariser.hpp"
+#include "sim/scan.hpp"
+
+namespace mm::sim {
+
+struct CircleScanParams {
+  int nside = 256;                          // HEALPix resolution of the map
+  int circles = 128;                        // number of circles
+  int revolutions = 4;                      // scans of each circle before moving on
+  std::size_t samples_per_revolution = 3906;
+  double radius_deg = 7.5;                  // angular radius (opening angle) of each circle
+  double centres_span_deg = 75.0;           // longitude range of the centres (360: all round)
+  double first_centre_lon_deg = 0.0;        // longitude of the first centre
+  bool interval_per_circle = false;         // one stationary interval per circle (else one in all)
+
+  static CircleScanParams small_circles();  // the paper's case 2 defaults
+  static CircleScanParams big_circles();    // the paper's case 3 scaled down (64 circles, nside 256; see the .cpp)
+};
+
+ScanSize circle_scan_size(const CircleScanParams& p, Polariser polariser);
+Scan circle_scan(const CircleScanParams& p, Polariser polariser);
+
+// Distinct pixels the scan observes, computed by streaming the pointing into a
+// bitmap: no per-sample array is allocated (table 1 at case 3's full size).
+std::size_t count_observed_pixels(const CircleScanParams& p);
+
+// Centre (longitude, degrees) of circle c: centres evenly spaced over the span.
+double circle_centre_lon_deg(const CircleScanParams& p, int c);
+
+}  // namespace mm::sim
