@@ -136,7 +136,7 @@ SkySpec parse_sky(YamlSection s, const std::string& data_root) {
 
 SolverSpec parse_solver(YamlSection s) {
   SolverSpec v;
-  v.preconditioner = s.one_of("preconditioner", v.preconditioner, {"bd", "two_level"});
+  v.preconditioner = s.one_of("preconditioner", v.preconditioner, {"none", "bd", "two_level"});
   const bool two_level = v.preconditioner == "two_level";
   if (two_level && !s.has("coarse_space"))
     s.fail("coarse_space", "missing: solver.preconditioner two_level needs a_priori | a_posteriori | a_posteriori_cg");
@@ -237,6 +237,7 @@ ExperimentSpec parse_experiment(YAML::Node root, const std::string& file, const 
   spec.description = top.get<std::string>("description", "");
   YamlSection out = top.section("output");
   spec.output.plots = out.get<bool>("plots", spec.output.plots);
+  spec.output.spectrum_steps = out.int_at_least("spectrum_steps", spec.output.spectrum_steps, 0);
   out.finish();
 
   // The run-level sections are parsed once per point of the sweep.

@@ -12,6 +12,11 @@ PreconditionerSetup setup_preconditioner(const Problem& pb, const SolverSpec& sp
   PreconditionerSetup out;
   out.m = pb.bd.get();
   if (spec.preconditioner == "bd") return out;
+  if (spec.preconditioner == "none") {
+    out.owned = std::make_unique<IdentityPreconditioner>(pb.domain->size());
+    out.m = out.owned.get();
+    return out;
+  }
 
   const auto t0 = std::chrono::steady_clock::now();
   out.coarse_space = spec.coarse_space;

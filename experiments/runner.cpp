@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <optional>
 
 #include "experiments/memory_estimate.hpp"
@@ -13,6 +14,7 @@
 #include "experiments/preconditioner_setup.hpp"
 #include "experiments/problem.hpp"
 #include "experiments/progress.hpp"
+#include "solver/ritz.hpp"
 #include "experiments/tsv_table.hpp"
 #include "plots/gnuplot.hpp"
 #include "sim/cmb_sky.hpp"
@@ -94,7 +96,7 @@ const std::vector<std::string>& run_columns() {
       "ranks",        "threads",      "samples",        "pixels",           "excluded_pixels", "realisation",
       "iterations",   "converged",    "reason",         "rel_residual",     "true_rel_residual", "map_err_i_uk",
       "map_err_qu_uk", "ref_err_uk",  "sim_s",          "setup_s",          "coarse_setup_s",  "setup_a_products",
-      "setup_amortised_s", "solve_s", "iter_s",         "ritz_values",      "label"};
+      "setup_amortised_s", "solve_s", "iter_s",         "ritz_values",      "kappa",          "label"};
   return c;
 }
 
@@ -143,6 +145,8 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
 
   TsvTable runs(run_columns());
   TsvTable history({"run", "iter", "rel_residual"});
+  TsvTable spectrum({"run", "which", "index", "value"});
+  std::vector<std::pair<int, std::string>> spectrum_legend;
   SerialCommunicator comm;
   SkyCache skies;
   const int n_runs = static_cast<int>(spec.runs.size());
@@ -231,6 +235,24 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
         if (!ref.converged()) spdlog::warn("run {}: the reference solve did not reach {}", run.index, sv.reference_tolerance);
         ref_err = map_difference_uk(*pb.domain, res.x, ref.x);
       }
+      // Figure 1: extreme Ritz values of M A for the preconditioner this solve used.
+      double kappa = std::nan("");
+      if (spec.output.spectrum_steps > 0 && k == 0) {
+        const RitzSpace rs = arnoldi_ritz(*pb.a, m, bs[0], *pb.domain, 0.0, spec.output.spectrum_steps,
+                                          {-std::numeric_limits<double>::infinity(), 0});
+        const auto& v = rs.all_values;
+        const std::size_t most = std::min<std::size_t>(20, v.size());
+        for (std::size_t i = 0; i < most; ++i) {
+          spectrum.add({std::to_string(solve_id), "smallest", std::to_string(i + 1), fmt_double(v[i])});
+          spectrum.add({std::to_string(solve_id), "largest", std::to_string(i + 1), fmt_double(v[v.size() - 1 - i])});
+        }
+        kappa = v.back() / v.front();
+        spdlog::info("run {}: Ritz values of M A in [{:.3e}, {:.3e}] after {} Arnoldi steps, kappa {:.3e}", run.index,
+                     v.front(), v.back(), rs.krylov_dim, kappa);
+        char kap[32];
+        std::snprintf(kap, sizeof kap, "%.3g", kappa);
+        spectrum_legend.emplace_back(solve_id, label + "  κ = " + kap);
+      }
       const auto [err_i, err_qu] = map_errors(*pb.domain, res.x, sky);
       const double iter_s = res.iterations > 0 ? solve_s / (res.iterations + 1) : 0.0;  // +1: the final true residual
       spdlog::info("run {}: {} after {} iterations, residual {:.3e} (true {:.3e}), {:.2f} s, map error I {:.3f} uK",
@@ -249,7 +271,7 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
                 fmt_double(res.true_rel_residual), fmt_double(err_i), fmt_double(err_qu), fmt_double(ref_err),
                 fmt_seconds(sim_s), fmt_seconds(setup_s), fmt_seconds(pre.setup_s), fmt_double(pre.a_products),
                 fmt_seconds(setup_s / n_rhs), fmt_seconds(solve_s), fmt_double(iter_s),
-                two_level ? join_values(pre.ritz_values, 8) : "-", label});
+                two_level ? join_values(pre.ritz_values, 8) : "-", fmt_double(kappa), label});
       for (std::size_t i = 0; i < res.rel_residual.size(); ++i)
         history.add({std::to_string(solve_id), std::to_string(i), fmt_double(res.rel_residual[i])});
       legend.emplace_back(solve_id, label);
@@ -261,6 +283,7 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
   write_file_atomically(out.spec_yaml, spec.resolved_yaml + "\n");
   fs::rename(out.runs_tsv + ".partial", out.runs_tsv);
   fs::rename(out.history_tsv + ".partial", out.history_tsv);
+  if (spectrum.size() > 0) spectrum.write((dir / "spectrum.tsv").string());
 
   if (spec.output.plots) {
     if (!plots::gnuplot_available()) {
@@ -270,6 +293,10 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
       plots::run_gnuplot((dir / "convergence.gp").string(),
                          plots::convergence_script("convergence.png", title, "history.tsv", legend));
       out.convergence_png = (dir / "convergence.png").string();
+      if (spectrum.size() > 0)
+        plots::run_gnuplot((dir / "spectrum.gp").string(),
+                           plots::spectrum_script("spectrum.png", title + " — 20 smallest and largest eigenvalues",
+                                                  "spectrum.tsv", spectrum_legend));
     }
   }
   return out;

@@ -42,7 +42,7 @@ struct SkySpec {
 };
 
 struct SolverSpec {
-  std::string preconditioner = "bd";  // bd | two_level
+  std::string preconditioner = "bd";  // none (plain CG) | bd | two_level
   std::string coarse_space = "none";  // two_level: a_priori | a_posteriori | a_posteriori_cg
   int rank = 0;                       // a_priori: interval groups (0 = one per interval); a posteriori: cap on dim Z (0 = none)
   double eps_tol = 0.2;               // a posteriori: keep Ritz values below this
@@ -61,7 +61,8 @@ struct SolverSpec {
 };
 
 struct OutputSpec {
-  bool plots = true;  // draw PNG plots with gnuplot
+  bool plots = true;       // draw PNG plots with gnuplot
+  int spectrum_steps = 0;  // > 0: Arnoldi steps on M A per run for its extreme eigenvalues (spectrum.tsv)
 };
 
 // One solver run: everything needed to simulate and solve, sweep applied.

@@ -75,7 +75,7 @@ std::string convergence_script(const std::string& png_name, const std::string& t
                                const std::vector<std::pair<int, std::string>>& runs) {
   std::ostringstream s;
   s << "set encoding utf8\n"
-    << "set terminal pngcairo size 1000,650 enhanced font 'Sans,11'\n"
+    << "set terminal pngcairo size 1000," << 560 + 18 * runs.size() << " enhanced font 'Sans,11'\n"
     << "set output " << quote(png_name) << "\n"
     << "set title " << quote(title) << " noenhanced\n"
     << "set xlabel 'iteration'\n"
@@ -83,7 +83,7 @@ std::string convergence_script(const std::string& png_name, const std::string& t
     << "set logscale y\n"
     << "set format y '10^{%T}'\n"
     << "set grid\n"
-    << "set key outside right top noenhanced\n"
+    << "set key outside below Left reverse noenhanced\n"
     << "set datafile separator '\\t'\n";
   if (runs.empty()) {
     s << "set label 'no runs' at graph 0.5, graph 0.5 center\nplot NaN notitle\n";
@@ -94,6 +94,30 @@ std::string convergence_script(const std::string& png_name, const std::string& t
     if (k) s << ", \\\n     ";
     s << quote(history_tsv) << " skip 1 using 2:($1 == " << runs[k].first << " ? $3 : NaN) with lines lw 2 title "
       << quote(runs[k].second);
+  }
+  s << "\n";
+  return s.str();
+}
+
+std::string spectrum_script(const std::string& png_name, const std::string& title, const std::string& spectrum_tsv,
+                            const std::vector<std::pair<int, std::string>>& runs) {
+  std::ostringstream s;
+  s << "set encoding utf8\n"
+    << "set terminal pngcairo size 1000,"
+    << 250 + 60 * runs.size() << " enhanced font 'Sans,11'\n"
+    << "set output " << quote(png_name) << "\n"
+    << "set title " << quote(title) << " noenhanced\n"
+    << "set xlabel 'eigenvalue (Ritz values of M A)'\n"
+    << "set logscale x\nset format x '10^{%T}'\nset grid x\n"
+    << "set ytics ('' 0)\nunset ytics\nset yrange [0:" << runs.size() + 1 << "]\n"
+    << "set key outside below noenhanced\n"
+    << "set datafile separator '\\t'\n";
+  if (runs.empty()) return s.str() + "plot NaN notitle\n";
+  s << "plot ";
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    if (k) s << ", \\\n     ";
+    s << quote(spectrum_tsv) << " skip 1 using 4:($1 == " << runs[k].first << " ? " << k + 1
+      << " : NaN) with points pt 7 ps 0.8 title " << quote(runs[k].second);
   }
   s << "\n";
   return s.str();

@@ -25,4 +25,10 @@ void run_gnuplot(const std::string& script_path, const std::string& script);
 std::string convergence_script(const std::string& png_name, const std::string& title, const std::string& history_tsv,
                                const std::vector<std::pair<int, std::string>>& runs);
 
+// Script for the paper's figure 1: for each run (one row of points, bottom to
+// top) its extreme eigenvalues on a log axis, read from a TSV with columns run,
+// which, index, value. runs: (run id, legend title).
+std::string spectrum_script(const std::string& png_name, const std::string& title, const std::string& spectrum_tsv,
+                            const std::vector<std::pair<int, std::string>>& runs);
+
 }  // namespace mm::plots

@@ -121,6 +121,28 @@ TEST_F(Cli, TwoLevelRunsReportTheirCoarseSpaceAndBeatBd) {
   EXPECT_EQ(at(2, "converged"), "true");
 }
 
+TEST_F(Cli, SpectrumStudyWritesExtremeEigenvaluesAndTheirPlot) {
+  const auto r = mapmaker({"run", "tiny.yaml", "--out", "sp", "--set", "output.spectrum_steps=60", "--set",
+                           "sweep.noise.fknee_hz=[1.0]", "--set", "sweep.solver.preconditioner=[none, bd]"},
+                          dir_);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir_ / "sp" / "spectrum.png"));
+  const auto sp = read_tsv(dir_ / "sp" / "spectrum.tsv");
+  ASSERT_EQ(sp.size(), 1u + 2 * 40);  // 20 smallest and 20 largest for each of two runs
+  const auto runs = read_tsv(dir_ / "sp" / "runs.tsv");
+  const auto& h = runs[0];
+  const auto kcol = static_cast<std::size_t>(std::find(h.begin(), h.end(), "kappa") - h.begin());
+  const double k_none = std::stod(runs[1][kcol]), k_bd = std::stod(runs[2][kcol]);
+  EXPECT_GT(k_none, 1.0);
+  EXPECT_GT(k_bd, 1.0);
+  // Each run's smallest value is below its largest, and κ is their ratio.
+  double lo = 0, hi = 0;
+  for (std::size_t i = 1; i < sp.size(); ++i)
+    if (sp[i][0] == "2" && sp[i][2] == "1") (sp[i][1] == "smallest" ? lo : hi) = std::stod(sp[i][3]);
+  EXPECT_LT(lo, hi);
+  EXPECT_NEAR(k_bd, hi / lo, 1e-6 * k_bd);
+}
+
 TEST_F(Cli, CheckNamesAMistypedKeyAndExitsNonZero) {
   std::ofstream(dir_ / "bad.yaml") << "name: bad\nnoise: {fknee: 1}\n";
   const auto r = mapmaker({"check", "bad.yaml"}, dir_);
