@@ -156,7 +156,7 @@ TEST(ParseSpec, WrongTypeIsNamedWithTheExpectedType) {
 
 TEST(ParseSpec, ChoicesListTheAllowedValues) {
   EXPECT_EQ(error_of("name: x\nsolver: {preconditioner: bj2}\n"),
-            "t.yaml: solver.preconditioner: expected bd | two_level, got \"bj2\"");
+            "t.yaml: solver.preconditioner: expected none | bd | two_level, got \"bj2\"");
   EXPECT_NE(error_of("name: x\nscan: {polariser: spinning}\n").find("scan.polariser: expected fast | medium | slow | none"),
             std::string::npos);
 }
