@@ -6,6 +6,7 @@ add_library(mapmaker_experiments
   problem.cpp
   progress.cpp
   runner.cpp
+  sizes_table.cpp
   tsv_table.cpp
   yaml_section.cpp)
 target_include_directories(mapmaker_experiments PUBLIC ${PROJECT_SOURCE_DIR})

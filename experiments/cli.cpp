@@ -5,12 +5,14 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <stdexcept>
 
 #include "experiments/memory_estimate.hpp"
 #include "experiments/parse_spec.hpp"
 #include "experiments/runner.hpp"
+#include "experiments/sizes_table.hpp"
 #include "experiments/spec_error.hpp"
 
 #ifndef MAPMAKER_VERSION
@@ -122,6 +124,12 @@ int cmd_run(const Parsed& p) {
   RunnerOptions opt;
   opt.out_dir = p.out;
   opt.progress = ::isatty(STDERR_FILENO) != 0;
+  if (spec.mode == "sizes") {
+    const std::string dir = p.out.empty() ? "results/" + spec.name : p.out;
+    std::filesystem::create_directories(dir);
+    std::printf("table: %s\n", write_sizes_table(spec, dir).c_str());
+    return 0;
+  }
   const auto out = run_experiment(spec, opt);
   std::printf("table: %s\nhistory: %s\n", out.runs_tsv.c_str(), out.history_tsv.c_str());
   if (!out.convergence_png.empty()) std::printf("plot: %s\n", out.convergence_png.c_str());

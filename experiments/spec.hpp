@@ -79,6 +79,10 @@ struct RunSpec {
 struct ExperimentSpec {
   std::string name;          // results go to results/<name>/ unless --out
   std::string description;
+  // solve: simulate and solve every run. sizes: only count each run's samples,
+  // intervals and observed pixels (no TOD is allocated) into table1.tsv,
+  // beside the paper's table 1.
+  std::string mode = "solve";
   std::string source_file;   // the YAML file read
   std::string resolved_yaml; // the description as run: the file's tree with the --set overrides applied
   OutputSpec output;

@@ -143,6 +143,22 @@ TEST_F(Cli, SpectrumStudyWritesExtremeEigenvaluesAndTheirPlot) {
   EXPECT_NEAR(k_bd, hi / lo, 1e-6 * k_bd);
 }
 
+TEST_F(Cli, SizesModeCountsPixelsAndSamplesWithoutSolving) {
+  std::ofstream(dir_ / "sizes.yaml") << "name: sizes\nmode: sizes\nscan: {nside: 64}\n"
+                                        "sweep:\n  scan.type: [grid, small_circles, big_circles]\n";
+  const auto r = mapmaker({"run", "sizes.yaml", "--out", "sz"}, dir_);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto t = read_tsv(dir_ / "sz" / "table1.tsv");
+  ASSERT_EQ(t.size(), 4u);
+  EXPECT_EQ(t[1][1], "1");
+  EXPECT_EQ(t[2][1], "2");
+  EXPECT_EQ(t[3][1], "3");
+  EXPECT_EQ(t[1][8], "7762");  // the paper's figure beside ours
+  EXPECT_EQ(t[3][5], "64");    // big circles: one interval per circle
+  for (std::size_t i = 1; i < 4; ++i) EXPECT_GT(std::stoul(t[i][6]), 100u);
+  EXPECT_FALSE(fs::exists(dir_ / "sz" / "runs.tsv"));
+}
+
 TEST_F(Cli, CheckNamesAMistypedKeyAndExitsNonZero) {
   std::ofstream(dir_ / "bad.yaml") << "name: bad\nnoise: {fknee: 1}\n";
   const auto r = mapmaker({"check", "bad.yaml"}, dir_);
