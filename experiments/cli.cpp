@@ -115,7 +115,11 @@ int cmd_check(const Parsed& p) {
                 sim::to_string(r.scan.polariser).c_str(), m.size.samples, m.size.pixels_estimate,
                 human_bytes(m.peak_bytes).c_str(), r.label.c_str());
   }
-  std::printf("runs execute one after another: peak memory about %s\n", human_bytes(worst).c_str());
+  if (spec.mode == "sizes")
+    std::printf("mode sizes: the runs are only counted; a solve of the largest would need about %s\n",
+                human_bytes(worst).c_str());
+  else
+    std::printf("runs execute one after another: peak memory about %s\n", human_bytes(worst).c_str());
   return 0;
 }
 
