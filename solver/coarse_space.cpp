@@ -1,5 +1,6 @@
 #include "solver/coarse_space.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <map>
 #include <stdexcept>
@@ -73,11 +74,10 @@ void CoarseSpace::apply_add(std::span<const double> e, std::span<double> out) co
     }
     return;
   }
-  for (std::size_t j = 0; j < dim_; ++j) {
-    const double ej = e[j];
-    const double* c = &dense_[j * n_];
-    for (std::size_t i = 0; i < n_; ++i) out[i] += ej * c[i];
-  }
+  // Dense: one GEMV over the n × r column-major block (a single pass over Z).
+  const auto nd = static_cast<Eigen::Index>(n_), rd = static_cast<Eigen::Index>(dim_);
+  Eigen::Map<Eigen::VectorXd>(out.data(), nd) +=
+      Eigen::Map<const Eigen::MatrixXd>(dense_.data(), nd, rd) * Eigen::Map<const Eigen::VectorXd>(e.data(), rd);
 }
 
 void CoarseSpace::apply_transpose_local(std::span<const double> v, const PixelDomain& domain,
@@ -92,16 +92,17 @@ void CoarseSpace::apply_transpose_local(std::span<const double> v, const PixelDo
     }
     return;
   }
-  for (std::size_t j = 0; j < dim_; ++j) {
-    const double* col = &dense_[j * n_];
-    double s = 0;
-    for (std::size_t p = 0; p < n_ / ns; ++p) {
-      double sp = 0;
-      for (std::size_t k = 0; k < ns; ++k) sp += col[p * ns + k] * v[p * ns + k];
-      s += domain.weight(p) * sp;
-    }
-    c[j] = s;
+  const auto nd = static_cast<Eigen::Index>(n_), rd = static_cast<Eigen::Index>(dim_);
+  const Eigen::Map<const Eigen::MatrixXd> zd(dense_.data(), nd, rd);
+  const Eigen::Map<const Eigen::VectorXd> vv(v.data(), nd);
+  if (domain.is_unweighted()) {
+    Eigen::Map<Eigen::VectorXd>(c.data(), rd) = zd.transpose() * vv;  // one GEMV
+    return;
   }
+  Eigen::VectorXd wv(nd);
+  for (std::size_t p = 0; p < n_ / ns; ++p)
+    for (std::size_t k = 0; k < ns; ++k) wv(static_cast<Eigen::Index>(p * ns + k)) = domain.weight(p) * v[p * ns + k];
+  Eigen::Map<Eigen::VectorXd>(c.data(), rd) = zd.transpose() * wv;
 }
 
 std::vector<double> CoarseSpace::column(std::size_t j) const {

@@ -26,6 +26,8 @@ class PixelDomain {
   const Communicator& comm() const { return *comm_; }
   // Factor of pixel p in dot products (1 in serial).
   double weight(std::size_t p) const { return weights_.empty() ? 1.0 : weights_[p]; }
+  // Whether every weight is 1 (no pixel shared with another process).
+  bool is_unweighted() const { return weights_.empty(); }
 
   // Sums partial maps of all processes in place (one reduction).
   void reduce(std::span<double> map) const { comm_->allreduce_sum(map); }

@@ -70,35 +70,31 @@ TwoLevel::TwoLevel(const BlockDiagonal& base, CoarseSpace z, const SystemMatrix&
 }
 
 void TwoLevel::az_transpose_local(std::span<const double> v, std::span<double> c) const {
-  const std::size_t n = z_.rows();
-  const auto ns = static_cast<std::size_t>(z_.n_stokes());
-  for (std::size_t g = 0; g < z_.dim(); ++g) {
-    const double* col = &az_[g * n];
-    double s = 0;
-    for (std::size_t p = 0; p < n / ns; ++p) {
-      double sp = 0;
-      for (std::size_t q = 0; q < ns; ++q) sp += col[p * ns + q] * v[p * ns + q];
-      s += domain_->weight(p) * sp;
-    }
-    c[g] = s;
+  // Same weighting as CoarseSpace::apply_transpose_local, on the columns of A Z.
+  const auto nd = static_cast<Eigen::Index>(z_.rows()), rd = static_cast<Eigen::Index>(z_.dim());
+  const Eigen::Map<const Eigen::MatrixXd> az(az_.data(), nd, rd);
+  if (domain_->is_unweighted()) {
+    Eigen::Map<Eigen::VectorXd>(c.data(), rd) = az.transpose() * Eigen::Map<const Eigen::VectorXd>(v.data(), nd);
+    return;
   }
+  const auto ns = static_cast<std::size_t>(z_.n_stokes());
+  Eigen::VectorXd wv(nd);
+  for (std::size_t i = 0; i < z_.rows(); ++i) wv(static_cast<Eigen::Index>(i)) = domain_->weight(i / ns) * v[i];
+  Eigen::Map<Eigen::VectorXd>(c.data(), rd) = az.transpose() * wv;
 }
 
 void TwoLevel::apply_impl(std::span<const double> r, std::span<double> out) const {
   const std::size_t n = z_.rows(), dim = z_.dim();
-  const auto rd = static_cast<Eigen::Index>(dim);
+  const auto rd = static_cast<Eigen::Index>(dim), nd = static_cast<Eigen::Index>(n);
+  // A Z as an n × r column-major matrix: its products are single-pass GEMVs.
+  const Eigen::Map<const Eigen::MatrixXd> az(az_.data(), nd, rd);
   std::span<double> c1(coarse_.data(), dim), c2(coarse_.data() + dim, dim);
   if (variant_ == DeflationVariant::adef1) {
     // e = E⁻¹ Zᵀ r;  out = M_BD (r − A Z e) + Z e
     z_.apply_transpose_local(r, *domain_, c1);
     domain_->comm().allreduce_sum(c1);
     const Eigen::VectorXd e = e_factor_.solve(Eigen::Map<const Eigen::VectorXd>(c1.data(), rd));
-    for (std::size_t i = 0; i < n; ++i) work_[i] = r[i];
-    for (std::size_t g = 0; g < dim; ++g) {
-      const double eg = e(static_cast<Eigen::Index>(g));
-      const double* col = &az_[g * n];
-      for (std::size_t i = 0; i < n; ++i) work_[i] -= eg * col[i];
-    }
+    Eigen::Map<Eigen::VectorXd>(work_.data(), nd) = Eigen::Map<const Eigen::VectorXd>(r.data(), nd) - az * e;
     base_->apply(work_, out);
     z_.apply_add(std::span<const double>(e.data(), dim), out);
     return;
