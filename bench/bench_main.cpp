@@ -144,7 +144,7 @@ int main(int argc, char** argv) {
     {
       // The same scan, total intensity only.
       auto iscan = sim::grid_scan(run.scan.grid, sim::Polariser::none);
-      const Pointing ip = Pointing::build(iscan.pixels, iscan.psi_rad, 1, 12ll * run.scan.grid.nside * run.scan.nside);
+      const Pointing ip = Pointing::build(iscan.pixels, iscan.psi_rad, 1, 12ll * run.scan.nside * run.scan.nside);
       for (auto& r : bench::pointing_rows(ip, bw1, settings)) rows.push_back(r);
     }
 

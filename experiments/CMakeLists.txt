@@ -5,6 +5,7 @@ add_library(mapmaker_experiments
   preconditioner_setup.cpp
   problem.cpp
   progress.cpp
+  inputs_figure.cpp
   runner.cpp
   sizes_table.cpp
   tsv_table.cpp

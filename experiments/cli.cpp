@@ -11,6 +11,7 @@
 
 #include "experiments/memory_estimate.hpp"
 #include "experiments/parse_spec.hpp"
+#include "experiments/inputs_figure.hpp"
 #include "experiments/runner.hpp"
 #include "experiments/sizes_table.hpp"
 #include "experiments/spec_error.hpp"
@@ -47,7 +48,7 @@ Experiment keys are documented in docs/experiments.md.
 const char* kRunHelp = R"(usage: mapmaker run FILE.yaml [--out DIR] [--set key.path=value]...
 
 Simulates and solves every point of the experiment's sweep and writes, under
-results/NAME/ (or DIR): runs.tsv (one row per run), history.tsv (residual per
+results/NAME/ (or DIR): runs.tsv (one row per solve), history.tsv (residual per
 iteration), spec.yaml (the description as run) and convergence.png.
 
 options:
@@ -105,13 +106,13 @@ Parsed parse_command_args(const std::vector<std::string>& a, std::size_t i, bool
 int cmd_check(const Parsed& p) {
   const ExperimentSpec spec = load_experiment(p.file, p.sets, MAPMAKER_SOURCE_ROOT);
   std::printf("%s: valid, %zu run%s\n", p.file.c_str(), spec.runs.size(), spec.runs.size() == 1 ? "" : "s");
-  std::printf("%-4s  %-8s  %-9s  %12s  %9s  %10s  %s\n", "run", "scan", "polariser", "samples", "pixels~",
+  std::printf("%-4s  %-13s  %-9s  %12s  %9s  %10s  %s\n", "run", "scan", "polariser", "samples", "pixels~",
               "peak mem", "label");
   double worst = 0;
   for (const auto& r : spec.runs) {
     const auto m = estimate_memory(r);
     worst = std::max(worst, m.peak_bytes);
-    std::printf("%-4d  %-8s  %-9s  %12zu  %9zu  %10s  %s\n", r.index, r.scan.type.c_str(),
+    std::printf("%-4d  %-13s  %-9s  %12zu  %9zu  %10s  %s\n", r.index, r.scan.type.c_str(),
                 sim::to_string(r.scan.polariser).c_str(), m.size.samples, m.size.pixels_estimate,
                 human_bytes(m.peak_bytes).c_str(), r.label.c_str());
   }
@@ -128,10 +129,14 @@ int cmd_run(const Parsed& p) {
   RunnerOptions opt;
   opt.out_dir = p.out;
   opt.progress = ::isatty(STDERR_FILENO) != 0;
-  if (spec.mode == "sizes") {
+  if (spec.mode != "solve") {
     const std::string dir = p.out.empty() ? "results/" + spec.name : p.out;
     std::filesystem::create_directories(dir);
-    std::printf("table: %s\n", write_sizes_table(spec, dir).c_str());
+    if (spec.mode == "sizes") {
+      std::printf("table: %s\n", write_sizes_table(spec, dir).c_str());
+    } else {
+      for (const auto& f : write_inputs_figure(spec, dir)) std::printf("wrote: %s/%s\n", dir.c_str(), f.c_str());
+    }
     return 0;
   }
   const auto out = run_experiment(spec, opt);

@@ -235,7 +235,7 @@ ExperimentSpec parse_experiment(YAML::Node root, const std::string& file, const 
   if (spec.name.find_first_of("/\\") != std::string::npos || spec.name == "." || spec.name == "..")
     top.fail("name", "must be a plain folder name, got \"" + spec.name + "\"");
   spec.description = top.get<std::string>("description", "");
-  spec.mode = top.one_of("mode", spec.mode, {"solve", "sizes"});
+  spec.mode = top.one_of("mode", spec.mode, {"solve", "sizes", "inputs"});
   YamlSection out = top.section("output");
   spec.output.plots = out.get<bool>("plots", spec.output.plots);
   spec.output.spectrum_steps = out.int_at_least("spectrum_steps", spec.output.spectrum_steps, 0);

@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "experiments/tsv_table.hpp"
 #include "solver/ritz.hpp"
 #include "solver/two_level.hpp"
 
@@ -47,8 +48,8 @@ PreconditionerSetup setup_preconditioner(const Problem& pb, const SolverSpec& sp
     out.ritz_residuals = rs.residuals;
     out.a_products = rs.a_products;
     if (rs.z.dim() == 0)
-      throw std::runtime_error("no Ritz value below solver.eps_tol = " + std::to_string(spec.eps_tol) +
-                               " (smallest " + (rs.all_values.empty() ? "none" : std::to_string(rs.all_values.front())) +
+      throw std::runtime_error("no Ritz value below solver.eps_tol = " + fmt_double(spec.eps_tol) + " (smallest " +
+                               (rs.all_values.empty() ? std::string("none") : fmt_double(rs.all_values.front())) +
                                "): nothing to deflate");
     z = std::move(rs.z);
   }

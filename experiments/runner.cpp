@@ -9,6 +9,7 @@
 #include <limits>
 #include <optional>
 
+#include "experiments/make_scan.hpp"
 #include "experiments/memory_estimate.hpp"
 #include "experiments/parse_spec.hpp"
 #include "experiments/preconditioner_setup.hpp"
@@ -57,11 +58,6 @@ class SkyCache {
   std::string key_;
   sim::SkyMaps maps_;
 };
-
-sim::Scan make_scan(const ScanSpec& s) {
-  if (s.type == "grid") return sim::grid_scan(s.grid, s.polariser);
-  return sim::circle_scan(s.circles, s.polariser);
-}
 
 // RMS of solution − input over the solved pixels, μK: (I, sqrt((Q² + U²)/2)).
 // The I error is taken after removing its mean: 1/f noise leaves the map's

@@ -81,7 +81,8 @@ struct ExperimentSpec {
   std::string description;
   // solve: simulate and solve every run. sizes: only count each run's samples,
   // intervals and observed pixels (no TOD is allocated) into table1.tsv,
-  // beside the paper's table 1.
+  // beside the paper's table 1. inputs: draw each run's hit map, N⁻¹ row and
+  // (first run) sky, the paper's figure 2.
   std::string mode = "solve";
   std::string source_file;   // the YAML file read
   std::string resolved_yaml; // the description as run: the file's tree with the --set overrides applied

@@ -1,4 +1,4 @@
-add_library(mapmaker_plots gnuplot.cpp)
+add_library(mapmaker_plots gnuplot.cpp healpix_image.cpp)
 target_include_directories(mapmaker_plots PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(mapmaker_plots PRIVATE MAPMAKER_GNUPLOT="${GNUPLOT_EXECUTABLE}")
-target_link_libraries(mapmaker_plots PRIVATE mapmaker_warnings)
+target_link_libraries(mapmaker_plots PRIVATE PkgConfig::HEALPIX mapmaker_warnings)

@@ -7,7 +7,7 @@ namespace mm::sim {
 
 enum class Polariser {
   fast,    // +45° every sample
-  medium,  // +45° after each circle, or each change of scan direction on the grid
+  medium,  // +45° after each revolution of a circle, or each line (change of scan direction) of the grid
   slow,    // the whole scan repeated 4 times, +45° after each repetition
   none,    // total intensity only: no polarisation sensitivity
 };

@@ -1,5 +1,7 @@
 // The mapmaker binary end to end, on a tiny experiment (a few seconds).
 #include <gtest/gtest.h>
+#include <healpix_cxx/healpix_map.h>
+#include <healpix_cxx/healpix_map_fitsio.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -157,6 +159,29 @@ TEST_F(Cli, SizesModeCountsPixelsAndSamplesWithoutSolving) {
   EXPECT_EQ(t[3][5], "64");    // big circles: one interval per circle
   for (std::size_t i = 1; i < 4; ++i) EXPECT_GT(std::stoul(t[i][6]), 100u);
   EXPECT_FALSE(fs::exists(dir_ / "sz" / "runs.tsv"));
+}
+
+TEST_F(Cli, InputsModeWritesReadableHitMapsTheSkyAndNoiseRows) {
+  std::ofstream(dir_ / "in.yaml") << "name: in\nmode: inputs\n"
+                                     "scan: {nside: 32, grid: {lines: 24, passes: 2}}\n"
+                                     "sky: {nside: 32, cl_file: " MAPMAKER_SOURCE_ROOT "/data/FFP10_wdipole_lensedCls.dat}\n"
+                                     "noise: {fknee_hz: [0.5, 2.0]}\nsolver: {lambda_t: 64}\n";
+  const auto r = mapmaker({"run", "in.yaml", "--out", "in"}, dir_);
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* f : {"run1_hits.png", "sky_i.png", "ninv_rows.png"}) EXPECT_TRUE(fs::exists(dir_ / "in" / f)) << f;
+  // The hit map reads back through HEALPix C++ and holds every sample once.
+  Healpix_Map<double> hits;
+  read_Healpix_map_from_fits((dir_ / "in" / "run1_hits.fits").string(), hits);
+  EXPECT_EQ(hits.Nside(), 32);
+  double total = 0;
+  for (int p = 0; p < hits.Npix(); ++p)
+    if (hits[p] > -1e30) total += hits[p];
+  EXPECT_DOUBLE_EQ(total, 24.0 * 2 * 1000);
+  Healpix_Map<double> u;
+  read_Healpix_map_from_fits((dir_ / "in" / "sky.fits").string(), u, 3);  // I, Q, U columns
+  EXPECT_EQ(u.Nside(), 32);
+  // One row per listed knee frequency, lags 1 … λ.
+  EXPECT_EQ(read_tsv(dir_ / "in" / "ninv_rows.tsv").size(), 1u + 2 * 64);
 }
 
 TEST_F(Cli, CheckNamesAMistypedKeyAndExitsNonZero) {
