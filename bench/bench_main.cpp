@@ -14,6 +14,7 @@
 #include "mapmaker_commit.hpp"
 #include "bench/timer.hpp"
 #include "experiments/parse_spec.hpp"
+#include "experiments/make_scan.hpp"
 #include "experiments/memory_estimate.hpp"
 #include "experiments/problem.hpp"
 #include "experiments/tsv_table.hpp"
@@ -180,6 +181,30 @@ int main(int argc, char** argv) {
     rows.push_back({"solve data: FFT buffer + pixel domain", "bytes per sample", 1, n,
                     (fft_bytes + pixel_bytes) / static_cast<double>(n), "", 0});
     rows.push_back({"resident during solve", "bytes per sample", 1, n, rss_solve / static_cast<double>(n), "", 0});
+
+    // Simulation cost of each scan at its default size: the pointing (pixels
+    // and angles), the 1/f noise of its intervals, and the bytes it holds.
+    spdlog::info("scan and noise generation");
+    for (const char* type : {"grid", "small_circles", "big_circles"}) {
+      YAML::Node t = YAML::Load("name: scans\n");
+      t["scan"]["type"] = type;
+      if (quick) t["scan"]["nside"] = 64, t["scan"]["circles"]["count"] = 8, t["scan"]["grid"]["lines"] = 16;
+      const exp::RunSpec rs = exp::parse_experiment(t, "bench", MAPMAKER_SOURCE_ROOT).runs.at(0);
+      sim::Scan sc;
+      const bench::Timing tg = bench::time_median([&] { sc = exp::make_scan(rs.scan); }, std::max(1, settings.repeats / 3));
+      const double ns_scan = static_cast<double>(sc.n_samples());
+      std::vector<sim::NoiseParams> nps(sc.n_intervals(), {rs.noise.sigma2_k2, rs.noise.fknee_hz, rs.scan.sample_rate_hz});
+      std::vector<double> tod(sc.n_samples(), 0.0);
+      const bench::Timing tn =
+          bench::time_median([&] { sim::add_noise(tod, sc, nps, 1, 0); }, std::max(1, settings.repeats / 3));
+      const std::string v = std::string(type) + " intervals=" + std::to_string(sc.n_intervals());
+      rows.push_back({"scan generation (pointing)", v, 1, sc.n_samples(), tg.median_s / ns_scan * 1e9, "", 0});
+      rows.push_back({"noise generation", v, 1, sc.n_samples(), tn.median_s / ns_scan * 1e9, "", 0});
+      rows.push_back({"simulated data held (pixel, angle, TOD)", std::string(type) + " bytes per sample", 1,
+                      sc.n_samples(),
+                      static_cast<double>(sc.pixels.capacity() * 8 + sc.psi_rad.capacity() * 8 + tod.size() * 8) / ns_scan,
+                      "", 0});
+    }
     rows.push_back({"resident before assembly", "bytes per sample", 1, n, rss_before / static_cast<double>(n), "", 0});
     rows.push_back({"peak RSS", "bytes per sample", 1, n, bench::peak_rss_bytes() / static_cast<double>(n), "", 0});
 
