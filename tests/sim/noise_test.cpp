@@ -1,6 +1,7 @@
 // Noise: the simulated 1/f + white noise has the PSD it claims, and is a pure
 // function of its RandomStream key; the streams themselves are uniform / normal.
 #include "sim/noise.hpp"
+#include "sim/observation.hpp"
 
 #include <fftw3.h>
 #include <gtest/gtest.h>
@@ -91,6 +92,42 @@ TEST(Noise, PeriodogramMatchesPsdWithinStatisticalError) {
   // χ² with `bands` degrees of freedom: mean B, standard deviation √(2B).
   EXPECT_GT(bands, 20);
   EXPECT_LT(chi2, bands + 5 * std::sqrt(2.0 * bands)) << bands << " bands";
+}
+
+// Issue 3's piece-wise stationary noise: f_knee alternating over intervals, each
+// interval's periodogram follows its own PSD (and not its neighbour's).
+TEST(Noise, AlternatingKneeFrequenciesShapeEachIntervalsSpectrum) {
+  const std::size_t n = std::size_t{1} << 16;
+  Scan scan;
+  scan.nside = 1;
+  scan.pixels.assign(4 * n, 0);
+  scan.psi_rad.assign(4 * n, 0.0);
+  scan.interval_begin = {0, n, 2 * n, 3 * n, 4 * n};
+  const double fk[2] = {0.25, 2.0};
+  std::vector<NoiseParams> models;
+  for (int j = 0; j < 4; ++j) models.push_back({8.8e-10, fk[j % 2], 50.0});
+  const SkyMaps sky{1, std::vector<double>(12), std::vector<double>(12), std::vector<double>(12)};
+  const Observation obs = observe(scan, sky, models, 3, {3, 0, false, true});
+  const double t_samp = 1.0 / 50.0;
+  for (int j = 0; j < 4; ++j) {
+    const std::vector<double> x(obs.tod.begin() + static_cast<long>(j * n), obs.tod.begin() + static_cast<long>((j + 1) * n));
+    const auto pgram = hann_periodogram(x, t_samp);
+    // One band well inside the 1/f part of both models: 0.05–0.1 Hz.
+    const auto lo = static_cast<std::size_t>(0.05 * static_cast<double>(n) * t_samp);
+    const auto hi = static_cast<std::size_t>(0.10 * static_cast<double>(n) * t_samp);
+    double own = 0, other = 0;
+    for (std::size_t k = lo; k < hi; ++k) {
+      const double f = static_cast<double>(k) / (static_cast<double>(n) * t_samp);
+      own += pgram[k] / models[static_cast<std::size_t>(j)].psd(f);
+      other += pgram[k] / models[static_cast<std::size_t>(j + 1) % 4].psd(f);
+    }
+    own /= static_cast<double>(hi - lo);
+    other /= static_cast<double>(hi - lo);
+    const double sigma = std::sqrt(hann_band_mean_variance(hi - lo));
+    EXPECT_NEAR(own, 1.0, 5 * sigma) << "interval " << j;
+    // The neighbour's PSD is 64× (or 1/64) off at these frequencies.
+    EXPECT_GT(std::abs(std::log(other)), 3.0) << "interval " << j;
+  }
 }
 
 TEST(Noise, WhiteNoiseHasVarianceSigma2AndNoCorrelation) {
