@@ -153,6 +153,13 @@ int main(int argc, char** argv) {
     for (int t : {1, 2})
       for (auto& r : bench::system_rows(pb, t, fft_floor, settings)) rows.push_back(r);
 
+    spdlog::info("two-level application for dim Z = 1 ... 128");
+    {
+      std::vector<std::size_t> dims;
+      for (std::size_t d = 1; d <= (quick ? 8u : 128u); d *= 2) dims.push_back(d);
+      for (auto& r : bench::two_level_rows(pb, dims, settings)) rows.push_back(r);
+    }
+
     if (!quick) {
       spdlog::info("A*x by FFT length");
       std::vector<std::vector<double>> noise_rows;

@@ -8,6 +8,7 @@
 
 #include "bench/timer.hpp"
 #include "solver/pcg.hpp"
+#include "solver/two_level.hpp"
 
 namespace mm::bench {
 
@@ -92,6 +93,32 @@ std::vector<Row> block_length_rows(const exp::Problem& pb, const std::vector<std
     const Timing t = time_median([&] { a.apply(x, y); }, s.repeats);
     out.push_back({"A*x by FFT length", "L=" + std::to_string(noise.block(0).block_length()) + (L ? "" : " (auto)"), 1,
                    n, t.median_s / static_cast<double>(n) * 1e9, "", 0});
+  }
+  return out;
+}
+
+std::vector<Row> two_level_rows(const exp::Problem& pb, const std::vector<std::size_t>& dims, const Settings& s) {
+  std::vector<Row> out;
+  const std::size_t n = pb.pointing->n_samples(), np = pb.domain->size();
+  const double per = 1e9 / static_cast<double>(n);
+  std::vector<double> r(np), z(np), ax(np);
+  for (std::size_t i = 0; i < np; ++i) r[i] = std::sin(0.37 * static_cast<double>(i));
+  const Timing ta = time_median([&] { pb.a->apply(r, ax); }, s.repeats);
+  const Timing tb = time_median([&] { pb.bd->apply(r, z); }, s.repeats);
+  out.push_back({"M_BD r", "for the two-level rows", 1, n, tb.median_s * per, "A*x", ta.median_s * per});
+  std::vector<std::vector<double>> cols;
+  for (std::size_t d : dims) {
+    while (cols.size() < d) {  // independent, smooth columns
+      const double k = 0.001 * static_cast<double>(cols.size() + 1);
+      std::vector<double> c(np);
+      for (std::size_t i = 0; i < np; ++i) c[i] = std::cos(k * static_cast<double>(i)) + 1e-3 * std::sin(static_cast<double>(i * (cols.size() + 3)));
+      cols.push_back(std::move(c));
+    }
+    const auto tl = TwoLevel::build(*pb.bd, CoarseSpace::dense(cols, np, pb.domain->n_stokes()), *pb.a,
+                                    DeflationVariant::adef1);
+    const Timing t = time_median([&] { tl->apply(r, z); }, s.repeats);
+    out.push_back({"two-level A-DEF1 application", "dim_z=" + std::to_string(d), 1, n, t.median_s * per, "A*x",
+                   ta.median_s * per});
   }
   return out;
 }

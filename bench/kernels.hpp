@@ -43,6 +43,11 @@ std::vector<Row> inverse_noise_rows(std::size_t n, const std::vector<std::size_t
 std::vector<Row> block_length_rows(const exp::Problem& pb, const std::vector<std::size_t>& lengths,
                                    const std::vector<std::vector<double>>& rows, const Settings& s);
 
+// The two-level (A-DEF1) application for dense coarse spaces of each dimension
+// in dims, beside the M_BD application and one A·x. The Z columns are smooth
+// random pixel vectors; A Z is built once per dimension (dim A-products).
+std::vector<Row> two_level_rows(const exp::Problem& pb, const std::vector<std::size_t>& dims, const Settings& s);
+
 // A·x (with its split), M_BD and one PCG iteration of an assembled problem.
 std::vector<Row> system_rows(const exp::Problem& pb, int threads, double fft_floor_ns, const Settings& s);
 
