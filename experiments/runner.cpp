@@ -92,7 +92,8 @@ const std::vector<std::string>& run_columns() {
       "ranks",        "threads",      "samples",        "pixels",           "excluded_pixels", "realisation",
       "iterations",   "converged",    "reason",         "rel_residual",     "true_rel_residual", "map_err_i_uk",
       "map_err_qu_uk", "ref_err_uk",  "sim_s",          "setup_s",          "coarse_setup_s",  "setup_a_products",
-      "setup_amortised_s", "solve_s", "iter_s",         "ritz_values",      "kappa",          "label"};
+      "setup_amortised_s", "solve_s", "iter_s",         "ritz_values",      "ritz_residuals", "kappa",
+      "label"};
   return c;
 }
 
@@ -267,7 +268,8 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
                 fmt_double(res.true_rel_residual), fmt_double(err_i), fmt_double(err_qu), fmt_double(ref_err),
                 fmt_seconds(sim_s), fmt_seconds(setup_s), fmt_seconds(pre.setup_s), fmt_double(pre.a_products),
                 fmt_seconds(setup_s / n_rhs), fmt_seconds(solve_s), fmt_double(iter_s),
-                two_level ? join_values(pre.ritz_values, 8) : "-", fmt_double(kappa), label});
+                two_level ? join_values(pre.ritz_values, 8) : "-", two_level ? join_values(pre.ritz_residuals, 8) : "-",
+                fmt_double(kappa), label});
       for (std::size_t i = 0; i < res.rel_residual.size(); ++i)
         history.add({std::to_string(solve_id), std::to_string(i), fmt_double(res.rel_residual[i])});
       legend.emplace_back(solve_id, label);
