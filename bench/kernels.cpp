@@ -142,6 +142,11 @@ std::vector<Row> system_rows(const exp::Problem& pb, int threads, double fft_flo
   rows.push_back({"A*x part: N^-1 (FFT + spectrum)", v, threads, n, tm.fft_s * k, "FFT pairs alone (1 thread)", fft_floor_ns});
   rows.push_back({"A*x part: pointing", v, threads, n, tm.point_s * k, "", 0});
 
+  // Set-up of M_BD (accumulate the 3×3 blocks, invert them), in A-products.
+  const Timing tsetup = time_median(
+      [&] { (void)BlockDiagonal::from(PixelBlocks::accumulate(*pb.pointing, *pb.noise)); }, s.repeats);
+  rows.push_back({"M_BD set-up", v, threads, n, tsetup.median_s * per, "A*x", ta.median_s * per});
+
   const Timing tm_bd = time_median([&] { pb.bd->apply(x, y); }, s.repeats);
   rows.push_back({"M_BD r", v, threads, n, tm_bd.median_s * per, "A*x", ta.median_s * per});
 
