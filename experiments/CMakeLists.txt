@@ -6,6 +6,7 @@ add_library(mapmaker_experiments
   problem.cpp
   progress.cpp
   inputs_figure.cpp
+  run_data.cpp
   runner.cpp
   sizes_table.cpp
   tsv_table.cpp

@@ -9,12 +9,12 @@
 #include <limits>
 #include <optional>
 
-#include "experiments/make_scan.hpp"
 #include "experiments/memory_estimate.hpp"
 #include "experiments/parse_spec.hpp"
 #include "experiments/preconditioner_setup.hpp"
 #include "experiments/problem.hpp"
 #include "experiments/progress.hpp"
+#include "experiments/run_data.hpp"
 #include "solver/ritz.hpp"
 #include "experiments/tsv_table.hpp"
 #include "plots/gnuplot.hpp"
@@ -99,10 +99,6 @@ const std::vector<std::string>& run_columns() {
 
 namespace {
 
-// The realisation key of the "previous system" an a posteriori coarse space is
-// extracted from: far from any Monte-Carlo index, so never one of the solved ones.
-constexpr uint64_t kPriorRealisation = uint64_t{1} << 40;
-
 // RMS of a − b over the solved pixels after removing the I mean, μK.
 double map_difference_uk(const PixelDomain& d, std::span<const double> a, std::span<const double> b) {
   const auto ns = static_cast<std::size_t>(d.n_stokes());
@@ -127,6 +123,21 @@ std::string join_values(const std::vector<double>& v, std::size_t most) {
   }
   if (v.size() > most) s += ",...";
   return s.empty() ? "-" : s;
+}
+
+// Extreme Ritz values of M A after `steps` Arnoldi steps from b: the 20
+// smallest and largest go to the table; returns their ratio (κ estimate).
+double spectrum_study(const Problem& pb, const Preconditioner& m, std::span<const double> b, int steps, int solve_id,
+                      TsvTable& table) {
+  const RitzSpace rs =
+      arnoldi_ritz(*pb.a, m, b, *pb.domain, 0.0, steps, {-std::numeric_limits<double>::infinity(), 0});
+  const auto& v = rs.all_values;
+  const std::size_t most = std::min<std::size_t>(20, v.size());
+  for (std::size_t i = 0; i < most; ++i) {
+    table.add({std::to_string(solve_id), "smallest", std::to_string(i + 1), fmt_double(v[i])});
+    table.add({std::to_string(solve_id), "largest", std::to_string(i + 1), fmt_double(v[v.size() - 1 - i])});
+  }
+  return v.back() / v.front();
 }
 
 }  // namespace
@@ -160,49 +171,16 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
     // Monte-Carlo with a_posteriori_cg: the first solve (M_BD) yields Z_D for the others.
     const bool cg_from_first = sv.coarse_space == "a_posteriori_cg" && n_rhs > 1;
 
-    const auto t_sim = std::chrono::steady_clock::now();
-    const int n_stokes = run.scan.polariser == sim::Polariser::none ? 1 : 3;
     const sim::SkyMaps& sky = skies.get(run.sky, run.scan.nside);
-    sim::Scan scan = make_scan(run.scan);
-    std::vector<sim::NoiseParams> noises;
-    for (std::size_t j = 0; j < scan.n_intervals(); ++j)
-      noises.push_back({run.noise.sigma2_k2, run.noise.fknee_list[j % run.noise.fknee_list.size()],
-                        run.scan.sample_rate_hz});
-    std::optional<sim::Observation> obs =
-        sim::observe(std::move(scan), sky, std::move(noises), n_stokes,
-                     sim::TodOptions{run.seed, run.noise.realisation, run.sky.enabled, run.noise.enabled});
-    const double sim_s = seconds_since(t_sim);
-
-    const auto t_setup = std::chrono::steady_clock::now();
-    Problem pb = assemble_problem(*obs, sv, comm);
-    const std::size_t samples = obs->scan.n_samples(), intervals = obs->scan.n_intervals();
-    // Every right-hand side from one TOD buffer: take a realisation out, put the next in.
-    std::vector<std::vector<double>> bs{pb.b};
-    for (int k = 1; k < n_rhs; ++k) {
-      const uint64_t r = run.noise.realisation + static_cast<uint64_t>(k);
-      if (run.noise.enabled) {
-        sim::add_noise(obs->tod, obs->scan, obs->noise, run.seed, r - 1, -1.0);
-        sim::add_noise(obs->tod, obs->scan, obs->noise, run.seed, r, +1.0);
-      }
-      bs.emplace_back(pb.domain->size());
-      pb.a->rhs(obs->tod, bs.back());
-    }
-    std::vector<double> prior_b;
-    if (posterior && !cg_from_first) {
-      std::vector<double> prior_tod(samples, 0.0);
-      sim::add_noise(prior_tod, obs->scan, obs->noise, run.seed, kPriorRealisation + run.noise.realisation);
-      prior_b.resize(pb.domain->size());
-      pb.a->rhs(prior_tod, prior_b);
-    }
-    obs.reset();  // the solves need only the Problem's compressed pointing
-    const double operators_s = seconds_since(t_setup);
+    RunData data = prepare_run(run, sky, comm, posterior && !cg_from_first);
+    Problem& pb = data.pb;
     if (pb.excluded_pixels > 0)
       spdlog::info("run {}: excluded {} of {} observed pixels (rcond < {})", run.index, pb.excluded_pixels,
                    pb.observed_pixels, sv.rcond_threshold);
 
     PreconditionerSetup pre;
     if (!cg_from_first) {
-      pre = setup_preconditioner(pb, sv, prior_b);
+      pre = setup_preconditioner(pb, sv, data.prior_b);
       if (pre.dim_z > 0)
         spdlog::info("run {}: coarse space {} of dimension {} in {:.2f} s ({:.1f} A-products)", run.index,
                      pre.coarse_space, pre.dim_z, pre.setup_s, pre.a_products);
@@ -218,7 +196,7 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
       PcgOptions popt;
       popt.keep_lanczos_vectors = bd_first;
       const Preconditioner& m = bd_first ? static_cast<const Preconditioner&>(*pb.bd) : *pre.m;
-      const SolveResult res = pcg(*pb.a, m, bs[static_cast<std::size_t>(k)], *pb.domain, stop, &progress, popt);
+      const SolveResult res = pcg(*pb.a, m, data.bs[static_cast<std::size_t>(k)], *pb.domain, stop, &progress, popt);
       const double solve_s = seconds_since(t_solve);
       if (bd_first) {
         pre = setup_preconditioner(pb, sv, {}, &res);
@@ -227,7 +205,7 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
       }
       double ref_err = std::nan("");
       if (sv.reference_tolerance > 0) {
-        const auto ref = pcg(*pb.a, *pb.bd, bs[static_cast<std::size_t>(k)], *pb.domain,
+        const auto ref = pcg(*pb.a, *pb.bd, data.bs[static_cast<std::size_t>(k)], *pb.domain,
                              {sv.reference_tolerance, 20 * sv.max_iterations});
         if (!ref.converged()) spdlog::warn("run {}: the reference solve did not reach {}", run.index, sv.reference_tolerance);
         ref_err = map_difference_uk(*pb.domain, res.x, ref.x);
@@ -235,17 +213,9 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
       // Figure 1: extreme Ritz values of M A for the preconditioner this solve used.
       double kappa = std::nan("");
       if (spec.output.spectrum_steps > 0 && k == 0) {
-        const RitzSpace rs = arnoldi_ritz(*pb.a, m, bs[0], *pb.domain, 0.0, spec.output.spectrum_steps,
-                                          {-std::numeric_limits<double>::infinity(), 0});
-        const auto& v = rs.all_values;
-        const std::size_t most = std::min<std::size_t>(20, v.size());
-        for (std::size_t i = 0; i < most; ++i) {
-          spectrum.add({std::to_string(solve_id), "smallest", std::to_string(i + 1), fmt_double(v[i])});
-          spectrum.add({std::to_string(solve_id), "largest", std::to_string(i + 1), fmt_double(v[v.size() - 1 - i])});
-        }
-        kappa = v.back() / v.front();
-        spdlog::info("run {}: Ritz values of M A in [{:.3e}, {:.3e}] after {} Arnoldi steps, kappa {:.3e}", run.index,
-                     v.front(), v.back(), rs.krylov_dim, kappa);
+        kappa = spectrum_study(pb, m, data.bs[0], spec.output.spectrum_steps, solve_id, spectrum);
+        spdlog::info("run {}: condition number of M A about {:.3e} ({} Arnoldi steps)", run.index, kappa,
+                     spec.output.spectrum_steps);
         char kap[32];
         std::snprintf(kap, sizeof kap, "%.3g", kappa);
         spectrum_legend.emplace_back(solve_id, label + "  κ = " + kap);
@@ -256,17 +226,17 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
                    run.index, to_string(res.reason), res.iterations, res.rel_residual.back(), res.true_rel_residual,
                    solve_s, err_i);
       const bool two_level = !bd_first && pre.dim_z > 0;
-      const double setup_s = operators_s + pre.setup_s;
+      const double setup_s = data.operators_s + pre.setup_s;
       runs.add({std::to_string(solve_id), case_of(run.scan.type), run.scan.type, sim::to_string(run.scan.polariser),
                 m.name(), two_level ? pre.coarse_space : "none", two_level ? sv.variant : "-",
                 std::to_string(two_level ? pre.dim_z : 0), posterior ? fmt_double(sv.eps_tol) : "-",
-                std::to_string(sv.lambda_t), join_values(run.noise.fknee_list, 8), std::to_string(intervals),
-                std::to_string(comm.size()), std::to_string(sv.threads), std::to_string(samples),
+                std::to_string(sv.lambda_t), join_values(run.noise.fknee_list, 8), std::to_string(data.intervals),
+                std::to_string(comm.size()), std::to_string(sv.threads), std::to_string(data.samples),
                 std::to_string(pb.domain->n_pixels()), std::to_string(pb.excluded_pixels),
                 std::to_string(run.noise.realisation + static_cast<uint64_t>(k)), std::to_string(res.iterations),
                 res.converged() ? "true" : "false", to_string(res.reason), fmt_double(res.rel_residual.back()),
                 fmt_double(res.true_rel_residual), fmt_double(err_i), fmt_double(err_qu), fmt_double(ref_err),
-                fmt_seconds(sim_s), fmt_seconds(setup_s), fmt_seconds(pre.setup_s), fmt_double(pre.a_products),
+                fmt_seconds(data.sim_s), fmt_seconds(setup_s), fmt_seconds(pre.setup_s), fmt_double(pre.a_products),
                 fmt_seconds(setup_s / n_rhs), fmt_seconds(solve_s), fmt_double(iter_s),
                 two_level ? join_values(pre.ritz_values, 8) : "-", two_level ? join_values(pre.ritz_residuals, 8) : "-",
                 fmt_double(kappa), label});

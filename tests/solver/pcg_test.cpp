@@ -70,25 +70,11 @@ class NegativeIdentity final : public LinearOperator {
   std::size_t n_;
 };
 
-class Identity final : public Preconditioner {
- public:
-  explicit Identity(std::size_t n) : n_(n) {}
-  std::size_t rows() const override { return n_; }
-  std::size_t cols() const override { return n_; }
-  std::string name() const override { return "identity"; }
-
- private:
-  void apply_impl(std::span<const double> x, std::span<double> y) const override {
-    std::copy(x.begin(), x.end(), y.begin());
-  }
-  std::size_t n_;
-};
-
 TEST(Pcg, ReportsBreakdownWhenTheOperatorIsNotPositiveDefinite) {
   SerialCommunicator comm;
   const PixelDomain d({0, 1, 2}, 1, comm);
   const std::vector<double> b{1, 2, 3};
-  const SolveResult res = pcg(NegativeIdentity(3), Identity(3), b, d, {});
+  const SolveResult res = pcg(NegativeIdentity(3), IdentityPreconditioner(3), b, d, {});
   EXPECT_EQ(res.reason, StopReason::breakdown);
 }
 

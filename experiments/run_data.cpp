@@ -1,0 +1,58 @@
+#include "experiments/run_data.hpp"
+
+#include <chrono>
+#include <optional>
+
+#include "experiments/make_scan.hpp"
+#include "sim/observation.hpp"
+
+namespace mm::exp {
+
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+RunData prepare_run(const RunSpec& run, const sim::SkyMaps& sky, const Communicator& comm, bool with_prior) {
+  RunData data;
+  const auto t_sim = std::chrono::steady_clock::now();
+  const int n_stokes = run.scan.polariser == sim::Polariser::none ? 1 : 3;
+  sim::Scan scan = make_scan(run.scan);
+  std::vector<sim::NoiseParams> noises;
+  for (std::size_t j = 0; j < scan.n_intervals(); ++j)
+    noises.push_back({run.noise.sigma2_k2, run.noise.fknee_list[j % run.noise.fknee_list.size()],
+                      run.scan.sample_rate_hz});
+  std::optional<sim::Observation> obs =
+      sim::observe(std::move(scan), sky, std::move(noises), n_stokes,
+                   sim::TodOptions{run.seed, run.noise.realisation, run.sky.enabled, run.noise.enabled});
+  data.sim_s = seconds_since(t_sim);
+
+  const auto t_setup = std::chrono::steady_clock::now();
+  data.pb = assemble_problem(*obs, run.solver, comm);
+  Problem& pb = data.pb;
+  data.samples = obs->scan.n_samples();
+  data.intervals = obs->scan.n_intervals();
+  // Every right-hand side from one TOD buffer: take a realisation out, put the next in.
+  data.bs.push_back(pb.b);
+  for (int k = 1; k < run.noise.realisations; ++k) {
+    const uint64_t r = run.noise.realisation + static_cast<uint64_t>(k);
+    if (run.noise.enabled) {
+      sim::add_noise(obs->tod, obs->scan, obs->noise, run.seed, r - 1, -1.0);
+      sim::add_noise(obs->tod, obs->scan, obs->noise, run.seed, r, +1.0);
+    }
+    data.bs.emplace_back(pb.domain->size());
+    pb.a->rhs(obs->tod, data.bs.back());
+  }
+  if (with_prior) {
+    std::vector<double> prior_tod(data.samples, 0.0);
+    sim::add_noise(prior_tod, obs->scan, obs->noise, run.seed, kPriorRealisation + run.noise.realisation);
+    data.prior_b.resize(pb.domain->size());
+    pb.a->rhs(prior_tod, data.prior_b);
+  }
+  obs.reset();
+  data.operators_s = seconds_since(t_setup);
+  return data;
+}
+
+}  // namespace mm::exp

@@ -1,0 +1,33 @@
+#pragma once
+// Everything one run solves: the simulated observation turned into the
+// operators of the problem, and every right-hand side it needs (one per noise
+// realisation, plus the "previous system" of an a posteriori coarse space).
+// The observation itself is freed before returning: the solves need only the
+// Problem's compressed pointing.
+#include <cstdint>
+#include <vector>
+
+#include "experiments/problem.hpp"
+#include "experiments/spec.hpp"
+#include "sim/cmb_sky.hpp"
+#include "solver/communicator.hpp"
+
+namespace mm::exp {
+
+// The realisation key of the "previous system" an a posteriori coarse space is
+// extracted from: far from any Monte-Carlo index, so never one of the solved ones.
+constexpr uint64_t kPriorRealisation = uint64_t{1} << 40;
+
+struct RunData {
+  Problem pb;
+  std::vector<std::vector<double>> bs;  // (realisations) b = Pᵀ N⁻¹ d of each realisation
+  std::vector<double> prior_b;          // b of a noise-only realisation, when asked for
+  std::size_t samples = 0, intervals = 0;
+  double sim_s = 0;        // scan, sky (unless cached) and TOD
+  double operators_s = 0;  // pointing, N⁻¹, M_BD and every b
+};
+
+// sky: the run's sky at the scan's nside. with_prior: also build prior_b.
+RunData prepare_run(const RunSpec& run, const sim::SkyMaps& sky, const Communicator& comm, bool with_prior);
+
+}  // namespace mm::exp
