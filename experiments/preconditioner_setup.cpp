@@ -40,7 +40,7 @@ PreconditionerSetup setup_preconditioner(const Problem& pb, const SolverSpec& sp
         rs.a_products = prior.iterations + 1;
       }
       const double a_products = rs.a_products;
-      rs = lanczos_ritz(*lanczos, pb.domain->n_stokes(), select);
+      rs = lanczos_ritz(*lanczos, *pb.domain, select);
       rs.a_products = a_products;
     }
     out.prior_iterations = static_cast<int>(rs.krylov_dim);

@@ -2,6 +2,8 @@
 
 #include <healpix_cxx/healpix_base.h>
 
+#include <algorithm>
+
 namespace mm::exp {
 
 Problem assemble_problem(const sim::Observation& obs, const SolverSpec& spec, const Communicator& comm) {
@@ -22,17 +24,27 @@ Problem assemble_problem(const sim::Observation& obs, const SolverSpec& spec, co
                                             static_cast<std::size_t>(spec.fft_block));
 
   pb.pointing = std::make_unique<Pointing>(Pointing::build(scan.pixels, scan.psi_rad, obs.n_stokes, n_sky));
-  pb.observed_pixels = pb.pointing->n_pixels();
-  PixelBlocks blocks = PixelBlocks::accumulate(*pb.pointing, *pb.noise);
+  // The blocks Pᵀ diag(N⁻¹) P summed over every process that sees a pixel, so
+  // that all holders of a pixel take the same exclusion decision.
+  auto global_blocks = [&](const PixelDomain& d) {
+    PixelBlocks b = PixelBlocks::accumulate(*pb.pointing, *pb.noise);
+    d.reduce_blocks(b.values, obs.n_stokes == 3 ? 6 : 1);  // the same width on every process
+    d.reduce_blocks(b.hits, 1);
+    return b;
+  };
+  auto domain = std::make_unique<PixelDomain>(PixelDomain::distributed(pb.pointing->sky_pixels(), obs.n_stokes, comm));
+  pb.observed_pixels = domain->n_global_pixels();
+  PixelBlocks blocks = global_blocks(*domain);
   const auto drop = ill_conditioned_pixels(blocks, spec.rcond_threshold);
-  for (char d : drop) pb.excluded_pixels += d ? 1 : 0;
-  if (pb.excluded_pixels > 0) {
+  if (std::find(drop.begin(), drop.end(), 1) != drop.end()) {
     pb.pointing->remove_pixels(drop);
-    blocks = PixelBlocks::accumulate(*pb.pointing, *pb.noise);
+    domain = std::make_unique<PixelDomain>(PixelDomain::distributed(pb.pointing->sky_pixels(), obs.n_stokes, comm));
+    blocks = global_blocks(*domain);
   }
-  if (pb.pointing->n_pixels() == 0) throw std::runtime_error("no pixel is well enough observed to solve for");
+  pb.excluded_pixels = pb.observed_pixels - domain->n_global_pixels();
+  if (domain->n_global_pixels() == 0) throw std::runtime_error("no pixel is well enough observed to solve for");
   pb.bd = std::make_unique<BlockDiagonal>(BlockDiagonal::from(blocks));
-  pb.domain = std::make_unique<PixelDomain>(pb.pointing->sky_pixels(), obs.n_stokes, comm);
+  pb.domain = std::move(domain);
   pb.a = std::make_unique<SystemMatrix>(*pb.pointing, *pb.noise, *pb.domain, spec.threads);
   pb.b.assign(pb.domain->size(), 0.0);
   pb.a->rhs(obs.tod, pb.b);

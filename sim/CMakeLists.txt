@@ -4,7 +4,8 @@ add_library(mapmaker_sim
   grid_scan.cpp
   noise.cpp
   observation.cpp
-  polariser.cpp)
+  polariser.cpp
+  scan.cpp)
 target_include_directories(mapmaker_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mapmaker_sim
   PUBLIC PkgConfig::HEALPIX PkgConfig::CFITSIO

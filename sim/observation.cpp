@@ -16,7 +16,7 @@ void add_noise(std::span<double> tod, const Scan& scan, const std::vector<NoiseP
     throw std::invalid_argument("add_noise: TOD or noise models do not match the scan");
   for (std::size_t j = 0; j < scan.n_intervals(); ++j) {
     const std::size_t b = scan.interval_begin[j], e = scan.interval_begin[j + 1];
-    const auto n = simulate_noise(noise[j], e - b, RandomStream(seed, realisation, j, kNoisePurpose));
+    const auto n = simulate_noise(noise[j], e - b, RandomStream(seed, realisation, scan.first_interval + j, kNoisePurpose));
     for (std::size_t i = 0; i < n.size(); ++i) tod[b + i] += weight * n[i];
   }
 }

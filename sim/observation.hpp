@@ -26,7 +26,7 @@ struct TodOptions {
 };
 
 // tod += weight · n, n the noise realisation `realisation` of every interval
-// (interval j's from the stream keyed (seed, realisation, j)). With weight −1
+// (interval j's from the stream keyed (seed, realisation, scan.first_interval + j)). With weight −1
 // it takes a realisation out again, so one TOD buffer can serve a Monte-Carlo
 // series of right-hand sides.  tod: (n_samples).
 void add_noise(std::span<double> tod, const Scan& scan, const std::vector<NoiseParams>& noise, uint64_t seed,

@@ -7,10 +7,11 @@ add_library(mapmaker_solver
   pcg.cpp
   pixel_domain.cpp
   pointing.cpp
+  mpi_communicator.cpp
   ritz.cpp
   system_matrix.cpp
   two_level.cpp)
 target_include_directories(mapmaker_solver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mapmaker_solver
-  PUBLIC mapmaker_fftw Eigen3::Eigen OpenMP::OpenMP_CXX
+  PUBLIC mapmaker_fftw Eigen3::Eigen OpenMP::OpenMP_CXX MPI::MPI_CXX
   PRIVATE mapmaker_warnings)

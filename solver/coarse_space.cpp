@@ -10,28 +10,51 @@
 
 namespace mm {
 
-CoarseSpace CoarseSpace::a_priori(const Pointing& pointing, const InverseNoise& noise, std::size_t rank) {
-  const std::size_t k = noise.n_intervals();
+CoarseSpace CoarseSpace::a_priori(const Pointing& pointing, const InverseNoise& noise, std::size_t rank,
+                                  const PixelDomain* domain, std::size_t first_interval, std::size_t total_intervals) {
+  const std::size_t k_local = noise.n_intervals();
+  const std::size_t k = total_intervals ? total_intervals : k_local;
   if (rank == 0 || rank > k) rank = k;
   CoarseSpace z;
   z.sparse_ = true;
   z.n_stokes_ = pointing.n_stokes();
   z.n_ = pointing.cols();
   z.dim_ = rank;
-  z.group_of_interval_.resize(k);
-  for (std::size_t j = 0; j < k; ++j) z.group_of_interval_[j] = j * rank / k;  // contiguous, balanced groups
+  z.group_of_interval_.resize(k_local);
+  for (std::size_t j = 0; j < k_local; ++j) z.group_of_interval_[j] = (first_interval + j) * rank / k;  // contiguous, balanced
 
+  const std::size_t np = pointing.n_pixels();
+  const auto pix = pointing.pixel_index();
+  z.row_start_.assign(np + 1, 0);
+  if (domain && domain->comm().size() > 1) {
+    // Distributed: a dense pixel × group table of hits, summed over the
+    // processes, so every holder of a pixel gets the same row. (n_pixels × rank
+    // doubles: fine for the ranks this layout is used with here.)
+    std::vector<double> hits(np * rank, 0.0);
+    for (std::size_t j = 0; j < k_local; ++j)
+      for (std::size_t t = noise.interval_begin(j); t < noise.interval_end(j); ++t)
+        if (pix[t] >= 0) hits[static_cast<std::size_t>(pix[t]) * rank + z.group_of_interval_[j]] += 1.0;
+    domain->reduce_blocks(hits, rank);
+    for (std::size_t p = 0; p < np; ++p) {
+      double total = 0;
+      for (std::size_t g = 0; g < rank; ++g) total += hits[p * rank + g];
+      for (std::size_t g = 0; g < rank; ++g)
+        if (hits[p * rank + g] > 0) {
+          z.col_.push_back(static_cast<uint32_t>(g));
+          z.val_.push_back(hits[p * rank + g] / total);
+        }
+      z.row_start_[p + 1] = z.col_.size();
+    }
+    return z;
+  }
   // hits[p][g]: samples of pixel p in group g. Each pixel is seen by few groups,
   // so a small ordered map per pixel, flattened to CSR afterwards.
-  const std::size_t np = pointing.n_pixels();
   std::vector<std::map<uint32_t, double>> hits(np);
-  const auto pix = pointing.pixel_index();
-  for (std::size_t j = 0; j < k; ++j) {
+  for (std::size_t j = 0; j < k_local; ++j) {
     const auto g = static_cast<uint32_t>(z.group_of_interval_[j]);
     for (std::size_t t = noise.interval_begin(j); t < noise.interval_end(j); ++t)
       if (pix[t] >= 0) hits[static_cast<std::size_t>(pix[t])][g] += 1.0;
   }
-  z.row_start_.assign(np + 1, 0);
   for (std::size_t p = 0; p < np; ++p) {
     double total = 0;
     for (const auto& [g, h] : hits[p]) total += h;

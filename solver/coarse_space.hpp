@@ -22,7 +22,12 @@ class CoarseSpace {
   // Z_S: one column per group of consecutive stationary intervals. rank: number
   // of groups, 0 = one per interval; intervals are split into `rank` groups of
   // (nearly) equal count. Every row of the I part sums to 1 (Q, U rows are 0).
-  static CoarseSpace a_priori(const Pointing& pointing, const InverseNoise& noise, std::size_t rank = 0);
+  // Distributed: this process holds intervals [first_interval, first_interval +
+  // noise.n_intervals()) of total_intervals, and the hits of shared pixels are
+  // summed over processes through the domain (0 = serial: all intervals here).
+  static CoarseSpace a_priori(const Pointing& pointing, const InverseNoise& noise, std::size_t rank = 0,
+                              const PixelDomain* domain = nullptr, std::size_t first_interval = 0,
+                              std::size_t total_intervals = 0);
   // Dense columns, each of length n.
   static CoarseSpace dense(std::vector<std::vector<double>> columns, std::size_t n, int n_stokes);
 

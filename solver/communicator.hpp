@@ -3,7 +3,9 @@
 // Communicator by reference; SerialCommunicator serves tests and single-process
 // runs, the MPI implementation (design.md section 6) slots in behind the same
 // interface.
+#include <cstdint>
 #include <span>
+#include <vector>
 
 namespace mm {
 
@@ -14,6 +16,8 @@ class Communicator {
   virtual int size() const = 0;
   // In-place element-wise sum over all processes.
   virtual void allreduce_sum(std::span<double> values) const = 0;
+  // Every process's values, concatenated in rank order (same on all processes).
+  virtual std::vector<int64_t> allgather(std::span<const int64_t> local) const = 0;
 };
 
 class SerialCommunicator final : public Communicator {
@@ -21,6 +25,9 @@ class SerialCommunicator final : public Communicator {
   int rank() const override { return 0; }
   int size() const override { return 1; }
   void allreduce_sum(std::span<double>) const override {}
+  std::vector<int64_t> allgather(std::span<const int64_t> local) const override {
+    return std::vector<int64_t>(local.begin(), local.end());
+  }
 };
 
 }  // namespace mm

@@ -19,6 +19,12 @@ class PixelDomain {
   PixelDomain(std::vector<int64_t> sky_pixels, int n_stokes, const Communicator& comm,
               std::vector<double> weights = {});
 
+  // The pixels this process observes, within the union over all processes:
+  // each pixel weighs 1 / (number of processes holding it) in dot products,
+  // and reductions sum partial maps over the union (design.md section 6).
+  // With one process this is the plain constructor.
+  static PixelDomain distributed(std::vector<int64_t> sky_pixels, int n_stokes, const Communicator& comm);
+
   int n_stokes() const { return n_stokes_; }
   std::size_t n_pixels() const { return sky_pixels_.size(); }
   std::size_t size() const { return sky_pixels_.size() * static_cast<std::size_t>(n_stokes_); }
@@ -29,8 +35,12 @@ class PixelDomain {
   // Whether every weight is 1 (no pixel shared with another process).
   bool is_unweighted() const { return weights_.empty(); }
 
-  // Sums partial maps of all processes in place (one reduction).
-  void reduce(std::span<double> map) const { comm_->allreduce_sum(map); }
+  // Sums partial maps of all processes in place (one reduction).  map: (n_pixels × n_stokes).
+  void reduce(std::span<double> map) const { reduce_blocks(map, static_cast<std::size_t>(n_stokes_)); }
+  // The same for any number of values per pixel.  values: (n_pixels × width).
+  void reduce_blocks(std::span<double> values, std::size_t width) const;
+  // Pixels in the union over all processes (n_pixels() in serial).
+  std::size_t n_global_pixels() const { return distributed_ ? n_global_ : sky_pixels_.size(); }
 
   double dot(std::span<const double> a, std::span<const double> b) const;
   // Two dot products, ⟨a,b⟩ and ⟨c,d⟩, in one reduction.
@@ -44,6 +54,11 @@ class PixelDomain {
   int n_stokes_;
   const Communicator* comm_;
   std::vector<double> weights_;
+  // Distributed only: position of each local pixel in the union, and its size.
+  bool distributed_ = false;
+  std::vector<int64_t> global_index_;
+  std::size_t n_global_ = 0;
+  mutable std::vector<double> global_buffer_;
 };
 
 }  // namespace mm

@@ -10,17 +10,17 @@ namespace mm {
 
 namespace {
 
-// Combines basis vectors: u = Σ_i y_i basis[i], normalised.
-std::vector<double> combine(const std::vector<std::vector<double>>& basis, const Eigen::VectorXd& y) {
+// Combines basis vectors: u = Σ_i y_i basis[i], normalised in the domain's
+// (global, weighted) norm so that every process scales its share alike.
+std::vector<double> combine(const std::vector<std::vector<double>>& basis, const Eigen::VectorXd& y,
+                            const PixelDomain& domain) {
   std::vector<double> u(basis.front().size(), 0.0);
   for (Eigen::Index i = 0; i < y.size(); ++i) {
     const double yi = y(i);
     const auto& v = basis[static_cast<std::size_t>(i)];
     for (std::size_t k = 0; k < u.size(); ++k) u[k] += yi * v[k];
   }
-  double norm = 0;
-  for (double x : u) norm += x * x;
-  norm = std::sqrt(norm);
+  const double norm = std::sqrt(domain.dot(u, u));
   if (norm > 0)
     for (double& x : u) x /= norm;
   return u;
@@ -100,11 +100,11 @@ RitzSpace arnoldi_ritz(const LinearOperator& a, const Preconditioner& m, std::sp
     if (select.max_dim && cols.size() >= select.max_dim) continue;
     const double resid = std::abs(h_next) * std::abs(y(md - 1, i)) / y.col(i).norm();
     if (lam(i).imag() < 0) continue;  // the conjugate's real and imaginary parts are taken with its twin
-    cols.push_back(combine(w, y.col(i).real()));
+    cols.push_back(combine(w, y.col(i).real(), domain));
     out.values.push_back(lam(i).real());
     out.residuals.push_back(resid);
     if (lam(i).imag() > 0 && (!select.max_dim || cols.size() < select.max_dim)) {
-      cols.push_back(combine(w, y.col(i).imag()));
+      cols.push_back(combine(w, y.col(i).imag(), domain));
       out.values.push_back(lam(i).real());
       out.residuals.push_back(resid);
     }
@@ -113,7 +113,7 @@ RitzSpace arnoldi_ritz(const LinearOperator& a, const Preconditioner& m, std::sp
   return out;
 }
 
-RitzSpace lanczos_ritz(const SolveResult& r, int n_stokes, const RitzSelection& select) {
+RitzSpace lanczos_ritz(const SolveResult& r, const PixelDomain& domain, const RitzSelection& select) {
   const std::size_t m = r.alpha.size();
   if (m == 0 || r.lanczos_vectors.size() < m || r.beta.size() < m)
     throw std::invalid_argument("lanczos_ritz: the PCG result holds no Lanczos information (keep_lanczos_vectors)");
@@ -128,18 +128,19 @@ RitzSpace lanczos_ritz(const SolveResult& r, int n_stokes, const RitzSelection& 
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(t);
   RitzSpace out;
   out.krylov_dim = m;
-  std::vector<std::vector<double>> basis(r.lanczos_vectors.begin(), r.lanczos_vectors.begin() + static_cast<long>(m));
+  const std::vector<std::vector<double>> basis(r.lanczos_vectors.begin(),
+                                              r.lanczos_vectors.begin() + static_cast<long>(m));
   std::vector<std::vector<double>> cols;
   for (Eigen::Index i = 0; i < md; ++i) {  // ascending
     const double lam = eig.eigenvalues()(i);
     out.all_values.push_back(lam);
     if (!(lam < select.eps_tol)) continue;
     if (select.max_dim && cols.size() >= select.max_dim) continue;
-    cols.push_back(combine(basis, eig.eigenvectors().col(i)));
+    cols.push_back(combine(basis, eig.eigenvectors().col(i), domain));
     out.values.push_back(lam);
     out.residuals.push_back(std::abs(t_next * eig.eigenvectors()(md - 1, i)));
   }
-  out.z = CoarseSpace::dense(std::move(cols), basis.front().size(), n_stokes);
+  out.z = CoarseSpace::dense(std::move(cols), basis.front().size(), domain.n_stokes());
   return out;
 }
 

@@ -40,6 +40,6 @@ RitzSpace arnoldi_ritz(const LinearOperator& a, const Preconditioner& m, std::sp
                        const PixelDomain& domain, double tol, int max_steps, const RitzSelection& select);
 
 // From a PCG result made with PcgOptions::keep_lanczos_vectors.
-RitzSpace lanczos_ritz(const SolveResult& pcg_result, int n_stokes, const RitzSelection& select);
+RitzSpace lanczos_ritz(const SolveResult& pcg_result, const PixelDomain& domain, const RitzSelection& select);
 
 }  // namespace mm

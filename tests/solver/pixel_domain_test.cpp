@@ -13,7 +13,48 @@ class TwoCopies final : public Communicator {
   void allreduce_sum(std::span<double> v) const override {
     for (auto& x : v) x *= 2;
   }
+  std::vector<int64_t> allgather(std::span<const int64_t> local) const override {
+    std::vector<int64_t> all(local.begin(), local.end());
+    all.insert(all.end(), local.begin(), local.end());
+    return all;
+  }
 };
+
+// A second process holding pixels 5 and 9 beside this one's 1, 5, 7.
+class TwoProcesses final : public Communicator {
+ public:
+  int rank() const override { return 0; }
+  int size() const override { return 2; }
+  void allreduce_sum(std::span<double> v) const override {
+    // The other process's partial map, in the union's order (1, 5, 7, 9): 0, 10, 0, 20.
+    const double other[] = {0, 10, 0, 20};
+    ASSERT_EQ(v.size(), 4u);
+    for (std::size_t i = 0; i < 4; ++i) v[i] += other[i];
+  }
+  std::vector<int64_t> allgather(std::span<const int64_t> local) const override {
+    std::vector<int64_t> all(local.begin(), local.end());
+    all.push_back(5);
+    all.push_back(9);
+    return all;
+  }
+};
+
+TEST(PixelDomain, DistributedWeightsSharedPixelsByTheirHolders) {
+  TwoProcesses comm;
+  const PixelDomain d = PixelDomain::distributed({1, 5, 7}, 1, comm);
+  EXPECT_EQ(d.n_global_pixels(), 4u);
+  EXPECT_DOUBLE_EQ(d.weight(0), 1.0);
+  EXPECT_DOUBLE_EQ(d.weight(1), 0.5);  // pixel 5 is held by both
+  EXPECT_DOUBLE_EQ(d.weight(2), 1.0);
+}
+
+TEST(PixelDomain, DistributedReductionSumsPartialMapsOverTheUnion) {
+  TwoProcesses comm;
+  const PixelDomain d = PixelDomain::distributed({1, 5, 7}, 1, comm);
+  std::vector<double> map{1, 2, 3};
+  d.reduce(map);
+  EXPECT_EQ(map, (std::vector<double>{1, 12, 3}));  // pixel 5: 2 here + 10 there
+}
 
 TEST(PixelDomain, DotWeightsEachPixelOnce) {
   // Two processes both holding pixel 1 weight it 1/2 each: counted once overall.

@@ -87,7 +87,7 @@ TEST(LanczosRitz, PcgCoefficientsGiveTheExtremeEigenvaluesOfMbdA) {
   ASSERT_TRUE(res.converged());
   ASSERT_EQ(res.lanczos_vectors.size(), static_cast<std::size_t>(res.iterations));
   const Eigen::VectorXd ev = f.dense_eigenvalues();
-  const RitzSpace rs = lanczos_ritz(res, 3, {0.5 * (ev(1) + ev(2)), 0});
+  const RitzSpace rs = lanczos_ritz(res, *f.pb.domain, {0.5 * (ev(1) + ev(2)), 0});
   const double top = ev(ev.size() - 1);
   // The extreme Ritz values converge first (PCG stops at 1e-12 long after).
   EXPECT_NEAR(rs.all_values.front(), ev(0), 1e-8 * top);
@@ -104,7 +104,7 @@ TEST(LanczosRitz, DeflatingTheSmallestRitzVectorsCutsIterations) {
   PcgOptions opt;
   opt.keep_lanczos_vectors = true;
   const auto first = pcg(*f.pb.a, f.bd, f.b, *f.pb.domain, {1e-8, 1000}, nullptr, opt);
-  const RitzSpace rs = lanczos_ritz(first, 3, {0.3, 0});
+  const RitzSpace rs = lanczos_ritz(first, *f.pb.domain, {0.3, 0});
   ASSERT_GT(rs.z.dim(), 0u);
   const auto tl = TwoLevel::build(f.bd, rs.z, *f.pb.a, DeflationVariant::adef1);
   const auto b2 = test::random_vector(f.pb.a->rows(), 77);  // another right-hand side, same A
@@ -117,7 +117,7 @@ TEST(LanczosRitz, DeflatingTheSmallestRitzVectorsCutsIterations) {
 TEST(LanczosRitz, RefusesAResultWithoutLanczosVectors) {
   Fixture f;
   const auto res = pcg(*f.pb.a, f.bd, f.b, *f.pb.domain, {1e-6, 1000});
-  EXPECT_THROW(lanczos_ritz(res, 3, {}), std::invalid_argument);
+  EXPECT_THROW(lanczos_ritz(res, *f.pb.domain, {}), std::invalid_argument);
 }
 
 }  // namespace
