@@ -103,8 +103,9 @@ Parsed parse_command_args(const std::vector<std::string>& a, std::size_t i, bool
   return p;
 }
 
-int cmd_check(const Parsed& p) {
+int cmd_check(const Parsed& p, const Communicator& comm) {
   const ExperimentSpec spec = load_experiment(p.file, p.sets, MAPMAKER_SOURCE_ROOT);
+  if (comm.rank() != 0) return 0;
   std::printf("%s: valid, %zu run%s\n", p.file.c_str(), spec.runs.size(), spec.runs.size() == 1 ? "" : "s");
   std::printf("%-4s  %-13s  %-9s  %12s  %9s  %10s  %s\n", "run", "scan", "polariser", "samples", "pixels~",
               "peak mem", "label");
@@ -124,12 +125,14 @@ int cmd_check(const Parsed& p) {
   return 0;
 }
 
-int cmd_run(const Parsed& p) {
+int cmd_run(const Parsed& p, const Communicator& comm) {
   const ExperimentSpec spec = load_experiment(p.file, p.sets, MAPMAKER_SOURCE_ROOT);
   RunnerOptions opt;
   opt.out_dir = p.out;
   opt.progress = ::isatty(STDERR_FILENO) != 0;
+  opt.comm = &comm;
   if (spec.mode != "solve") {
+    if (comm.rank() != 0) return 0;  // counting and drawing need no second process
     const std::string dir = p.out.empty() ? "results/" + spec.name : p.out;
     std::filesystem::create_directories(dir);
     if (spec.mode == "sizes") {
@@ -140,6 +143,7 @@ int cmd_run(const Parsed& p) {
     return 0;
   }
   const auto out = run_experiment(spec, opt);
+  if (comm.rank() != 0) return 0;
   std::printf("table: %s\nhistory: %s\n", out.runs_tsv.c_str(), out.history_tsv.c_str());
   if (!out.convergence_png.empty()) std::printf("plot: %s\n", out.convergence_png.c_str());
   return 0;
@@ -147,20 +151,21 @@ int cmd_run(const Parsed& p) {
 
 }  // namespace
 
-int cli_main(const std::vector<std::string>& args) {
+int cli_main(const std::vector<std::string>& args, const Communicator& comm) {
   auto logger = spdlog::stderr_color_mt("mapmaker");
   spdlog::set_default_logger(logger);
   spdlog::set_pattern("[%H:%M:%S] %^%l%$ %v");
+  const bool first = comm.rank() == 0;  // what every process would say, said once
   try {
     std::size_t i = 0;
     for (; i < args.size(); ++i) {
       const std::string& s = args[i];
       if (s == "--version") {
-        std::printf("mapmaker %s\n", MAPMAKER_VERSION);
+        if (first) std::printf("mapmaker %s\n", MAPMAKER_VERSION);
         return 0;
       }
       if (s == "--help" || s == "-h") {
-        std::fputs(kMainHelp, stdout);
+        if (first) std::fputs(kMainHelp, stdout);
         return 0;
       }
       if (s == "--log-level" || s.rfind("--log-level=", 0) == 0) {
@@ -179,28 +184,32 @@ int cli_main(const std::vector<std::string>& args) {
       }
       break;
     }
+    if (!first) spdlog::set_level(spdlog::level::off);
     if (i >= args.size()) throw UsageError("missing a command (run or check)");
     const std::string cmd = args[i];
     if (cmd == "run") {
       const Parsed p = parse_command_args(args, i + 1, true);
-      if (p.help) return std::fputs(kRunHelp, stdout), 0;
-      return cmd_run(p);
+      if (p.help) return first ? std::fputs(kRunHelp, stdout), 0 : 0;
+      return cmd_run(p, comm);
     }
     if (cmd == "check") {
       const Parsed p = parse_command_args(args, i + 1, false);
-      if (p.help) return std::fputs(kCheckHelp, stdout), 0;
-      return cmd_check(p);
+      if (p.help) return first ? std::fputs(kCheckHelp, stdout), 0 : 0;
+      return cmd_check(p, comm);
     }
-    if (cmd == "help") return std::fputs(kMainHelp, stdout), 0;
+    if (cmd == "help") return first ? std::fputs(kMainHelp, stdout), 0 : 0;
     throw UsageError("unknown command " + cmd + " (expected run or check)");
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "mapmaker: %s\nTry 'mapmaker --help'.\n", e.what());
+  } catch (const UsageError& e) {  // every process sees the same arguments
+    if (first) std::fprintf(stderr, "mapmaker: %s\nTry 'mapmaker --help'.\n", e.what());
     return 2;
-  } catch (const SpecError& e) {
-    std::fprintf(stderr, "mapmaker: %s\n", e.what());
+  } catch (const SpecError& e) {  // every process reads the same file
+    if (first) std::fprintf(stderr, "mapmaker: %s\n", e.what());
     return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "mapmaker: error: %s\n", e.what());
+  } catch (const std::exception& e) {  // possibly this process alone: end them all
+    if (comm.size() > 1) std::fprintf(stderr, "mapmaker: error on process %d: %s\n", comm.rank(), e.what());
+    else std::fprintf(stderr, "mapmaker: error: %s\n", e.what());
+    std::fflush(stderr);
+    comm.abort(1);
     return 1;
   }
 }

@@ -25,7 +25,8 @@ PreconditionerSetup setup_preconditioner(const Problem& pb, const SolverSpec& sp
   const RitzSelection select{spec.eps_tol, static_cast<std::size_t>(spec.rank)};
   CoarseSpace z;
   if (spec.coarse_space == "a_priori") {
-    z = CoarseSpace::a_priori(*pb.pointing, *pb.noise, static_cast<std::size_t>(spec.rank));
+    z = CoarseSpace::a_priori(*pb.pointing, *pb.noise, static_cast<std::size_t>(spec.rank), pb.domain.get(),
+                              pb.first_interval, pb.total_intervals);
   } else {
     RitzSpace rs;
     if (spec.coarse_space == "a_posteriori") {

@@ -3,12 +3,15 @@
 #include <healpix_cxx/healpix_base.h>
 
 #include <algorithm>
+#include <array>
 
 namespace mm::exp {
 
 Problem assemble_problem(const sim::Observation& obs, const SolverSpec& spec, const Communicator& comm) {
   Problem pb;
   const auto& scan = obs.scan;
+  pb.first_interval = scan.first_interval;
+  pb.total_intervals = scan.first_interval + scan.n_intervals();  // the caller sets the whole scan's count
   const int64_t n_sky = 12ll * scan.nside * scan.nside;
   pb.plans = std::make_unique<FftPlanCache>(
       spec.fft_planning == "measure" ? FftPlanning::measure : FftPlanning::estimate, spec.fft_wisdom);
@@ -36,7 +39,11 @@ Problem assemble_problem(const sim::Observation& obs, const SolverSpec& spec, co
   pb.observed_pixels = domain->n_global_pixels();
   PixelBlocks blocks = global_blocks(*domain);
   const auto drop = ill_conditioned_pixels(blocks, spec.rcond_threshold);
-  if (std::find(drop.begin(), drop.end(), 1) != drop.end()) {
+  // Whether any process drops a pixel: all of them must take the branch below
+  // together (it holds reductions).
+  std::array<double, 1> any_drop{std::find(drop.begin(), drop.end(), 1) != drop.end() ? 1.0 : 0.0};
+  comm.allreduce_sum(any_drop);
+  if (any_drop[0] > 0) {
     pb.pointing->remove_pixels(drop);
     domain = std::make_unique<PixelDomain>(PixelDomain::distributed(pb.pointing->sky_pixels(), obs.n_stokes, comm));
     blocks = global_blocks(*domain);

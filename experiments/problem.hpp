@@ -25,8 +25,10 @@ struct Problem {
   std::unique_ptr<BlockDiagonal> bd;
   std::unique_ptr<SystemMatrix> a;
   std::vector<double> b;          // (n_pixels × n_stokes) Pᵀ N⁻¹ d
-  std::size_t observed_pixels = 0;  // before exclusion
+  std::size_t observed_pixels = 0;  // before exclusion, over all processes
   std::size_t excluded_pixels = 0;  // never solved for: rcond below the threshold
+  std::size_t first_interval = 0;   // this process's share of the intervals starts here …
+  std::size_t total_intervals = 0;  // … of this many in the whole scan
 };
 
 // Builds everything; obs.tod is read for b only. The observation's pointing

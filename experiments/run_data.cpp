@@ -18,10 +18,19 @@ RunData prepare_run(const RunSpec& run, const sim::SkyMaps& sky, const Communica
   RunData data;
   const auto t_sim = std::chrono::steady_clock::now();
   const int n_stokes = run.scan.polariser == sim::Polariser::none ? 1 : 3;
-  sim::Scan scan = make_scan(run.scan);
+  // Every process builds the scan's pointing and keeps its share of the
+  // intervals (balanced by samples); the noise of an interval is keyed by its
+  // index in the whole scan, so the data do not depend on the split.
+  sim::Scan whole = make_scan(run.scan);
+  data.samples = whole.n_samples();
+  data.intervals = whole.n_intervals();
+  const auto bounds = sim::split_intervals(whole.interval_begin, comm.size());
+  const auto me = static_cast<std::size_t>(comm.rank());
+  sim::Scan scan = comm.size() == 1 ? std::move(whole) : sim::slice_intervals(whole, bounds[me], bounds[me + 1]);
   std::vector<sim::NoiseParams> noises;
   for (std::size_t j = 0; j < scan.n_intervals(); ++j)
-    noises.push_back({run.noise.sigma2_k2, run.noise.fknee_list[j % run.noise.fknee_list.size()],
+    noises.push_back({run.noise.sigma2_k2,
+                      run.noise.fknee_list[(scan.first_interval + j) % run.noise.fknee_list.size()],
                       run.scan.sample_rate_hz});
   std::optional<sim::Observation> obs =
       sim::observe(std::move(scan), sky, std::move(noises), n_stokes,
@@ -31,8 +40,7 @@ RunData prepare_run(const RunSpec& run, const sim::SkyMaps& sky, const Communica
   const auto t_setup = std::chrono::steady_clock::now();
   data.pb = assemble_problem(*obs, run.solver, comm);
   Problem& pb = data.pb;
-  data.samples = obs->scan.n_samples();
-  data.intervals = obs->scan.n_intervals();
+  pb.total_intervals = data.intervals;
   // Every right-hand side from one TOD buffer: take a realisation out, put the next in.
   data.bs.push_back(pb.b);
   for (int k = 1; k < run.noise.realisations; ++k) {
@@ -45,7 +53,7 @@ RunData prepare_run(const RunSpec& run, const sim::SkyMaps& sky, const Communica
     pb.a->rhs(obs->tod, data.bs.back());
   }
   if (with_prior) {
-    std::vector<double> prior_tod(data.samples, 0.0);
+    std::vector<double> prior_tod(obs->scan.n_samples(), 0.0);
     sim::add_noise(prior_tod, obs->scan, obs->noise, run.seed, kPriorRealisation + run.noise.realisation);
     data.prior_b.resize(pb.domain->size());
     pb.a->rhs(prior_tod, data.prior_b);

@@ -22,12 +22,13 @@ struct RunData {
   Problem pb;
   std::vector<std::vector<double>> bs;  // (realisations) b = Pᵀ N⁻¹ d of each realisation
   std::vector<double> prior_b;          // b of a noise-only realisation, when asked for
-  std::size_t samples = 0, intervals = 0;
+  std::size_t samples = 0, intervals = 0;  // of the whole scan, over all processes
   double sim_s = 0;        // scan, sky (unless cached) and TOD
   double operators_s = 0;  // pointing, N⁻¹, M_BD and every b
 };
 
 // sky: the run's sky at the scan's nside. with_prior: also build prior_b.
+// comm: this process simulates and holds only its share of the intervals.
 RunData prepare_run(const RunSpec& run, const sim::SkyMaps& sky, const Communicator& comm, bool with_prior);
 
 }  // namespace mm::exp

@@ -59,60 +59,42 @@ class SkyCache {
   sim::SkyMaps maps_;
 };
 
-// RMS of solution − input over the solved pixels, μK: (I, sqrt((Q² + U²)/2)).
-// The I error is taken after removing its mean: 1/f noise leaves the map's
-// monopole almost unconstrained (A 1_I ≈ 0, the paper's eq. 10), and an offset
-// says nothing about the map.
-std::pair<double, double> map_errors(const PixelDomain& d, std::span<const double> x, const sim::SkyMaps& sky) {
-  const auto pix = d.sky_pixels();
-  const auto ns = static_cast<std::size_t>(d.n_stokes());
-  const double n = static_cast<double>(pix.size());
-  double mean_i = 0;
-  for (std::size_t p = 0; p < pix.size(); ++p) mean_i += x[p * ns] - sky.i[static_cast<std::size_t>(pix[p])];
-  mean_i /= n;
-  double ei = 0, equ = 0;
+// RMS over the solved pixels (all processes, each pixel once) of the
+// difference d = a − b, μK: I after removing its mean, and sqrt((Q² + U²)/2).
+// The I mean is removed because 1/f noise leaves the map's monopole almost
+// unconstrained (A 1_I ≈ 0, the paper's eq. 10): an offset says nothing about
+// the map.
+std::pair<double, double> rms_difference_uk(const PixelDomain& dom, std::span<const double> a,
+                                            std::span<const double> b) {
+  const auto ns = static_cast<std::size_t>(dom.n_stokes());
+  const std::size_t np = dom.n_pixels();
+  std::vector<double> di(np * ns, 0.0), dqu(np * ns, 0.0), ones(np * ns, 0.0);
+  for (std::size_t p = 0; p < np; ++p) {
+    di[p * ns] = a[p * ns] - b[p * ns];
+    ones[p * ns] = 1.0;
+    for (std::size_t k = 1; k < ns; ++k) dqu[p * ns + k] = a[p * ns + k] - b[p * ns + k];
+  }
+  const auto [sum_i, n] = dom.dot2(di, ones, ones, ones);
+  const double mean_i = sum_i / n;
+  for (std::size_t p = 0; p < np; ++p) di[p * ns] -= mean_i;
+  const auto [ei, equ] = dom.dot2(di, di, dqu, dqu);
+  return {1e6 * std::sqrt(ei / n), ns == 3 ? 1e6 * std::sqrt(0.5 * equ / n) : std::nan("")};
+}
+
+// The input sky at the solved pixels, in the solution's layout.
+std::vector<double> input_map(const PixelDomain& dom, const sim::SkyMaps& sky) {
+  const auto ns = static_cast<std::size_t>(dom.n_stokes());
+  const auto pix = dom.sky_pixels();
+  std::vector<double> x(pix.size() * ns);
   for (std::size_t p = 0; p < pix.size(); ++p) {
     const auto s = static_cast<std::size_t>(pix[p]);
-    const double di = x[p * ns] - sky.i[s] - mean_i;
-    ei += di * di;
+    x[p * ns] = sky.i[s];
     if (ns == 3) {
-      const double dq = x[p * 3 + 1] - sky.q[s], du = x[p * 3 + 2] - sky.u[s];
-      equ += 0.5 * (dq * dq + du * du);
+      x[p * 3 + 1] = sky.q[s];
+      x[p * 3 + 2] = sky.u[s];
     }
   }
-  return {1e6 * std::sqrt(ei / n), ns == 3 ? 1e6 * std::sqrt(equ / n) : std::nan("")};
-}
-
-}  // namespace
-
-const std::vector<std::string>& run_columns() {
-  static const std::vector<std::string> c{
-      "run",          "case",         "scan",           "polariser",        "preconditioner",  "coarse_space",
-      "variant",      "dim_z",        "eps_tol",        "lambda_t",         "fknee_hz",        "intervals",
-      "ranks",        "threads",      "samples",        "pixels",           "excluded_pixels", "realisation",
-      "iterations",   "converged",    "reason",         "rel_residual",     "true_rel_residual", "map_err_i_uk",
-      "map_err_qu_uk", "ref_err_uk",  "sim_s",          "setup_s",          "coarse_setup_s",  "setup_a_products",
-      "setup_amortised_s", "solve_s", "iter_s",         "ritz_values",      "ritz_residuals", "kappa",
-      "label"};
-  return c;
-}
-
-namespace {
-
-// RMS of a − b over the solved pixels after removing the I mean, μK.
-double map_difference_uk(const PixelDomain& d, std::span<const double> a, std::span<const double> b) {
-  const auto ns = static_cast<std::size_t>(d.n_stokes());
-  const std::size_t np = d.n_pixels();
-  double mean_i = 0;
-  for (std::size_t p = 0; p < np; ++p) mean_i += a[p * ns] - b[p * ns];
-  mean_i /= static_cast<double>(np);
-  double s = 0;
-  for (std::size_t p = 0; p < np; ++p)
-    for (std::size_t k = 0; k < ns; ++k) {
-      const double x = a[p * ns + k] - b[p * ns + k] - (k == 0 ? mean_i : 0.0);
-      s += x * x;
-    }
-  return 1e6 * std::sqrt(s / static_cast<double>(np * ns));
+  return x;
 }
 
 std::string join_values(const std::vector<double>& v, std::size_t most) {
@@ -142,10 +124,25 @@ double spectrum_study(const Problem& pb, const Preconditioner& m, std::span<cons
 
 }  // namespace
 
+const std::vector<std::string>& run_columns() {
+  static const std::vector<std::string> c{
+      "run",          "case",         "scan",           "polariser",        "preconditioner",  "coarse_space",
+      "variant",      "dim_z",        "eps_tol",        "lambda_t",         "fknee_hz",        "intervals",
+      "ranks",        "threads",      "samples",        "pixels",           "excluded_pixels", "realisation",
+      "iterations",   "converged",    "reason",         "rel_residual",     "true_rel_residual", "map_err_i_uk",
+      "map_err_qu_uk", "ref_err_uk",  "sim_s",          "setup_s",          "coarse_setup_s",  "setup_a_products",
+      "setup_amortised_s", "solve_s", "iter_s",         "ritz_values",      "ritz_residuals", "kappa",
+      "label"};
+  return c;
+}
+
 ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions& options) {
   ExperimentOutputs out;
+  const SerialCommunicator serial;
+  const Communicator& comm = options.comm ? *options.comm : serial;
+  const bool writer = comm.rank() == 0;  // every process computes, process 0 writes
   out.dir = options.out_dir.empty() ? (fs::path("results") / spec.name).string() : options.out_dir;
-  fs::create_directories(out.dir);
+  if (writer) fs::create_directories(out.dir);
   const fs::path dir(out.dir);
   out.runs_tsv = (dir / "runs.tsv").string();
   out.history_tsv = (dir / "history.tsv").string();
@@ -155,7 +152,6 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
   TsvTable history({"run", "iter", "rel_residual"});
   TsvTable spectrum({"run", "which", "index", "value"});
   std::vector<std::pair<int, std::string>> spectrum_legend;
-  SerialCommunicator comm;
   SkyCache skies;
   const int n_runs = static_cast<int>(spec.runs.size());
   std::vector<std::pair<int, std::string>> legend;
@@ -192,7 +188,7 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
       const bool bd_first = cg_from_first && k == 0;
       const std::string label = run.label + (n_rhs > 1 ? " r=" + std::to_string(run.noise.realisation + static_cast<uint64_t>(k)) : "");
       const auto t_solve = std::chrono::steady_clock::now();
-      ProgressLine progress(options.progress, run.index, n_runs, label);
+      ProgressLine progress(options.progress && writer, run.index, n_runs, label);
       PcgOptions popt;
       popt.keep_lanczos_vectors = bd_first;
       const Preconditioner& m = bd_first ? static_cast<const Preconditioner&>(*pb.bd) : *pre.m;
@@ -208,7 +204,8 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
         const auto ref = pcg(*pb.a, *pb.bd, data.bs[static_cast<std::size_t>(k)], *pb.domain,
                              {sv.reference_tolerance, 20 * sv.max_iterations});
         if (!ref.converged()) spdlog::warn("run {}: the reference solve did not reach {}", run.index, sv.reference_tolerance);
-        ref_err = map_difference_uk(*pb.domain, res.x, ref.x);
+        const auto [ri, rqu] = rms_difference_uk(*pb.domain, res.x, ref.x);
+        ref_err = pb.domain->n_stokes() == 3 ? std::sqrt((ri * ri + 2 * rqu * rqu) / 3) : ri;
       }
       // Figure 1: extreme Ritz values of M A for the preconditioner this solve used.
       double kappa = std::nan("");
@@ -220,7 +217,7 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
         std::snprintf(kap, sizeof kap, "%.3g", kappa);
         spectrum_legend.emplace_back(solve_id, label + "  κ = " + kap);
       }
-      const auto [err_i, err_qu] = map_errors(*pb.domain, res.x, sky);
+      const auto [err_i, err_qu] = rms_difference_uk(*pb.domain, res.x, input_map(*pb.domain, sky));
       const double iter_s = res.iterations > 0 ? solve_s / (res.iterations + 1) : 0.0;  // +1: the final true residual
       spdlog::info("run {}: {} after {} iterations, residual {:.3e} (true {:.3e}), {:.2f} s, map error I {:.3f} uK",
                    run.index, to_string(res.reason), res.iterations, res.rel_residual.back(), res.true_rel_residual,
@@ -232,7 +229,7 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
                 std::to_string(two_level ? pre.dim_z : 0), posterior ? fmt_double(sv.eps_tol) : "-",
                 std::to_string(sv.lambda_t), join_values(run.noise.fknee_list, 8), std::to_string(data.intervals),
                 std::to_string(comm.size()), std::to_string(sv.threads), std::to_string(data.samples),
-                std::to_string(pb.domain->n_pixels()), std::to_string(pb.excluded_pixels),
+                std::to_string(pb.domain->n_global_pixels()), std::to_string(pb.excluded_pixels),
                 std::to_string(run.noise.realisation + static_cast<uint64_t>(k)), std::to_string(res.iterations),
                 res.converged() ? "true" : "false", to_string(res.reason), fmt_double(res.rel_residual.back()),
                 fmt_double(res.true_rel_residual), fmt_double(err_i), fmt_double(err_qu), fmt_double(ref_err),
@@ -243,10 +240,13 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
       for (std::size_t i = 0; i < res.rel_residual.size(); ++i)
         history.add({std::to_string(solve_id), std::to_string(i), fmt_double(res.rel_residual[i])});
       legend.emplace_back(solve_id, label);
-      runs.write(out.runs_tsv + ".partial");
-      history.write(out.history_tsv + ".partial");
+      if (writer) {
+        runs.write(out.runs_tsv + ".partial");
+        history.write(out.history_tsv + ".partial");
+      }
     }
   }
+  if (!writer) return out;
   // The sweep is complete: publish the description and the tables together.
   write_file_atomically(out.spec_yaml, spec.resolved_yaml + "\n");
   fs::rename(out.runs_tsv + ".partial", out.runs_tsv);

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "experiments/spec.hpp"
+#include "solver/communicator.hpp"
 #include "solver/pcg.hpp"
 
 namespace mm::exp {
@@ -19,6 +20,9 @@ namespace mm::exp {
 struct RunnerOptions {
   std::string out_dir;    // results/<name> when empty
   bool progress = false;  // show run k of n, iteration and residual on stderr (a terminal)
+  // The processes sharing the runs (design.md section 6); null: this one alone.
+  // Every process computes; process 0 writes the tables and plots.
+  const Communicator* comm = nullptr;
 };
 
 struct ExperimentOutputs {

@@ -18,6 +18,9 @@ class Communicator {
   virtual void allreduce_sum(std::span<double> values) const = 0;
   // Every process's values, concatenated in rank order (same on all processes).
   virtual std::vector<int64_t> allgather(std::span<const int64_t> local) const = 0;
+  // Ends every process after an error that only some of them met (the others
+  // would wait in a reduction for ever). Returns only in serial.
+  virtual void abort(int code) const = 0;
 };
 
 class SerialCommunicator final : public Communicator {
@@ -28,6 +31,7 @@ class SerialCommunicator final : public Communicator {
   std::vector<int64_t> allgather(std::span<const int64_t> local) const override {
     return std::vector<int64_t>(local.begin(), local.end());
   }
+  void abort(int) const override {}
 };
 
 }  // namespace mm

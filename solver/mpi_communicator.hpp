@@ -14,6 +14,7 @@ class MpiCommunicator final : public Communicator {
   int size() const override { return size_; }
   void allreduce_sum(std::span<double> values) const override;
   std::vector<int64_t> allgather(std::span<const int64_t> local) const override;
+  void abort(int code) const override { MPI_Abort(comm_, code); }
 
  private:
   MPI_Comm comm_;

@@ -62,16 +62,15 @@ void PixelDomain::reduce_blocks(std::span<double> values, std::size_t width) con
 
 double PixelDomain::local_dot(std::span<const double> a, std::span<const double> b) const {
   MM_ASSERT(a.size() == size() && b.size() == size(), "pixel vector size mismatch");
-  double s = 0.0;
-  if (weights_.empty()) {
-    for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
-    return s;
-  }
+  // Pixel by pixel, weighted, in the same order with or without weights: the
+  // sum then does not depend on whether the domain is distributed (weights 1
+  // multiply exactly), so one process holding all the data gives the serial result.
   const auto ns = static_cast<std::size_t>(n_stokes_);
-  for (std::size_t p = 0; p < weights_.size(); ++p) {
+  double s = 0.0;
+  for (std::size_t p = 0; p < sky_pixels_.size(); ++p) {
     double sp = 0.0;
     for (std::size_t k = 0; k < ns; ++k) sp += a[p * ns + k] * b[p * ns + k];
-    s += weights_[p] * sp;
+    s += (weights_.empty() ? 1.0 : weights_[p]) * sp;
   }
   return s;
 }

@@ -58,3 +58,9 @@ add_dependencies(cli_tests mapmaker)
 add_test(NAME BenchQuickWritesItsTable
   COMMAND bash -c "set -e; d=$(mktemp -d); '$<TARGET_FILE:mapmaker-bench>' --quick --repeats 1 --planning estimate --out \"$d\" >/dev/null; grep -q '^A\\*x	IQU threads=1' \"$d/bench.tsv\"; awk -F'\\t' 'NR>1 && $6 !~ /^[0-9.e+-]+$/ {exit 1}' \"$d/bench.tsv\"; rm -rf \"$d\"")
 set_tests_properties(BenchQuickWritesItsTable PROPERTIES LABELS bench)
+
+# Processes against one process, through mpirun (issue 5): label mpi.
+add_test(NAME MpiResultsDoNotDependOnTheProcessCount
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/mpi_equivalence.sh ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:mapmaker>
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(MpiResultsDoNotDependOnTheProcessCount PROPERTIES LABELS mpi TIMEOUT 900)

@@ -18,6 +18,7 @@ class TwoCopies final : public Communicator {
     all.insert(all.end(), local.begin(), local.end());
     return all;
   }
+  void abort(int) const override {}
 };
 
 // A second process holding pixels 5 and 9 beside this one's 1, 5, 7.
@@ -37,6 +38,7 @@ class TwoProcesses final : public Communicator {
     all.push_back(9);
     return all;
   }
+  void abort(int) const override {}
 };
 
 TEST(PixelDomain, DistributedWeightsSharedPixelsByTheirHolders) {

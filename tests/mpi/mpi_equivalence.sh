@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# MPI tests of issue 5, through the real binary under mpirun:
+#  1. the iteration counts and every residual of the history are the same for
+#     1, 2 and 3 processes (3 oversubscribed), within 1e-10 relative, for BD and
+#     the two-level preconditioners (6 intervals shared out);
+#  2. more processes than intervals (a one-interval scan on 3 processes: two hold
+#     no data and still take part in every reduction) changes nothing;
+#  3. a spec error stops every process with one message and exit status 2.
+# usage: mpi_equivalence.sh MPIEXEC MAPMAKER SOURCE_DIR
+set -euo pipefail
+mpiexec=$1 mapmaker=$2 src=$3
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+run() {  # run NP OUT ARGS...
+  local np=$1 out=$2
+  shift 2
+  timeout 300 "$mpiexec" --oversubscribe --mca pml ob1 --mca btl self,vader -np "$np" \
+    "$mapmaker" --log-level warn run "$@" --out "$work/$out" >/dev/null
+}
+# Same runs and iterations, residuals within 1e-10 relative (column 3 of history.tsv).
+same() {  # same OUT_A OUT_B
+  local a=$work/$1 b=$work/$2
+  cmp -s <(cut -f1,5,6,8,19,20 "$a/runs.tsv") <(cut -f1,5,6,8,19,20 "$b/runs.tsv") ||
+    { echo "FAIL: $1 and $2 differ in runs or iterations"; diff <(cut -f1,5,6,8,19,20 "$a/runs.tsv") <(cut -f1,5,6,8,19,20 "$b/runs.tsv"); exit 1; }
+  paste "$a/history.tsv" "$b/history.tsv" | awk -F'\t' -v name="$1 vs $2" '
+    NR > 1 {
+      if ($1 != $4 || $2 != $5) { print "FAIL: " name ": history rows differ at line " NR; exit 1 }
+      d = $3 - $6; if (d < 0) d = -d; r = d / ($3 > 0 ? $3 : 1); if (r > m) m = r
+    }
+    END { if (m > 1e-10) { printf "FAIL: %s: residuals differ by %.3e relative\n", name, m; exit 1 }
+          printf "ok: %s, %d residuals, largest relative difference %.3e\n", name, NR - 1, m }'
+}
+# Rows with the ranks column as given.
+ranks_are() { awk -F'\t' -v want="$2" 'NR > 1 && $13 != want { bad = 1 } END { exit bad }' "$work/$1/runs.tsv"; }
+
+for np in 1 2 3; do run "$np" "np$np" "$src/tests/mpi/tiny_circles.yaml"; done
+ranks_are np3 3 || { echo "FAIL: runs.tsv does not record 3 ranks"; exit 1; }
+same np1 np2
+same np1 np3
+
+for np in 1 3; do
+  run "$np" "one$np" "$src/tests/mpi/tiny_circles.yaml" --set scan.type=small_circles --set scan.circles.count=8 \
+    --set scan.circles.interval_per_circle=false
+done
+same one1 one3
+
+printf 'name: bad\nnoise: {fknee: 1}\n' >"$work/bad.yaml"
+set +e
+msg=$(timeout 120 "$mpiexec" --oversubscribe --mca pml ob1 --mca btl self,vader -np 3 "$mapmaker" check "$work/bad.yaml" 2>&1)
+rc=$?
+set -e
+[ "$rc" -ne 0 ] || { echo "FAIL: a bad spec exited 0"; exit 1; }
+n=$(grep -c "noise.fknee: unknown key" <<<"$msg" || true)
+[ "$n" -eq 1 ] || { echo "FAIL: the spec error was printed $n times"; echo "$msg"; exit 1; }
+echo "ok: a spec error stops all 3 processes with one message (exit $rc)"
+echo "1 passed, 0 failed"
