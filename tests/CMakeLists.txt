@@ -37,6 +37,7 @@ mapmaker_test(sim_tests
     sim/noise_test.cpp
     sim/observation_test.cpp
     sim/polariser_test.cpp
+    sim/scan_split_test.cpp
   LIBS mapmaker_sim)
 # The noise test takes periodograms with FFTW directly (mapmaker_sim links it privately).
 target_link_libraries(sim_tests PRIVATE mapmaker_fftw)
