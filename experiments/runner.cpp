@@ -16,6 +16,7 @@
 #include "experiments/progress.hpp"
 #include "experiments/run_data.hpp"
 #include "solver/ritz.hpp"
+#include "experiments/timed_preconditioner.hpp"
 #include "experiments/tsv_table.hpp"
 #include "plots/gnuplot.hpp"
 #include "sim/cmb_sky.hpp"
@@ -131,8 +132,8 @@ const std::vector<std::string>& run_columns() {
       "ranks",        "threads",      "samples",        "pixels",           "excluded_pixels", "realisation",
       "iterations",   "converged",    "reason",         "rel_residual",     "true_rel_residual", "map_err_i_uk",
       "map_err_qu_uk", "ref_err_uk",  "sim_s",          "setup_s",          "coarse_setup_s",  "setup_a_products",
-      "setup_amortised_s", "solve_s", "iter_s",         "ritz_values",      "ritz_residuals", "kappa",
-      "label"};
+      "setup_amortised_s", "solve_s", "iter_s",         "depoint_ms",       "noise_ms",       "point_ms",
+      "reduce_ms",    "precond_ms",   "ritz_values",    "ritz_residuals",   "kappa",          "label"};
   return c;
 }
 
@@ -192,8 +193,16 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
       PcgOptions popt;
       popt.keep_lanczos_vectors = bd_first;
       const Preconditioner& m = bd_first ? static_cast<const Preconditioner&>(*pb.bd) : *pre.m;
-      const SolveResult res = pcg(*pb.a, m, data.bs[static_cast<std::size_t>(k)], *pb.domain, stop, &progress, popt);
+      // The per-iteration breakdown (paper figure 10): A·x's parts and M's application.
+      const TimedPreconditioner timed(m);
+      pb.a->set_timing(true);
+      const ProductTimings before = pb.a->timings();
+      const SolveResult res = pcg(*pb.a, timed, data.bs[static_cast<std::size_t>(k)], *pb.domain, stop, &progress, popt);
       const double solve_s = seconds_since(t_solve);
+      pb.a->set_timing(false);
+      const ProductTimings& after = pb.a->timings();
+      const double products = static_cast<double>(std::max<std::size_t>(1, after.products - before.products));
+      auto per_product_ms = [&](double a, double b) { return fmt_double(1e3 * (a - b) / products); };
       if (bd_first) {
         pre = setup_preconditioner(pb, sv, {}, &res);
         spdlog::info("run {}: coarse space a_posteriori_cg of dimension {} from the first solve, {:.2f} s", run.index,
@@ -235,6 +244,9 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
                 fmt_double(res.true_rel_residual), fmt_double(err_i), fmt_double(err_qu), fmt_double(ref_err),
                 fmt_seconds(data.sim_s), fmt_seconds(setup_s), fmt_seconds(pre.setup_s), fmt_double(pre.a_products),
                 fmt_seconds(setup_s / n_rhs), fmt_seconds(solve_s), fmt_double(iter_s),
+                per_product_ms(after.depoint_s, before.depoint_s), per_product_ms(after.fft_s, before.fft_s),
+                per_product_ms(after.point_s, before.point_s), per_product_ms(after.reduce_s, before.reduce_s),
+                fmt_double(1e3 * timed.seconds() / std::max(1, timed.applications())),
                 two_level ? join_values(pre.ritz_values, 8) : "-", two_level ? join_values(pre.ritz_residuals, 8) : "-",
                 fmt_double(kappa), label});
       for (std::size_t i = 0; i < res.rel_residual.size(); ++i)

@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# Strong and weak scaling studies (paper figures 8–10) on this machine or a
+# cluster node: runs one experiment under mpirun for each process count, then
+# gathers the runs.tsv files into one table with the process count in front and
+# draws time per iteration (with its breakdown) and solve time against processes.
+#
+# usage: scripts/scaling.sh [--weak CIRCLES_PER_PROCESS] [--mpirun "CMD"] FILE.yaml "1 2 4 ..." [OUT]
+#   --weak K   grow the problem with the processes: scan.circles.count = K × N
+#   --mpirun   the launcher (default: mpirun --oversubscribe; on a cluster e.g. "srun")
+#   OUT        default results/scaling_<name of FILE>
+# Writes OUT/npN/ per count, OUT/scaling.tsv, OUT/scaling_time.png, OUT/scaling_breakdown.png.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+weak="" launcher="mpirun --oversubscribe"
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --weak) weak=$2; shift 2 ;;
+    --mpirun) launcher=$2; shift 2 ;;
+    -h|--help) sed -n 2,12p "$0"; exit 0 ;;
+    *) break ;;
+  esac
+done
+[ $# -ge 2 ] || { sed -n 2,12p "$0"; exit 2; }
+file=$1 counts=$2
+out=${3:-results/scaling_$(basename "$file" .yaml)}
+mkdir -p "$out"
+export OMPI_ALLOW_RUN_AS_ROOT=${OMPI_ALLOW_RUN_AS_ROOT:-1} OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=${OMPI_ALLOW_RUN_AS_ROOT_CONFIRM:-1}
+build/bin/mapmaker check "$file" >/dev/null
+first=1
+for n in $counts; do
+  extra=()
+  [ -n "$weak" ] && extra=(--set "scan.circles.count=$((weak * n))")
+  echo "scaling: $n process(es)" >&2
+  # shellcheck disable=SC2086
+  $launcher -np "$n" build/bin/mapmaker --log-level warn run "$file" --out "$out/np$n" --set output.plots=false "${extra[@]}" >/dev/null
+  if [ $first = 1 ]; then
+    { printf 'processes\t'; head -1 "$out/np$n/runs.tsv"; } >"$out/scaling.tsv.tmp"
+    first=0
+  fi
+  tail -n +2 "$out/np$n/runs.tsv" | sed "s/^/$n\t/" >>"$out/scaling.tsv.tmp"
+done
+mv "$out/scaling.tsv.tmp" "$out/scaling.tsv"
+# Columns of scaling.tsv (1-based): 1 processes, then runs.tsv's shifted by one.
+col() { head -1 "$out/scaling.tsv" | tr '\t' '\n' | grep -nx "$1" | cut -d: -f1; }
+pre=$(col preconditioner) cs=$(col coarse_space) it=$(col iter_s) so=$(col solve_s) su=$(col setup_s)
+dp=$(col depoint_ms) nz=$(col noise_ms) pt=$(col point_ms) rd=$(col reduce_ms) pc=$(col precond_ms)
+if command -v gnuplot >/dev/null; then
+  (cd "$out" && gnuplot <<GP
+set encoding utf8
+set terminal pngcairo size 1000,600 font 'Sans,11'
+set datafile separator '\t'
+set key outside right noenhanced
+set logscale x 2
+set xlabel 'processes'
+set grid
+set output 'scaling_time.png'
+set title 'Solve and set-up time against processes'
+set ylabel 'seconds'
+set logscale y
+plot 'scaling.tsv' skip 1 using 1:(strcol($pre) eq 'bd' ? column($so) : NaN) with linespoints lw 2 title 'solve, BD', \
+     '' skip 1 using 1:(strcol($pre) eq 'two_level' ? column($so) : NaN) with linespoints lw 2 title 'solve, two-level', \
+     '' skip 1 using 1:(column($su)) with points pt 6 title 'set-up (each run)'
+set output 'scaling_breakdown.png'
+set title 'Time per A·x (BD runs) and per preconditioner application'
+set ylabel 'ms'
+bd(c) = strcol($pre) eq 'bd' ? column(c) : NaN
+tl(c) = strcol($pre) eq 'two_level' ? column(c) : NaN
+plot 'scaling.tsv' skip 1 using 1:(bd($dp)) with linespoints lw 2 title 'de-pointing', \
+     '' skip 1 using 1:(bd($nz)) with linespoints lw 2 title 'N⁻¹ (FFTs)', \
+     '' skip 1 using 1:(bd($pt)) with linespoints lw 2 title 'pointing', \
+     '' skip 1 using 1:(bd($rd) > 0 ? bd($rd) : NaN) with linespoints lw 2 title 'reduction', \
+     '' skip 1 using 1:(bd($pc)) with linespoints lw 2 title 'M_BD', \
+     '' skip 1 using 1:(tl($pc)) with linespoints lw 2 title 'two-level M'
+GP
+  )
+fi
+echo "table: $out/scaling.tsv"
