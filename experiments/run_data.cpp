@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "experiments/make_scan.hpp"
+#include "experiments/memory_estimate.hpp"
 #include "sim/observation.hpp"
 
 namespace mm::exp {
@@ -18,15 +19,13 @@ RunData prepare_run(const RunSpec& run, const sim::SkyMaps& sky, const Communica
   RunData data;
   const auto t_sim = std::chrono::steady_clock::now();
   const int n_stokes = run.scan.polariser == sim::Polariser::none ? 1 : 3;
-  // Every process builds the scan's pointing and keeps its share of the
-  // intervals (balanced by samples); the noise of an interval is keyed by its
-  // index in the whole scan, so the data do not depend on the split.
-  sim::Scan whole = make_scan(run.scan);
-  data.samples = whole.n_samples();
-  data.intervals = whole.n_intervals();
-  const auto bounds = sim::split_intervals(whole.interval_begin, comm.size());
-  const auto me = static_cast<std::size_t>(comm.rank());
-  sim::Scan scan = comm.size() == 1 ? std::move(whole) : sim::slice_intervals(whole, bounds[me], bounds[me + 1]);
+  // Each process generates only its share of the intervals (balanced by
+  // samples); the noise of an interval is keyed by its index in the whole
+  // scan, so the data do not depend on the split.
+  const sim::ScanSize whole = scan_size(run.scan);
+  data.samples = whole.samples;
+  data.intervals = whole.intervals;
+  sim::Scan scan = make_scan_share(run.scan, comm.rank(), comm.size());
   std::vector<sim::NoiseParams> noises;
   for (std::size_t j = 0; j < scan.n_intervals(); ++j)
     noises.push_back({run.noise.sigma2_k2,

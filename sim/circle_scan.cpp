@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace mm::sim {
@@ -12,25 +14,33 @@ namespace mm::sim {
 namespace {
 constexpr double deg = std::numbers::pi / 180.0;
 
-// Calls f(revolution index over the whole scan, circle, repetition, direction)
-// for every sample of the scan, in time order.
+// Calls f(direction, sample index t and revolution index over the whole scan,
+// circle, repetition) for every sample of the circle passes [first, last) (a
+// pass: one circle in one repetition, all its revolutions), in time order.
 template <class F>
-void for_each_sample(const CircleScanParams& p, int repetitions, F&& f) {
+void for_each_sample(const CircleScanParams& p, std::size_t first, std::size_t last, F&& f) {
   const std::size_t s = p.samples_per_revolution;
+  const auto revs = static_cast<std::size_t>(p.revolutions);
   const double rho = p.radius_deg * deg;
-  std::size_t revolution = 0;
-  for (int rep = 0; rep < repetitions; ++rep)
-    for (int c = 0; c < p.circles; ++c) {
-      const double lon = circle_centre_lon_deg(p, c) * deg;
-      // Centre on the equator; e1 towards the north pole, e2 eastwards.
-      const vec3 centre(std::cos(lon), std::sin(lon), 0.0), e1(0.0, 0.0, 1.0), e2(-std::sin(lon), std::cos(lon), 0.0);
-      for (int r = 0; r < p.revolutions; ++r, ++revolution)
-        for (std::size_t k = 0; k < s; ++k) {
-          const double phi = 2 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(s);
-          const vec3 dir = centre * std::cos(rho) + (e1 * std::cos(phi) + e2 * std::sin(phi)) * std::sin(rho);
-          f(dir, revolution, c, rep);
-        }
+  for (std::size_t pass = first; pass < last; ++pass) {
+    const int c = static_cast<int>(pass % static_cast<std::size_t>(p.circles));
+    const int rep = static_cast<int>(pass / static_cast<std::size_t>(p.circles));
+    const double lon = circle_centre_lon_deg(p, c) * deg;
+    // Centre on the equator; e1 towards the north pole, e2 eastwards.
+    const vec3 centre(std::cos(lon), std::sin(lon), 0.0), e1(0.0, 0.0, 1.0), e2(-std::sin(lon), std::cos(lon), 0.0);
+    for (std::size_t r = 0; r < revs; ++r) {
+      const std::size_t revolution = pass * revs + r;
+      for (std::size_t k = 0; k < s; ++k) {
+        const double phi = 2 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(s);
+        const vec3 dir = centre * std::cos(rho) + (e1 * std::cos(phi) + e2 * std::sin(phi)) * std::sin(rho);
+        f(dir, revolution * s + k, revolution, c, rep);
+      }
     }
+  }
+}
+
+std::size_t passes(const CircleScanParams& p, Polariser polariser) {
+  return static_cast<std::size_t>(scan_repetitions(polariser)) * static_cast<std::size_t>(p.circles);
 }
 }  // namespace
 
@@ -75,23 +85,33 @@ ScanSize circle_scan_size(const CircleScanParams& p, Polariser polariser) {
 }
 
 Scan circle_scan(const CircleScanParams& p, Polariser polariser) {
-  const Healpix_Base hp(p.nside, RING, SET_NSIDE);
-  const int reps = scan_repetitions(polariser);
+  return circle_scan(p, polariser, 0, circle_scan_size(p, polariser).intervals);
+}
+
+Scan circle_scan(const CircleScanParams& p, Polariser polariser, std::size_t first, std::size_t last) {
   const ScanSize size = circle_scan_size(p, polariser);
+  if (first > last || last > size.intervals)
+    throw std::invalid_argument("circle_scan: intervals [" + std::to_string(first) + ", " + std::to_string(last) +
+                                ") of " + std::to_string(size.intervals));
+  // Intervals are passes when there is one per circle (and repetition), else
+  // the single interval is the whole scan.
+  const std::size_t pass_lo = p.interval_per_circle ? first : 0;
+  const std::size_t pass_hi = p.interval_per_circle ? last : (first < last ? passes(p, polariser) : 0);
+  const Healpix_Base hp(p.nside, RING, SET_NSIDE);
+  const std::size_t per_pass = static_cast<std::size_t>(p.revolutions) * p.samples_per_revolution;
   Scan scan;
   scan.nside = p.nside;
-  scan.pixels.reserve(size.samples);
-  scan.psi_rad.reserve(size.samples);
-  std::size_t t = 0;
-  for_each_sample(p, reps, [&](const vec3& dir, std::size_t revolution, int, int rep) {
+  scan.first_interval = first;
+  scan.pixels.reserve((pass_hi - pass_lo) * per_pass);
+  scan.psi_rad.reserve((pass_hi - pass_lo) * per_pass);
+  for_each_sample(p, pass_lo, pass_hi, [&](const vec3& dir, std::size_t t, std::size_t revolution, int, int rep) {
     scan.pixels.push_back(hp.vec2pix(dir));
-    scan.psi_rad.push_back(polariser_angle(polariser, t++, revolution, rep));
+    scan.psi_rad.push_back(polariser_angle(polariser, t, revolution, rep));
   });
-  const std::size_t per_circle = static_cast<std::size_t>(p.revolutions) * p.samples_per_revolution;
   scan.interval_begin = {0};
   if (p.interval_per_circle)
-    for (std::size_t j = 1; j <= size.intervals; ++j) scan.interval_begin.push_back(j * per_circle);
-  else
+    for (std::size_t j = 1; j <= last - first; ++j) scan.interval_begin.push_back(j * per_pass);
+  else if (last > first)
     scan.interval_begin.push_back(scan.pixels.size());
   return scan;
 }
@@ -102,7 +122,9 @@ std::size_t count_observed_pixels(const CircleScanParams& p) {
   // Repetitions and revolutions retrace the same directions: one of each suffices.
   CircleScanParams once = p;
   once.revolutions = 1;
-  for_each_sample(once, 1, [&](const vec3& dir, std::size_t, int, int) { seen[static_cast<std::size_t>(hp.vec2pix(dir))] = true; });
+  for_each_sample(once, 0, static_cast<std::size_t>(once.circles), [&](const vec3& dir, std::size_t, std::size_t, int, int) {
+    seen[static_cast<std::size_t>(hp.vec2pix(dir))] = true;
+  });
   std::size_t n = 0;
   for (bool b : seen) n += b ? 1 : 0;
   return n;

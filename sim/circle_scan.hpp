@@ -34,6 +34,10 @@ struct CircleScanParams {
 
 ScanSize circle_scan_size(const CircleScanParams& p, Polariser polariser);
 Scan circle_scan(const CircleScanParams& p, Polariser polariser);
+// Only the stationary intervals [first, last) of that scan, generated alone
+// (one process's share): the same samples, angles and noise keys as in the
+// whole scan (Scan::first_interval = first).
+Scan circle_scan(const CircleScanParams& p, Polariser polariser, std::size_t first, std::size_t last);
 
 // Distinct pixels the scan observes, computed by streaming the pointing into a
 // bitmap: no per-sample array is allocated (table 1 at case 3's full size).

@@ -52,5 +52,23 @@ TEST(SliceIntervals, KeepsTheSamplesAndTheNoiseOfTheWholeScan) {
   EXPECT_THROW(slice_intervals(whole, 3, 6), std::invalid_argument);
 }
 
+TEST(CircleScan, GeneratingAShareAloneGivesTheSliceOfTheWholeScan) {
+  CircleScanParams p = CircleScanParams::big_circles();
+  p.nside = 32;
+  p.circles = 5;
+  p.revolutions = 2;
+  p.samples_per_revolution = 130;  // not a multiple of 4: the fast schedule's phase matters
+  for (Polariser pol : {Polariser::fast, Polariser::medium, Polariser::slow}) {
+    const Scan whole = circle_scan(p, pol);
+    for (auto [first, last] : {std::pair<std::size_t, std::size_t>{0, 2}, {2, 5}, {3, 3}, {1, whole.n_intervals()}}) {
+      const Scan alone = circle_scan(p, pol, first, last), cut = slice_intervals(whole, first, last);
+      EXPECT_EQ(alone.pixels, cut.pixels) << to_string(pol) << " [" << first << ", " << last << ")";
+      EXPECT_EQ(alone.psi_rad, cut.psi_rad) << to_string(pol) << " [" << first << ", " << last << ")";
+      EXPECT_EQ(alone.interval_begin, cut.interval_begin);
+      EXPECT_EQ(alone.first_interval, first);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace mm::sim
