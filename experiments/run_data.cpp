@@ -6,14 +6,9 @@
 #include "experiments/make_scan.hpp"
 #include "experiments/memory_estimate.hpp"
 #include "sim/observation.hpp"
+#include "solver/clock.hpp"
 
 namespace mm::exp {
-
-namespace {
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-}  // namespace
 
 RunData prepare_run(const RunSpec& run, const sim::SkyMaps& sky, const Communicator& comm, bool with_prior) {
   RunData data;

@@ -15,23 +15,20 @@
 #include "experiments/problem.hpp"
 #include "experiments/progress.hpp"
 #include "experiments/run_data.hpp"
-#include "solver/ritz.hpp"
 #include "experiments/timed_preconditioner.hpp"
 #include "experiments/tsv_table.hpp"
 #include "plots/gnuplot.hpp"
 #include "sim/cmb_sky.hpp"
 #include "sim/grid_scan.hpp"
 #include "sim/observation.hpp"
+#include "solver/clock.hpp"
+#include "solver/ritz.hpp"
 
 namespace mm::exp {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 // The sky is the slowest thing to simulate and rarely varies across a sweep:
 // keep the last one, keyed by everything it depends on.

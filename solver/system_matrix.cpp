@@ -6,13 +6,9 @@
 #include <chrono>
 #include <stdexcept>
 
-namespace mm {
+#include "solver/clock.hpp"
 
-namespace {
-double now_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-}  // namespace
+namespace mm {
 
 SystemMatrix::SystemMatrix(const Pointing& pointing, const InverseNoise& noise, const PixelDomain& domain,
                            int threads)

@@ -3,13 +3,9 @@
 #include <chrono>
 #include <stdexcept>
 
-namespace mm {
+#include "solver/clock.hpp"
 
-namespace {
-double now_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-}  // namespace
+namespace mm {
 
 std::string to_string(DeflationVariant v) { return v == DeflationVariant::adef1 ? "adef1" : "adef2"; }
 
