@@ -8,7 +8,9 @@
 #   --weak K   grow the problem with the processes: scan.circles.count = K × N
 #   --mpirun   the launcher (default: mpirun --oversubscribe; on a cluster e.g. "srun")
 #   OUT        default results/scaling_<name of FILE>
-# Writes OUT/npN/ per count, OUT/scaling.tsv, OUT/scaling_time.png, OUT/scaling_breakdown.png.
+# Writes OUT/npN/ per count, OUT/scaling.tsv, OUT/speedup.tsv (two-level over BD
+# per process count), OUT/scaling_time.png, OUT/scaling_breakdown.png and
+# OUT/scaling_speedup.png.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 weak="" launcher="mpirun --oversubscribe"
@@ -16,11 +18,11 @@ while [ $# -gt 0 ]; do
   case "$1" in
     --weak) weak=$2; shift 2 ;;
     --mpirun) launcher=$2; shift 2 ;;
-    -h|--help) sed -n 2,12p "$0"; exit 0 ;;
+    -h|--help) sed -n 2,14p "$0"; exit 0 ;;
     *) break ;;
   esac
 done
-[ $# -ge 2 ] || { sed -n 2,12p "$0"; exit 2; }
+[ $# -ge 2 ] || { sed -n 2,14p "$0"; exit 2; }
 file=$1 counts=$2
 out=${3:-results/scaling_$(basename "$file" .yaml)}
 mkdir -p "$out"
@@ -44,6 +46,24 @@ mv "$out/scaling.tsv.tmp" "$out/scaling.tsv"
 col() { head -1 "$out/scaling.tsv" | tr '\t' '\n' | grep -nx "$1" | cut -d: -f1; }
 pre=$(col preconditioner) cs=$(col coarse_space) it=$(col iter_s) so=$(col solve_s) su=$(col setup_s)
 dp=$(col depoint_ms) nz=$(col noise_ms) pt=$(col point_ms) rd=$(col reduce_ms) pc=$(col precond_ms)
+# Speed-up of the two-level runs over BD at each process count (figure 9):
+# solve time alone, and with each one's set-up (preconditioner and coarse space).
+awk -F'\t' -v pre="$pre" -v so="$so" -v su="$su" '
+  NR > 1 {
+    n = $1
+    if ($pre == "bd" && !(n in bd)) { bd[n] = $so; bds[n] = $so + $su }
+    if ($pre == "two_level" && !(n in tl)) { tl[n] = $so; tls[n] = $so + $su }
+    if (!(n in seen)) { seen[n] = 1; order[++k] = n }
+  }
+  END {
+    print "processes\tbd_solve_s\ttwo_level_solve_s\tspeedup_solve\tspeedup_with_setup"
+    for (i = 1; i <= k; ++i) {
+      n = order[i]
+      if ((n in bd) && (n in tl) && tl[n] > 0)
+        printf "%s\t%s\t%s\t%.3f\t%.3f\n", n, bd[n], tl[n], bd[n] / tl[n], bds[n] / tls[n]
+    }
+  }' "$out/scaling.tsv" >"$out/speedup.tsv"
+
 if command -v gnuplot >/dev/null; then
   (cd "$out" && gnuplot <<GP
 set encoding utf8
@@ -71,7 +91,15 @@ plot 'scaling.tsv' skip 1 using 1:(bd($dp)) with linespoints lw 2 title 'de-poin
      '' skip 1 using 1:(bd($rd) > 0 ? bd($rd) : NaN) with linespoints lw 2 title 'reduction', \
      '' skip 1 using 1:(bd($pc)) with linespoints lw 2 title 'M_BD', \
      '' skip 1 using 1:(tl($pc)) with linespoints lw 2 title 'two-level M'
+set output 'scaling_speedup.png'
+set title 'Speed-up of the two-level preconditioner over BD'
+set ylabel 'BD time / two-level time'
+unset logscale y
+set yrange [0:*]
+plot 'speedup.tsv' skip 1 using 1:4 with linespoints lw 2 title 'solve', \
+     '' skip 1 using 1:5 with linespoints lw 2 title 'solve + set-up', 1 with lines dt 2 notitle
 GP
   )
 fi
 echo "table: $out/scaling.tsv"
+echo "speed-up: $out/speedup.tsv"
