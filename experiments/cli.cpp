@@ -58,6 +58,8 @@ options:
   --help, -h              this text
 
 Progress (run k of n, iteration, residual) is shown when stderr is a terminal.
+Under `mpirun -np N` the stationary intervals are shared out over the N
+processes (results do not depend on N); process 0 writes the outputs.
 )";
 
 const char* kCheckHelp = R"(usage: mapmaker check FILE.yaml [--set key.path=value]...
