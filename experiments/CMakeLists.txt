@@ -5,6 +5,7 @@ add_library(mapmaker_experiments
   preconditioner_setup.cpp
   problem.cpp
   progress.cpp
+  fits_maps.cpp
   inputs_figure.cpp
   run_data.cpp
   runner.cpp

@@ -1,7 +1,5 @@
 #include "experiments/inputs_figure.hpp"
 
-#include <healpix_cxx/healpix_map.h>
-#include <healpix_cxx/healpix_map_fitsio.h>
 #include <spdlog/spdlog.h>
 
 #include <cmath>
@@ -9,6 +7,7 @@
 #include <limits>
 #include <sstream>
 
+#include "experiments/fits_maps.hpp"
 #include "experiments/make_scan.hpp"
 #include "experiments/tsv_table.hpp"
 #include "plots/gnuplot.hpp"
@@ -18,23 +17,6 @@
 #include "solver/inverse_noise.hpp"
 
 namespace mm::exp {
-
-namespace {
-
-// Writes a RING map to FITS (overwriting), unobserved pixels as HEALPix's UNSEEN.
-void write_fits(const std::string& path, const std::vector<const std::vector<double>*>& columns) {
-  std::vector<Healpix_Map<double>> maps;
-  for (const auto* c : columns) {
-    arr<double> a(c->size());
-    for (std::size_t i = 0; i < c->size(); ++i) a[i] = std::isfinite((*c)[i]) ? (*c)[i] : Healpix_undef;
-    maps.emplace_back(a, RING);
-  }
-  std::filesystem::remove(path);
-  if (maps.size() == 1) write_Healpix_map_to_fits(path, maps[0], PLANCK_FLOAT64);
-  else write_Healpix_map_to_fits(path, maps[0], maps[1], maps[2], PLANCK_FLOAT64);
-}
-
-}  // namespace
 
 std::vector<std::string> write_inputs_figure(const ExperimentSpec& spec, const std::string& dir) {
   namespace fs = std::filesystem;
@@ -51,7 +33,7 @@ std::vector<std::string> write_inputs_figure(const ExperimentSpec& spec, const s
     for (int64_t p : scan.pixels) hits[static_cast<std::size_t>(p)] += 1;
     for (double& h : hits)
       if (h == 0) h = std::numeric_limits<double>::quiet_NaN();
-    write_fits((d / (tag + "_hits.fits")).string(), {&hits});
+    write_healpix_fits((d / (tag + "_hits.fits")).string(), {{&hits}, "samples"});
     written.push_back(tag + "_hits.fits");
     if (plots) {
       plots::render_healpix_map(hits, (d / (tag + "_hits.png")).string(),
@@ -75,7 +57,7 @@ std::vector<std::string> write_inputs_figure(const ExperimentSpec& spec, const s
 
     if (run.index == 1 && run.sky.enabled) {
       const auto sky = sim::simulate_cmb({run.sky.cl_file, run.sky.nside, run.sky.lmax, run.sky.fwhm_arcmin, run.sky.seed});
-      write_fits((d / "sky.fits").string(), {&sky.i, &sky.q, &sky.u});
+      write_healpix_fits((d / "sky.fits").string(), {{&sky.i, &sky.q, &sky.u}, "K_CMB"});
       written.push_back("sky.fits");
       if (plots) {
         std::vector<double> uk(sky.i);

@@ -239,6 +239,7 @@ ExperimentSpec parse_experiment(YAML::Node root, const std::string& file, const 
   YamlSection out = top.section("output");
   spec.output.plots = out.get<bool>("plots", spec.output.plots);
   spec.output.spectrum_steps = out.int_at_least("spectrum_steps", spec.output.spectrum_steps, 0);
+  spec.output.maps = out.get<bool>("maps", spec.output.maps);
   out.finish();
 
   // The run-level sections are parsed once per point of the sweep.

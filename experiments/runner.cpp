@@ -9,6 +9,7 @@
 #include <limits>
 #include <optional>
 
+#include "experiments/fits_maps.hpp"
 #include "experiments/memory_estimate.hpp"
 #include "experiments/parse_spec.hpp"
 #include "experiments/preconditioner_setup.hpp"
@@ -222,6 +223,12 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
         char kap[32];
         std::snprintf(kap, sizeof kap, "%.3g", kappa);
         spectrum_legend.emplace_back(solve_id, label + "  κ = " + kap);
+      }
+      if (spec.output.maps) {  // collective: every process contributes its pixels
+        const auto maps = full_sky_maps(*pb.domain, res.x, run.scan.nside);
+        std::vector<const std::vector<double>*> cols;
+        for (const auto& m3 : maps) cols.push_back(&m3);
+        if (writer) write_healpix_fits((dir / ("run" + std::to_string(solve_id) + "_map.fits")).string(), {cols, "K_CMB"});
       }
       const auto [err_i, err_qu] = rms_difference_uk(*pb.domain, res.x, input_map(*pb.domain, sky));
       const double iter_s = res.iterations > 0 ? solve_s / (res.iterations + 1) : 0.0;  // +1: the final true residual

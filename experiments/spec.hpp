@@ -63,6 +63,7 @@ struct SolverSpec {
 struct OutputSpec {
   bool plots = true;       // draw PNG plots with gnuplot
   int spectrum_steps = 0;  // > 0: Arnoldi steps on M A per run for its extreme eigenvalues (spectrum.tsv)
+  bool maps = false;       // write each solved map as HEALPix FITS (run<k>_map.fits)
 };
 
 // One solver run: everything needed to simulate and solve, sweep applied.

@@ -1,6 +1,7 @@
 // The mapmaker binary end to end, on a tiny experiment (a few seconds).
 #include <gtest/gtest.h>
 #include <healpix_cxx/healpix_map.h>
+#include <healpix_cxx/fitshandle.h>
 #include <healpix_cxx/healpix_map_fitsio.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -182,6 +183,33 @@ TEST_F(Cli, InputsModeWritesReadableHitMapsTheSkyAndNoiseRows) {
   EXPECT_EQ(u.Nside(), 32);
   // One row per listed knee frequency, lags 1 … λ.
   EXPECT_EQ(read_tsv(dir_ / "in" / "ninv_rows.tsv").size(), 1u + 2 * 64);
+}
+
+TEST_F(Cli, SolvedMapsAreWrittenAsHealpixFitsWithUnseenOutside) {
+  const auto r = mapmaker({"run", "tiny.yaml", "--out", "maps", "--set", "output.maps=true", "--set",
+                           "sweep.noise.fknee_hz=[1.0]"},
+                          dir_);
+  ASSERT_EQ(r.status, 0) << r.output;
+  Healpix_Map<double> i, u;
+  read_Healpix_map_from_fits((dir_ / "maps" / "run1_map.fits").string(), i, 1);
+  read_Healpix_map_from_fits((dir_ / "maps" / "run1_map.fits").string(), u, 3);
+  EXPECT_EQ(i.Nside(), 32);
+  const auto runs = read_tsv(dir_ / "maps" / "runs.tsv");
+  const auto pcol = static_cast<std::size_t>(std::find(runs[0].begin(), runs[0].end(), "pixels") - runs[0].begin());
+  int seen = 0;
+  for (int p = 0; p < i.Npix(); ++p)
+    if (i[p] > -1e30) {
+      ++seen;
+      EXPECT_LT(std::abs(i[p]), 1e-2);  // K_CMB: CMB plus a noise-driven offset, far below 10 mK
+      EXPECT_GT(u[p], -1e30);           // Q and U solved on the same pixels
+    }
+  EXPECT_EQ(seen, std::stoi(runs[1][pcol]));
+  fitshandle f;
+  f.open((dir_ / "maps" / "run1_map.fits").string());
+  f.goto_hdu(2);
+  std::string unit;
+  f.get_key("TUNIT1", unit);
+  EXPECT_EQ(unit, "K_CMB");
 }
 
 TEST_F(Cli, CheckNamesAMistypedKeyAndExitsNonZero) {

@@ -1,0 +1,53 @@
+#include "experiments/fits_maps.hpp"
+
+#include <healpix_cxx/fitshandle.h>
+#include <healpix_cxx/healpix_map.h>
+#include <healpix_cxx/healpix_map_fitsio.h>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <stdexcept>
+
+namespace mm::exp {
+
+void write_healpix_fits(const std::string& path, const FitsColumns& columns) {
+  if (columns.maps.size() != 1 && columns.maps.size() != 3)
+    throw std::invalid_argument("write_healpix_fits: 1 or 3 maps, got " + std::to_string(columns.maps.size()));
+  std::vector<Healpix_Map<double>> maps;
+  for (const auto* c : columns.maps) {
+    arr<double> a(c->size());
+    for (std::size_t i = 0; i < c->size(); ++i) a[i] = std::isfinite((*c)[i]) ? (*c)[i] : Healpix_undef;
+    maps.emplace_back(a, RING);
+  }
+  std::filesystem::remove(path);  // CFITSIO does not overwrite
+  fitshandle out;
+  out.create(path);
+  if (maps.size() == 1) write_Healpix_map_to_fits(out, maps[0], PLANCK_FLOAT64);
+  else write_Healpix_map_to_fits(out, maps[0], maps[1], maps[2], PLANCK_FLOAT64);
+  out.set_key("COORDSYS", columns.coordinates, "pixelisation coordinate system");
+  for (std::size_t k = 0; k < maps.size(); ++k)
+    if (!columns.units.empty()) out.set_key("TUNIT" + std::to_string(k + 1), columns.units, "physical unit");
+}
+
+std::vector<std::vector<double>> full_sky_maps(const PixelDomain& domain, const std::vector<double>& x, int nside) {
+  const auto npix = static_cast<std::size_t>(12) * static_cast<std::size_t>(nside) * static_cast<std::size_t>(nside);
+  const auto ns = static_cast<std::size_t>(domain.n_stokes());
+  // Weighted sums over the processes (weights 1 / holders), and a coverage map
+  // to tell solved pixels from the rest.
+  std::vector<double> sum(npix * (ns + 1), 0.0);
+  const auto pix = domain.sky_pixels();
+  for (std::size_t p = 0; p < pix.size(); ++p) {
+    const auto s = static_cast<std::size_t>(pix[p]);
+    for (std::size_t k = 0; k < ns; ++k) sum[k * npix + s] += domain.weight(p) * x[p * ns + k];
+    sum[ns * npix + s] += domain.weight(p);
+  }
+  domain.comm().allreduce_sum(sum);
+  std::vector<std::vector<double>> maps(ns, std::vector<double>(npix, std::numeric_limits<double>::quiet_NaN()));
+  for (std::size_t s = 0; s < npix; ++s)
+    if (sum[ns * npix + s] > 0)
+      for (std::size_t k = 0; k < ns; ++k) maps[k][s] = sum[k * npix + s];
+  return maps;
+}
+
+}  // namespace mm::exp
