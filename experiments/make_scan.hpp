@@ -1,10 +1,15 @@
 #pragma once
-// The scan a ScanSpec describes.
+// The scan a ScanSpec describes, and its size known before generating it.
 #include "experiments/spec.hpp"
 #include "sim/circle_scan.hpp"
 #include "sim/grid_scan.hpp"
 
 namespace mm::exp {
+
+inline sim::ScanSize scan_size(const ScanSpec& s) {
+  if (s.type == "grid") return sim::grid_scan_size(s.grid, s.polariser);
+  return sim::circle_scan_size(s.circles, s.polariser);
+}
 
 inline sim::Scan make_scan(const ScanSpec& s) {
   if (s.type == "grid") return sim::grid_scan(s.grid, s.polariser);
@@ -16,8 +21,7 @@ inline sim::Scan make_scan(const ScanSpec& s) {
 // pointing of intervals it does not hold.
 inline sim::Scan make_scan_share(const ScanSpec& s, int rank, int size) {
   if (size == 1) return make_scan(s);
-  const sim::ScanSize whole = s.type == "grid" ? sim::grid_scan_size(s.grid, s.polariser)
-                                               : sim::circle_scan_size(s.circles, s.polariser);
+  const sim::ScanSize whole = scan_size(s);
   // The intervals of a scan are of equal length (one, or one per circle pass).
   std::vector<std::size_t> begin(whole.intervals + 1);
   for (std::size_t j = 0; j <= whole.intervals; ++j) begin[j] = j * (whole.samples / whole.intervals);

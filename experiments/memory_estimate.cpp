@@ -5,11 +5,6 @@
 
 namespace mm::exp {
 
-sim::ScanSize scan_size(const ScanSpec& scan) {
-  if (scan.type == "grid") return sim::grid_scan_size(scan.grid, scan.polariser);
-  return sim::circle_scan_size(scan.circles, scan.polariser);
-}
-
 MemoryEstimate estimate_memory(const RunSpec& run) {
   MemoryEstimate m;
   m.size = scan_size(run.scan);

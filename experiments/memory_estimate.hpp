@@ -4,12 +4,11 @@
 #include <cstddef>
 #include <string>
 
+#include "experiments/make_scan.hpp"
 #include "experiments/spec.hpp"
 #include "sim/scan.hpp"
 
 namespace mm::exp {
-
-sim::ScanSize scan_size(const ScanSpec& scan);
 
 struct MemoryEstimate {
   sim::ScanSize size;
