@@ -115,17 +115,23 @@ void CoarseSpace::apply_transpose_local(std::span<const double> v, const PixelDo
     }
     return;
   }
-  const auto nd = static_cast<Eigen::Index>(n_), rd = static_cast<Eigen::Index>(dim_);
-  const Eigen::Map<const Eigen::MatrixXd> zd(dense_.data(), nd, rd);
-  const Eigen::Map<const Eigen::VectorXd> vv(v.data(), nd);
+  weighted_transpose_product(dense_, dim_, v, domain, c);
+}
+
+void weighted_transpose_product(std::span<const double> matrix, std::size_t r, std::span<const double> v,
+                                const PixelDomain& domain, std::span<double> c) {
+  const std::size_t n = v.size();
+  MM_ASSERT(matrix.size() == n * r && c.size() == r, "weighted_transpose_product operand sizes");
+  const auto nd = static_cast<Eigen::Index>(n), rd = static_cast<Eigen::Index>(r);
+  const Eigen::Map<const Eigen::MatrixXd> m(matrix.data(), nd, rd);
   if (domain.is_unweighted()) {
-    Eigen::Map<Eigen::VectorXd>(c.data(), rd) = zd.transpose() * vv;  // one GEMV
+    Eigen::Map<Eigen::VectorXd>(c.data(), rd) = m.transpose() * Eigen::Map<const Eigen::VectorXd>(v.data(), nd);
     return;
   }
+  const auto ns = static_cast<std::size_t>(domain.n_stokes());
   Eigen::VectorXd wv(nd);
-  for (std::size_t p = 0; p < n_ / ns; ++p)
-    for (std::size_t k = 0; k < ns; ++k) wv(static_cast<Eigen::Index>(p * ns + k)) = domain.weight(p) * v[p * ns + k];
-  Eigen::Map<Eigen::VectorXd>(c.data(), rd) = zd.transpose() * wv;
+  for (std::size_t i = 0; i < n; ++i) wv(static_cast<Eigen::Index>(i)) = domain.weight(i / ns) * v[i];
+  Eigen::Map<Eigen::VectorXd>(c.data(), rd) = m.transpose() * wv;
 }
 
 std::vector<double> CoarseSpace::column(std::size_t j) const {

@@ -17,6 +17,12 @@
 
 namespace mm {
 
+// c = Mᵀ W v for a dense n × r column-major matrix M, W the pixel-domain
+// weights: this process's part (sum c over processes for the whole product).
+// One GEMV; the weights are applied to v first only when the domain has them.
+void weighted_transpose_product(std::span<const double> matrix, std::size_t r, std::span<const double> v,
+                                const PixelDomain& domain, std::span<double> c);
+
 class CoarseSpace {
  public:
   // Z_S: one column per group of consecutive stationary intervals. rank: number

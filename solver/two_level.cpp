@@ -65,20 +65,6 @@ TwoLevel::TwoLevel(const BlockDiagonal& base, CoarseSpace z, const SystemMatrix&
   coarse_.resize(2 * r);
 }
 
-void TwoLevel::az_transpose_local(std::span<const double> v, std::span<double> c) const {
-  // Same weighting as CoarseSpace::apply_transpose_local, on the columns of A Z.
-  const auto nd = static_cast<Eigen::Index>(z_.rows()), rd = static_cast<Eigen::Index>(z_.dim());
-  const Eigen::Map<const Eigen::MatrixXd> az(az_.data(), nd, rd);
-  if (domain_->is_unweighted()) {
-    Eigen::Map<Eigen::VectorXd>(c.data(), rd) = az.transpose() * Eigen::Map<const Eigen::VectorXd>(v.data(), nd);
-    return;
-  }
-  const auto ns = static_cast<std::size_t>(z_.n_stokes());
-  Eigen::VectorXd wv(nd);
-  for (std::size_t i = 0; i < z_.rows(); ++i) wv(static_cast<Eigen::Index>(i)) = domain_->weight(i / ns) * v[i];
-  Eigen::Map<Eigen::VectorXd>(c.data(), rd) = az.transpose() * wv;
-}
-
 void TwoLevel::apply_impl(std::span<const double> r, std::span<double> out) const {
   const std::size_t n = z_.rows(), dim = z_.dim();
   const auto rd = static_cast<Eigen::Index>(dim), nd = static_cast<Eigen::Index>(n);
@@ -97,7 +83,7 @@ void TwoLevel::apply_impl(std::span<const double> r, std::span<double> out) cons
   }
   // A-DEF2: y = M_BD r;  out = y + Z E⁻¹ (Zᵀ r − Zᵀ A y), with Zᵀ A = (A Z)ᵀ.
   base_->apply(r, out);
-  az_transpose_local(out, c1);
+  weighted_transpose_product(az_, z_.dim(), out, *domain_, c1);
   z_.apply_transpose_local(r, *domain_, c2);
   domain_->comm().allreduce_sum(coarse_);  // both in one reduction
   Eigen::VectorXd rhs(rd);

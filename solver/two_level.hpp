@@ -55,8 +55,6 @@ class TwoLevel final : public Preconditioner {
  private:
   TwoLevel(const BlockDiagonal& base, CoarseSpace z, const SystemMatrix& a, DeflationVariant variant);
   void apply_impl(std::span<const double> r, std::span<double> out) const override;
-  // c = (A Z)ᵀ W v, this process's part.
-  void az_transpose_local(std::span<const double> v, std::span<double> c) const;
 
   const BlockDiagonal* base_;
   CoarseSpace z_;
