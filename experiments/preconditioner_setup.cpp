@@ -1,5 +1,7 @@
 #include "experiments/preconditioner_setup.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <chrono>
 
 #include "experiments/tsv_table.hpp"
@@ -57,6 +59,10 @@ PreconditionerSetup setup_preconditioner(const Problem& pb, const SolverSpec& sp
   auto tl = TwoLevel::build(*pb.bd, std::move(z), *pb.a, variant);
   out.a_products += tl->setup().az_a_products;
   out.dim_z = tl->coarse_space().dim();
+  if (static_cast<std::size_t>(tl->setup().e_rank) < out.dim_z)
+    spdlog::warn("coarse space: E = Zᵀ A Z has rank {} for dim Z = {} (dependent columns, e.g. intervals that "
+                 "observe the same pixels alike); its pseudo-inverse is used",
+                 tl->setup().e_rank, out.dim_z);
   out.m = tl.get();
   out.owned = std::move(tl);
   out.setup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

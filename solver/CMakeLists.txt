@@ -1,6 +1,7 @@
 add_library(mapmaker_solver
   band_toeplitz.cpp
   block_diagonal.cpp
+  coarse_solve.cpp
   coarse_space.cpp
   fft_plans.cpp
   inverse_noise.cpp

@@ -57,9 +57,8 @@ TwoLevel::TwoLevel(const BlockDiagonal& base, CoarseSpace z, const SystemMatrix&
   domain_->comm().allreduce_sum(e);
   e_ = Eigen::Map<Eigen::MatrixXd>(e.data(), static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(r));
   e_ = 0.5 * (e_ + e_.transpose()).eval();  // symmetric in exact arithmetic
-  e_factor_.compute(e_);
-  if (e_factor_.info() != Eigen::Success || !e_factor_.isPositive() || e_factor_.vectorD().minCoeff() <= 0)
-    throw std::runtime_error("TwoLevel: E = Zᵀ A Z is not positive definite (dependent or null coarse columns?)");
+  e_solve_.emplace(e_);
+  setup_.e_rank = static_cast<long>(e_solve_->rank());
   setup_.factor_s = now_s() - t1;
   work_.resize(n);
   coarse_.resize(2 * r);
@@ -75,7 +74,7 @@ void TwoLevel::apply_impl(std::span<const double> r, std::span<double> out) cons
     // e = E⁻¹ Zᵀ r;  out = M_BD (r − A Z e) + Z e
     z_.apply_transpose_local(r, *domain_, c1);
     domain_->comm().allreduce_sum(c1);
-    const Eigen::VectorXd e = e_factor_.solve(Eigen::Map<const Eigen::VectorXd>(c1.data(), rd));
+    const Eigen::VectorXd e = e_solve_->solve(Eigen::Map<const Eigen::VectorXd>(c1.data(), rd));
     Eigen::Map<Eigen::VectorXd>(work_.data(), nd) = Eigen::Map<const Eigen::VectorXd>(r.data(), nd) - az * e;
     base_->apply(work_, out);
     z_.apply_add(std::span<const double>(e.data(), dim), out);
@@ -88,7 +87,7 @@ void TwoLevel::apply_impl(std::span<const double> r, std::span<double> out) cons
   domain_->comm().allreduce_sum(coarse_);  // both in one reduction
   Eigen::VectorXd rhs(rd);
   for (std::size_t g = 0; g < dim; ++g) rhs(static_cast<Eigen::Index>(g)) = c2[g] - c1[g];
-  const Eigen::VectorXd e = e_factor_.solve(rhs);
+  const Eigen::VectorXd e = e_solve_->solve(rhs);
   z_.apply_add(std::span<const double>(e.data(), dim), out);
 }
 

@@ -3,7 +3,7 @@
 //
 //   A-DEF1:  M = M_BD (I − A Z E⁻¹ Zᵀ) + Z E⁻¹ Zᵀ          (paper eq. 2)
 //   A-DEF2:  M = (I − Z E⁻¹ Zᵀ A) M_BD + Z E⁻¹ Zᵀ          (appendix B)
-//   E = Zᵀ A Z  (r × r), factorised once.
+//   E = Zᵀ A Z  (r × r), factorised once (pseudo-inverted if singular: coarse_solve.hpp).
 //
 // Set-up: A Z (r A-products, fewer for a sparse Z: only the intervals that see
 // a column's pixels are multiplied), E, and its factorisation.
@@ -12,11 +12,13 @@
 // reduction of 2r values, E⁻¹, Z e.
 #include <Eigen/Dense>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "solver/block_diagonal.hpp"
+#include "solver/coarse_solve.hpp"
 #include "solver/coarse_space.hpp"
 #include "solver/preconditioner.hpp"
 #include "solver/system_matrix.hpp"
@@ -30,11 +32,13 @@ struct TwoLevelSetup {
   double az_s = 0;          // building A Z
   double factor_s = 0;      // E = Zᵀ A Z and its factorisation
   double az_a_products = 0; // cost of A Z in units of one full A-product (samples multiplied / n_samples)
+  long e_rank = 0;          // rank of E: dim Z unless columns of Z are dependent (then E⁺ is used)
 };
 
 class TwoLevel final : public Preconditioner {
  public:
-  // base, a: must outlive the preconditioner. Throws if E is not positive definite.
+  // base, a: must outlive the preconditioner. Throws if E has no positive
+  // direction; a singular E (dependent columns of Z) is pseudo-inverted.
   static std::unique_ptr<TwoLevel> build(const BlockDiagonal& base, CoarseSpace z, const SystemMatrix& a,
                                          DeflationVariant variant);
 
@@ -62,7 +66,7 @@ class TwoLevel final : public Preconditioner {
   DeflationVariant variant_;
   std::vector<double> az_;  // (n × r) column-major
   Eigen::MatrixXd e_;
-  Eigen::LDLT<Eigen::MatrixXd> e_factor_;
+  std::optional<CoarseSolve> e_solve_;
   TwoLevelSetup setup_;
   mutable std::vector<double> work_;      // (n)
   mutable std::vector<double> coarse_;    // (2r)

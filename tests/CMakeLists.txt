@@ -25,6 +25,7 @@ mapmaker_test(solver_tests
     solver/pixel_domain_test.cpp
     solver/pointing_test.cpp
     solver/system_matrix_test.cpp
+    solver/coarse_solve_test.cpp
     solver/two_level_test.cpp
     solver/ritz_test.cpp
   LIBS mapmaker_solver)

@@ -164,10 +164,29 @@ TEST(TwoLevel, PcgReachesTheSameMapAsWithMbd) {
   }
 }
 
-TEST(TwoLevel, RejectsADependentCoarseSpace) {
+TEST(TwoLevel, ADependentCoarseSpaceDeflatesLikeItsIndependentColumns) {
+  // Repeated scans of one circle give identical a priori columns: E is then
+  // singular and its pseudo-inverse must give the preconditioner of Z = [c].
   Fixture f;
   const auto c = CoarseSpace::a_priori(*f.pb.pointing, *f.pb.noise, 1).column(0);
-  EXPECT_THROW(TwoLevel::build(f.bd, CoarseSpace::dense({c, c}, c.size(), 3), *f.pb.a, DeflationVariant::adef1),
+  const std::vector<double> cv(c.begin(), c.end());
+  const auto r = test::random_vector(f.pb.a->rows(), 5);
+  for (auto v : {DeflationVariant::adef1, DeflationVariant::adef2}) {
+    const auto twice = TwoLevel::build(f.bd, CoarseSpace::dense({cv, cv}, cv.size(), 3), *f.pb.a, v);
+    const auto once = TwoLevel::build(f.bd, CoarseSpace::dense({cv}, cv.size(), 3), *f.pb.a, v);
+    EXPECT_EQ(twice->setup().e_rank, 1);
+    EXPECT_EQ(once->setup().e_rank, 1);
+    std::vector<double> y2(r.size()), y1(r.size());
+    twice->apply(r, y2);
+    once->apply(r, y1);
+    EXPECT_LT((test::as_eigen(y2) - test::as_eigen(y1)).norm(), 1e-10 * test::as_eigen(y1).norm()) << to_string(v);
+  }
+}
+
+TEST(TwoLevel, RejectsANullCoarseSpace) {
+  Fixture f;
+  const std::vector<double> zero(f.pb.a->rows(), 0.0);
+  EXPECT_THROW(TwoLevel::build(f.bd, CoarseSpace::dense({zero}, zero.size(), 3), *f.pb.a, DeflationVariant::adef1),
                std::runtime_error);
 }
 
