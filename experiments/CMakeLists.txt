@@ -7,6 +7,7 @@ add_library(mapmaker_experiments
   progress.cpp
   fits_maps.cpp
   inputs_figure.cpp
+  noise_filter_figure.cpp
   run_data.cpp
   runner.cpp
   sizes_table.cpp

@@ -12,6 +12,7 @@
 #include "experiments/memory_estimate.hpp"
 #include "experiments/parse_spec.hpp"
 #include "experiments/inputs_figure.hpp"
+#include "experiments/noise_filter_figure.hpp"
 #include "experiments/runner.hpp"
 #include "experiments/sizes_table.hpp"
 #include "experiments/spec_error.hpp"
@@ -140,7 +141,8 @@ int cmd_run(const Parsed& p, const Communicator& comm) {
     if (spec.mode == "sizes") {
       std::printf("table: %s\n", write_sizes_table(spec, dir).c_str());
     } else {
-      for (const auto& f : write_inputs_figure(spec, dir)) std::printf("wrote: %s/%s\n", dir.c_str(), f.c_str());
+      const auto files = spec.mode == "inputs" ? write_inputs_figure(spec, dir) : write_noise_filter_figure(spec, dir);
+      for (const auto& f : files) std::printf("wrote: %s/%s\n", dir.c_str(), f.c_str());
     }
     return 0;
   }

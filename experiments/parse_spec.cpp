@@ -44,7 +44,16 @@ void set_path(YAML::Node& root, const std::string& path, const YAML::Node& value
     }
     chain.push_back(next);
   }
-  chain.back()[parts.back()] = value;
+  // A mapping is merged into an existing section, key by key, so that sweeping
+  // solver: [{preconditioner: bd}, …] keeps the file's other solver keys and
+  // the other swept ones. Values are cloned: a sweep's nodes are shared by
+  // all its points and must not be edited through one of them.
+  YAML::Node target = chain.back()[parts.back()];
+  if (value.IsMap() && target.IsDefined() && target.IsMap()) {
+    for (const auto& kv : value) set_path(root, path + "." + kv.first.as<std::string>(), kv.second, file);
+    return;
+  }
+  chain.back()[parts.back()] = YAML::Clone(value);
 }
 
 std::string resolve_file(YamlSection& s, const std::string& key, const std::string& value,
@@ -235,7 +244,7 @@ ExperimentSpec parse_experiment(YAML::Node root, const std::string& file, const 
   if (spec.name.find_first_of("/\\") != std::string::npos || spec.name == "." || spec.name == "..")
     top.fail("name", "must be a plain folder name, got \"" + spec.name + "\"");
   spec.description = top.get<std::string>("description", "");
-  spec.mode = top.one_of("mode", spec.mode, {"solve", "sizes", "inputs"});
+  spec.mode = top.one_of("mode", spec.mode, {"solve", "sizes", "inputs", "noise_filter"});
   YamlSection out = top.section("output");
   spec.output.plots = out.get<bool>("plots", spec.output.plots);
   spec.output.spectrum_steps = out.int_at_least("spectrum_steps", spec.output.spectrum_steps, 0);

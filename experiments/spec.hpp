@@ -83,7 +83,8 @@ struct ExperimentSpec {
   // solve: simulate and solve every run. sizes: only count each run's samples,
   // intervals and observed pixels (no TOD is allocated) into table1.tsv,
   // beside the paper's table 1. inputs: draw each run's hit map, N⁻¹ row and
-  // (first run) sky, the paper's figure 2.
+  // (first run) sky, the paper's figure 2. noise_filter: each run's band-limited
+  // N⁻¹ row and the inverse spectrum it implies, the paper's figure 11.
   std::string mode = "solve";
   std::string source_file;   // the YAML file read
   std::string resolved_yaml; // the description as run: the file's tree with the --set overrides applied

@@ -186,6 +186,27 @@ TEST(ParseSpec, SweepExpandsTheCartesianProductFirstKeySlowest) {
   EXPECT_EQ(s.runs[4].label, "noise.fknee_hz=1.0 solver.lambda_t=1024");
 }
 
+TEST(ParseSpec, SweptMappingsAreMergedIntoTheirSection) {
+  // The file's solver keys, --set and another swept key survive a swept
+  // solver mapping; one point's mapping does not leak into the next.
+  const auto s = parse(
+      "name: x\nsolver: {apodize: true, tolerance: 1.0e-8}\nsweep:\n  solver.lambda_t: [512, 2048]\n"
+      "  solver:\n    - {preconditioner: bd}\n    - {preconditioner: two_level, coarse_space: a_priori, rank: 2}\n",
+      {"solver.max_iterations=77"});
+  ASSERT_EQ(s.runs.size(), 4u);
+  for (const auto& r : s.runs) {
+    EXPECT_TRUE(r.solver.apodize) << r.label;
+    EXPECT_DOUBLE_EQ(r.solver.tolerance, 1e-8) << r.label;
+    EXPECT_EQ(r.solver.max_iterations, 77) << r.label;
+  }
+  EXPECT_EQ(s.runs[0].solver.lambda_t, 512);
+  EXPECT_EQ(s.runs[3].solver.lambda_t, 2048);
+  EXPECT_EQ(s.runs[1].solver.rank, 2);
+  EXPECT_EQ(s.runs[2].solver.preconditioner, "bd");
+  EXPECT_EQ(s.runs[2].solver.rank, 0);
+  EXPECT_EQ(s.runs[2].solver.coarse_space, "none");
+}
+
 TEST(ParseSpec, SweepValuesAreCheckedLikeTheFile) {
   const std::string e = error_of("name: x\nsweep:\n  noise.fknee_hz: [0.5, -1]\n");
   EXPECT_NE(e.find("noise.fknee_hz: must be >= 0, got -1 (in the sweep point noise.fknee_hz=-1)"), std::string::npos)
