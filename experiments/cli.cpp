@@ -148,6 +148,7 @@ int cmd_run(const Parsed& p, const Communicator& comm) {
   if (comm.rank() != 0) return 0;
   std::printf("table: %s\nhistory: %s\n", out.runs_tsv.c_str(), out.history_tsv.c_str());
   if (!out.convergence_png.empty()) std::printf("plot: %s\n", out.convergence_png.c_str());
+  for (const auto& f : out.map_pngs) std::printf("map plot: %s\n", f.c_str());
   return 0;
 }
 

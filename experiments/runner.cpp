@@ -19,6 +19,7 @@
 #include "experiments/timed_preconditioner.hpp"
 #include "experiments/tsv_table.hpp"
 #include "plots/gnuplot.hpp"
+#include "plots/healpix_image.hpp"
 #include "sim/cmb_sky.hpp"
 #include "sim/grid_scan.hpp"
 #include "sim/observation.hpp"
@@ -121,6 +122,45 @@ double spectrum_study(const Problem& pb, const Preconditioner& m, std::span<cons
   return v.back() / v.front();
 }
 
+// output.maps with output.plots: PNGs of I for one solve, in μK, drawn by process 0:
+// the input sky at the solved pixels, the solved map and their difference. The
+// mean of the difference over the solved pixels is taken out of the last two,
+// because 1/f noise leaves the I monopole almost unconstrained (as in
+// map_err_i_uk, which is the RMS of the difference map drawn). The FITS file
+// keeps the solution as solved. solved_i: (12 nside²), NaN outside the solved
+// pixels; input_i: (12 nside²), the pixelised input sky.
+std::vector<std::string> draw_map_pngs(const fs::path& dir, int solve_id, const std::vector<double>& solved_i,
+                                       const std::vector<double>& input_i, const std::string& label) {
+  double sum = 0;
+  std::size_t n = 0;
+  for (std::size_t s = 0; s < solved_i.size(); ++s)
+    if (std::isfinite(solved_i[s])) {
+      sum += solved_i[s] - input_i[s];
+      ++n;
+    }
+  const double offset = n > 0 ? sum / static_cast<double>(n) : 0.0;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> in(solved_i.size(), nan), sol(solved_i.size(), nan), diff(solved_i.size(), nan);
+  for (std::size_t s = 0; s < solved_i.size(); ++s)
+    if (std::isfinite(solved_i[s])) {
+      in[s] = 1e6 * input_i[s];
+      sol[s] = 1e6 * (solved_i[s] - offset);
+      diff[s] = sol[s] - in[s];
+    }
+  const std::string tag = "run" + std::to_string(solve_id);
+  const std::vector<std::pair<std::string, std::string>> views{
+      {"_input_i.png", "input sky I at the solved pixels (" + label + ")"},
+      {"_map_i.png", "solved map I, mean offset removed (" + label + ")"},
+      {"_residual_i.png", "solved − input I, mean removed (" + label + ")"}};
+  const std::vector<const std::vector<double>*> maps{&in, &sol, &diff};
+  std::vector<std::string> written;
+  for (std::size_t v = 0; v < views.size(); ++v) {
+    plots::render_healpix_map(*maps[v], (dir / (tag + views[v].first)).string(), {views[v].second, "μK", false, 800});
+    written.push_back(tag + views[v].first);
+  }
+  return written;
+}
+
 }  // namespace
 
 const std::vector<std::string>& run_columns() {
@@ -155,6 +195,12 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
   const int n_runs = static_cast<int>(spec.runs.size());
   std::vector<std::pair<int, std::string>> legend;
   int solve_id = 0;
+  // The map PNGs are drawn as each solve ends (its map is not kept): ask for gnuplot once.
+  bool draw_maps = writer && spec.output.maps && spec.output.plots;
+  if (draw_maps && !plots::gnuplot_available()) {
+    spdlog::warn("gnuplot not found: no map plots drawn");
+    draw_maps = false;
+  }
 
   for (const RunSpec& run : spec.runs) {
     spdlog::info("run {}/{}: {}", run.index, n_runs, run.label);
@@ -229,6 +275,9 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
         std::vector<const std::vector<double>*> cols;
         for (const auto& m3 : maps) cols.push_back(&m3);
         if (writer) write_healpix_fits((dir / ("run" + std::to_string(solve_id) + "_map.fits")).string(), {cols, "K_CMB"});
+        if (draw_maps)
+          for (const auto& f : draw_map_pngs(dir, solve_id, maps[0], sky.i, label))
+            out.map_pngs.push_back((dir / f).string());
       }
       const auto [err_i, err_qu] = rms_difference_uk(*pb.domain, res.x, input_map(*pb.domain, sky));
       const double iter_s = res.iterations > 0 ? solve_s / (res.iterations + 1) : 0.0;  // +1: the final true residual

@@ -5,11 +5,13 @@
 //   history.tsv  run, iter, rel_residual
 //   spec.yaml    the description as run (overrides applied)
 //   convergence.png (+ convergence.gp) when plots are on
+//   run<k>_map.fits with output.maps, and with plots its I maps as PNGs
 // Tables are rewritten atomically after each run as *.partial and renamed over
 // the final names (spec.yaml written beside them) only when the whole sweep has
 // finished, so an interrupted experiment never damages the tables and spec of
 // an earlier complete one. (Plots are redrawn after the tables.)
 #include <string>
+#include <vector>
 
 #include "experiments/spec.hpp"
 #include "solver/communicator.hpp"
@@ -27,6 +29,7 @@ struct RunnerOptions {
 
 struct ExperimentOutputs {
   std::string dir, runs_tsv, history_tsv, spec_yaml, convergence_png;  // png empty when not drawn
+  std::vector<std::string> map_pngs;  // output.maps with plots: run<k>_{input,map,residual}_i.png, in order
 };
 
 ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions& options);

@@ -212,6 +212,23 @@ TEST_F(Cli, SolvedMapsAreWrittenAsHealpixFitsWithUnseenOutside) {
   EXPECT_EQ(unit, "K_CMB");
 }
 
+TEST_F(Cli, SolvedMapsAreDrawnBesideTheInputAndTheResidualOnlyWithPlots) {
+  const auto r = mapmaker({"run", "tiny.yaml", "--out", "maps", "--set", "output.maps=true", "--set",
+                           "sweep.noise.fknee_hz=[1.0]"},
+                          dir_);
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* f : {"run1_input_i.png", "run1_map_i.png", "run1_residual_i.png"}) {
+    EXPECT_TRUE(fs::exists(dir_ / "maps" / f)) << f;
+    EXPECT_NE(r.output.find(std::string("map plot: maps/") + f), std::string::npos) << r.output;
+  }
+  const auto q = mapmaker({"run", "tiny.yaml", "--out", "noplots", "--set", "output.maps=true", "--set",
+                           "output.plots=false", "--set", "sweep.noise.fknee_hz=[1.0]"},
+                          dir_);
+  ASSERT_EQ(q.status, 0) << q.output;
+  EXPECT_TRUE(fs::exists(dir_ / "noplots" / "run1_map.fits"));
+  EXPECT_FALSE(fs::exists(dir_ / "noplots" / "run1_map_i.png"));
+}
+
 TEST_F(Cli, CheckNamesAMistypedKeyAndExitsNonZero) {
   std::ofstream(dir_ / "bad.yaml") << "name: bad\nnoise: {fknee: 1}\n";
   const auto r = mapmaker({"check", "bad.yaml"}, dir_);
