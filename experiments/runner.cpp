@@ -152,10 +152,10 @@ std::vector<std::string> draw_map_pngs(const fs::path& dir, int solve_id, const 
       {"_input_i.png", "input sky I at the solved pixels (" + label + ")"},
       {"_map_i.png", "solved map I, mean offset removed (" + label + ")"},
       {"_residual_i.png", "solved − input I, mean removed (" + label + ")"}};
-  const std::vector<const std::vector<double>*> maps{&in, &sol, &diff};
+  const std::vector<const std::vector<double>*> maps{&in, &sol, &diff};  // 600 px wide: three per solve
   std::vector<std::string> written;
   for (std::size_t v = 0; v < views.size(); ++v) {
-    plots::render_healpix_map(*maps[v], (dir / (tag + views[v].first)).string(), {views[v].second, "μK", false, 800});
+    plots::render_healpix_map(*maps[v], (dir / (tag + views[v].first)).string(), {views[v].second, "μK", false, 600});
     written.push_back(tag + views[v].first);
   }
   return written;
