@@ -65,3 +65,16 @@ add_test(NAME MpiResultsDoNotDependOnTheProcessCount
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/mpi_equivalence.sh ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:mapmaker>
           ${PROJECT_SOURCE_DIR})
 set_tests_properties(MpiResultsDoNotDependOnTheProcessCount PROPERTIES LABELS mpi TIMEOUT 900)
+
+# Regression benchmarks (docs/regression.md): small fixed-seed experiments whose
+# iteration counts, converged flags and dim Z must equal tests/regression/baseline.tsv
+# (refresh: scripts/refresh_regression_baseline.sh). Time per iteration is
+# appended to build/regression/timings.tsv and not asserted. Label regression,
+# part of the default `ctest -LE study` run.
+foreach(key grid circles intensity schedules)
+  add_test(NAME RegressionIterationsMatchTheBaseline.${key}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/regression.sh check $<TARGET_FILE:mapmaker>
+            ${CMAKE_CURRENT_SOURCE_DIR}/regression/baseline.tsv ${CMAKE_BINARY_DIR}/regression/timings.tsv
+            $<CONFIG> ${CMAKE_CURRENT_SOURCE_DIR}/regression/${key}.yaml)
+  set_tests_properties(RegressionIterationsMatchTheBaseline.${key} PROPERTIES LABELS regression TIMEOUT 120)
+endforeach()
