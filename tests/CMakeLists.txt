@@ -1,5 +1,6 @@
 # GoogleTest suites mirroring the source folders. Labels: `unit` (default, fast),
-# `cli` (runs build/bin/mapmaker end to end). Heavy studies carry the `study`
+# `cli` (runs build/bin/mapmaker end to end), `regression` (iteration counts against
+# tests/regression/baseline.tsv). Heavy studies carry the `study`
 # label and are excluded from the default run (see README).
 include(GoogleTest)
 
