@@ -31,6 +31,7 @@ add_subdirectory(sim)
 add_subdirectory(plots)
 add_subdirectory(experiments)
 add_subdirectory(bench)
+add_subdirectory(report)
 
 if(MAPMAKER_BUILD_TESTS)
   enable_testing()

@@ -50,6 +50,10 @@ mapmaker_test(experiments_tests
     experiments/tsv_table_test.cpp
   LIBS mapmaker_experiments)
 
+mapmaker_test(report_tests
+  SOURCES report/report_test.cpp
+  LIBS mapmaker_report)
+
 mapmaker_test(cli_tests
   SOURCES experiments/cli_test.cpp
   LIBS mapmaker_experiments

@@ -1,0 +1,102 @@
+// mapmaker-report: reads the paper studies' results and writes
+// docs/reproduction.md, one section per study with its plots and claims.
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "mapmaker_commit.hpp"
+#include "report/markdown.hpp"
+#include "report/study_sections.hpp"
+
+namespace {
+
+const char* kUsage =
+    "usage: mapmaker-report [--results DIR] [--out FILE] [--figures DIR]\n"
+    "\n"
+    "Reads the results of the paper studies (experiments/paper/*.yaml, run by\n"
+    "scripts/reproduce.sh) and writes a markdown report: for table 1 and\n"
+    "figures 1 to 11, the plots and the paper's claims beside the values\n"
+    "measured here, with a verdict and its reason. A study not yet run is\n"
+    "listed as such.\n"
+    "\n"
+    "  --results DIR  where the studies wrote (default results)\n"
+    "  --out FILE     the report (default docs/reproduction.md)\n"
+    "  --figures DIR  where its plots are copied (default docs/figures/reproduction)\n";
+
+std::string machine() {
+  const long cores = sysconf(_SC_NPROCESSORS_ONLN);
+  const double gib = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE)) /
+                     (1024.0 * 1024.0 * 1024.0);
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%ld cores, %.0f GiB", cores, gib);
+  return buf;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  namespace fs = std::filesystem;
+  using namespace mm::report;
+  std::string results = "results", out = "docs/reproduction.md", figures = "docs/figures/reproduction";
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "mapmaker-report: %s needs a value\n%s", a.c_str(), kUsage);
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "-h" || a == "--help") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+    if (a == "--results") results = value();
+    else if (a == "--out") out = value();
+    else if (a == "--figures") figures = value();
+    else {
+      std::fprintf(stderr, "mapmaker-report: unknown argument '%s'\n%s", a.c_str(), kUsage);
+      return 2;
+    }
+  }
+  try {
+    std::vector<Section> sections = {table1_section(results), fig1_section(results), fig2_section(results),
+                                     fig3_section(results),   fig4_section(results), fig5_section(results),
+                                     fig6_section(results),   fig7_section(results), fig8_9_section(results),
+                                     fig10_section(results),  fig11_section(results)};
+    fs::create_directories(figures);
+    if (fs::path(out).has_parent_path()) fs::create_directories(fs::path(out).parent_path());
+    // Plots are copied under names that say their study: fig3_panels.png, fig2_run1_hits.png, …
+    for (Section& s : sections)
+      for (std::string& p : s.plots) {
+        const fs::path src(p);
+        std::string name = src.filename().string();
+        const std::string study = src.parent_path().filename().string();
+        if (name.rfind(study, 0) != 0) name = study + "_" + name;
+        if (!fs::exists(src)) {
+          std::fprintf(stderr, "mapmaker-report: warning: %s: plot missing\n", p.c_str());
+          continue;
+        }
+        fs::copy_file(src, fs::path(figures) / name, fs::copy_options::overwrite_existing);
+        p = name;
+      }
+    ReportContext ctx;
+    ctx.command = "scripts/reproduce.sh";
+    ctx.commit = MAPMAKER_COMMIT;
+    ctx.machine = machine();
+    ctx.figures_rel = fs::relative(fs::absolute(figures), fs::absolute(out).parent_path()).string();
+    std::ofstream f(out);
+    f << render_report(sections, ctx);
+    if (!f) throw std::runtime_error(out + ": cannot write");
+    std::printf("report: %s\n", out.c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mapmaker-report: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,35 @@
+#pragma once
+// The rows of a study's runs.tsv, typed: the columns the report reads.
+#include <string>
+#include <vector>
+
+namespace mm::report {
+
+struct Run {
+  int run = 0;
+  std::string scan, polariser, preconditioner, coarse_space, label;
+  std::string fknee;  // as written: "1", or "0.5,1" for knee frequencies alternating over the intervals
+  int dim_z = 0, intervals = 0, lambda_t = 0, iterations = 0, processes = 1;
+  bool converged = false;
+  double fknee_hz = 0, samples = 0, map_err_i_uk = 0, map_err_qu_uk = 0;
+  double setup_s = 0, coarse_setup_s = 0, solve_s = 0, iter_s = 0;
+  double depoint_ms = 0, noise_ms = 0, point_ms = 0, reduce_ms = 0, precond_ms = 0;
+
+  // "bd", "none", "a_priori" or "a_posteriori" (either Ritz source).
+  std::string kind() const;
+  // "M_BD", "a priori", "a posteriori".
+  std::string kind_title() const;
+};
+
+// path: a runs.tsv (or scaling.tsv, whose first column is the process count).
+std::vector<Run> read_runs(const std::string& path);
+
+// The runs of `kind` among runs, in order.
+std::vector<Run> of_kind(const std::vector<Run>& runs, const std::string& kind);
+
+// Iterations of bd over those of other (the paper's "× fewer iterations").
+double gain(const Run& bd, const Run& other);
+// "289", or "1000 (not converged)".
+std::string its(const Run& r);
+
+}  // namespace mm::report

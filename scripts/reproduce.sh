@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# Runs every study of the paper (experiments/paper/*.yaml, design.md section 5)
+# and writes docs/reproduction.md: for table 1 and figures 1–11, the plots and
+# the paper's claims beside the values measured here, with verdicts.
+# About 70 minutes on a 2-core machine.
+#
+# usage: scripts/reproduce.sh [--only "fig3 fig7 …"] [--report-only] [--processes "1 2"]
+#   --only         run just these studies (names of experiments/paper/*.yaml,
+#                  fig8 for both scaling studies), then rewrite the report
+#   --report-only  rewrite the report from the results already there
+#   --processes    process counts of the scaling studies (default "1 2")
+# Each study writes results/<name>/; the log of each run is
+# results/reproduce/<name>.log, and the time of each study is appended to
+# results/reproduce/times.tsv.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+only="" report_only=0 processes="1 2"
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --only) only=$2; shift 2 ;;
+    --report-only) report_only=1; shift ;;
+    --processes) processes=$2; shift 2 ;;
+    -h|--help) sed -n 2,15p "$0"; exit 0 ;;
+    *) echo "reproduce: unknown argument '$1'" >&2; sed -n 2,15p "$0" >&2; exit 2 ;;
+  esac
+done
+[ -x build/bin/mapmaker ] && [ -x build/bin/mapmaker-report ] || bash scripts/setup.sh
+studies=(table1 fig1 fig2 fig11 fig4 fig6 fig7 fig3 fig5 fig8)
+mkdir -p results/reproduce
+wanted() { [ -z "$only" ] || [[ " $only " == *" $1 "* ]]; }
+if [ $report_only = 0 ]; then
+  for s in "${studies[@]}"; do
+    wanted "$s" || continue
+    start=$(date +%s)
+    echo "reproduce: $s ($(date +%H:%M:%S))" >&2
+    if [ "$s" = fig8 ]; then
+      bash scripts/scaling.sh experiments/paper/fig8_strong.yaml "$processes" results/scaling_fig8_strong \
+        >results/reproduce/fig8_strong.log 2>&1
+      bash scripts/scaling.sh --weak 64 experiments/paper/fig8_weak.yaml "$processes" results/scaling_fig8_weak \
+        >results/reproduce/fig8_weak.log 2>&1
+    else
+      build/bin/mapmaker run "experiments/paper/$s.yaml" >"results/reproduce/$s.log" 2>&1 ||
+        { echo "reproduce: $s failed, see results/reproduce/$s.log" >&2; exit 1; }
+    fi
+    printf '%s\t%s\t%s\n' "$(date -Iseconds)" "$s" "$(($(date +%s) - start))" >>results/reproduce/times.tsv
+  done
+fi
+build/bin/mapmaker-report --results results --out docs/reproduction.md --figures docs/figures/reproduction
