@@ -12,9 +12,27 @@ namespace mm {
 
 Pointing Pointing::build(std::span<const int64_t> sky_pixel, std::span<const double> psi_rad, int n_stokes,
                          int64_t n_sky_pixels) {
-  if (n_stokes != 1 && n_stokes != 3) throw std::invalid_argument("Pointing: n_stokes must be 1 or 3");
   if (n_stokes == 3 && psi_rad.size() != sky_pixel.size())
     throw std::invalid_argument("Pointing: " + std::to_string(psi_rad.size()) + " angles for " +
+                                std::to_string(sky_pixel.size()) + " samples");
+  return from_weights(sky_pixel, n_stokes == 3 ? polariser_weights(psi_rad) : std::vector<double>{}, n_stokes,
+                      n_sky_pixels);
+}
+
+std::vector<double> Pointing::polariser_weights(std::span<const double> psi_rad) {
+  std::vector<double> w(2 * psi_rad.size());
+  for (std::size_t t = 0; t < psi_rad.size(); ++t) {
+    w[2 * t] = std::cos(2.0 * psi_rad[t]);
+    w[2 * t + 1] = std::sin(2.0 * psi_rad[t]);
+  }
+  return w;
+}
+
+Pointing Pointing::from_weights(std::span<const int64_t> sky_pixel, std::vector<double> qu_weights, int n_stokes,
+                                int64_t n_sky_pixels) {
+  if (n_stokes != 1 && n_stokes != 3) throw std::invalid_argument("Pointing: n_stokes must be 1 or 3");
+  if (n_stokes == 3 && qu_weights.size() != 2 * sky_pixel.size())
+    throw std::invalid_argument("Pointing: " + std::to_string(qu_weights.size()) + " Q, U weights for " +
                                 std::to_string(sky_pixel.size()) + " samples");
   Pointing p;
   p.n_stokes_ = n_stokes;
@@ -37,14 +55,7 @@ Pointing Pointing::build(std::span<const int64_t> sky_pixel, std::span<const dou
   }
   p.pixel_.resize(sky_pixel.size());
   for (std::size_t t = 0; t < sky_pixel.size(); ++t) p.pixel_[t] = local[static_cast<std::size_t>(sky_pixel[t])];
-
-  if (n_stokes == 3) {
-    p.weights_.resize(2 * sky_pixel.size());
-    for (std::size_t t = 0; t < sky_pixel.size(); ++t) {
-      p.weights_[2 * t] = std::cos(2.0 * psi_rad[t]);
-      p.weights_[2 * t + 1] = std::sin(2.0 * psi_rad[t]);
-    }
-  }
+  if (n_stokes == 3) p.weights_ = std::move(qu_weights);
   return p;
 }
 

@@ -19,6 +19,13 @@ class Pointing final : public LinearOperator {
   // psi_rad:   (n_samples) polariser angle, read only when n_stokes == 3.
   static Pointing build(std::span<const int64_t> sky_pixel, std::span<const double> psi_rad, int n_stokes,
                         int64_t n_sky_pixels);
+  // The same from the Q and U weights themselves (imported data):
+  // qu_weights: (n_samples × 2) cos 2ψ, sin 2ψ interleaved, read only when n_stokes == 3.
+  static Pointing from_weights(std::span<const int64_t> sky_pixel, std::vector<double> qu_weights, int n_stokes,
+                               int64_t n_sky_pixels);
+  // (n_samples × 2) cos 2ψ_t, sin 2ψ_t: the one formula for the simulated
+  // pointing and for what the export writes, so an import is bit for bit the same.
+  static std::vector<double> polariser_weights(std::span<const double> psi_rad);
 
   std::size_t rows() const override { return pixel_.size(); }
   std::size_t cols() const override { return sky_pixels_.size() * static_cast<std::size_t>(n_stokes_); }
