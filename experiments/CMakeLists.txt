@@ -1,6 +1,7 @@
 add_library(mapmaker_experiments
   cli.cpp
   memory_estimate.cpp
+  npy_file.cpp
   parse_spec.cpp
   preconditioner_setup.cpp
   problem.cpp
@@ -10,7 +11,9 @@ add_library(mapmaker_experiments
   run_data.cpp
   runner.cpp
   sizes_table.cpp
+  sky_cache.cpp
   tsv_table.cpp
+  validate_problem.cpp
   yaml_section.cpp)
 target_include_directories(mapmaker_experiments PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(mapmaker_experiments PRIVATE

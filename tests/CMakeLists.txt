@@ -44,6 +44,7 @@ target_link_libraries(sim_tests PRIVATE mapmaker_fftw)
 
 mapmaker_test(experiments_tests
   SOURCES
+    experiments/npy_file_test.cpp
     experiments/parse_spec_test.cpp
     experiments/tsv_table_test.cpp
   LIBS mapmaker_experiments)

@@ -1,0 +1,30 @@
+#include "experiments/sky_cache.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+
+#include "experiments/tsv_table.hpp"
+#include "solver/clock.hpp"
+
+namespace mm::exp {
+
+const sim::SkyMaps& SkyCache::get(const SkySpec& s, int map_nside) {
+  const std::string key = s.cl_file + "|" + std::to_string(s.nside) + "|" + std::to_string(s.lmax) + "|" +
+                          fmt_double(s.fwhm_arcmin) + "|" + std::to_string(s.seed) + "|" + std::to_string(map_nside) +
+                          "|" + (s.enabled ? "1" : "0");
+  if (key == key_) return maps_;
+  if (s.enabled) {
+    const auto t0 = std::chrono::steady_clock::now();
+    sim::SkyParams p{s.cl_file, s.nside, s.lmax, s.fwhm_arcmin, s.seed};
+    maps_ = sim::degrade(sim::simulate_cmb(p), map_nside);
+    spdlog::debug("sky: nside {} → {} in {:.2f} s", s.nside, map_nside, seconds_since(t0));
+  } else {
+    const auto np = static_cast<std::size_t>(12) * map_nside * map_nside;
+    maps_ = sim::SkyMaps{map_nside, std::vector<double>(np), std::vector<double>(np), std::vector<double>(np)};
+  }
+  key_ = key;
+  return maps_;
+}
+
+}  // namespace mm::exp

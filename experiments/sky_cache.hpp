@@ -1,0 +1,22 @@
+#pragma once
+// The sky is the slowest thing to simulate and rarely varies across a sweep:
+// keep the last one, keyed by everything it depends on. Shared by `run` and
+// `export`.
+#include <string>
+
+#include "experiments/spec.hpp"
+#include "sim/cmb_sky.hpp"
+
+namespace mm::exp {
+
+class SkyCache {
+ public:
+  // The run's sky at map_nside; zero maps when s.enabled is false.
+  const sim::SkyMaps& get(const SkySpec& s, int map_nside);
+
+ private:
+  std::string key_;
+  sim::SkyMaps maps_;
+};
+
+}  // namespace mm::exp

@@ -1,0 +1,81 @@
+#include "experiments/validate_problem.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace mm::exp {
+
+namespace {
+
+std::string number(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+}  // namespace
+
+std::string describe_sample(std::size_t t, std::span<const std::size_t> begin, const SampleOrigin& where) {
+  const auto j = static_cast<std::size_t>(std::upper_bound(begin.begin(), begin.end(), t) - begin.begin()) - 1;
+  return "sample " + std::to_string(where.first_sample + t) + " (interval " + std::to_string(where.first_interval + j) +
+         ", its sample " + std::to_string(t - begin[j]) + ")";
+}
+
+void validate_intervals(std::span<const std::size_t> interval_begin, const std::vector<std::vector<double>>& rows,
+                        std::size_t lambda_t, const SampleOrigin& where) {
+  const std::string& src = where.source;
+  if (interval_begin.empty() || interval_begin.front() != 0 || rows.size() + 1 != interval_begin.size())
+    throw DataError(src + ": " + std::to_string(rows.size()) + " N⁻¹ rows for " +
+                    std::to_string(interval_begin.empty() ? 0 : interval_begin.size() - 1) + " intervals");
+  for (std::size_t j = 0; j < rows.size(); ++j) {
+    const std::string name = "interval " + std::to_string(where.first_interval + j);
+    if (interval_begin[j + 1] < interval_begin[j])
+      throw DataError(src + ": " + name + " ends before it begins");
+    const std::size_t n = interval_begin[j + 1] - interval_begin[j];
+    const auto& row = rows[j];
+    if (row.empty()) throw DataError(src + ": " + name + " has an empty N⁻¹ row");
+    if (row.size() > n)
+      throw DataError(src + ": " + name + " has " + std::to_string(n) + " samples, shorter than its N⁻¹ band of " +
+                      std::to_string(row.size()) + " lags (lambda_t = " + std::to_string(lambda_t) + ")");
+    for (std::size_t k = 0; k < row.size(); ++k)
+      if (!std::isfinite(row[k]))
+        throw DataError(src + ": " + name + ": N⁻¹ row lag " + std::to_string(k) + " is " + number(row[k]));
+    if (!(row[0] > 0))
+      throw DataError(src + ": " + name + ": N⁻¹ diagonal c_0 = " + number(row[0]) + " must be > 0");
+  }
+}
+
+void validate_pixels(std::span<const int64_t> pixels, int nside, std::span<const std::size_t> interval_begin,
+                     const SampleOrigin& where) {
+  const int64_t n_pix = 12 * static_cast<int64_t>(nside) * nside;
+  for (std::size_t t = 0; t < pixels.size(); ++t)
+    if (pixels[t] < 0 || pixels[t] >= n_pix)
+      throw DataError(where.source + ": " + describe_sample(t, interval_begin, where) + " has pixel " +
+                      std::to_string(pixels[t]) + ", outside the map: [0, " + std::to_string(n_pix) + ") at nside " +
+                      std::to_string(nside));
+}
+
+void validate_samples(std::span<const double> tod, std::span<const double> qu_weights,
+                      std::span<const std::size_t> interval_begin, const SampleOrigin& where) {
+  for (std::size_t t = 0; t < tod.size(); ++t)
+    if (!std::isfinite(tod[t]))
+      throw DataError(where.source + ": tod is " + number(tod[t]) + " at " + describe_sample(t, interval_begin, where));
+  for (std::size_t i = 0; i < qu_weights.size(); ++i)
+    if (!std::isfinite(qu_weights[i]))
+      throw DataError(where.source + ": pointing weight " + (i % 2 == 0 ? "Q (cos 2ψ)" : "U (sin 2ψ)") + " is " +
+                      number(qu_weights[i]) + " at " + describe_sample(i / 2, interval_begin, where));
+}
+
+void validate_not_empty(std::size_t total_samples, const SampleOrigin& where) {
+  if (total_samples == 0) throw DataError(where.source + ": no samples: nothing to solve for");
+}
+
+void validate_pixels_left(std::size_t observed, std::size_t kept, double rcond_threshold, const SampleOrigin& where) {
+  if (kept > 0) return;
+  if (observed == 0) throw DataError(where.source + ": no pixel is observed: nothing to solve for");
+  throw DataError(where.source + ": no pixel left to solve for: all " + std::to_string(observed) +
+                  " observed pixels have rcond below solver.rcond_threshold = " + number(rcond_threshold));
+}
+
+}  // namespace mm::exp
