@@ -113,7 +113,7 @@ int main(int argc, char** argv) {
     SerialCommunicator comm;
     spdlog::info("assembling the problem (FFTW {} plans)", run.solver.fft_planning);
     const double rss_before = current_rss_bytes();
-    exp::Problem pb = exp::assemble_problem(*obs, run.solver, comm);
+    exp::Problem pb = exp::assemble_problem(exp::simulated_time_domain(*obs, run.solver, 0), run.solver, comm);
     const std::size_t n = obs->scan.n_samples();
     obs.reset();
     const double rss_solve = current_rss_bytes();

@@ -5,6 +5,8 @@ add_library(mapmaker_experiments
   parse_spec.cpp
   preconditioner_setup.cpp
   problem.cpp
+  problem_export.cpp
+  problem_import.cpp
   progress.cpp
   fits_maps.cpp
   inputs_figure.cpp

@@ -12,6 +12,7 @@
 #include "experiments/memory_estimate.hpp"
 #include "experiments/parse_spec.hpp"
 #include "experiments/inputs_figure.hpp"
+#include "experiments/problem_export.hpp"
 #include "experiments/runner.hpp"
 #include "experiments/sizes_table.hpp"
 #include "experiments/spec_error.hpp"
@@ -35,6 +36,8 @@ usage: mapmaker [--log-level LEVEL] <command> [options]
 commands:
   run FILE.yaml     simulate and solve every run of an experiment, write tables and plots
   check FILE.yaml   validate an experiment, list its runs and their memory; run nothing
+  export FILE.yaml --out DIR
+                    write each run's simulated problem as .npy arrays + manifest.yaml
 
 global options:
   --log-level LEVEL  trace | debug | info | warn | error | off (default info)
@@ -60,6 +63,27 @@ options:
 Progress (run k of n, iteration, residual) is shown when stderr is a terminal.
 Under `mpirun -np N` the stationary intervals are shared out over the N
 processes (results do not depend on N); process 0 writes the outputs.
+With `input: {dir: DIR}` in the experiment, the problem is read from an
+export (`mapmaker export`) instead of simulated; each process reads only
+its intervals' samples.
+)";
+
+const char* kExportHelp = R"(usage: mapmaker export FILE.yaml --out DIR [--set key.path=value]...
+
+Simulates each run of the experiment and writes its problem, solving nothing:
+pixels.npy (HEALPix RING index per sample, int64), weights.npy (n_samples x 3
+for I Q U: 1, cos 2psi, sin 2psi; x 1 for I), tod.npy (K_CMB), intervals.npy
+(K x 2 [begin, end)), ninv_rows.npy (K x (lambda_t + 1), the N^-1 first rows the
+solver uses), sky.npy (the input sky at scan.nside, when sky.enabled) and
+manifest.yaml (nside, stokes, lambda_t, units, seed, each array's dtype and
+shape, the experiment). One run goes to DIR; a sweep of n runs to DIR/run1 ...
+DIR/run<n>. An experiment reads it back with `input: {dir: DIR}`. Format:
+docs/data_format.md. Runs on one process; noise.realisations must be 1.
+
+options:
+  --out DIR               the directory to write (required)
+  --set key.path=value    override one key (repeatable), as for `mapmaker run`
+  --help, -h              this text
 )";
 
 const char* kCheckHelp = R"(usage: mapmaker check FILE.yaml [--set key.path=value]...
@@ -115,8 +139,9 @@ int cmd_check(const Parsed& p, const Communicator& comm) {
   for (const auto& r : spec.runs) {
     const auto m = estimate_memory(r);
     worst = std::max(worst, m.peak_bytes);
-    std::printf("%-4d  %-13s  %-9s  %12zu  %9zu  %10s  %s\n", r.index, r.scan.type.c_str(),
-                sim::to_string(r.scan.polariser).c_str(), m.size.samples, m.size.pixels_estimate,
+    const bool imported = r.input.enabled();
+    std::printf("%-4d  %-13s  %-9s  %12zu  %9zu  %10s  %s\n", r.index, imported ? "input" : r.scan.type.c_str(),
+                imported ? "-" : sim::to_string(r.scan.polariser).c_str(), m.size.samples, m.size.pixels_estimate,
                 human_bytes(m.peak_bytes).c_str(), r.label.c_str());
   }
   if (spec.mode == "sizes")
@@ -124,6 +149,19 @@ int cmd_check(const Parsed& p, const Communicator& comm) {
                 human_bytes(worst).c_str());
   else
     std::printf("runs execute one after another: peak memory about %s\n", human_bytes(worst).c_str());
+  return 0;
+}
+
+int cmd_export(const Parsed& p, const Communicator& comm) {
+  if (p.out.empty()) throw UsageError("export needs --out DIR");
+  const ExperimentSpec spec = load_experiment(p.file, p.sets, MAPMAKER_SOURCE_ROOT);
+  // Simulating the whole scan on one process is what an export is: writing
+  // shares from several would need one file written by many.
+  if (comm.size() > 1)
+    throw UsageError("export runs on one process, not under mpirun -np " + std::to_string(comm.size()));
+  for (const auto& e : export_problems(spec, p.out))
+    std::printf("wrote: %s (%s)\n", (std::filesystem::path(e.dir) / "manifest.yaml").string().c_str(),
+                human_bytes(e.bytes).c_str());
   return 0;
 }
 
@@ -187,7 +225,7 @@ int cli_main(const std::vector<std::string>& args, const Communicator& comm) {
       break;
     }
     if (!first) spdlog::set_level(spdlog::level::off);
-    if (i >= args.size()) throw UsageError("missing a command (run or check)");
+    if (i >= args.size()) throw UsageError("missing a command (run, check or export)");
     const std::string cmd = args[i];
     if (cmd == "run") {
       const Parsed p = parse_command_args(args, i + 1, true);
@@ -199,8 +237,13 @@ int cli_main(const std::vector<std::string>& args, const Communicator& comm) {
       if (p.help) return first ? std::fputs(kCheckHelp, stdout), 0 : 0;
       return cmd_check(p, comm);
     }
+    if (cmd == "export") {
+      const Parsed p = parse_command_args(args, i + 1, true);
+      if (p.help) return first ? std::fputs(kExportHelp, stdout), 0 : 0;
+      return cmd_export(p, comm);
+    }
     if (cmd == "help") return first ? std::fputs(kMainHelp, stdout), 0 : 0;
-    throw UsageError("unknown command " + cmd + " (expected run or check)");
+    throw UsageError("unknown command " + cmd + " (expected run, check or export)");
   } catch (const UsageError& e) {  // every process sees the same arguments
     if (first) std::fprintf(stderr, "mapmaker: %s\nTry 'mapmaker --help'.\n", e.what());
     return 2;

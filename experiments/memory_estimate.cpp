@@ -7,13 +7,19 @@ namespace mm::exp {
 
 MemoryEstimate estimate_memory(const RunSpec& run) {
   MemoryEstimate m;
-  m.size = scan_size(run.scan);
+  const bool imported = run.input.enabled();
+  // An import's pixel count is unknown until its indices are read: the samples bound it.
+  m.size = imported ? sim::ScanSize{run.input.samples, run.input.intervals,
+                                    std::min(run.input.samples, 12 * static_cast<std::size_t>(run.input.nside) *
+                                                                    static_cast<std::size_t>(run.input.nside))}
+                    : scan_size(run.scan);
   const double n = static_cast<double>(m.size.samples);
   const double longest = n / static_cast<double>(std::max<std::size_t>(1, m.size.intervals));
-  const int n_stokes = run.scan.polariser == sim::Polariser::none ? 1 : 3;
+  const int n_stokes = imported ? run.input.n_stokes : run.scan.polariser == sim::Polariser::none ? 1 : 3;
   // Scan: int64 pixel + double angle; TOD: double. The noise of the longest
   // interval is drawn on 2n real samples plus n complex bins.
-  m.simulation_bytes = 24 * n + 32 * longest;
+  // Imported: the pixel indices, the TOD, the weights as read and their Q, U copy.
+  m.simulation_bytes = imported ? (16 + 8 * n_stokes + (n_stokes == 3 ? 16 : 0)) * n : 24 * n + 32 * longest;
   const double pointing = (4 + (n_stokes == 3 ? 16 : 0)) * n;
   const double pixels = static_cast<double>(m.size.pixels_estimate) * 1.1;  // edge pixels
   // PCG's x, r, z, p, q, b and M_BD's blocks and inverse, per pixel.
@@ -21,7 +27,7 @@ MemoryEstimate estimate_memory(const RunSpec& run) {
   const double fft = 2.0 * 24 * (1 << 20) * run.solver.threads;
   const double dense_index = 4.0 * 12 * run.scan.nside * run.scan.nside;
   m.solver_bytes = pointing + pixel_domain + fft + dense_index;
-  if (run.sky.enabled) {
+  if (run.sky.enabled && !imported) {
     const double nside = run.sky.nside;
     const double lmax = run.sky.lmax > 0 ? run.sky.lmax : 2 * nside;
     m.sky_bytes = 3 * (lmax + 1) * (lmax + 2) / 2 * 16 + 2 * 3 * 12 * nside * nside * 8;

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "experiments/problem_import.hpp"
 #include "experiments/yaml_section.hpp"
 
 namespace mm::exp {
@@ -188,6 +189,28 @@ RunSpec parse_run(const YAML::Node& root, const std::string& file, const std::st
   return r;
 }
 
+// A run on imported data: the manifest replaces what the scan, noise and sky
+// sections would have simulated; the solver keys that need a simulation are refused.
+void apply_input(RunSpec& r, const InputSpec& in, const std::string& file) {
+  if (r.noise.realisations != 1)
+    throw SpecError(file, "noise.realisations", "must be 1 with input.dir (the input holds one TOD), got " +
+                                                    std::to_string(r.noise.realisations));
+  if (r.solver.coarse_space == "a_posteriori" || r.solver.coarse_space == "a_posteriori_cg")
+    throw SpecError(file, "solver.coarse_space",
+                    "\"" + r.solver.coarse_space +
+                        "\" needs a simulated noise-only previous system, which input.dir does not have "
+                        "(a_priori works)");
+  r.input = in;
+  r.scan.nside = in.nside;
+  r.scan.sample_rate_hz = in.sample_rate_hz > 0 ? in.sample_rate_hz : r.scan.sample_rate_hz;
+  r.solver.lambda_t = in.lambda_t;  // the rows are what they are
+  const int fb = r.solver.fft_block;
+  if (fb != 0 && fb <= 2 * in.lambda_t)
+    throw SpecError(file, "solver.fft_block", "must be 0 (automatic) or a power of two above 2·lambda_t = " +
+                                                  std::to_string(2 * in.lambda_t) + " (lambda_t of " + in.manifest +
+                                                  "), got " + std::to_string(fb));
+}
+
 std::string scalar_text(const YAML::Node& n) {
   if (n.IsScalar()) return n.Scalar();
   YAML::Emitter e;
@@ -241,6 +264,16 @@ ExperimentSpec parse_experiment(YAML::Node root, const std::string& file, const 
   spec.output.spectrum_steps = out.int_at_least("spectrum_steps", spec.output.spectrum_steps, 0);
   spec.output.maps = out.get<bool>("maps", spec.output.maps);
   out.finish();
+  InputSpec input;
+  YamlSection in = top.section("input");
+  if (top.has("input")) {
+    const std::string dir = in.get<std::string>("dir", "");
+    if (dir.empty()) in.fail("dir", "missing: the directory of an export (holding manifest.yaml)");
+    if (!fs::is_directory(dir)) in.fail("dir", "not a directory: " + dir);
+    input = read_manifest(dir);
+    if (spec.mode != "solve") top.fail("mode", "must be solve with input.dir (sizes and inputs describe a simulated scan), got " + spec.mode);
+  }
+  in.finish();
 
   // The run-level sections are parsed once per point of the sweep.
   YAML::Node base = YAML::Clone(root);
@@ -248,6 +281,7 @@ ExperimentSpec parse_experiment(YAML::Node root, const std::string& file, const 
   base.remove("name");
   base.remove("description");
   base.remove("output");
+  base.remove("input");
   top.get<uint64_t>("seed", 1);  // marks the run-level keys as known to this section
   for (const char* s : {"scan", "noise", "sky", "solver"}) top.section(s);
   std::vector<std::pair<std::string, std::vector<YAML::Node>>> axes;
@@ -260,6 +294,8 @@ ExperimentSpec parse_experiment(YAML::Node root, const std::string& file, const 
       const auto head = split_path(key).front();
       if (head != "scan" && head != "noise" && head != "sky" && head != "solver" && head != "seed")
         throw SpecError(file, kpath, "only scan, noise, sky, solver keys and seed can be swept");
+      if (input.enabled() && head != "solver")
+        throw SpecError(file, kpath, "with input.dir the data come from the files: only solver keys can be swept");
       if (!kv.second.IsSequence() || kv.second.size() == 0)
         throw SpecError(file, kpath, "expected a non-empty list of values, got " + scalar_text(kv.second));
       std::vector<YAML::Node> values(kv.second.begin(), kv.second.end());
@@ -282,6 +318,7 @@ ExperimentSpec parse_experiment(YAML::Node root, const std::string& file, const 
     RunSpec run;
     try {
       run = parse_run(tree, file, data_root);
+      if (input.enabled()) apply_input(run, input, file);
     } catch (const SpecError& e) {
       if (label.empty()) throw;
       throw SpecError(file, e.key_path(), e.message() + " (in the sweep point " + label + ")");

@@ -1,21 +1,12 @@
 #include "experiments/problem.hpp"
 
-#include <healpix_cxx/healpix_base.h>
-
 #include <algorithm>
 #include <array>
 
 namespace mm::exp {
 
-Problem assemble_problem(const sim::Observation& obs, const SolverSpec& spec, const Communicator& comm) {
-  Problem pb;
+std::vector<std::vector<double>> inverse_noise_rows(const sim::Observation& obs, const SolverSpec& spec) {
   const auto& scan = obs.scan;
-  pb.first_interval = scan.first_interval;
-  pb.total_intervals = scan.first_interval + scan.n_intervals();  // the caller sets the whole scan's count
-  const int64_t n_sky = 12ll * scan.nside * scan.nside;
-  pb.plans = std::make_unique<FftPlanCache>(
-      spec.fft_planning == "measure" ? FftPlanning::measure : FftPlanning::estimate, spec.fft_wisdom);
-
   std::vector<std::vector<double>> rows;
   const InverseNoiseRowOptions row_opts{static_cast<std::size_t>(spec.lambda_t), spec.apodize};
   for (std::size_t j = 0; j < scan.n_intervals(); ++j) {
@@ -23,19 +14,46 @@ Problem assemble_problem(const sim::Observation& obs, const SolverSpec& spec, co
     rows.push_back(inverse_noise_row([&np](double f) { return np.psd(f); }, np.sample_rate_hz,
                                      scan.interval_begin[j + 1] - scan.interval_begin[j], row_opts));
   }
-  pb.noise = std::make_unique<InverseNoise>(scan.interval_begin, std::move(rows), *pb.plans,
+  return rows;
+}
+
+TimeDomain simulated_time_domain(const sim::Observation& obs, const SolverSpec& spec, std::size_t first_sample) {
+  TimeDomain td;
+  td.origin = {"simulated data", obs.scan.first_interval, first_sample};
+  td.nside = obs.scan.nside;
+  td.n_stokes = obs.n_stokes;
+  td.pixels = obs.scan.pixels;
+  if (obs.n_stokes == 3) td.qu_weights = Pointing::polariser_weights(obs.scan.psi_rad);
+  td.tod = obs.tod;
+  td.interval_begin = obs.scan.interval_begin;
+  td.ninv_rows = inverse_noise_rows(obs, spec);
+  td.lambda_t = static_cast<std::size_t>(spec.lambda_t);
+  return td;
+}
+
+Problem assemble_problem(TimeDomain td, const SolverSpec& spec, const Communicator& comm) {
+  validate_intervals(td.interval_begin, td.ninv_rows, td.lambda_t, td.origin);
+  validate_pixels(td.pixels, td.nside, td.interval_begin, td.origin);
+  validate_samples(td.tod, td.qu_weights, td.interval_begin, td.origin);
+  Problem pb;
+  pb.first_interval = td.origin.first_interval;
+  pb.total_intervals = td.origin.first_interval + td.ninv_rows.size();  // the caller sets the whole scan's count
+  const int64_t n_sky = 12ll * td.nside * td.nside;
+  pb.plans = std::make_unique<FftPlanCache>(
+      spec.fft_planning == "measure" ? FftPlanning::measure : FftPlanning::estimate, spec.fft_wisdom);
+  pb.noise = std::make_unique<InverseNoise>(td.interval_begin, std::move(td.ninv_rows), *pb.plans,
                                             static_cast<std::size_t>(spec.fft_block));
 
-  pb.pointing = std::make_unique<Pointing>(Pointing::build(scan.pixels, scan.psi_rad, obs.n_stokes, n_sky));
+  pb.pointing = std::make_unique<Pointing>(Pointing::from_weights(td.pixels, std::move(td.qu_weights), td.n_stokes, n_sky));
   // The blocks Pᵀ diag(N⁻¹) P summed over every process that sees a pixel, so
   // that all holders of a pixel take the same exclusion decision.
   auto global_blocks = [&](const PixelDomain& d) {
     PixelBlocks b = PixelBlocks::accumulate(*pb.pointing, *pb.noise);
-    d.reduce_blocks(b.values, obs.n_stokes == 3 ? 6 : 1);  // the same width on every process
+    d.reduce_blocks(b.values, td.n_stokes == 3 ? 6 : 1);  // the same width on every process
     d.reduce_blocks(b.hits, 1);
     return b;
   };
-  auto domain = std::make_unique<PixelDomain>(PixelDomain::distributed(pb.pointing->sky_pixels(), obs.n_stokes, comm));
+  auto domain = std::make_unique<PixelDomain>(PixelDomain::distributed(pb.pointing->sky_pixels(), td.n_stokes, comm));
   pb.observed_pixels = domain->n_global_pixels();
   PixelBlocks blocks = global_blocks(*domain);
   const auto drop = ill_conditioned_pixels(blocks, spec.rcond_threshold);
@@ -45,16 +63,16 @@ Problem assemble_problem(const sim::Observation& obs, const SolverSpec& spec, co
   comm.allreduce_sum(any_drop);
   if (any_drop[0] > 0) {
     pb.pointing->remove_pixels(drop);
-    domain = std::make_unique<PixelDomain>(PixelDomain::distributed(pb.pointing->sky_pixels(), obs.n_stokes, comm));
+    domain = std::make_unique<PixelDomain>(PixelDomain::distributed(pb.pointing->sky_pixels(), td.n_stokes, comm));
     blocks = global_blocks(*domain);
   }
   pb.excluded_pixels = pb.observed_pixels - domain->n_global_pixels();
-  if (domain->n_global_pixels() == 0) throw std::runtime_error("no pixel is well enough observed to solve for");
+  validate_pixels_left(pb.observed_pixels, domain->n_global_pixels(), spec.rcond_threshold, td.origin);
   pb.bd = std::make_unique<BlockDiagonal>(BlockDiagonal::from(blocks));
   pb.domain = std::move(domain);
   pb.a = std::make_unique<SystemMatrix>(*pb.pointing, *pb.noise, *pb.domain, spec.threads);
   pb.b.assign(pb.domain->size(), 0.0);
-  pb.a->rhs(obs.tod, pb.b);
+  pb.a->rhs(td.tod, pb.b);
   return pb;
 }
 

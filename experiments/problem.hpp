@@ -1,10 +1,14 @@
 #pragma once
-// The join of sim and solver: turns a simulated Observation into the operators
-// of the map-making problem (pointing, N⁻¹, pixel domain, M_BD, A, b).
+// The join of sim and solver: turns a time domain (simulated, or imported from
+// an export directory) into the operators of the map-making problem (pointing,
+// N⁻¹, pixel domain, M_BD, A, b). Both sources pass the same checks
+// (validate_problem.hpp) on the way.
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "experiments/spec.hpp"
+#include "experiments/validate_problem.hpp"
 #include "sim/observation.hpp"
 #include "solver/block_diagonal.hpp"
 #include "solver/communicator.hpp"
@@ -31,8 +35,29 @@ struct Problem {
   std::size_t total_intervals = 0;  // … of this many in the whole scan
 };
 
-// Builds everything; obs.tod is read for b only. The observation's pointing
-// arrays can be dropped afterwards (the Problem holds its own compressed copy).
-Problem assemble_problem(const sim::Observation& obs, const SolverSpec& spec, const Communicator& comm);
+// This process's share of a problem's time domain, whatever its source.
+struct TimeDomain {
+  SampleOrigin origin;                       // where the share sits in the whole, for error messages
+  int nside = 0;                             // of the pixel indices, RING
+  int n_stokes = 3;                          // 3: I, Q, U; 1: I
+  std::span<const int64_t> pixels;           // (n_samples) HEALPix index of each sample
+  std::vector<double> qu_weights;            // (n_samples × 2) cos 2ψ, sin 2ψ; empty for I (moved into P)
+  std::span<const double> tod;               // (n_samples) d, read for b only
+  std::vector<std::size_t> interval_begin;   // (n_intervals + 1) local offsets, from 0
+  std::vector<std::vector<double>> ninv_rows;  // (n_intervals) N⁻¹ first rows
+  std::size_t lambda_t = 0;                  // configured λ_T, for the messages
+};
+
+// Builds everything after validating td. The spans must outlive the call only.
+Problem assemble_problem(TimeDomain td, const SolverSpec& spec, const Communicator& comm);
+
+// A simulated observation as a time domain (the N⁻¹ rows from its noise
+// models); obs must outlive the result. first_sample: index in the whole scan
+// of obs's first sample (its share under MPI).
+TimeDomain simulated_time_domain(const sim::Observation& obs, const SolverSpec& spec, std::size_t first_sample);
+
+// First rows of N⁻¹ for each interval of obs, exactly as the solver uses them
+// (band min(λ_T, n − 1), apodized if asked): (n_intervals) × (λ + 1).
+std::vector<std::vector<double>> inverse_noise_rows(const sim::Observation& obs, const SolverSpec& spec);
 
 }  // namespace mm::exp

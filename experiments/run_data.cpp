@@ -5,34 +5,63 @@
 
 #include "experiments/make_scan.hpp"
 #include "experiments/memory_estimate.hpp"
+#include "experiments/problem_import.hpp"
 #include "sim/observation.hpp"
 #include "solver/clock.hpp"
 
 namespace mm::exp {
 
-RunData prepare_run(const RunSpec& run, const sim::SkyMaps& sky, const Communicator& comm, bool with_prior) {
+namespace {
+
+// A run on imported data: one TOD, one right-hand side.
+RunData prepare_imported_run(const RunSpec& run, const Communicator& comm) {
   RunData data;
-  const auto t_sim = std::chrono::steady_clock::now();
+  const auto t_read = std::chrono::steady_clock::now();
+  validate_not_empty(run.input.samples, {"input " + run.input.dir});
+  auto share = read_input_share(run.input, comm.rank(), comm.size());
+  data.samples = share->total_samples;
+  data.intervals = share->total_intervals;
+  data.sim_s = seconds_since(t_read);
+  const auto t_setup = std::chrono::steady_clock::now();
+  data.pb = assemble_problem(std::move(share->td), run.solver, comm);
+  data.pb.total_intervals = data.intervals;
+  data.bs.push_back(data.pb.b);
+  data.operators_s = seconds_since(t_setup);
+  return data;
+}
+
+}  // namespace
+
+sim::Observation simulate_observation(const RunSpec& run, const sim::SkyMaps& sky, const Communicator& comm) {
   const int n_stokes = run.scan.polariser == sim::Polariser::none ? 1 : 3;
   // Each process generates only its share of the intervals (balanced by
   // samples); the noise of an interval is keyed by its index in the whole
   // scan, so the data do not depend on the split.
-  const sim::ScanSize whole = scan_size(run.scan);
-  data.samples = whole.samples;
-  data.intervals = whole.intervals;
   sim::Scan scan = make_scan_share(run.scan, comm.rank(), comm.size());
   std::vector<sim::NoiseParams> noises;
   for (std::size_t j = 0; j < scan.n_intervals(); ++j)
     noises.push_back({run.noise.sigma2_k2,
                       run.noise.fknee_list[(scan.first_interval + j) % run.noise.fknee_list.size()],
                       run.scan.sample_rate_hz});
-  std::optional<sim::Observation> obs =
-      sim::observe(std::move(scan), sky, std::move(noises), n_stokes,
-                   sim::TodOptions{run.seed, run.noise.realisation, run.sky.enabled, run.noise.enabled});
+  return sim::observe(std::move(scan), sky, std::move(noises), n_stokes,
+                      sim::TodOptions{run.seed, run.noise.realisation, run.sky.enabled, run.noise.enabled});
+}
+
+RunData prepare_run(const RunSpec& run, const sim::SkyMaps& sky, const Communicator& comm, bool with_prior) {
+  if (run.input.enabled()) return prepare_imported_run(run, comm);
+  RunData data;
+  const auto t_sim = std::chrono::steady_clock::now();
+  const sim::ScanSize whole = scan_size(run.scan);
+  data.samples = whole.samples;
+  data.intervals = whole.intervals;
+  validate_not_empty(data.samples, {});
+  std::optional<sim::Observation> obs = simulate_observation(run, sky, comm);
   data.sim_s = seconds_since(t_sim);
 
   const auto t_setup = std::chrono::steady_clock::now();
-  data.pb = assemble_problem(*obs, run.solver, comm);
+  // The intervals of a simulated scan are of equal length (make_scan.hpp).
+  const std::size_t first_sample = obs->scan.first_interval * (whole.samples / std::max<std::size_t>(1, whole.intervals));
+  data.pb = assemble_problem(simulated_time_domain(*obs, run.solver, first_sample), run.solver, comm);
   Problem& pb = data.pb;
   pb.total_intervals = data.intervals;
   // Every right-hand side from one TOD buffer: take a realisation out, put the next in.

@@ -27,8 +27,13 @@ struct RunData {
   double operators_s = 0;  // pointing, N⁻¹, M_BD and every b
 };
 
-// sky: the run's sky at the scan's nside. with_prior: also build prior_b.
-// comm: this process simulates and holds only its share of the intervals.
+// sky: the run's sky at the scan's nside (unused with run.input). with_prior:
+// also build prior_b. comm: this process simulates (or reads, with run.input)
+// and holds only its share of the intervals.
 RunData prepare_run(const RunSpec& run, const sim::SkyMaps& sky, const Communicator& comm, bool with_prior);
+
+// This process's share of the run's observation, realisation
+// run.noise.realisation: what `run` solves and `export` writes.
+sim::Observation simulate_observation(const RunSpec& run, const sim::SkyMaps& sky, const Communicator& comm);
 
 }  // namespace mm::exp

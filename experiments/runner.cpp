@@ -13,9 +13,11 @@
 #include "experiments/memory_estimate.hpp"
 #include "experiments/parse_spec.hpp"
 #include "experiments/preconditioner_setup.hpp"
+#include "experiments/problem_import.hpp"
 #include "experiments/problem.hpp"
 #include "experiments/progress.hpp"
 #include "experiments/run_data.hpp"
+#include "experiments/sky_cache.hpp"
 #include "experiments/timed_preconditioner.hpp"
 #include "experiments/tsv_table.hpp"
 #include "plots/gnuplot.hpp"
@@ -30,33 +32,6 @@ namespace mm::exp {
 namespace fs = std::filesystem;
 
 namespace {
-
-// The sky is the slowest thing to simulate and rarely varies across a sweep:
-// keep the last one, keyed by everything it depends on.
-class SkyCache {
- public:
-  const sim::SkyMaps& get(const SkySpec& s, int map_nside) {
-    const std::string key = s.cl_file + "|" + std::to_string(s.nside) + "|" + std::to_string(s.lmax) + "|" +
-                            fmt_double(s.fwhm_arcmin) + "|" + std::to_string(s.seed) + "|" + std::to_string(map_nside) +
-                            "|" + (s.enabled ? "1" : "0");
-    if (key == key_) return maps_;
-    if (s.enabled) {
-      const auto t0 = std::chrono::steady_clock::now();
-      sim::SkyParams p{s.cl_file, s.nside, s.lmax, s.fwhm_arcmin, s.seed};
-      maps_ = sim::degrade(sim::simulate_cmb(p), map_nside);
-      spdlog::debug("sky: nside {} → {} in {:.2f} s", s.nside, map_nside, seconds_since(t0));
-    } else {
-      const auto np = static_cast<std::size_t>(12) * map_nside * map_nside;
-      maps_ = sim::SkyMaps{map_nside, std::vector<double>(np), std::vector<double>(np), std::vector<double>(np)};
-    }
-    key_ = key;
-    return maps_;
-  }
-
- private:
-  std::string key_;
-  sim::SkyMaps maps_;
-};
 
 // RMS over the solved pixels (all processes, each pixel once) of the
 // difference d = a − b, μK: I after removing its mean, and sqrt((Q² + U²)/2).
@@ -152,6 +127,7 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
   TsvTable spectrum({"run", "which", "index", "value"});
   std::vector<std::pair<int, std::string>> spectrum_legend;
   SkyCache skies;
+  std::optional<sim::SkyMaps> imported_sky;
   const int n_runs = static_cast<int>(spec.runs.size());
   std::vector<std::pair<int, std::string>> legend;
   int solve_id = 0;
@@ -166,7 +142,9 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
     // Monte-Carlo with a_posteriori_cg: the first solve (M_BD) yields Z_D for the others.
     const bool cg_from_first = sv.coarse_space == "a_posteriori_cg" && n_rhs > 1;
 
-    const sim::SkyMaps& sky = skies.get(run.sky, run.scan.nside);
+    // Imported data bring their own input sky (zeros when the export has none).
+    if (run.input.enabled() && !imported_sky) imported_sky = read_input_sky(run.input);
+    const sim::SkyMaps& sky = run.input.enabled() ? *imported_sky : skies.get(run.sky, run.scan.nside);
     RunData data = prepare_run(run, sky, comm, posterior && !cg_from_first);
     Problem& pb = data.pb;
     if (pb.excluded_pixels > 0)
@@ -237,10 +215,13 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
                    solve_s, err_i);
       const bool two_level = !bd_first && pre.dim_z > 0;
       const double setup_s = data.operators_s + pre.setup_s;
-      runs.add({std::to_string(solve_id), case_of(run.scan.type), run.scan.type, sim::to_string(run.scan.polariser),
+      // An imported problem has no scan type, polariser or knee frequency: "-" (its scan column says input).
+      const bool imported = run.input.enabled();
+      runs.add({std::to_string(solve_id), imported ? "-" : case_of(run.scan.type), imported ? "input" : run.scan.type,
+                imported ? "-" : sim::to_string(run.scan.polariser),
                 m.name(), two_level ? pre.coarse_space : "none", two_level ? sv.variant : "-",
                 std::to_string(two_level ? pre.dim_z : 0), posterior ? fmt_double(sv.eps_tol) : "-",
-                std::to_string(sv.lambda_t), join_values(run.noise.fknee_list, 8), std::to_string(data.intervals),
+                std::to_string(sv.lambda_t), imported ? "-" : join_values(run.noise.fknee_list, 8), std::to_string(data.intervals),
                 std::to_string(comm.size()), std::to_string(sv.threads), std::to_string(data.samples),
                 std::to_string(pb.domain->n_global_pixels()), std::to_string(pb.excluded_pixels),
                 std::to_string(run.noise.realisation + static_cast<uint64_t>(k)), std::to_string(res.iterations),

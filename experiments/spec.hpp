@@ -66,6 +66,25 @@ struct OutputSpec {
   bool maps = false;       // write each solved map as HEALPix FITS (run<k>_map.fits)
 };
 
+// input: a problem read from an export directory (docs/data_format.md)
+// instead of simulated. Everything but `dir` comes from its manifest.yaml,
+// read and checked (with every array's header) when the experiment is parsed.
+struct InputSpec {
+  std::string dir;              // "" : no input, simulate
+  std::string manifest;         // dir/manifest.yaml
+  int nside = 0;                // HEALPix resolution of the pixel indices, RING
+  int n_stokes = 3;             // 3: stokes IQU; 1: stokes I
+  double sample_rate_hz = 0;    // Hz, informational (0: not given)
+  int lambda_t = 0;             // N⁻¹ rows have lambda_t + 1 lags
+  std::string units = "K_CMB";  // of tod and sky
+  std::size_t samples = 0;      // length of the TOD
+  std::size_t intervals = 0;    // stationary intervals
+  // The arrays' paths (dir joined); sky is empty when the manifest has none.
+  std::string pixels, weights, tod, interval_file, ninv_rows, sky;
+
+  bool enabled() const { return !dir.empty(); }
+};
+
 // One solver run: everything needed to simulate and solve, sweep applied.
 struct RunSpec {
   int index = 0;                     // 1-based position in the sweep
@@ -75,6 +94,7 @@ struct RunSpec {
   NoiseSpec noise;
   SkySpec sky;
   SolverSpec solver;
+  InputSpec input;                   // enabled: scan, noise and sky are not simulated but read
 };
 
 struct ExperimentSpec {

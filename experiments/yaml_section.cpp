@@ -82,6 +82,11 @@ YamlSection YamlSection::section(const std::string& key) {
   return YamlSection(node_.IsMap() ? node_[key] : YAML::Node(), path_of(key), file_);
 }
 
+YAML::Node YamlSection::raw(const std::string& key) {
+  known_.insert(key);
+  return node_.IsMap() ? node_[key] : YAML::Node();
+}
+
 double YamlSection::positive(const std::string& key, double fallback) {
   const double v = get<double>(key, fallback);
   if (!(v > 0)) fail(key, "must be > 0, got " + node_[key].Scalar());

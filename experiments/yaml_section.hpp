@@ -30,6 +30,9 @@ class YamlSection {
   std::vector<double> number_list(const std::string& key, std::vector<double> fallback);
   // A nested mapping.
   YamlSection section(const std::string& key);
+  // The value as a plain YAML node, read as known (undefined if absent): for
+  // values whose shape the caller checks itself (a list of sizes, a free-form tree).
+  YAML::Node raw(const std::string& key);
 
   // Range rules; each throws SpecError "<path>: must be …, got <value>".
   double positive(const std::string& key, double fallback);

@@ -1,0 +1,159 @@
+#include "experiments/problem_export.hpp"
+
+#include <spdlog/spdlog.h>
+#include <yaml-cpp/yaml.h>
+
+#include <chrono>
+#include <filesystem>
+
+#include "experiments/memory_estimate.hpp"
+#include "experiments/npy_file.hpp"
+#include "experiments/problem.hpp"
+#include "experiments/run_data.hpp"
+#include "experiments/sky_cache.hpp"
+#include "experiments/spec_error.hpp"
+#include "experiments/tsv_table.hpp"
+#include "solver/clock.hpp"
+
+namespace mm::exp {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Written {
+  std::string name, file, dtype;
+  std::vector<std::size_t> shape;
+};
+
+template <class T>
+Written write_array(const fs::path& dir, const std::string& name, std::span<const T> values,
+                    std::vector<std::size_t> shape, double& bytes) {
+  const std::string file = name + ".npy";
+  write_npy((dir / file).string(), values, shape);
+  bytes += static_cast<double>(fs::file_size(dir / file));
+  std::string dtype = std::is_same_v<T, double> ? "<f8" : std::is_same_v<T, int64_t> ? "<i8" : "<i4";
+  return {name, file, dtype, std::move(shape)};
+}
+
+std::string manifest_text(const RunSpec& run, const ExperimentSpec& spec, int n_stokes,
+                          const std::vector<Written>& arrays) {
+  YAML::Emitter e;
+  e << YAML::Comment("A map-making problem exported by mapmaker (docs/data_format.md)");
+  e << YAML::BeginMap;
+  e << YAML::Key << "format" << YAML::Value << "mapmaker-problem";
+  e << YAML::Key << "format_version" << YAML::Value << 1;
+  e << YAML::Key << "nside" << YAML::Value << run.scan.nside;
+  e << YAML::Key << "ordering" << YAML::Value << "RING";
+  e << YAML::Key << "stokes" << YAML::Value << (n_stokes == 3 ? "IQU" : "I");
+  e << YAML::Key << "sample_rate_hz" << YAML::Value << run.scan.sample_rate_hz;
+  e << YAML::Key << "lambda_t" << YAML::Value << run.solver.lambda_t;
+  e << YAML::Key << "units" << YAML::Value << "K_CMB";
+  e << YAML::Key << "seed" << YAML::Value << run.seed;
+  e << YAML::Key << "noise_realisation" << YAML::Value << run.noise.realisation;
+  e << YAML::Key << "arrays" << YAML::Value << YAML::BeginMap;
+  for (const auto& a : arrays) {
+    e << YAML::Key << a.name << YAML::Value << YAML::Flow << YAML::BeginMap;
+    e << YAML::Key << "file" << YAML::Value << a.file;
+    e << YAML::Key << "dtype" << YAML::Value << a.dtype;
+    e << YAML::Key << "shape" << YAML::Value << YAML::Flow << a.shape;
+    e << YAML::EndMap;
+  }
+  e << YAML::EndMap;
+  e << YAML::Key << "source" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "file" << YAML::Value << spec.source_file;
+  e << YAML::Key << "run" << YAML::Value << run.index;
+  e << YAML::Key << "label" << YAML::Value << run.label;
+  e << YAML::EndMap;
+  e << YAML::Key << "spec" << YAML::Value << YAML::Load(spec.resolved_yaml);
+  e << YAML::EndMap;
+  return std::string(e.c_str()) + "\n";
+}
+
+ExportedProblem export_run(const RunSpec& run, const ExperimentSpec& spec, SkyCache& skies, const fs::path& dir) {
+  const auto t0 = std::chrono::steady_clock::now();
+  fs::create_directories(dir);
+  const SerialCommunicator serial;
+  const sim::SkyMaps& sky = skies.get(run.sky, run.scan.nside);
+  const sim::Observation obs = simulate_observation(run, sky, serial);
+  // The same time domain, and the same checks, as a solve of this run.
+  const TimeDomain td = simulated_time_domain(obs, run.solver, 0);
+  validate_intervals(td.interval_begin, td.ninv_rows, td.lambda_t, td.origin);
+  validate_pixels(td.pixels, td.nside, td.interval_begin, td.origin);
+  validate_samples(td.tod, td.qu_weights, td.interval_begin, td.origin);
+
+  const std::size_t n = obs.scan.n_samples(), k = obs.scan.n_intervals();
+  const auto ns = static_cast<std::size_t>(obs.n_stokes);
+  ExportedProblem out{dir.string(), 0, 0};
+  std::vector<Written> arrays;
+  arrays.push_back(write_array<int64_t>(dir, "pixels", obs.scan.pixels, {n}, out.bytes));
+  {
+    std::vector<double> w(n * ns, 1.0);  // (n × n_stokes): 1, cos 2ψ, sin 2ψ
+    if (ns == 3)
+      for (std::size_t t = 0; t < n; ++t) {
+        w[3 * t + 1] = td.qu_weights[2 * t];
+        w[3 * t + 2] = td.qu_weights[2 * t + 1];
+      }
+    arrays.push_back(write_array<double>(dir, "weights", w, {n, ns}, out.bytes));
+  }
+  arrays.push_back(write_array<double>(dir, "tod", obs.tod, {n}, out.bytes));
+  {
+    std::vector<int64_t> iv(2 * k);  // (K × 2) [begin, end)
+    for (std::size_t j = 0; j < k; ++j) {
+      iv[2 * j] = static_cast<int64_t>(obs.scan.interval_begin[j]);
+      iv[2 * j + 1] = static_cast<int64_t>(obs.scan.interval_begin[j + 1]);
+    }
+    arrays.push_back(write_array<int64_t>(dir, "intervals", iv, {k, 2}, out.bytes));
+  }
+  {
+    // (K × (λ_T + 1)); an interval shorter than λ_T + 1 has the band n − 1
+    // (inverse_noise.hpp): its row is padded with zeros, which the import drops.
+    const std::size_t width = static_cast<std::size_t>(run.solver.lambda_t) + 1;
+    std::vector<double> rows(k * width, 0.0);
+    for (std::size_t j = 0; j < k; ++j)
+      std::copy(td.ninv_rows[j].begin(), td.ninv_rows[j].end(), rows.begin() + static_cast<long>(j * width));
+    arrays.push_back(write_array<double>(dir, "ninv_rows", rows, {k, width}, out.bytes));
+  }
+  if (run.sky.enabled) {
+    const std::size_t n_pix = sky.i.size();
+    std::vector<double> x(n_pix * ns);  // (n_pix × n_stokes) I [Q U]
+    for (std::size_t p = 0; p < n_pix; ++p) {
+      x[p * ns] = sky.i[p];
+      if (ns == 3) {
+        x[p * 3 + 1] = sky.q[p];
+        x[p * 3 + 2] = sky.u[p];
+      }
+    }
+    arrays.push_back(write_array<double>(dir, "sky", x, {n_pix, ns}, out.bytes));
+  }
+  // Last: a directory with a manifest is complete.
+  write_file_atomically((dir / "manifest.yaml").string(), manifest_text(run, spec, obs.n_stokes, arrays));
+  out.seconds = seconds_since(t0);
+  return out;
+}
+
+}  // namespace
+
+std::vector<ExportedProblem> export_problems(const ExperimentSpec& spec, const std::string& out_dir) {
+  for (const auto& run : spec.runs) {
+    if (run.input.enabled())
+      throw SpecError(spec.source_file, "input.dir", "export writes a simulated problem; this experiment reads " +
+                                                        run.input.dir + " (copy that directory instead)");
+    if (run.noise.realisations != 1)
+      throw SpecError(spec.source_file, "noise.realisations",
+                      "export writes one TOD per run: must be 1 (choose it with noise.realisation), got " +
+                          std::to_string(run.noise.realisations));
+  }
+  SkyCache skies;
+  std::vector<ExportedProblem> out;
+  const bool one = spec.runs.size() == 1;
+  for (const auto& run : spec.runs) {
+    spdlog::info("run {}/{}: exporting {}", run.index, spec.runs.size(), run.label);
+    const fs::path dir = one ? fs::path(out_dir) : fs::path(out_dir) / ("run" + std::to_string(run.index));
+    out.push_back(export_run(run, spec, skies, dir));
+    spdlog::info("run {}: {} of arrays in {:.2f} s", run.index, human_bytes(out.back().bytes), out.back().seconds);
+  }
+  return out;
+}
+
+}  // namespace mm::exp

@@ -1,0 +1,243 @@
+#include "experiments/problem_import.hpp"
+
+#include <filesystem>
+#include <optional>
+
+#include "experiments/npy_file.hpp"
+#include "experiments/tsv_table.hpp"
+#include "experiments/yaml_section.hpp"
+#include "sim/scan.hpp"
+
+namespace mm::exp {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kFormatVersion = 1;
+
+std::string shape_list(const std::vector<std::size_t>& shape) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < shape.size(); ++i) s += (i ? ", " : "") + std::to_string(shape[i]);
+  return s + "]";
+}
+
+// One entry of `arrays`: {file, dtype, shape}, checked against the file's own header.
+struct ArrayEntry {
+  std::string path;
+  NpyHeader header;
+};
+
+ArrayEntry read_array_entry(YamlSection& arrays, const std::string& name, const std::string& dir,
+                            const std::vector<std::string>& dtypes) {
+  YamlSection a = arrays.section(name);
+  const std::string file = a.get<std::string>("file", "");
+  if (file.empty()) a.fail("file", "missing: the .npy file of " + name + ", relative to the manifest");
+  ArrayEntry e;
+  e.path = (fs::path(dir) / file).string();
+  if (!fs::exists(e.path)) a.fail("file", "file not found: " + e.path);
+  try {
+    e.header = read_npy_header(e.path);
+  } catch (const NpyError& err) {
+    a.fail("file", err.what());
+  }
+  const std::string descr = to_descr(e.header.type);
+  const std::string dtype = a.get<std::string>("dtype", "");
+  if (dtype != descr) a.fail("dtype", "manifest says \"" + dtype + "\", " + file + " holds " + descr);
+  bool allowed = false;
+  std::string list;
+  for (const auto& d : dtypes) {
+    allowed = allowed || d == descr;
+    list += (list.empty() ? "" : " | ") + d;
+  }
+  if (!allowed) a.fail("dtype", "expected " + list + ", got " + descr);
+  const YAML::Node shape = a.raw("shape");
+  std::vector<std::size_t> listed;
+  bool ok = shape.IsSequence();
+  if (ok)
+    for (const auto& v : shape) {
+      try {
+        if (!v.IsScalar() || v.Scalar().empty() || v.Scalar()[0] == '-') throw YAML::BadConversion(v.Mark());
+        listed.push_back(v.as<std::size_t>());
+      } catch (const YAML::BadConversion&) {
+        ok = false;
+      }
+    }
+  if (!ok) a.fail("shape", "expected a list of sizes, e.g. [48000, 3]");
+  if (listed != e.header.shape)
+    a.fail("shape", "manifest says " + shape_list(listed) + ", " + file + " holds " + shape_list(e.header.shape));
+  a.finish();
+  return e;
+}
+
+}  // namespace
+
+InputSpec read_manifest(const std::string& dir) {
+  InputSpec in;
+  in.dir = dir;
+  in.manifest = (fs::path(dir) / "manifest.yaml").string();
+  const std::string& m = in.manifest;
+  if (!fs::exists(m)) throw SpecError(m, "", "no such file (input.dir must hold an export's manifest.yaml)");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(m);
+  } catch (const YAML::Exception& e) {
+    throw SpecError(m, "", "not valid YAML: " + e.msg + " (line " + std::to_string(e.mark.line + 1) + ")");
+  }
+  YamlSection s(root, "", m);
+  if (!root.IsMap()) throw SpecError(m, "", "expected a mapping at the top level");
+  const std::string format = s.get<std::string>("format", "");
+  if (format != "mapmaker-problem") s.fail("format", "expected mapmaker-problem, got \"" + format + "\"");
+  const int version = s.get<int>("format_version", 0);
+  if (version != kFormatVersion)
+    s.fail("format_version", "this mapmaker reads version " + std::to_string(kFormatVersion) + ", got " +
+                                 std::to_string(version));
+  if (!s.has("nside")) s.fail("nside", "missing: the HEALPix nside of the pixel indices");
+  in.nside = s.int_at_least("nside", 0, 1);
+  if ((in.nside & (in.nside - 1)) != 0 || in.nside > 8192)
+    s.fail("nside", "must be a power of two up to 8192, got " + std::to_string(in.nside));
+  s.one_of("ordering", "", {"RING"});  // NESTED indices would need converting: refused, not guessed
+  in.n_stokes = s.one_of("stokes", "", {"IQU", "I"}) == "I" ? 1 : 3;
+  if (s.has("sample_rate_hz")) in.sample_rate_hz = s.positive("sample_rate_hz", 0);
+  if (!s.has("lambda_t")) s.fail("lambda_t", "missing: the N⁻¹ half bandwidth (ninv_rows has lambda_t + 1 columns)");
+  in.lambda_t = s.int_at_least("lambda_t", 0, 0);
+  in.units = s.get<std::string>("units", in.units);
+  s.get<uint64_t>("seed", 0);               // provenance only
+  s.get<uint64_t>("noise_realisation", 0);  // provenance only
+  s.raw("spec");                            // the experiment it came from, free-form
+  s.raw("source");
+
+  if (!s.has("arrays")) s.fail("arrays", "missing: the section naming the .npy files");
+  YamlSection arrays = s.section("arrays");
+  const std::vector<std::string> ints{"<i8", "<i4"}, reals{"<f8"};
+  const ArrayEntry pixels = read_array_entry(arrays, "pixels", dir, ints);
+  const ArrayEntry weights = read_array_entry(arrays, "weights", dir, reals);
+  const ArrayEntry tod = read_array_entry(arrays, "tod", dir, reals);
+  const ArrayEntry intervals = read_array_entry(arrays, "intervals", dir, ints);
+  const ArrayEntry rows = read_array_entry(arrays, "ninv_rows", dir, reals);
+  std::optional<ArrayEntry> sky;
+  if (arrays.has("sky")) sky = read_array_entry(arrays, "sky", dir, reals);
+  arrays.finish();
+  s.finish();
+
+  // The arrays against each other: every mismatch names both arrays and their lengths.
+  auto mismatch = [&](const std::string& key, const std::string& what) { throw SpecError(m, "arrays." + key, what); };
+  const auto& ps = pixels.header.shape;
+  if (ps.size() != 1) mismatch("pixels", "expected a 1-d array (n_samples), got shape " + shape_list(ps));
+  in.samples = ps[0];
+  const auto& ts = tod.header.shape;
+  if (ts.size() != 1 || ts[0] != in.samples)
+    mismatch("tod", "tod has shape " + shape_list(ts) + ", pixels has " + std::to_string(in.samples) +
+                        " samples: expected [" + std::to_string(in.samples) + "]");
+  const auto& ws = weights.header.shape;
+  if (ws.size() != 2 || ws[0] != in.samples || ws[1] != static_cast<std::size_t>(in.n_stokes))
+    mismatch("weights", "weights has shape " + shape_list(ws) + ", expected [" + std::to_string(in.samples) + ", " +
+                            std::to_string(in.n_stokes) + "] (pixels has " + std::to_string(in.samples) +
+                            " samples, stokes " + (in.n_stokes == 3 ? "IQU" : "I") + ")");
+  const auto& is = intervals.header.shape;
+  if (is.size() != 2 || is[1] != 2)
+    mismatch("intervals", "expected shape [n_intervals, 2] ([begin, end) per interval), got " + shape_list(is));
+  in.intervals = is[0];
+  const auto& rs = rows.header.shape;
+  if (rs.size() != 2 || rs[0] != in.intervals || rs[1] != static_cast<std::size_t>(in.lambda_t) + 1)
+    mismatch("ninv_rows", "ninv_rows has shape " + shape_list(rs) + ", expected [" + std::to_string(in.intervals) +
+                              ", " + std::to_string(in.lambda_t + 1) + "] (intervals has " +
+                              std::to_string(in.intervals) + " rows, lambda_t = " + std::to_string(in.lambda_t) + ")");
+  if (sky) {
+    const auto& ss = sky->header.shape;
+    const std::size_t n_pix = 12 * static_cast<std::size_t>(in.nside) * static_cast<std::size_t>(in.nside);
+    if (ss.size() != 2 || ss[0] != n_pix || ss[1] != static_cast<std::size_t>(in.n_stokes))
+      mismatch("sky", "sky has shape " + shape_list(ss) + ", expected [" + std::to_string(n_pix) + ", " +
+                          std::to_string(in.n_stokes) + "] (12 nside² pixels at nside " + std::to_string(in.nside) + ")");
+    in.sky = sky->path;
+  }
+  in.pixels = pixels.path;
+  in.weights = weights.path;
+  in.tod = tod.path;
+  in.interval_file = intervals.path;
+  in.ninv_rows = rows.path;
+  return in;
+}
+
+std::unique_ptr<ImportedShare> read_input_share(const InputSpec& in, int rank, int size) {
+  auto share = std::make_unique<ImportedShare>();
+  share->total_samples = in.samples;
+  share->total_intervals = in.intervals;
+  const std::string source = "input " + in.dir;
+
+  // The intervals must tile the samples: [0, e_0), [e_0, e_1), …, ending at n_samples.
+  const auto bounds2 = read_npy_int(in.interval_file, read_npy_header(in.interval_file), 0, in.intervals);  // (K × 2)
+  std::vector<std::size_t> begin{0};
+  for (std::size_t j = 0; j < in.intervals; ++j) {
+    const int64_t b = bounds2[2 * j], e = bounds2[2 * j + 1];
+    if (b != static_cast<int64_t>(begin.back()) || e < b || e > static_cast<int64_t>(in.samples))
+      throw DataError(source + ": intervals row " + std::to_string(j) + " is [" + std::to_string(b) + ", " +
+                      std::to_string(e) + "): the intervals must tile [0, " + std::to_string(in.samples) +
+                      ") in order, this one starting at " + std::to_string(begin.back()));
+    begin.push_back(static_cast<std::size_t>(e));
+  }
+  if (begin.back() != in.samples)
+    throw DataError(source + ": the intervals end at sample " + std::to_string(begin.back()) + ", tod has " +
+                    std::to_string(in.samples) + " samples");
+
+  const auto parts = sim::split_intervals(begin, size);
+  const std::size_t first = parts[static_cast<std::size_t>(rank)], last = parts[static_cast<std::size_t>(rank) + 1];
+  const std::size_t t0 = begin[first], t1 = begin[last];
+  TimeDomain& td = share->td;
+  td.origin = {source, first, t0};
+  td.nside = in.nside;
+  td.n_stokes = in.n_stokes;
+  td.lambda_t = static_cast<std::size_t>(in.lambda_t);
+  for (std::size_t j = first; j <= last; ++j) td.interval_begin.push_back(begin[j] - t0);
+
+  share->pixels = read_npy_int(in.pixels, read_npy_header(in.pixels), t0, t1);
+  share->tod = read_npy_f8(in.tod, read_npy_header(in.tod), t0, t1);
+  const auto w = read_npy_f8(in.weights, read_npy_header(in.weights), t0, t1);  // (n × n_stokes)
+  const auto ns = static_cast<std::size_t>(in.n_stokes);
+  // P's I entry is 1 by construction (pointing.hpp): a detector gain belongs in
+  // the TOD's calibration, not here.
+  for (std::size_t t = 0; t < t1 - t0; ++t)
+    if (w[t * ns] != 1.0)
+      throw DataError(source + ": pointing weight I is " + fmt_double(w[t * ns]) + " at " +
+                      describe_sample(t, td.interval_begin, td.origin) + ": this solver takes I weights of exactly 1");
+  if (ns == 3) {
+    td.qu_weights.resize(2 * (t1 - t0));
+    for (std::size_t t = 0; t < t1 - t0; ++t) {
+      td.qu_weights[2 * t] = w[3 * t + 1];
+      td.qu_weights[2 * t + 1] = w[3 * t + 2];
+    }
+  }
+  // Rows are stored λ_T + 1 wide; the band of a short interval is min(λ_T, n − 1)
+  // (inverse_noise.hpp), so lags at or beyond its length are padding and must
+  // be zero. They are dropped; a non-zero one is left for validate_intervals to report.
+  const auto rows = read_npy_f8(in.ninv_rows, read_npy_header(in.ninv_rows), first, last);  // (K_share × (λ + 1))
+  const std::size_t width = static_cast<std::size_t>(in.lambda_t) + 1;
+  for (std::size_t j = 0; j < last - first; ++j) {
+    const std::size_t n = td.interval_begin[j + 1] - td.interval_begin[j];
+    std::size_t keep = width;
+    while (keep > std::max<std::size_t>(n, 1) && rows[j * width + keep - 1] == 0.0) --keep;
+    td.ninv_rows.emplace_back(rows.begin() + static_cast<long>(j * width),
+                              rows.begin() + static_cast<long>(j * width + keep));
+  }
+  td.pixels = share->pixels;
+  td.tod = share->tod;
+  return share;
+}
+
+sim::SkyMaps read_input_sky(const InputSpec& in) {
+  const std::size_t n_pix = 12 * static_cast<std::size_t>(in.nside) * static_cast<std::size_t>(in.nside);
+  sim::SkyMaps sky{in.nside, std::vector<double>(n_pix), std::vector<double>(n_pix), std::vector<double>(n_pix)};
+  if (in.sky.empty()) return sky;
+  const auto v = read_npy_f8(in.sky, read_npy_header(in.sky), 0, n_pix);  // (n_pix × n_stokes)
+  const auto ns = static_cast<std::size_t>(in.n_stokes);
+  for (std::size_t p = 0; p < n_pix; ++p) {
+    sky.i[p] = v[p * ns];
+    if (ns == 3) {
+      sky.q[p] = v[p * 3 + 1];
+      sky.u[p] = v[p * 3 + 2];
+    }
+  }
+  return sky;
+}
+
+}  // namespace mm::exp

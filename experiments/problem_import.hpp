@@ -1,0 +1,41 @@
+#pragma once
+// Reading a problem exported by `mapmaker export` (or written by another code
+// in the same format, docs/data_format.md) instead of simulating it.
+//
+// read_manifest runs when the experiment is parsed (so `mapmaker check` sees
+// a bad manifest): it checks every manifest key and every array's .npy header
+// against the manifest and against each other, and throws a SpecError naming
+// the manifest and the key (arrays.tod.shape: …). read_input_share runs when
+// the run starts: each process reads only its intervals' sample ranges.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "experiments/problem.hpp"
+#include "experiments/spec.hpp"
+#include "sim/cmb_sky.hpp"
+
+namespace mm::exp {
+
+// dir: the export directory (holding manifest.yaml). Every field of the result is filled.
+InputSpec read_manifest(const std::string& dir);
+
+// The samples of intervals [first, last) of the whole, as read from the files.
+struct ImportedShare {
+  std::vector<int64_t> pixels;  // (n_samples)
+  std::vector<double> tod;      // (n_samples)
+  TimeDomain td;                // points into the two above: keep the share alive while td is used
+  std::size_t total_samples = 0, total_intervals = 0;
+};
+
+// This process's share (intervals balanced by samples, as for a simulation).
+// Throws DataError on intervals that do not tile [0, n_samples), an I weight
+// other than 1, or N⁻¹ lags beyond an interval's length that are not zero.
+// The result must not be moved (td points into it): hence the pointer.
+std::unique_ptr<ImportedShare> read_input_share(const InputSpec& in, int rank, int size);
+
+// The input sky at the manifest's nside (zeros when the export has none),
+// Q and U zero for stokes I.
+sim::SkyMaps read_input_sky(const InputSpec& in);
+
+}  // namespace mm::exp
