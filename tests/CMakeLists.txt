@@ -50,15 +50,25 @@ mapmaker_test(experiments_tests
   LIBS mapmaker_experiments)
 
 mapmaker_test(cli_tests
-  SOURCES experiments/cli_test.cpp
+  SOURCES
+    experiments/bad_data_test.cpp
+    experiments/cli_test.cpp
+    experiments/problem_export_test.cpp
   LIBS mapmaker_experiments
   LABELS cli)
 add_dependencies(cli_tests mapmaker)
 
+# numpy reads an export and checks its shapes and d = P x (noise off); skipped
+# (exit 77) where python3 with numpy is missing.
+add_test(NAME NumpyReadsAnExport
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiments/numpy_export.sh $<TARGET_FILE:mapmaker>
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(NumpyReadsAnExport PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
+
 # The benchmark tool itself runs and writes its table (a smoke test; its
 # timings are not asserted: speed is measured in benchmarks, not tests).
 add_test(NAME BenchQuickWritesItsTable
-  COMMAND bash -c "set -e; d=$(mktemp -d); '$<TARGET_FILE:mapmaker-bench>' --quick --repeats 1 --planning estimate --out \"$d\" >/dev/null; grep -q '^A\\*x	IQU threads=1' \"$d/bench.tsv\"; awk -F'\\t' 'NR>1 && $6 !~ /^[0-9.e+-]+$/ {exit 1}' \"$d/bench.tsv\"; rm -rf \"$d\"")
+  COMMAND bash -c "set -e; command -v python3 >/dev/null || exit 77; d=$(mktemp -d); '$<TARGET_FILE:mapmaker-bench>' --quick --repeats 1 --planning estimate --out \"$d\" >/dev/null; grep -q '^A\\*x	IQU threads=1' \"$d/bench.tsv\"; awk -F'\\t' 'NR>1 && $6 !~ /^[0-9.e+-]+$/ {exit 1}' \"$d/bench.tsv\"; rm -rf \"$d\"")
 set_tests_properties(BenchQuickWritesItsTable PROPERTIES LABELS bench)
 
 # Processes against one process, through mpirun (issue 5): label mpi.

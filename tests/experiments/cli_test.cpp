@@ -11,48 +11,15 @@
 #include <fstream>
 #include <sstream>
 
+#include "run_mapmaker.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int status;
-  std::string output;  // stdout and stderr
-};
-
-// Runs the binary with the given arguments (each single-quoted for the shell).
-Outcome mapmaker(const std::vector<std::string>& args, const fs::path& cwd) {
-  std::string cmd = "cd '" + cwd.string() + "' && '" MAPMAKER_BINARY "'";
-  for (const auto& a : args) cmd += " '" + a + "'";
-  cmd += " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  const int st = pclose(p);
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::vector<std::vector<std::string>> read_tsv(const fs::path& p) {
-  std::vector<std::vector<std::string>> rows;
-  std::ifstream in(p);
-  std::string line;
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream ls(line);
-    std::string c;
-    while (std::getline(ls, c, '\t')) cells.push_back(c);
-    rows.push_back(cells);
-  }
-  return rows;
-}
+using mm::test::mapmaker;
+using mm::test::read_tsv;
+using mm::test::slurp;
 
 class Cli : public ::testing::Test {
  protected:

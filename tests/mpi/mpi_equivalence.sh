@@ -5,7 +5,10 @@
 #     the two-level preconditioners (6 intervals shared out);
 #  2. more processes than intervals (a one-interval scan on 3 processes: two hold
 #     no data and still take part in every reduction) changes nothing;
-#  3. a spec error stops every process with one message and exit status 2.
+#  3. an export of the 6-interval problem, imported on 1 and 3 processes (each
+#     reading only its intervals' samples), gives the simulated solve's
+#     iterations and residuals (BD and a priori: the imports refuse a posteriori);
+#  4. a spec error stops every process with one message and exit status 2.
 # usage: mpi_equivalence.sh MPIEXEC MAPMAKER SOURCE_DIR
 set -euo pipefail
 mpiexec=$1 mapmaker=$2 src=$3
@@ -44,6 +47,15 @@ for np in 1 3; do
     --set scan.circles.interval_per_circle=false
 done
 same one1 one3
+
+timeout 120 "$mapmaker" --log-level warn export "$src/tests/mpi/tiny_circles.yaml" --set sweep= --set solver.lambda_t=128 --out "$work/exp" >/dev/null
+printf 'name: imp\ninput: {dir: %s}\noutput: {plots: false}\nsweep:\n  solver:\n    - {preconditioner: bd, tolerance: 1.0e-8}\n    - {preconditioner: two_level, coarse_space: a_priori, tolerance: 1.0e-8}\n' \
+  "$work/exp" >"$work/imp.yaml"
+for np in 1 3; do run "$np" "sim$np" "$src/tests/mpi/tiny_circles.yaml" --set 'sweep.solver=[{preconditioner: bd, lambda_t: 128, tolerance: 1.0e-8}, {preconditioner: two_level, coarse_space: a_priori, lambda_t: 128, tolerance: 1.0e-8}]'; done
+for np in 1 3; do run "$np" "imp$np" "$work/imp.yaml"; done
+same sim1 imp1
+same sim1 imp3
+cmp -s "$work/sim1/history.tsv" "$work/imp1/history.tsv" || { echo "FAIL: the import on 1 process is not bit for bit the simulation"; exit 1; }
 
 printf 'name: bad\nnoise: {fknee: 1}\n' >"$work/bad.yaml"
 set +e

@@ -1,0 +1,190 @@
+// Bad data stop a run with a message naming where, and a non-zero exit: each
+// class of bad data is crafted as an import (the .npy files written here) from
+// a small problem that solves, so each failure is due to the one change made.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include "experiments/npy_file.hpp"
+#include "run_mapmaker.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using mm::exp::write_npy;
+using mm::test::mapmaker;
+
+constexpr int kNside = 4;               // 192 pixels
+constexpr std::size_t kSamples = 1200;  // two intervals of 600
+constexpr std::size_t kLambda = 16;
+
+// A small IQU problem: four polariser angles per pixel visit, white-ish noise.
+struct Arrays {
+  std::vector<int64_t> pixels, intervals{0, 600, 600, 1200};
+  std::vector<double> weights, tod, rows;
+  std::size_t n = kSamples, k = 2;
+
+  Arrays() {
+    for (std::size_t t = 0; t < n; ++t) {
+      pixels.push_back(static_cast<int64_t>((t / 4) % 192));
+      const double psi = 0.25 * M_PI * static_cast<double>(t % 4);
+      weights.insert(weights.end(), {1.0, std::cos(2 * psi), std::sin(2 * psi)});
+      tod.push_back(1e-5 * std::sin(0.01 * static_cast<double>(t)));
+    }
+    for (std::size_t j = 0; j < k; ++j)
+      for (std::size_t l = 0; l <= kLambda; ++l) rows.push_back(l == 0 ? 1e9 : -2e7 / static_cast<double>(l * l));
+  }
+};
+
+class BadData : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("mapmaker_bad_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "in");
+    std::ofstream(dir_ / "imp.yaml") << "name: imp\ninput: {dir: in}\noutput: {plots: false}\n";
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // Writes the arrays and a manifest that describes them as they are.
+  void write(const Arrays& a, const std::string& tod_dtype = "<f8") {
+    const fs::path d = dir_ / "in";
+    write_npy((d / "pixels.npy").string(), std::span<const int64_t>(a.pixels), {a.pixels.size()});
+    write_npy((d / "weights.npy").string(), std::span<const double>(a.weights), {a.weights.size() / 3, 3});
+    write_npy((d / "tod.npy").string(), std::span<const double>(a.tod), {a.tod.size()});
+    write_npy((d / "intervals.npy").string(), std::span<const int64_t>(a.intervals), {a.k, 2});
+    write_npy((d / "ninv_rows.npy").string(), std::span<const double>(a.rows), {a.k, kLambda + 1});
+    auto shape = [](std::size_t r, std::size_t c = 0) {
+      std::string s("[");
+      s += std::to_string(r);
+      if (c) s.append(", ").append(std::to_string(c));
+      return s.append("]");
+    };
+    std::ofstream(d / "manifest.yaml")
+        << "format: mapmaker-problem\nformat_version: 1\nnside: " << kNside
+        << "\nordering: RING\nstokes: IQU\nsample_rate_hz: 50\nlambda_t: " << kLambda << "\nunits: K_CMB\narrays:\n"
+        << "  pixels: {file: pixels.npy, dtype: <i8, shape: " << shape(a.pixels.size()) << "}\n"
+        << "  weights: {file: weights.npy, dtype: <f8, shape: " << shape(a.weights.size() / 3, 3) << "}\n"
+        << "  tod: {file: tod.npy, dtype: " << tod_dtype << ", shape: " << shape(a.tod.size()) << "}\n"
+        << "  intervals: {file: intervals.npy, dtype: <i8, shape: " << shape(a.k, 2) << "}\n"
+        << "  ninv_rows: {file: ninv_rows.npy, dtype: <f8, shape: " << shape(a.k, kLambda + 1) << "}\n";
+  }
+
+  // Runs the import; expects the exit status and the message.
+  void expect_failure(int status, const std::string& message) {
+    const auto r = mapmaker({"run", "imp.yaml", "--out", "out"}, dir_);
+    EXPECT_EQ(r.status, status) << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir_ / "out" / "runs.tsv"));
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(BadData, TheUnchangedProblemSolves) {
+  write(Arrays());
+  const auto r = mapmaker({"run", "imp.yaml", "--out", "out"}, dir_);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("converged"), std::string::npos) << r.output;
+}
+
+TEST_F(BadData, ANanInTheTodNamesItsIntervalAndSample) {
+  Arrays a;
+  a.tod[700] = std::nan("");
+  write(a);
+  expect_failure(1, "input in: tod is nan at sample 700 (interval 1, its sample 100)");
+}
+
+TEST_F(BadData, AnInfiniteWeightNamesItsStokesIntervalAndSample) {
+  Arrays a;
+  a.weights[3 * 5 + 2] = std::numeric_limits<double>::infinity();
+  write(a);
+  expect_failure(1, "pointing weight U (sin 2ψ) is inf at sample 5 (interval 0, its sample 5)");
+}
+
+TEST_F(BadData, AnIWeightOtherThanOneIsRefused) {
+  Arrays a;
+  a.weights[3 * 601] = 0.5;
+  write(a);
+  expect_failure(1, "pointing weight I is 0.5 at sample 601 (interval 1, its sample 1)");
+}
+
+TEST_F(BadData, AnIntervalShorterThanTheNoiseBandNamesItsLengthAndLambda) {
+  Arrays a;
+  a.intervals = {0, 1190, 1190, 1200};  // interval 1: 10 samples, its row 17 lags
+  write(a);
+  expect_failure(1, "interval 1 has 10 samples, shorter than its N⁻¹ band of 17 lags (lambda_t = 16)");
+}
+
+TEST_F(BadData, IntervalsThatDoNotTileTheSamplesAreRefused) {
+  Arrays a;
+  a.intervals = {0, 600, 601, 1200};
+  write(a);
+  expect_failure(1, "intervals row 1 is [601, 1200)");
+}
+
+TEST_F(BadData, APixelOutsideTheMapNamesTheSampleAndValue) {
+  Arrays a;
+  a.pixels[42] = 192;
+  write(a);
+  expect_failure(1, "sample 42 (interval 0, its sample 42) has pixel 192, outside the map: [0, 192) at nside 4");
+}
+
+TEST_F(BadData, AnEmptyObservationIsRefused) {
+  Arrays a;
+  a.pixels.clear();
+  a.weights.clear();
+  a.tod.clear();
+  a.intervals.clear();
+  a.rows.clear();
+  a.n = a.k = 0;
+  write(a);
+  expect_failure(1, "input in: no samples: nothing to solve for");
+}
+
+TEST_F(BadData, NoPixelLeftAfterTheRcondExclusionIsRefused) {
+  Arrays a;
+  for (std::size_t t = 0; t < a.n; ++t) {  // one angle only: Q and U are not separable anywhere
+    a.weights[3 * t + 1] = 1.0;
+    a.weights[3 * t + 2] = 0.0;
+  }
+  write(a);
+  expect_failure(1, "no pixel left to solve for: all 192 observed pixels have rcond below solver.rcond_threshold = 0.001");
+}
+
+TEST_F(BadData, ArraysOfMismatchedLengthsAreNamedWithTheirLengths) {
+  Arrays a;
+  a.tod.pop_back();
+  write(a);
+  expect_failure(2, "in/manifest.yaml: arrays.tod: tod has shape [1199], pixels has 1200 samples");
+  const auto c = mapmaker({"check", "imp.yaml"}, dir_);  // found before any work
+  EXPECT_EQ(c.status, 2);
+  Arrays b;
+  b.weights.resize(3 * 1100);
+  write(b);
+  expect_failure(2, "arrays.weights: weights has shape [1100, 3], expected [1200, 3]");
+}
+
+TEST_F(BadData, AnUnsupportedArrayFileIsNamedWithTheReason) {
+  Arrays a;
+  write(a);
+  // The same bytes declared big-endian: the header says '>f8'.
+  std::string bytes;
+  {
+    std::ifstream in(dir_ / "in" / "tod.npy", std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  bytes.replace(bytes.find("'<f8'"), 5, "'>f8'");
+  std::ofstream(dir_ / "in" / "tod.npy", std::ios::binary) << bytes;
+  expect_failure(2, "arrays.tod.file: in/tod.npy: dtype '>f8' is big-endian");
+  // A manifest that disagrees with the file's dtype.
+  write(a, "<i8");
+  expect_failure(2, "arrays.tod.dtype: manifest says \"<i8\", tod.npy holds <f8");
+}
+
+}  // namespace
