@@ -55,9 +55,11 @@ std::vector<std::size_t> parse_shape(const std::string& path, const std::string&
   while (i + 1 < text.size()) {
     while (i + 1 < text.size() && (text[i] == ' ' || text[i] == ',')) ++i;
     if (i + 1 >= text.size()) break;
-    if (!std::isdigit(static_cast<unsigned char>(text[i]))) fail(path, "header shape " + text + " is not a tuple of sizes");
+    if (!std::isdigit(static_cast<unsigned char>(text[i])))
+      fail(path, "header shape " + text + " is not a tuple of sizes");
     std::size_t v = 0;
-    while (i + 1 < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) v = 10 * v + static_cast<std::size_t>(text[i++] - '0');
+    while (i + 1 < text.size() && std::isdigit(static_cast<unsigned char>(text[i])))
+      v = 10 * v + static_cast<std::size_t>(text[i++] - '0');
     shape.push_back(v);
   }
   return shape;

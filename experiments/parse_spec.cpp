@@ -271,7 +271,8 @@ ExperimentSpec parse_experiment(YAML::Node root, const std::string& file, const 
     if (dir.empty()) in.fail("dir", "missing: the directory of an export (holding manifest.yaml)");
     if (!fs::is_directory(dir)) in.fail("dir", "not a directory: " + dir);
     input = read_manifest(dir);
-    if (spec.mode != "solve") top.fail("mode", "must be solve with input.dir (sizes and inputs describe a simulated scan), got " + spec.mode);
+    if (spec.mode != "solve")
+      top.fail("mode", "must be solve with input.dir (sizes and inputs describe a simulated scan), got " + spec.mode);
   }
   in.finish();
 
