@@ -1,15 +1,27 @@
 #include "solver/pcg.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace mm {
+
+namespace {
+// v as %.3e, for the stop details.
+std::string sci(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3e", v);
+  return buf;
+}
+}  // namespace
 
 std::string to_string(StopReason r) {
   switch (r) {
     case StopReason::converged: return "converged";
     case StopReason::max_iterations: return "max_iterations";
     case StopReason::breakdown: return "breakdown";
+    case StopReason::stagnation: return "stagnation";
   }
   return "unknown";
 }
@@ -38,13 +50,22 @@ SolveResult pcg(const LinearOperator& a, const Preconditioner& m, std::span<cons
     for (double& x : v) x *= scale;
     res.lanczos_vectors.push_back(std::move(v));
   };
+  if (!(rho > 0.0)) {  // bᵀM b: M not positive definite, or NaN
+    res.reason = StopReason::breakdown;
+    res.detail = std::string("bᵀM b = ") + sci(rho) + " is not > 0: the preconditioner is not positive definite";
+    res.true_rel_residual = 1.0;  // x = 0
+    return res;
+  }
   keep(0);
   p = z;
+  std::vector<double> best{1.0};  // (iterations + 1) minⱼ≤ᵢ ‖rⱼ‖/‖b‖, for the stagnation rule
   for (int it = 1; it <= stop.max_iterations; ++it) {
     a.apply(p, q);
     const double pq = domain.dot(p, q);
-    if (!(pq > 0.0)) {  // A (or M) not positive definite along p, or NaN
+    if (!(pq > 0.0)) {  // A not positive definite along p, or NaN
       res.reason = StopReason::breakdown;
+      res.detail = std::string("pᵀAp = ") + sci(pq) + " is not > 0 at iteration " + std::to_string(it) +
+                   ": A is not positive definite (e.g. a band-limited N⁻¹ that is not)";
       break;
     }
     const double alpha = rho / pq;
@@ -66,9 +87,26 @@ SolveResult pcg(const LinearOperator& a, const Preconditioner& m, std::span<cons
       res.reason = StopReason::converged;
       break;
     }
+    if (!(rho > 0.0)) {  // the next step would divide by rᵀz: M not positive definite, or NaN
+      res.reason = StopReason::breakdown;
+      res.detail = std::string("rᵀM r = ") + sci(rho) + " is not > 0 at iteration " + std::to_string(it) +
+                   ": the preconditioner is not positive definite";
+      break;
+    }
+    best.push_back(std::min(best.back(), rel));
+    const int w = stop.stagnation_window;
+    if (w > 0 && it >= w && best[static_cast<std::size_t>(it)] > kStagnationFactor * best[static_cast<std::size_t>(it - w)]) {
+      res.reason = StopReason::stagnation;
+      res.detail = std::string("the best residual ") + sci(best.back()) + " fell by less than 1 % over the last " +
+                   std::to_string(w) + " iterations (solver.stagnation_window)";
+      break;
+    }
     if (it < stop.max_iterations) keep(it);
     for (std::size_t i = 0; i < n; ++i) p[i] = z[i] + beta * p[i];
   }
+  if (res.reason == StopReason::max_iterations)
+    res.detail = std::string("residual ") + sci(res.rel_residual.back()) + " after max_iterations = " +
+                 std::to_string(stop.max_iterations);
   // The recursive residual drifts from the true one in finite precision: report both.
   a.apply(res.x, q);
   for (std::size_t i = 0; i < n; ++i) q[i] = b[i] - q[i];

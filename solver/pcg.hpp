@@ -14,13 +14,23 @@
 namespace mm {
 
 // Stop when ‖b − A xᵢ‖₂ / ‖b‖₂ < tolerance (the recursively updated residual;
-// the true residual is recomputed once at the end), or after max_iterations.
+// the true residual is recomputed once at the end), or after max_iterations,
+// or on stagnation: at iteration i ≥ W = stagnation_window, when the best
+// residual so far, minⱼ≤ᵢ ‖rⱼ‖/‖b‖, is above kStagnationFactor times the best
+// at iteration i − W (it fell by less than 1 % over the last W iterations).
+// The best, not the current, residual: CG's residual is not monotone.
 struct StoppingCriterion {
   double tolerance = 1e-6;
   int max_iterations = 1000;
+  int stagnation_window = 0;  // iterations; 0: never stop on stagnation
 };
+inline constexpr double kStagnationFactor = 0.99;
 
-enum class StopReason { converged, max_iterations, breakdown };
+// breakdown: a curvature that should be positive was not, pᵀAp ≤ 0 (A not
+// positive definite along p, e.g. a band-limited N⁻¹ that is not) or rᵀM r ≤ 0
+// (M not positive definite), or either was not finite. The names are written
+// to runs.tsv: keep them stable.
+enum class StopReason { converged, max_iterations, breakdown, stagnation };
 std::string to_string(StopReason r);
 
 struct SolveResult {
@@ -30,6 +40,9 @@ struct SolveResult {
   bool converged() const { return reason == StopReason::converged; }
   std::vector<double> rel_residual;  // (iterations + 1) ‖rᵢ‖/‖b‖, entry 0 is 1
   double true_rel_residual = 0;      // ‖b − A x‖/‖b‖ recomputed at the end
+  // Why a solve stopped short, with the numbers ("pᵀAp = -3e-05 ≤ 0 at
+  // iteration 12 ..."); empty when it converged. For logs, not for parsing.
+  std::string detail;
   // PCG's Lanczos coefficients: αᵢ, βᵢ of each iteration (the tridiagonal of
   // M A's Lanczos process follows from them).
   std::vector<double> alpha, beta;
