@@ -157,6 +157,7 @@ SolverSpec parse_solver(YamlSection s) {
   v.tolerance = s.positive("tolerance", v.tolerance);
   if (v.tolerance >= 1) s.fail("tolerance", "must be < 1, got " + fmt_number(v.tolerance));
   v.max_iterations = s.int_at_least("max_iterations", v.max_iterations, 1);
+  v.stagnation_window = s.int_at_least("stagnation_window", v.stagnation_window, 0);
   v.lambda_t = s.int_at_least("lambda_t", v.lambda_t, 0);
   v.apodize = s.get<bool>("apodize", v.apodize);
   v.rcond_threshold = s.non_negative("rcond_threshold", v.rcond_threshold);

@@ -51,6 +51,7 @@ struct SolverSpec {
   double reference_tolerance = 0;     // > 0: also solve with M_BD to this tolerance and report the map error against it
   double tolerance = 1e-6;            // stop on ‖b − A x‖/‖b‖ below this
   int max_iterations = 1000;
+  int stagnation_window = 200;        // stop when the best residual fell < 1 % over this many iterations; 0: never
   int lambda_t = 8192;                // half bandwidth of N⁻¹, samples
   bool apodize = false;               // Gaussian apodization of the N⁻¹ rows
   double rcond_threshold = 1e-3;      // pixels whose 3×3 block has rcond below this are excluded

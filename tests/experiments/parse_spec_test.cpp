@@ -25,6 +25,21 @@ std::string error_of(const std::string& text, const std::vector<std::string>& se
   return "";
 }
 
+// The name is the results folder under results/: it must not lead out of it.
+TEST(ParseSpec, RejectsANameThatIsNotAPlainFolderName) {
+  for (const char* name : {"../up", "a/b", "..", ".", "/abs", "a\\\\b"})
+    EXPECT_NE(error_of(std::string("name: \"") + name + "\"\n").find("name: must be a plain folder name"),
+              std::string::npos)
+        << name;
+}
+
+TEST(ParseSpec, ReadsTheStagnationWindowAndRejectsANegativeOne) {
+  EXPECT_EQ(parse("name: x\n").runs[0].solver.stagnation_window, 200);
+  EXPECT_EQ(parse("name: x\nsolver: {stagnation_window: 0}\n").runs[0].solver.stagnation_window, 0);
+  EXPECT_EQ(error_of("name: x\nsolver: {stagnation_window: -5}\n"),
+            "t.yaml: solver.stagnation_window: must be >= 0, got -5");
+}
+
 TEST(ParseSpec, FillsDefaultsForAMinimalDescription) {
   const auto s = parse("name: x\n");
   ASSERT_EQ(s.runs.size(), 1u);
