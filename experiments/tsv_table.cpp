@@ -29,6 +29,9 @@ void TsvTable::add(std::vector<std::string> cells) {
   if (cells.size() != columns_.size())
     throw std::logic_error("TsvTable: row of " + std::to_string(cells.size()) + " cells for " +
                            std::to_string(columns_.size()) + " columns");
+  for (auto& c : cells)
+    for (char& ch : c)
+      if (ch == '\t' || ch == '\n' || ch == '\r') ch = ' ';
   rows_.push_back(std::move(cells));
 }
 

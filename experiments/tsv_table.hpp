@@ -16,8 +16,11 @@ class TsvTable {
   const std::vector<std::string>& columns() const { return columns_; }
   std::size_t size() const { return rows_.size(); }
 
-  // A row: one cell per column, in order (throws on a count mismatch).
+  // A row: one cell per column, in order (throws on a count mismatch). Tabs
+  // and line breaks inside a cell (a label from a quoted YAML value) become
+  // spaces, so every row stays one line of the right number of cells.
   void add(std::vector<std::string> cells);
+  const std::vector<std::vector<std::string>>& rows() const { return rows_; }
   std::string str() const;
   void write(const std::string& path) const { write_file_atomically(path, str()); }
 

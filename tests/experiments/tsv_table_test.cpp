@@ -25,6 +25,12 @@ TEST(TsvTable, WritesAHeaderAndOneLinePerRow) {
   EXPECT_THROW(t.add({"3"}), std::logic_error);
 }
 
+TEST(TsvTable, KeepsEveryRowOnOneLineWhateverItsCellsHold) {
+  TsvTable t({"a", "label"});
+  t.add({"1", "fknee\t0.5\nsecond line\r"});
+  EXPECT_EQ(t.str(), "a\tlabel\n1\tfknee 0.5 second line \n");
+}
+
 TEST(TsvTable, ReplacesTheFileAtomicallyAndLeavesNoTemporary) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / ("tsv_test_" + std::to_string(::getpid()));
