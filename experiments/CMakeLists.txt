@@ -1,6 +1,7 @@
 add_library(mapmaker_experiments
   cli.cpp
   memory_estimate.cpp
+  memory_guard.cpp
   parse_spec.cpp
   preconditioner_setup.cpp
   problem.cpp
@@ -8,8 +9,10 @@ add_library(mapmaker_experiments
   fits_maps.cpp
   inputs_figure.cpp
   run_data.cpp
+  run_journal.cpp
   runner.cpp
   sizes_table.cpp
+  spec_hash.cpp
   tsv_table.cpp
   yaml_section.cpp)
 target_include_directories(mapmaker_experiments PUBLIC ${PROJECT_SOURCE_DIR})

@@ -5,7 +5,7 @@
 
 namespace mm::exp {
 
-MemoryEstimate estimate_memory(const RunSpec& run) {
+MemoryEstimate estimate_memory(const RunSpec& run, const OutputSpec& output) {
   MemoryEstimate m;
   m.size = scan_size(run.scan);
   const double n = static_cast<double>(m.size.samples);
@@ -21,14 +21,48 @@ MemoryEstimate estimate_memory(const RunSpec& run) {
   const double fft = 2.0 * 24 * (1 << 20) * run.solver.threads;
   const double dense_index = 4.0 * 12 * run.scan.nside * run.scan.nside;
   m.solver_bytes = pointing + pixel_domain + fft + dense_index;
+
+  // One pixel vector (x, r, b, a basis vector, a column of Z).
+  const double vec = pixels * n_stokes * 8;
+  const SolverSpec& sv = run.solver;
+  const bool posterior = sv.coarse_space == "a_posteriori" || sv.coarse_space == "a_posteriori_cg";
+  const bool cg_from_first = sv.coarse_space == "a_posteriori_cg" && run.noise.realisations > 1;
+  m.rhs_bytes = vec * (run.noise.realisations - 1 + (posterior && !cg_from_first ? 1 : 0));
+  // a_posteriori: Arnoldi basis of krylov_steps + 1 vectors and the Hessenberg
+  // matrix; a_posteriori_cg: PCG keeps one Lanczos vector per iteration of its
+  // prior (or first) solve, at most max_iterations + 1.
+  double basis = 0;
+  if (sv.coarse_space == "a_posteriori") basis = sv.krylov_steps + 1.0;
+  if (sv.coarse_space == "a_posteriori_cg") basis = sv.max_iterations + 1.0;
+  double krylov = basis * vec + basis * basis * 8;
+  // The spectrum study runs after the solve (the coarse space's basis is gone).
+  const double steps = output.spectrum_steps;
+  if (steps > 0) krylov = std::max(krylov, (steps + 1) * vec + steps * steps * 8);
+  m.krylov_bytes = krylov;
+  if (sv.preconditioner == "two_level") {
+    double dim = 0;
+    if (sv.coarse_space == "a_priori") {
+      dim = static_cast<double>(m.size.intervals);
+      if (sv.rank > 0) dim = std::min(dim, static_cast<double>(sv.rank));
+      m.coarse_bytes = dim * vec;  // A Z only: Z_S is one group index per interval
+    } else {
+      dim = basis;
+      if (sv.rank > 0) dim = std::min(dim, static_cast<double>(sv.rank));
+      m.coarse_bytes = 2 * dim * vec + dim * dim * 8;  // Z, A Z, and E = Zᵀ A Z
+    }
+  }
+  // A reference solve holds a second set of PCG vectors.
+  if (sv.reference_tolerance > 0) m.solver_bytes += 5 * vec;
   if (run.sky.enabled) {
     const double nside = run.sky.nside;
     const double lmax = run.sky.lmax > 0 ? run.sky.lmax : 2 * nside;
     m.sky_bytes = 3 * (lmax + 1) * (lmax + 2) / 2 * 16 + 2 * 3 * 12 * nside * nside * 8;
   }
   // Phases: sky, then simulation (the sky maps at the map's nside stay), then
-  // the solver while the observation is still held.
-  m.peak_bytes = std::max({m.sky_bytes, m.simulation_bytes, 24 * n + m.solver_bytes});
+  // the operators and every b while the observation is still held, then (the
+  // observation freed) the coarse space and the solves.
+  m.peak_bytes = std::max({m.sky_bytes, m.simulation_bytes, 24 * n + m.solver_bytes + m.rhs_bytes,
+                           m.solver_bytes + m.rhs_bytes + m.krylov_bytes + m.coarse_bytes});
   return m;
 }
 

@@ -1,6 +1,9 @@
 #pragma once
 // What a run will allocate, from its spec alone (nothing is simulated): used by
-// `mapmaker check` to say how much memory a configuration needs.
+// `mapmaker check` to say how much memory a configuration needs, and by `run`
+// and `check` to refuse a run that would not fit (memory_guard.hpp).
+// Where a size is only known while solving (dim Z, the iterations whose
+// Lanczos vectors a_posteriori_cg keeps) its bound from the spec is counted.
 #include <cstddef>
 #include <string>
 
@@ -14,11 +17,15 @@ struct MemoryEstimate {
   sim::ScanSize size;
   double simulation_bytes = 0;  // scan + TOD + the noise generator's buffers, at their peak
   double solver_bytes = 0;      // compressed pointing + FFT buffers + pixel-domain vectors
+  double rhs_bytes = 0;         // the right-hand sides beyond the first: Monte-Carlo series, prior solve
+  double krylov_bytes = 0;      // Arnoldi/Lanczos bases (a posteriori set-up, spectrum study), at their bound
+  double coarse_bytes = 0;      // two-level: Z (when dense) and A Z, at most dim Z columns each
   double sky_bytes = 0;         // a_lm and maps at the sky's nside
   double peak_bytes = 0;        // the largest of the phases, which do not all coexist
 };
 
-MemoryEstimate estimate_memory(const RunSpec& run);
+// output: its spectrum_steps adds an Arnoldi basis.
+MemoryEstimate estimate_memory(const RunSpec& run, const OutputSpec& output = {});
 std::string human_bytes(double bytes);
 
 }  // namespace mm::exp

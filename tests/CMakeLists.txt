@@ -44,7 +44,10 @@ target_link_libraries(sim_tests PRIVATE mapmaker_fftw)
 
 mapmaker_test(experiments_tests
   SOURCES
+    experiments/memory_estimate_test.cpp
     experiments/parse_spec_test.cpp
+    experiments/run_journal_test.cpp
+    experiments/spec_hash_test.cpp
     experiments/tsv_table_test.cpp
   LIBS mapmaker_experiments)
 

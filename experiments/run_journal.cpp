@@ -1,0 +1,123 @@
+#include "experiments/run_journal.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "experiments/tsv_table.hpp"
+
+namespace mm::exp {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<std::string> split_tabs(const std::string& line) {
+  std::vector<std::string> cells;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t tab = line.find('\t', start);
+    cells.push_back(line.substr(start, tab == std::string::npos ? std::string::npos : tab - start));
+    if (tab == std::string::npos) return cells;
+    start = tab + 1;
+  }
+}
+
+}  // namespace
+
+std::string journal_entry_path(const std::string& out_dir, const std::string& hash) {
+  return (fs::path(out_dir) / "journal" / (hash + ".tsv")).string();
+}
+
+std::string journal_map_path(const std::string& out_dir, const std::string& hash, std::size_t k) {
+  return (fs::path(out_dir) / "journal" / (hash + ".map" + std::to_string(k) + ".fits")).string();
+}
+
+void write_journal_entry(const std::string& out_dir, const RunRecord& record) {
+  std::ostringstream s;
+  s << "mapmaker-journal\t1\n";
+  std::istringstream text(record.spec_text);
+  for (std::string line; std::getline(text, line);) s << "spec\t" << line << '\n';
+  for (std::size_t k = 0; k < record.solves.size(); ++k) {
+    const SolveRecord& sv = record.solves[k];
+    s << "solve\t" << k;
+    for (const auto& c : sv.row) s << '\t' << c;
+    s << '\n';
+    for (const auto& h : sv.history) s << "history\t" << k << '\t' << h << '\n';
+    for (const auto& row : sv.spectrum) {
+      s << "spectrum\t" << k;
+      for (const auto& c : row) s << '\t' << c;
+      s << '\n';
+    }
+    if (!sv.kappa.empty()) s << "kappa\t" << k << '\t' << sv.kappa << '\n';
+  }
+  s << "end\t" << record.solves.size() << '\n';
+  fs::create_directories(fs::path(out_dir) / "journal");
+  write_file_atomically(journal_entry_path(out_dir, record.spec_hash), s.str());
+}
+
+std::optional<RunRecord> read_journal_entry(const std::string& out_dir, const std::string& hash,
+                                            const std::string& spec_text, std::size_t n_columns, std::string& why) {
+  const std::string path = journal_entry_path(out_dir, hash);
+  std::ifstream in(path);
+  if (!in) {
+    why = "no entry";
+    return std::nullopt;
+  }
+  RunRecord rec;
+  rec.spec_hash = hash;
+  bool ended = false;
+  int line_no = 0;
+  auto bad = [&](const std::string& what) {
+    why = path + " line " + std::to_string(line_no) + ": " + what;
+    return std::nullopt;
+  };
+  // The solve a line names must be the last one opened: lines come in order.
+  auto solve_of = [&](const std::vector<std::string>& c) -> SolveRecord* {
+    if (c.size() < 2 || rec.solves.empty() || c[1] != std::to_string(rec.solves.size() - 1)) return nullptr;
+    return &rec.solves.back();
+  };
+  for (std::string line; std::getline(in, line);) {
+    ++line_no;
+    if (ended) return bad("text after the end line");
+    const auto c = split_tabs(line);
+    const std::string& tag = c[0];
+    if (line_no == 1) {
+      if (line != "mapmaker-journal\t1") return bad("not a mapmaker journal (version 1)");
+    } else if (tag == "spec" && c.size() == 2) {
+      rec.spec_text += c[1] + "\n";
+    } else if (tag == "solve") {
+      if (c.size() != n_columns + 2 || c[1] != std::to_string(rec.solves.size()))
+        return bad("a solve line of " + std::to_string(c.size()) + " cells, expected " + std::to_string(n_columns + 2));
+      rec.solves.push_back({{c.begin() + 2, c.end()}, {}, {}, {}});
+    } else if (tag == "history" && c.size() == 3) {
+      SolveRecord* s = solve_of(c);
+      if (!s) return bad("history of an unknown solve");
+      s->history.push_back(c[2]);
+    } else if (tag == "spectrum" && c.size() == 5) {
+      SolveRecord* s = solve_of(c);
+      if (!s) return bad("spectrum of an unknown solve");
+      s->spectrum.push_back({c[2], c[3], c[4]});
+    } else if (tag == "kappa" && c.size() == 3) {
+      SolveRecord* s = solve_of(c);
+      if (!s) return bad("kappa of an unknown solve");
+      s->kappa = c[2];
+    } else if (tag == "end" && c.size() == 2) {
+      if (c[1] != std::to_string(rec.solves.size())) return bad("end line counts " + c[1] + " solves");
+      ended = true;
+    } else {
+      return bad("unexpected line");
+    }
+  }
+  if (!ended) {
+    why = path + ": incomplete (no end line)";
+    return std::nullopt;
+  }
+  if (rec.spec_text != spec_text) {
+    why = path + ": written for another spec with the same hash";
+    return std::nullopt;
+  }
+  return rec;
+}
+
+}  // namespace mm::exp

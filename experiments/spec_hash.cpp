@@ -1,0 +1,90 @@
+#include "experiments/spec_hash.hpp"
+
+#include <concepts>
+#include <cstdint>
+#include <cstdio>
+#include <sstream>
+
+namespace mm::exp {
+
+namespace {
+
+class Lines {
+ public:
+  Lines& operator()(const char* key, const std::string& v) {
+    s_ << key << '=' << v << '\n';
+    return *this;
+  }
+  Lines& operator()(const char* key, const char* v) { return (*this)(key, std::string(v)); }
+  Lines& operator()(const char* key, double v) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return (*this)(key, std::string(buf));
+  }
+  Lines& operator()(const char* key, bool v) { return (*this)(key, v ? "true" : "false"); }
+  template <std::integral T>
+  Lines& operator()(const char* key, T v) {
+    return (*this)(key, std::to_string(v));
+  }
+  std::string str() const { return s_.str(); }
+
+ private:
+  std::ostringstream s_;
+};
+
+}  // namespace
+
+std::string canonical_run_text(const RunSpec& run, const OutputSpec& output) {
+  Lines l;
+  l("seed", run.seed);
+  const ScanSpec& sc = run.scan;
+  l("scan.type", sc.type)("scan.polariser", sim::to_string(sc.polariser))("scan.nside", sc.nside);
+  l("scan.sample_rate_hz", sc.sample_rate_hz);
+  // Only the parameters of the scan type in use: the others are parsed but
+  // never read, so changing them changes nothing.
+  if (sc.type == "grid") {
+    const auto& g = sc.grid;
+    l("scan.scan_speed_deg_s", g.scan_speed_deg_s)("scan.grid.patch_deg", g.patch_deg);
+    l("scan.grid.center_lon_deg", g.center_lon_deg)("scan.grid.center_lat_deg", g.center_lat_deg);
+    l("scan.grid.lines", g.lines)("scan.grid.passes", g.passes);
+  } else {
+    const auto& c = sc.circles;
+    l("scan.circles.count", c.circles)("scan.circles.revolutions", c.revolutions);
+    l("scan.circles.samples_per_revolution", c.samples_per_revolution)("scan.circles.radius_deg", c.radius_deg);
+    l("scan.circles.centres_span_deg", c.centres_span_deg)("scan.circles.first_centre_lon_deg", c.first_centre_lon_deg);
+    l("scan.circles.interval_per_circle", c.interval_per_circle);
+  }
+  const NoiseSpec& n = run.noise;
+  l("noise.enabled", n.enabled)("noise.sigma2_k2", n.sigma2_k2);
+  for (double f : n.fknee_list) l("noise.fknee_hz", f);
+  l("noise.realisation", n.realisation)("noise.realisations", n.realisations);
+  const SkySpec& k = run.sky;
+  l("sky.enabled", k.enabled);
+  if (k.enabled) {
+    l("sky.cl_file", k.cl_file)("sky.nside", k.nside)("sky.lmax", k.lmax)("sky.fwhm_arcmin", k.fwhm_arcmin);
+    l("sky.seed", k.seed);
+  }
+  const SolverSpec& v = run.solver;
+  l("solver.preconditioner", v.preconditioner)("solver.coarse_space", v.coarse_space)("solver.rank", v.rank);
+  l("solver.eps_tol", v.eps_tol)("solver.variant", v.variant)("solver.krylov_steps", v.krylov_steps);
+  l("solver.reference_tolerance", v.reference_tolerance)("solver.tolerance", v.tolerance);
+  l("solver.max_iterations", v.max_iterations)("solver.stagnation_window", v.stagnation_window);
+  l("solver.lambda_t", v.lambda_t)("solver.apodize", v.apodize)("solver.rcond_threshold", v.rcond_threshold);
+  l("solver.fft_block", v.fft_block)("solver.fft_planning", v.fft_planning)("solver.fft_wisdom", v.fft_wisdom);
+  l("solver.threads", v.threads);
+  l("output.spectrum_steps", output.spectrum_steps)("output.maps", output.maps);
+  return l.str();
+}
+
+std::string spec_hash(const RunSpec& run, const OutputSpec& output) {
+  uint64_t h = 14695981039346656037ull;  // FNV-1a, 64 bits: stable across builds and platforms
+  for (const unsigned char c : canonical_run_text(run, output)) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+}  // namespace mm::exp

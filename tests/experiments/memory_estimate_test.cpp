@@ -1,0 +1,70 @@
+#include "experiments/memory_estimate.hpp"
+
+#include <gtest/gtest.h>
+
+#include "experiments/memory_guard.hpp"
+#include "experiments/parse_spec.hpp"
+
+namespace mm::exp {
+namespace {
+
+ExperimentSpec parse(const std::string& text) {
+  return parse_experiment(YAML::Load(text), "t.yaml", MAPMAKER_SOURCE_ROOT);
+}
+
+MemoryEstimate estimate(const std::string& extra) {
+  const auto s = parse("name: x\nsky: {enabled: false}\n" + extra);
+  return estimate_memory(s.runs[0], s.output);
+}
+
+TEST(MemoryEstimate, CountsMonteCarloRightHandSides) {
+  const auto one = estimate(""), ten = estimate("noise: {realisations: 10}\n");
+  EXPECT_EQ(one.rhs_bytes, 0.0);
+  EXPECT_GT(ten.rhs_bytes, 0.0);
+  EXPECT_GT(ten.peak_bytes, one.peak_bytes);
+  // Nine more pixel vectors of I Q U doubles.
+  EXPECT_NEAR(ten.rhs_bytes, 9 * 3 * 8 * 1.1 * static_cast<double>(ten.size.pixels_estimate), 1.0);
+}
+
+TEST(MemoryEstimate, CountsKrylovBasesAndTheCoarseSpace) {
+  const auto bd = estimate("");
+  EXPECT_EQ(bd.krylov_bytes, 0.0);
+  EXPECT_EQ(bd.coarse_bytes, 0.0);
+  const auto post = estimate("solver: {preconditioner: two_level, coarse_space: a_posteriori, krylov_steps: 400}\n");
+  const auto post_small = estimate("solver: {preconditioner: two_level, coarse_space: a_posteriori, krylov_steps: 40}\n");
+  EXPECT_GT(post.krylov_bytes, 9 * post_small.krylov_bytes);
+  EXPECT_GT(post.coarse_bytes, 0.0);
+  const auto capped = estimate("solver: {preconditioner: two_level, coarse_space: a_posteriori, krylov_steps: 400, rank: 8}\n");
+  EXPECT_LT(capped.coarse_bytes, post.coarse_bytes);
+  const auto prior = estimate("solver: {preconditioner: two_level, coarse_space: a_priori}\n");
+  EXPECT_GT(prior.coarse_bytes, 0.0);  // A Z
+  const auto spectrum = estimate("output: {spectrum_steps: 300}\n");
+  EXPECT_GT(spectrum.krylov_bytes, 0.0);
+  EXPECT_GT(spectrum.peak_bytes, bd.peak_bytes);
+}
+
+TEST(MemoryGuard, RefusesARunAboveTheLimitNamingItAndTheWayOut) {
+  const auto s = parse("name: x\nsky: {enabled: false}\nsweep:\n  solver.lambda_t: [64, 128]\n");
+  const double need = estimate_memory(s.runs[0], s.output).peak_bytes;
+  EXPECT_NO_THROW(check_memory(s, {2 * need, "test"}));
+  try {
+    check_memory(s, {need / 2, "test"});
+    FAIL() << "no ResourceError";
+  } catch (const ResourceError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("run 1 (solver.lambda_t=64)"), std::string::npos) << m;
+    EXPECT_NE(m.find("(test)"), std::string::npos) << m;
+    EXPECT_NE(m.find("--force"), std::string::npos) << m;
+  }
+}
+
+TEST(MemoryGuard, ReadsTheMachinesAvailableMemory) {
+  const auto m = available_memory();
+  ASSERT_TRUE(m);
+  EXPECT_GT(m->bytes, 1e6);
+  EXPECT_EQ(memory_limit(2.0)->bytes, 2.0 * 1024 * 1024 * 1024);
+  EXPECT_EQ(memory_limit(2.0)->source, "--memory-limit");
+}
+
+}  // namespace
+}  // namespace mm::exp

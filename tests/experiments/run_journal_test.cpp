@@ -1,0 +1,67 @@
+#include "experiments/run_journal.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace mm::exp {
+namespace {
+
+namespace fs = std::filesystem;
+
+class RunJournal : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = (fs::temp_directory_path() / ("mapmaker_journal_" + std::to_string(::getpid()))).string();
+    fs::remove_all(dir_);
+    rec_.spec_hash = "0123456789abcdef";
+    rec_.spec_text = "seed=1\nsolver.tolerance=1e-06\n";
+    rec_.solves.push_back({{"", "1", "grid"}, {"1", "0.5", "0.01"}, {{"smallest", "1", "0.25"}}, "12.5"});
+    rec_.solves.push_back({{"", "1", "grid"}, {"1", "0.1"}, {}, ""});
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string dir_;
+  RunRecord rec_;
+};
+
+TEST_F(RunJournal, AnEntryReadsBackAsItWasWritten) {
+  write_journal_entry(dir_, rec_);
+  std::string why;
+  const auto got = read_journal_entry(dir_, rec_.spec_hash, rec_.spec_text, 3, why);
+  ASSERT_TRUE(got) << why;
+  ASSERT_EQ(got->solves.size(), 2u);
+  EXPECT_EQ(got->solves[0].row, rec_.solves[0].row);
+  EXPECT_EQ(got->solves[0].history, rec_.solves[0].history);
+  EXPECT_EQ(got->solves[0].spectrum, rec_.solves[0].spectrum);
+  EXPECT_EQ(got->solves[0].kappa, "12.5");
+  EXPECT_EQ(got->solves[1].history, rec_.solves[1].history);
+  EXPECT_TRUE(got->solves[1].kappa.empty());
+}
+
+TEST_F(RunJournal, AMissingTruncatedOrForeignEntryIsNotUsed) {
+  std::string why;
+  EXPECT_FALSE(read_journal_entry(dir_, rec_.spec_hash, rec_.spec_text, 3, why));
+  EXPECT_EQ(why, "no entry");
+  write_journal_entry(dir_, rec_);
+  // Another spec that happens to have the same hash.
+  EXPECT_FALSE(read_journal_entry(dir_, rec_.spec_hash, "seed=2\n", 3, why));
+  EXPECT_NE(why.find("another spec"), std::string::npos) << why;
+  // A table of another width (runs.tsv grew a column since).
+  EXPECT_FALSE(read_journal_entry(dir_, rec_.spec_hash, rec_.spec_text, 4, why));
+  EXPECT_NE(why.find("expected 6"), std::string::npos) << why;
+  // Cut before its end line.
+  const std::string path = journal_entry_path(dir_, rec_.spec_hash);
+  std::string text;
+  {
+    std::ifstream in(path);
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  std::ofstream(path) << text.substr(0, text.rfind("end\t"));
+  EXPECT_FALSE(read_journal_entry(dir_, rec_.spec_hash, rec_.spec_text, 3, why));
+  EXPECT_NE(why.find("incomplete"), std::string::npos) << why;
+}
+
+}  // namespace
+}  // namespace mm::exp
