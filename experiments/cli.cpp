@@ -4,12 +4,14 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <stdexcept>
 
 #include "experiments/memory_estimate.hpp"
+#include "experiments/memory_guard.hpp"
 #include "experiments/parse_spec.hpp"
 #include "experiments/inputs_figure.hpp"
 #include "experiments/runner.hpp"
@@ -41,20 +43,30 @@ global options:
   --version          print the version and exit
   --help, -h         this text; `mapmaker <command> --help` for a command
 
-exit status: 0 success, 1 failure while running, 2 bad usage or bad experiment file.
+exit status: 0 success, 1 failure while running (or a run too large for the memory),
+2 bad usage or bad experiment file, 3 `run --strict` with a solve that did not converge.
 Experiment keys are documented in docs/experiments.md.
 )";
 
-const char* kRunHelp = R"(usage: mapmaker run FILE.yaml [--out DIR] [--set key.path=value]...
+const char* kRunHelp = R"(usage: mapmaker run FILE.yaml [--out DIR] [--set key.path=value]... [--resume] [--strict]
+                    [--memory-limit GiB] [--force]
 
 Simulates and solves every point of the experiment's sweep and writes, under
 results/NAME/ (or DIR): runs.tsv (one row per solve), history.tsv (residual per
-iteration), spec.yaml (the description as run) and convergence.png.
+iteration), spec.yaml (the description as run) and convergence.png, and
+journal/ (one entry per completed run, for --resume).
 
 options:
   --out DIR               write results to DIR instead of results/NAME
   --set key.path=value    override one key (repeatable), typed and checked like the
                           file, e.g. --set noise.fknee_hz=0.5 --set 'sweep.solver.lambda_t=[1024,8192]'
+  --resume                skip the runs whose spec (spec_hash) already has a complete
+                          journal entry in the output folder: an interrupted sweep goes on
+  --strict                exit 3, after writing the tables, if any solve did not converge
+                          (reason max_iterations, breakdown or stagnation)
+  --memory-limit GiB      refuse a run estimated to need more than this (default: the
+                          machine's MemAvailable)
+  --force                 run even if a run's memory estimate exceeds the limit
   --help, -h              this text
 
 Progress (run k of n, iteration, residual) is shown when stderr is a terminal.
@@ -62,14 +74,17 @@ Under `mpirun -np N` the stationary intervals are shared out over the N
 processes (results do not depend on N); process 0 writes the outputs.
 )";
 
-const char* kCheckHelp = R"(usage: mapmaker check FILE.yaml [--set key.path=value]...
+const char* kCheckHelp = R"(usage: mapmaker check FILE.yaml [--set key.path=value]... [--memory-limit GiB] [--force]
 
 Validates the experiment (every key, type, range and file), prints the expanded
 list of runs with their sizes and an estimate of their peak memory, and runs nothing.
-Exits 2 naming the bad key if the description is invalid.
+Exits 2 naming the bad key if the description is invalid, 1 if a run's memory
+estimate exceeds the limit (as `mapmaker run` would refuse it).
 
 options:
   --set key.path=value    override one key (repeatable), as for `mapmaker run`
+  --memory-limit GiB      the limit for the memory check (default: MemAvailable)
+  --force                 no memory check
   --help, -h              this text
 )";
 
@@ -77,6 +92,9 @@ struct Parsed {
   std::string file, out;
   std::vector<std::string> sets;
   bool help = false;
+  bool resume = false, strict = false;  // run only
+  bool force = false;                   // no memory check
+  double memory_limit_gib = 0;          // 0: the machine's available memory
 };
 
 class UsageError : public std::runtime_error {
@@ -84,6 +102,20 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+double parse_gib(const std::string& opt, const std::string& v) {
+  std::size_t used = 0;
+  double x = 0;
+  try {
+    x = std::stod(v, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != v.size() || !(x > 0) || !std::isfinite(x))
+    throw UsageError(opt + " = " + v + ": expected a positive number of GiB, e.g. --memory-limit 2.5");
+  return x;
+}
+
+// allow_out: the options of `run` (--out, --resume, --strict) are accepted.
 Parsed parse_command_args(const std::vector<std::string>& a, std::size_t i, bool allow_out) {
   Parsed p;
   for (; i < a.size(); ++i) {
@@ -97,12 +129,40 @@ Parsed parse_command_args(const std::vector<std::string>& a, std::size_t i, bool
     else if (s.rfind("--set=", 0) == 0) p.sets.push_back(s.substr(6));
     else if (allow_out && s == "--out") p.out = value(s);
     else if (allow_out && s.rfind("--out=", 0) == 0) p.out = s.substr(6);
+    else if (allow_out && s == "--resume") p.resume = true;
+    else if (allow_out && s == "--strict") p.strict = true;
+    else if (s == "--force") p.force = true;
+    else if (s == "--memory-limit") p.memory_limit_gib = parse_gib(s, value(s));
+    else if (s.rfind("--memory-limit=", 0) == 0) p.memory_limit_gib = parse_gib("--memory-limit", s.substr(15));
     else if (!s.empty() && s[0] == '-') throw UsageError("unknown option " + s);
     else if (p.file.empty()) p.file = s;
     else throw UsageError("unexpected argument " + s + " (one experiment file per call)");
   }
   if (!p.help && p.file.empty()) throw UsageError("missing the experiment file (FILE.yaml)");
   return p;
+}
+
+// Refuses (ResourceError) an experiment with a run that would not fit, before
+// anything is allocated. Every process checks its own machine; one reduction
+// makes them agree, so none goes on alone into a collective.
+void guard_memory(const ExperimentSpec& spec, const Parsed& p, const Communicator& comm) {
+  if (p.force || spec.mode != "solve") return;  // sizes and inputs allocate no TOD
+  const auto limit = memory_limit(p.memory_limit_gib);
+  if (!limit) {
+    spdlog::warn("cannot tell the available memory (no /proc/meminfo, no sysconf): no memory check");
+    return;
+  }
+  std::string message;
+  double refused = 0;
+  try {
+    check_memory(spec, *limit);
+  } catch (const ResourceError& e) {
+    message = e.what();
+    refused = 1;
+  }
+  comm.allreduce_sum(std::span<double>(&refused, 1));
+  if (refused > 0)
+    throw ResourceError(message.empty() ? std::string("a run needs more memory than another process has") : message);
 }
 
 int cmd_check(const Parsed& p, const Communicator& comm) {
@@ -113,7 +173,7 @@ int cmd_check(const Parsed& p, const Communicator& comm) {
               "peak mem", "label");
   double worst = 0;
   for (const auto& r : spec.runs) {
-    const auto m = estimate_memory(r);
+    const auto m = estimate_memory(r, spec.output);
     worst = std::max(worst, m.peak_bytes);
     std::printf("%-4d  %-13s  %-9s  %12zu  %9zu  %10s  %s\n", r.index, r.scan.type.c_str(),
                 sim::to_string(r.scan.polariser).c_str(), m.size.samples, m.size.pixels_estimate,
@@ -124,13 +184,17 @@ int cmd_check(const Parsed& p, const Communicator& comm) {
                 human_bytes(worst).c_str());
   else
     std::printf("runs execute one after another: peak memory about %s\n", human_bytes(worst).c_str());
+  std::fflush(stdout);  // the table before a refusal's message on stderr
+  guard_memory(spec, p, comm);
   return 0;
 }
 
 int cmd_run(const Parsed& p, const Communicator& comm) {
   const ExperimentSpec spec = load_experiment(p.file, p.sets, MAPMAKER_SOURCE_ROOT);
+  guard_memory(spec, p, comm);
   RunnerOptions opt;
   opt.out_dir = p.out;
+  opt.resume = p.resume;
   opt.progress = ::isatty(STDERR_FILENO) != 0;
   opt.comm = &comm;
   if (spec.mode != "solve") {
@@ -148,6 +212,13 @@ int cmd_run(const Parsed& p, const Communicator& comm) {
   if (comm.rank() != 0) return 0;
   std::printf("table: %s\nhistory: %s\n", out.runs_tsv.c_str(), out.history_tsv.c_str());
   if (!out.convergence_png.empty()) std::printf("plot: %s\n", out.convergence_png.c_str());
+  if (p.strict && !out.not_converged.empty()) {  // the tables are written: fail only now
+    std::fflush(stdout);
+    std::fprintf(stderr, "mapmaker: --strict: %zu solve%s did not converge:\n", out.not_converged.size(),
+                 out.not_converged.size() == 1 ? "" : "s");
+    for (const auto& w : out.not_converged) std::fprintf(stderr, "  %s\n", w.c_str());
+    return 3;
+  }
   return 0;
 }
 
@@ -204,6 +275,9 @@ int cli_main(const std::vector<std::string>& args, const Communicator& comm) {
   } catch (const UsageError& e) {  // every process sees the same arguments
     if (first) std::fprintf(stderr, "mapmaker: %s\nTry 'mapmaker --help'.\n", e.what());
     return 2;
+  } catch (const ResourceError& e) {  // the processes agreed (guard_memory)
+    if (first) std::fprintf(stderr, "mapmaker: error: %s\n", e.what());
+    return 1;
   } catch (const SpecError& e) {  // every process reads the same file
     if (first) std::fprintf(stderr, "mapmaker: %s\n", e.what());
     return 2;

@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -16,6 +17,8 @@
 #include "experiments/problem.hpp"
 #include "experiments/progress.hpp"
 #include "experiments/run_data.hpp"
+#include "experiments/run_journal.hpp"
+#include "experiments/spec_hash.hpp"
 #include "experiments/timed_preconditioner.hpp"
 #include "experiments/tsv_table.hpp"
 #include "plots/gnuplot.hpp"
@@ -135,19 +138,183 @@ const std::vector<std::string>& run_columns() {
   return c;
 }
 
+namespace {
+
+// The label of solve k of a run: the run's, with the realisation in a Monte-Carlo series.
+std::string solve_label(const RunSpec& run, std::size_t k) {
+  if (run.noise.realisations <= 1) return run.label;
+  return run.label + " r=" + std::to_string(run.noise.realisation + static_cast<uint64_t>(k));
+}
+
+struct RunContext {
+  const ExperimentSpec& spec;
+  const RunnerOptions& options;
+  const Communicator& comm;
+  const std::string& dir;
+  SkyCache& skies;
+};
+
+// Simulates and solves one run; returns what it adds to the outputs (maps
+// already written, beside its journal entry, by process 0).
+RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string& hash) {
+  const ExperimentSpec& spec = cx.spec;
+  const Communicator& comm = cx.comm;
+  const bool writer = comm.rank() == 0;
+  const int n_runs = static_cast<int>(spec.runs.size());
+  RunRecord rec;
+  const SolverSpec& sv = run.solver;
+  const bool posterior = sv.coarse_space == "a_posteriori" || sv.coarse_space == "a_posteriori_cg";
+  const int n_rhs = run.noise.realisations;
+  // Monte-Carlo with a_posteriori_cg: the first solve (M_BD) yields Z_D for the others.
+  const bool cg_from_first = sv.coarse_space == "a_posteriori_cg" && n_rhs > 1;
+
+  const sim::SkyMaps& sky = cx.skies.get(run.sky, run.scan.nside);
+  RunData data = prepare_run(run, sky, comm, posterior && !cg_from_first);
+  Problem& pb = data.pb;
+  if (pb.excluded_pixels > 0)
+    spdlog::info("run {}: excluded {} of {} observed pixels (rcond < {})", run.index, pb.excluded_pixels,
+                 pb.observed_pixels, sv.rcond_threshold);
+
+  PreconditionerSetup pre;
+  if (!cg_from_first) {
+    pre = setup_preconditioner(pb, sv, data.prior_b);
+    if (pre.dim_z > 0)
+      spdlog::info("run {}: coarse space {} of dimension {} in {:.2f} s ({:.1f} A-products)", run.index,
+                   pre.coarse_space, pre.dim_z, pre.setup_s, pre.a_products);
+  }
+  const StoppingCriterion stop{sv.tolerance, sv.max_iterations, sv.stagnation_window};
+
+  for (int k = 0; k < n_rhs; ++k) {
+    const auto ks = static_cast<std::size_t>(k);
+    const bool bd_first = cg_from_first && k == 0;
+    const std::string label = solve_label(run, ks);
+    const auto t_solve = std::chrono::steady_clock::now();
+    ProgressLine progress(cx.options.progress && writer, run.index, n_runs, label);
+    PcgOptions popt;
+    popt.keep_lanczos_vectors = bd_first;
+    const Preconditioner& m = bd_first ? static_cast<const Preconditioner&>(*pb.bd) : *pre.m;
+    // The per-iteration breakdown (paper figure 10): A·x's parts and M's application.
+    const TimedPreconditioner timed(m);
+    pb.a->set_timing(true);
+    const ProductTimings before = pb.a->timings();
+    const SolveResult res = pcg(*pb.a, timed, data.bs[ks], *pb.domain, stop, &progress, popt);
+    const double solve_s = seconds_since(t_solve);
+    pb.a->set_timing(false);
+    const ProductTimings& after = pb.a->timings();
+    const double products = static_cast<double>(std::max<std::size_t>(1, after.products - before.products));
+    auto per_product_ms = [&](double a, double b) { return fmt_double(1e3 * (a - b) / products); };
+    if (bd_first) {
+      pre = setup_preconditioner(pb, sv, {}, &res);
+      spdlog::info("run {}: coarse space a_posteriori_cg of dimension {} from the first solve, {:.2f} s", run.index,
+                   pre.dim_z, pre.setup_s);
+    }
+    double ref_err = std::nan("");
+    if (sv.reference_tolerance > 0) {
+      const auto ref = pcg(*pb.a, *pb.bd, data.bs[ks], *pb.domain, {sv.reference_tolerance, 20 * sv.max_iterations});
+      if (!ref.converged()) spdlog::warn("run {}: the reference solve did not reach {}", run.index, sv.reference_tolerance);
+      const auto [ri, rqu] = rms_difference_uk(*pb.domain, res.x, ref.x);
+      ref_err = pb.domain->n_stokes() == 3 ? std::sqrt((ri * ri + 2 * rqu * rqu) / 3) : ri;
+    }
+    SolveRecord out;
+    // Figure 1: extreme Ritz values of M A for the preconditioner this solve used.
+    double kappa = std::nan("");
+    if (spec.output.spectrum_steps > 0 && k == 0) {
+      TsvTable spectrum({"run", "which", "index", "value"});
+      kappa = spectrum_study(pb, m, data.bs[0], spec.output.spectrum_steps, 0, spectrum);
+      spdlog::info("run {}: condition number of M A about {:.3e} ({} Arnoldi steps)", run.index, kappa,
+                   spec.output.spectrum_steps);
+      for (const auto& row : spectrum.rows()) out.spectrum.push_back({row[1], row[2], row[3]});
+      char kap[32];
+      std::snprintf(kap, sizeof kap, "%.3g", kappa);
+      out.kappa = kap;
+    }
+    if (spec.output.maps) {  // collective: every process contributes its pixels
+      const auto maps = full_sky_maps(*pb.domain, res.x, run.scan.nside);
+      std::vector<const std::vector<double>*> cols;
+      for (const auto& m3 : maps) cols.push_back(&m3);
+      if (writer) {
+        fs::create_directories(fs::path(cx.dir) / "journal");
+        write_healpix_fits(journal_map_path(cx.dir, hash, ks), {cols, "K_CMB"});
+      }
+    }
+    const auto [err_i, err_qu] = rms_difference_uk(*pb.domain, res.x, input_map(*pb.domain, sky));
+    const double iter_s = res.iterations > 0 ? solve_s / (res.iterations + 1) : 0.0;  // +1: the final true residual
+    spdlog::info("run {}: {} after {} iterations, residual {:.3e} (true {:.3e}), {:.2f} s, map error I {:.3f} uK",
+                 run.index, to_string(res.reason), res.iterations, res.rel_residual.back(), res.true_rel_residual,
+                 solve_s, err_i);
+    if (!res.converged())
+      spdlog::warn("run {} ({}) did not converge: {}: {}", run.index, label, to_string(res.reason), res.detail);
+    const bool two_level = !bd_first && pre.dim_z > 0;
+    const double setup_s = data.operators_s + pre.setup_s;
+    out.row = {"", case_of(run.scan.type), run.scan.type, sim::to_string(run.scan.polariser),
+               m.name(), two_level ? pre.coarse_space : "none", two_level ? sv.variant : "-",
+               std::to_string(two_level ? pre.dim_z : 0), posterior ? fmt_double(sv.eps_tol) : "-",
+               std::to_string(sv.lambda_t), join_values(run.noise.fknee_list, 8), std::to_string(data.intervals),
+               std::to_string(comm.size()), std::to_string(sv.threads), std::to_string(data.samples),
+               std::to_string(pb.domain->n_global_pixels()), std::to_string(pb.excluded_pixels),
+               std::to_string(run.noise.realisation + static_cast<uint64_t>(k)), std::to_string(res.iterations),
+               res.converged() ? "true" : "false", to_string(res.reason), fmt_double(res.rel_residual.back()),
+               fmt_double(res.true_rel_residual), fmt_double(err_i), fmt_double(err_qu), fmt_double(ref_err),
+               fmt_seconds(data.sim_s), fmt_seconds(setup_s), fmt_seconds(pre.setup_s), fmt_double(pre.a_products),
+               fmt_seconds(setup_s / n_rhs), fmt_seconds(solve_s), fmt_double(iter_s),
+               per_product_ms(after.depoint_s, before.depoint_s), per_product_ms(after.fft_s, before.fft_s),
+               per_product_ms(after.point_s, before.point_s), per_product_ms(after.reduce_s, before.reduce_s),
+               fmt_double(1e3 * timed.seconds() / std::max(1, timed.applications())),
+               two_level ? join_values(pre.ritz_values, 8) : "-", two_level ? join_values(pre.ritz_residuals, 8) : "-",
+               fmt_double(kappa), label};
+    for (double r : res.rel_residual) out.history.push_back(fmt_double(r));
+    rec.solves.push_back(std::move(out));
+  }
+  return rec;
+}
+
+// Whether every process can skip this run: process 0 reads the journal (the
+// output folder is its), the others learn its answer through one reduction.
+std::optional<RunRecord> resumable(const RunSpec& run, const RunContext& cx, const std::string& hash,
+                                   const std::string& text) {
+  std::optional<RunRecord> rec;
+  double found = 0;
+  if (cx.comm.rank() == 0) {
+    std::string why;
+    rec = read_journal_entry(cx.dir, hash, text, run_columns().size(), why);
+    if (rec && cx.spec.output.maps)
+      for (std::size_t k = 0; k < rec->solves.size() && rec; ++k)
+        if (!fs::exists(journal_map_path(cx.dir, hash, k))) {
+          why = "its map " + journal_map_path(cx.dir, hash, k) + " is missing";
+          rec.reset();
+        }
+    if (!rec && why != "no entry") spdlog::warn("run {}: journal entry not used ({}): solving again", run.index, why);
+    found = rec ? 1 : 0;
+  }
+  cx.comm.allreduce_sum(std::span<double>(&found, 1));
+  if (found > 0 && !rec) rec.emplace();  // on the other processes: skip, nothing to write
+  return rec;
+}
+
+}  // namespace
+
+const std::vector<std::string>& run_table_columns() {
+  static const std::vector<std::string> c = [] {
+    auto v = run_columns();
+    v.push_back("spec_hash");
+    return v;
+  }();
+  return c;
+}
+
 ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions& options) {
   ExperimentOutputs out;
   const SerialCommunicator serial;
   const Communicator& comm = options.comm ? *options.comm : serial;
   const bool writer = comm.rank() == 0;  // every process computes, process 0 writes
   out.dir = options.out_dir.empty() ? (fs::path("results") / spec.name).string() : options.out_dir;
-  if (writer) fs::create_directories(out.dir);
+  if (writer) fs::create_directories(fs::path(out.dir) / "journal");
   const fs::path dir(out.dir);
   out.runs_tsv = (dir / "runs.tsv").string();
   out.history_tsv = (dir / "history.tsv").string();
   out.spec_yaml = (dir / "spec.yaml").string();
 
-  TsvTable runs(run_columns());
+  TsvTable runs(run_table_columns());
   TsvTable history({"run", "iter", "rel_residual"});
   TsvTable spectrum({"run", "which", "index", "value"});
   std::vector<std::pair<int, std::string>> spectrum_legend;
@@ -155,114 +322,63 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
   const int n_runs = static_cast<int>(spec.runs.size());
   std::vector<std::pair<int, std::string>> legend;
   int solve_id = 0;
+  const RunContext cx{spec, options, comm, out.dir, skies};
+  const auto column = [](const char* name) {
+    const auto& c = run_columns();
+    return static_cast<std::size_t>(std::find(c.begin(), c.end(), name) - c.begin());
+  };
+  const std::size_t converged_col = column("converged"), reason_col = column("reason"), label_col = column("label");
 
   for (const RunSpec& run : spec.runs) {
-    spdlog::info("run {}/{}: {}", run.index, n_runs, run.label);
-    const auto mem = estimate_memory(run);
-    spdlog::debug("run {}: {} samples, about {} at peak", run.index, mem.size.samples, human_bytes(mem.peak_bytes));
-    const SolverSpec& sv = run.solver;
-    const bool posterior = sv.coarse_space == "a_posteriori" || sv.coarse_space == "a_posteriori_cg";
-    const int n_rhs = run.noise.realisations;
-    // Monte-Carlo with a_posteriori_cg: the first solve (M_BD) yields Z_D for the others.
-    const bool cg_from_first = sv.coarse_space == "a_posteriori_cg" && n_rhs > 1;
-
-    const sim::SkyMaps& sky = skies.get(run.sky, run.scan.nside);
-    RunData data = prepare_run(run, sky, comm, posterior && !cg_from_first);
-    Problem& pb = data.pb;
-    if (pb.excluded_pixels > 0)
-      spdlog::info("run {}: excluded {} of {} observed pixels (rcond < {})", run.index, pb.excluded_pixels,
-                   pb.observed_pixels, sv.rcond_threshold);
-
-    PreconditionerSetup pre;
-    if (!cg_from_first) {
-      pre = setup_preconditioner(pb, sv, data.prior_b);
-      if (pre.dim_z > 0)
-        spdlog::info("run {}: coarse space {} of dimension {} in {:.2f} s ({:.1f} A-products)", run.index,
-                     pre.coarse_space, pre.dim_z, pre.setup_s, pre.a_products);
+    const std::string text = canonical_run_text(run, spec.output);
+    const std::string hash = spec_hash(run, spec.output);
+    std::optional<RunRecord> rec;
+    if (options.resume) rec = resumable(run, cx, hash, text);
+    if (rec) {
+      spdlog::info("run {}/{}: {}: resumed from journal/{}.tsv, skipped", run.index, n_runs, run.label, hash);
+      ++out.resumed_runs;
+    } else {
+      spdlog::info("run {}/{}: {}", run.index, n_runs, run.label);
+      const auto mem = estimate_memory(run, spec.output);
+      spdlog::debug("run {}: {} samples, about {} at peak", run.index, mem.size.samples, human_bytes(mem.peak_bytes));
+      rec = solve_run(run, cx, hash);
+      rec->spec_hash = hash;
+      rec->spec_text = text;
+      if (writer) write_journal_entry(out.dir, *rec);  // the run is complete: --resume may skip it from now on
     }
-    const StoppingCriterion stop{sv.tolerance, sv.max_iterations};
-
-    for (int k = 0; k < n_rhs; ++k) {
+    if (!writer) {
+      solve_id += run.noise.realisations;
+      continue;
+    }
+    // Into the tables, numbered by their place in this sweep.
+    for (std::size_t k = 0; k < rec->solves.size(); ++k) {
       ++solve_id;
-      const bool bd_first = cg_from_first && k == 0;
-      const std::string label = run.label + (n_rhs > 1 ? " r=" + std::to_string(run.noise.realisation + static_cast<uint64_t>(k)) : "");
-      const auto t_solve = std::chrono::steady_clock::now();
-      ProgressLine progress(options.progress && writer, run.index, n_runs, label);
-      PcgOptions popt;
-      popt.keep_lanczos_vectors = bd_first;
-      const Preconditioner& m = bd_first ? static_cast<const Preconditioner&>(*pb.bd) : *pre.m;
-      // The per-iteration breakdown (paper figure 10): A·x's parts and M's application.
-      const TimedPreconditioner timed(m);
-      pb.a->set_timing(true);
-      const ProductTimings before = pb.a->timings();
-      const SolveResult res = pcg(*pb.a, timed, data.bs[static_cast<std::size_t>(k)], *pb.domain, stop, &progress, popt);
-      const double solve_s = seconds_since(t_solve);
-      pb.a->set_timing(false);
-      const ProductTimings& after = pb.a->timings();
-      const double products = static_cast<double>(std::max<std::size_t>(1, after.products - before.products));
-      auto per_product_ms = [&](double a, double b) { return fmt_double(1e3 * (a - b) / products); };
-      if (bd_first) {
-        pre = setup_preconditioner(pb, sv, {}, &res);
-        spdlog::info("run {}: coarse space a_posteriori_cg of dimension {} from the first solve, {:.2f} s", run.index,
-                     pre.dim_z, pre.setup_s);
-      }
-      double ref_err = std::nan("");
-      if (sv.reference_tolerance > 0) {
-        const auto ref = pcg(*pb.a, *pb.bd, data.bs[static_cast<std::size_t>(k)], *pb.domain,
-                             {sv.reference_tolerance, 20 * sv.max_iterations});
-        if (!ref.converged()) spdlog::warn("run {}: the reference solve did not reach {}", run.index, sv.reference_tolerance);
-        const auto [ri, rqu] = rms_difference_uk(*pb.domain, res.x, ref.x);
-        ref_err = pb.domain->n_stokes() == 3 ? std::sqrt((ri * ri + 2 * rqu * rqu) / 3) : ri;
-      }
-      // Figure 1: extreme Ritz values of M A for the preconditioner this solve used.
-      double kappa = std::nan("");
-      if (spec.output.spectrum_steps > 0 && k == 0) {
-        kappa = spectrum_study(pb, m, data.bs[0], spec.output.spectrum_steps, solve_id, spectrum);
-        spdlog::info("run {}: condition number of M A about {:.3e} ({} Arnoldi steps)", run.index, kappa,
-                     spec.output.spectrum_steps);
-        char kap[32];
-        std::snprintf(kap, sizeof kap, "%.3g", kappa);
-        spectrum_legend.emplace_back(solve_id, label + "  κ = " + kap);
-      }
-      if (spec.output.maps) {  // collective: every process contributes its pixels
-        const auto maps = full_sky_maps(*pb.domain, res.x, run.scan.nside);
-        std::vector<const std::vector<double>*> cols;
-        for (const auto& m3 : maps) cols.push_back(&m3);
-        if (writer) write_healpix_fits((dir / ("run" + std::to_string(solve_id) + "_map.fits")).string(), {cols, "K_CMB"});
-      }
-      const auto [err_i, err_qu] = rms_difference_uk(*pb.domain, res.x, input_map(*pb.domain, sky));
-      const double iter_s = res.iterations > 0 ? solve_s / (res.iterations + 1) : 0.0;  // +1: the final true residual
-      spdlog::info("run {}: {} after {} iterations, residual {:.3e} (true {:.3e}), {:.2f} s, map error I {:.3f} uK",
-                   run.index, to_string(res.reason), res.iterations, res.rel_residual.back(), res.true_rel_residual,
-                   solve_s, err_i);
-      const bool two_level = !bd_first && pre.dim_z > 0;
-      const double setup_s = data.operators_s + pre.setup_s;
-      runs.add({std::to_string(solve_id), case_of(run.scan.type), run.scan.type, sim::to_string(run.scan.polariser),
-                m.name(), two_level ? pre.coarse_space : "none", two_level ? sv.variant : "-",
-                std::to_string(two_level ? pre.dim_z : 0), posterior ? fmt_double(sv.eps_tol) : "-",
-                std::to_string(sv.lambda_t), join_values(run.noise.fknee_list, 8), std::to_string(data.intervals),
-                std::to_string(comm.size()), std::to_string(sv.threads), std::to_string(data.samples),
-                std::to_string(pb.domain->n_global_pixels()), std::to_string(pb.excluded_pixels),
-                std::to_string(run.noise.realisation + static_cast<uint64_t>(k)), std::to_string(res.iterations),
-                res.converged() ? "true" : "false", to_string(res.reason), fmt_double(res.rel_residual.back()),
-                fmt_double(res.true_rel_residual), fmt_double(err_i), fmt_double(err_qu), fmt_double(ref_err),
-                fmt_seconds(data.sim_s), fmt_seconds(setup_s), fmt_seconds(pre.setup_s), fmt_double(pre.a_products),
-                fmt_seconds(setup_s / n_rhs), fmt_seconds(solve_s), fmt_double(iter_s),
-                per_product_ms(after.depoint_s, before.depoint_s), per_product_ms(after.fft_s, before.fft_s),
-                per_product_ms(after.point_s, before.point_s), per_product_ms(after.reduce_s, before.reduce_s),
-                fmt_double(1e3 * timed.seconds() / std::max(1, timed.applications())),
-                two_level ? join_values(pre.ritz_values, 8) : "-", two_level ? join_values(pre.ritz_residuals, 8) : "-",
-                fmt_double(kappa), label});
-      for (std::size_t i = 0; i < res.rel_residual.size(); ++i)
-        history.add({std::to_string(solve_id), std::to_string(i), fmt_double(res.rel_residual[i])});
+      SolveRecord& s = rec->solves[k];
+      const std::string label = solve_label(run, k);
+      std::vector<std::string> row = s.row;
+      row[0] = std::to_string(solve_id);
+      row[label_col] = label;
+      row.push_back(hash);
+      if (row[converged_col] != "true")
+        out.not_converged.push_back("run " + std::to_string(solve_id) + " (" + label + "): " + row[reason_col]);
+      runs.add(std::move(row));
+      for (std::size_t i = 0; i < s.history.size(); ++i)
+        history.add({std::to_string(solve_id), std::to_string(i), s.history[i]});
+      for (const auto& sp : s.spectrum) spectrum.add({std::to_string(solve_id), sp[0], sp[1], sp[2]});
+      if (!s.kappa.empty()) spectrum_legend.emplace_back(solve_id, label + "  κ = " + s.kappa);
       legend.emplace_back(solve_id, label);
-      if (writer) {
-        runs.write(out.runs_tsv + ".partial");
-        history.write(out.history_tsv + ".partial");
-      }
+      if (spec.output.maps)
+        fs::copy_file(journal_map_path(out.dir, hash, k), dir / ("run" + std::to_string(solve_id) + "_map.fits"),
+                      fs::copy_options::overwrite_existing);
     }
+    runs.write(out.runs_tsv + ".partial");
+    history.write(out.history_tsv + ".partial");
   }
+  if (options.resume && writer)
+    spdlog::info("resume: {} of {} runs taken from the journal, {} solved", out.resumed_runs, n_runs,
+                 n_runs - out.resumed_runs);
   if (!writer) return out;
+  for (const auto& what : out.not_converged) spdlog::warn("not converged: {}", what);
   // The sweep is complete: publish the description and the tables together.
   write_file_atomically(out.spec_yaml, spec.resolved_yaml + "\n");
   fs::rename(out.runs_tsv + ".partial", out.runs_tsv);

@@ -5,11 +5,15 @@
 //   history.tsv  run, iter, rel_residual
 //   spec.yaml    the description as run (overrides applied)
 //   convergence.png (+ convergence.gp) when plots are on
+//   journal/     one entry per completed run (run_journal.hpp), for --resume
 // Tables are rewritten atomically after each run as *.partial and renamed over
 // the final names (spec.yaml written beside them) only when the whole sweep has
 // finished, so an interrupted experiment never damages the tables and spec of
-// an earlier complete one. (Plots are redrawn after the tables.)
+// an earlier complete one. (Plots are redrawn after the tables.) Each run's
+// journal entry is written as soon as it completes: with resume, a run whose
+// spec_hash has a complete entry is taken from it instead of being solved.
 #include <string>
+#include <vector>
 
 #include "experiments/spec.hpp"
 #include "solver/communicator.hpp"
@@ -23,15 +27,23 @@ struct RunnerOptions {
   // The processes sharing the runs (design.md section 6); null: this one alone.
   // Every process computes; process 0 writes the tables and plots.
   const Communicator* comm = nullptr;
+  bool resume = false;  // skip the runs with a complete journal entry
 };
 
 struct ExperimentOutputs {
   std::string dir, runs_tsv, history_tsv, spec_yaml, convergence_png;  // png empty when not drawn
+  // Process 0 only: "run K (LABEL): REASON" of every solve that did not
+  // converge, resumed ones included (the CLI's --strict fails on any).
+  std::vector<std::string> not_converged;
+  int resumed_runs = 0;  // runs taken from the journal
 };
 
 ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions& options);
 
-// The columns of runs.tsv, in order.
+// The columns of a run's row, in order: runs.tsv's first columns (scripts
+// read them by position, 1 … 42; never insert one in the middle).
 const std::vector<std::string>& run_columns();
+// The columns of runs.tsv: run_columns() then spec_hash (spec_hash.hpp).
+const std::vector<std::string>& run_table_columns();
 
 }  // namespace mm::exp

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 namespace {
@@ -246,6 +247,134 @@ TEST_F(Cli, AFailedRunLeavesTheEarlierCompleteResultIntact) {
   EXPECT_EQ(slurp(dir_ / "out" / "runs.tsv"), before);
 }
 
+// The column of a header row.
+std::size_t column(const std::vector<std::string>& header, const std::string& name) {
+  const auto it = std::find(header.begin(), header.end(), name);
+  EXPECT_NE(it, header.end()) << name;
+  return static_cast<std::size_t>(it - header.begin());
+}
+
+TEST_F(Cli, ASolveThatDoesNotConvergeIsRecordedWarnedAndFailsOnlyUnderStrict) {
+  const std::vector<std::string> args{"run", "tiny.yaml", "--set", "solver.max_iterations=3", "--set",
+                                      "sweep.noise.fknee_hz=[1.0]", "--set", "output.plots=false"};
+  auto with = [&](std::vector<std::string> extra) {
+    auto a = args;
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  };
+  const auto lax = mapmaker(with({"--out", "lax"}), dir_);
+  ASSERT_EQ(lax.status, 0) << lax.output;
+  const auto rows = read_tsv(dir_ / "lax" / "runs.tsv");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[1][column(rows[0], "converged")], "false");
+  EXPECT_EQ(rows[1][column(rows[0], "reason")], "max_iterations");
+  EXPECT_EQ(rows[1][column(rows[0], "iterations")], "3");
+  EXPECT_NE(lax.output.find("run 1 (noise.fknee_hz=1.0) did not converge: max_iterations"), std::string::npos)
+      << lax.output;
+  const auto strict = mapmaker(with({"--out", "strict", "--strict"}), dir_);
+  EXPECT_EQ(strict.status, 3) << strict.output;
+  EXPECT_NE(strict.output.find("--strict: 1 solve did not converge"), std::string::npos) << strict.output;
+  // Failing comes after the tables: they are there, final, for the post-mortem.
+  EXPECT_EQ(read_tsv(dir_ / "strict" / "runs.tsv").size(), 2u);
+  EXPECT_FALSE(fs::exists(dir_ / "strict" / "runs.tsv.partial"));
+  // A converging sweep passes --strict.
+  EXPECT_EQ(mapmaker({"run", "tiny.yaml", "--out", "ok", "--strict", "--set", "output.plots=false"}, dir_).status, 0);
+}
+
+// An interrupted sweep, resumed, gives the tables of an uninterrupted one. The
+// interruption: the second run's C_ell table is cut short, so it fails after
+// the first run's journal entry is written; the table is then mended (same
+// path, so the same spec) and the sweep resumed.
+TEST_F(Cli, AResumedSweepSkipsFinishedRunsAndMatchesAnUninterruptedOne) {
+  fs::copy_file(MAPMAKER_SOURCE_ROOT "/data/FFP10_wdipole_lensedCls.dat", dir_ / "a.dat");
+  fs::copy_file(MAPMAKER_SOURCE_ROOT "/data/FFP10_wdipole_lensedCls.dat", dir_ / "b.dat");
+  std::ofstream(dir_ / "two.yaml") << "name: two\nseed: 5\n"
+                                      "scan: {nside: 32, grid: {lines: 24, passes: 2}}\n"
+                                      "sky: {nside: 32}\nsolver: {lambda_t: 128}\n"
+                                      "output: {maps: true}\n"
+                                      "sweep:\n  sky.cl_file: [a.dat, b.dat]\n";
+  const auto full = mapmaker({"run", "two.yaml", "--out", "full"}, dir_);
+  ASSERT_EQ(full.status, 0) << full.output;
+
+  fs::copy_file(dir_ / "b.dat", dir_ / "b.good");
+  std::ofstream(dir_ / "b.dat", std::ios::trunc) << "# L TT EE BB TE\n2 1 1 1 1\n";
+  const auto broken = mapmaker({"run", "two.yaml", "--out", "res"}, dir_);
+  ASSERT_EQ(broken.status, 1) << broken.output;
+  EXPECT_FALSE(fs::exists(dir_ / "res" / "runs.tsv"));
+  EXPECT_EQ(read_tsv(dir_ / "res" / "runs.tsv.partial").size(), 2u);  // the first run only
+  fs::copy_file(dir_ / "b.good", dir_ / "b.dat", fs::copy_options::overwrite_existing);
+
+  const auto resumed = mapmaker({"run", "two.yaml", "--out", "res", "--resume"}, dir_);
+  ASSERT_EQ(resumed.status, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find("run 1/2: sky.cl_file=a.dat: resumed from journal/"), std::string::npos)
+      << resumed.output;
+  EXPECT_NE(resumed.output.find("resume: 1 of 2 runs taken from the journal, 1 solved"), std::string::npos)
+      << resumed.output;
+
+  const auto want = read_tsv(dir_ / "full" / "runs.tsv"), got = read_tsv(dir_ / "res" / "runs.tsv");
+  ASSERT_EQ(got.size(), 3u);
+  ASSERT_EQ(got[0], want[0]);
+  EXPECT_EQ(got[0].back(), "spec_hash");
+  EXPECT_EQ(got[0].size(), 43u);  // 42 columns, then spec_hash
+  const std::set<std::string> timing{"sim_s", "setup_s", "coarse_setup_s", "setup_amortised_s", "solve_s", "iter_s",
+                                     "depoint_ms", "noise_ms", "point_ms", "reduce_ms", "precond_ms"};
+  for (std::size_t r = 1; r < got.size(); ++r)
+    for (std::size_t c = 0; c < got[0].size(); ++c)
+      if (!timing.count(got[0][c])) {
+        EXPECT_EQ(got[r][c], want[r][c]) << "row " << r << " column " << got[0][c];
+      }
+  EXPECT_NE(got[1].back(), got[2].back());
+  EXPECT_EQ(slurp(dir_ / "res" / "history.tsv"), slurp(dir_ / "full" / "history.tsv"));
+  // The solved maps of both runs, resumed or not, are the uninterrupted ones.
+  for (const char* f : {"run1_map.fits", "run2_map.fits"}) {
+    Healpix_Map<double> a, b;
+    read_Healpix_map_from_fits((dir_ / "full" / f).string(), a, 1);
+    read_Healpix_map_from_fits((dir_ / "res" / f).string(), b, 1);
+    ASSERT_EQ(a.Npix(), b.Npix()) << f;
+    for (int p = 0; p < a.Npix(); ++p) ASSERT_EQ(a[p], b[p]) << f << " pixel " << p;
+  }
+  // Resuming a complete result solves nothing; without --resume all is solved again.
+  const auto again = mapmaker({"run", "two.yaml", "--out", "res", "--resume"}, dir_);
+  EXPECT_NE(again.output.find("resume: 2 of 2 runs taken from the journal, 0 solved"), std::string::npos)
+      << again.output;
+  const auto fresh = mapmaker({"run", "two.yaml", "--out", "res"}, dir_);
+  EXPECT_EQ(fresh.output.find("resumed from journal"), std::string::npos) << fresh.output;
+}
+
+TEST_F(Cli, RunAndCheckRefuseARunAboveTheMemoryLimitUnlessForced) {
+  const auto c = mapmaker({"check", "tiny.yaml", "--memory-limit", "0.001"}, dir_);
+  EXPECT_EQ(c.status, 1) << c.output;
+  EXPECT_NE(c.output.find("mapmaker: error: run 1 (noise.fknee_hz=0.5) needs about"), std::string::npos) << c.output;
+  EXPECT_NE(c.output.find("1.0 MiB available (--memory-limit)"), std::string::npos) << c.output;
+  EXPECT_NE(c.output.find("2 runs"), std::string::npos) << c.output;  // the listing still comes first
+  EXPECT_EQ(mapmaker({"check", "tiny.yaml", "--memory-limit", "0.001", "--force"}, dir_).status, 0);
+  EXPECT_EQ(mapmaker({"check", "tiny.yaml"}, dir_).status, 0);  // the machine's own MemAvailable
+  const auto r = mapmaker({"run", "tiny.yaml", "--out", "big", "--memory-limit=0.001"}, dir_);
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("--force"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "big"));  // refused before anything is made
+  const auto bad = mapmaker({"check", "tiny.yaml", "--memory-limit", "lots"}, dir_);
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.output.find("--memory-limit = lots: expected a positive number of GiB"), std::string::npos)
+      << bad.output;
+}
+
+// Titles go into gnuplot scripts as single-quoted strings, and gnuplot is
+// started without a shell: quotes, backquotes and $(…) in a description run nothing.
+TEST_F(Cli, ADescriptionFullOfShellAndGnuplotSyntaxIsOnlyText) {
+  std::ofstream(dir_ / "evil.yaml") << "name: evil\ndescription: \"it's `touch pwned1` $(touch pwned2) '; "
+                                       "system('touch pwned3'); print '\"\n"
+                                       "scan: {nside: 32, grid: {lines: 24, passes: 2}}\n"
+                                       "sky: {nside: 32, cl_file: " MAPMAKER_SOURCE_ROOT "/data/FFP10_wdipole_lensedCls.dat}\n"
+                                       "solver: {lambda_t: 128}\n";
+  const auto r = mapmaker({"run", "evil.yaml", "--out", "evil"}, dir_);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir_ / "evil" / "convergence.png"));
+  for (const auto& e : fs::recursive_directory_iterator(dir_))
+    EXPECT_EQ(e.path().filename().string().find("pwned"), std::string::npos) << e.path();
+  EXPECT_NE(slurp(dir_ / "evil" / "convergence.gp").find("set title 'evil: it''s `touch pwned1`"), std::string::npos);
+}
+
 TEST_F(Cli, HelpAndVersionAnswerWithoutAFile) {
   const auto v = mapmaker({"--version"}, dir_);
   EXPECT_EQ(v.status, 0);
@@ -253,6 +382,8 @@ TEST_F(Cli, HelpAndVersionAnswerWithoutAFile) {
   const auto h = mapmaker({"run", "--help"}, dir_);
   EXPECT_EQ(h.status, 0);
   EXPECT_NE(h.output.find("--set key.path=value"), std::string::npos);
+  for (const char* opt : {"--resume", "--strict", "--memory-limit GiB", "--force"})
+    EXPECT_NE(h.output.find(opt), std::string::npos) << opt;
   const auto c = mapmaker({"check", "--help"}, dir_);
   EXPECT_NE(c.output.find("runs nothing"), std::string::npos) << c.output;
   const auto u = mapmaker({"frobnicate"}, dir_);
