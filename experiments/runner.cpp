@@ -353,7 +353,7 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
     // Into the tables, numbered by their place in this sweep.
     for (std::size_t k = 0; k < rec->solves.size(); ++k) {
       ++solve_id;
-      SolveRecord& s = rec->solves[k];
+      const SolveRecord& s = rec->solves[k];
       const std::string label = solve_label(run, k);
       std::vector<std::string> row = s.row;
       row[0] = std::to_string(solve_id);
