@@ -1,6 +1,7 @@
 add_library(mapmaker_experiments
   cli.cpp
   memory_estimate.cpp
+  memory_guard.cpp
   npy_file.cpp
   parse_spec.cpp
   preconditioner_setup.cpp
@@ -12,9 +13,11 @@ add_library(mapmaker_experiments
   inputs_figure.cpp
   noise_filter_figure.cpp
   run_data.cpp
+  run_journal.cpp
   runner.cpp
   sizes_table.cpp
   sky_cache.cpp
+  spec_hash.cpp
   tsv_table.cpp
   validate_problem.cpp
   yaml_section.cpp)
