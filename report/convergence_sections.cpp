@@ -75,12 +75,20 @@ Section fig3_section(const std::string& results) {
             factor_verdict(pri.factor, 2.0), ""};
     Claim b{"a posteriori: up to 3.5× fewer iterations than M_BD",
             "up to " + ratio(post.factor) + " (" + post.where + ")", factor_verdict(post.factor, 3.5), ""};
+    // The evidence for the reason: how fast M_BD is with the fast polariser,
+    // and how many Ritz vectors Z_D held elsewhere for how little gain.
+    int fast_lo = 1 << 30, fast_hi = 0, dim_lo = 1 << 30, dim_hi = 0;
+    for (const Run& r : runs) {
+      if (r.polariser == "fast" && r.kind() == "bd") fast_lo = std::min(fast_lo, r.iterations), fast_hi = std::max(fast_hi, r.iterations);
+      if (r.polariser != "fast" && r.kind() == "a_posteriori") dim_lo = std::min(dim_lo, r.dim_z), dim_hi = std::max(dim_hi, r.dim_z);
+    }
     const std::string scaled =
-        "In this scaled case 3, M_BD already converges in few iterations with the fast and medium "
-        "polarisers (the crossing circles constrain the large scales), so there is little plateau to remove; "
-        "with the slow polariser the slow part is a continuum of small eigenvalues (dim Z_D in the table "
-        "grows with K, yet the gain stays small), which no small coarse space deflates. The paper's circles "
-        "are 120× longer (1e6 samples) at nside 512, a regime this machine cannot hold at K ≥ 32.";
+        "with the fast polariser M_BD needs only " + std::to_string(fast_lo) + "–" + std::to_string(fast_hi) +
+        " iterations (the crossing circles fix the large scales: no plateau to remove); with the medium and slow "
+        "ones Z_D holds " + std::to_string(dim_lo) + "–" + std::to_string(dim_hi) +
+        " Ritz vectors below ε_tol and still gains little, so the slow part of M_BD A's spectrum is a continuum, "
+        "not a few outliers. The paper's circles are 120× longer (1e6 samples) at nside 512, which this machine "
+        "cannot hold at K ≥ 32; its plateau regime was not found at this scale";
     if (a.verdict != Verdict::reproduced) a.reason = scaled;
     if (b.verdict != Verdict::reproduced) b.reason = scaled;
     s.claims = {a, b};
@@ -253,7 +261,13 @@ Section fig6_section(const std::string& results) {
                          ratio(gain(*bd, largest)) + ") is reached at dim Z = " + std::to_string(half->dim_z)
                    : "no gain over M_BD",
               Verdict::not_reproduced, ""};
-      if (half && half->dim_z * 2 <= largest.dim_z) c.verdict = Verdict::reproduced;
+      const double top = gain(*bd, largest);
+      if (half && half->dim_z * 2 <= largest.dim_z && top >= 1.2) c.verdict = Verdict::reproduced;
+      else if (half && half->dim_z * 2 <= largest.dim_z)
+        c.verdict = Verdict::partly,
+        c.reason = "it saturates at once, but at a gain of only " + ratio(top) +
+                   ": M_BD's residual here falls steadily without a plateau (see the plot), so there are no "
+                   "isolated small eigenvalues to deflate (figure 4, case 2)";
       else if (half) c.verdict = Verdict::partly, c.reason = "the gain keeps growing up to the largest rank";
       else c.reason = "no rank gives a gain here";
       s.claims.push_back(c);
