@@ -33,7 +33,8 @@ std::map<int, std::map<std::string, Run>> by_processes(const std::vector<Run>& r
 }
 
 const char* kScalingConfig =
-    "Big circles scaled as in figure 3 (nside 128, 4 × 2048 samples a circle, λ_T = 512, f_knee 0.5 / 1 Hz), "
+    "Big circles scaled as in figure 3 (nside 128, 4 × 2048 samples a circle, fast polariser, λ_T = 512, f_knee "
+    "0.5 / 1 Hz), "
     "1 and 2 processes on this 2-core machine (`scripts/scaling.sh … \"1 2\"`; a cluster takes more counts and "
     "`--mpirun`). Strong: 128 circles; weak: 64 circles per process. Paper: up to 2048 processes × 6 threads on "
     "Hopper.";
@@ -52,6 +53,7 @@ Section fig8_9_section(const std::string& results) {
   try {
     std::vector<std::vector<std::string>> rows;
     double best_post = kNaN, best_pri = kNaN, best_post_setup = kNaN, best_pri_setup = kNaN;
+    double iter_gain_hi = 0, per_iter_lo = 1e300;
     for (const Scaling& sc : read_scaling(results)) {
       for (auto& [np, by] : by_processes(sc.runs)) {
         if (!by.count("bd")) continue;
@@ -66,7 +68,17 @@ Section fig8_9_section(const std::string& results) {
         upd(best_pri, speed("a_priori", false));
         upd(best_post_setup, speed("a_posteriori", true));
         upd(best_pri_setup, speed("a_priori", true));
-        rows.push_back({sc.name, std::to_string(np), fixed(bd.solve_s, 2),
+        // The speed-up is (iteration gain) × (M_BD's time per iteration / the other's): keep both for the reason.
+        for (const std::string k : {"a_priori", "a_posteriori"})
+          if (by.count(k)) {
+            iter_gain_hi = std::max(iter_gain_hi, gain(bd, by[k]));
+            per_iter_lo = std::min(per_iter_lo, bd.iter_s / by[k].iter_s);
+          }
+        rows.push_back({sc.name, std::to_string(np),
+                        std::to_string(bd.iterations) + " / " +
+                            (by.count("a_priori") ? std::to_string(by["a_priori"].iterations) : "–") + " / " +
+                            (by.count("a_posteriori") ? std::to_string(by["a_posteriori"].iterations) : "–"),
+                        fixed(bd.solve_s, 2),
                         by.count("a_priori") ? fixed(by["a_priori"].solve_s, 2) : "–",
                         by.count("a_posteriori") ? fixed(by["a_posteriori"].solve_s, 2) : "–",
                         ratio(speed("a_priori", false)), ratio(speed("a_posteriori", false)),
@@ -74,13 +86,15 @@ Section fig8_9_section(const std::string& results) {
       }
       s.plots.push_back(results + "/scaling_fig8_" + sc.name + "/scaling_time.png");
     }
-    s.tables.push_back(md_table({"scaling", "processes", "M_BD solve (s)", "a priori solve (s)",
+    s.tables.push_back(md_table({"scaling", "processes", "iterations M_BD / a priori / a posteriori", "M_BD solve (s)", "a priori solve (s)",
                                  "a posteriori solve (s)", "speed-up a priori", "speed-up a posteriori",
                                  "with set-up, a priori", "with set-up, a posteriori"},
                                 rows));
     const std::string why =
-        "the speed-up is the iteration gain times the ratio of times per iteration; the iteration gains of "
-        "this scaled case 3 are small (figure 3), so the time gains are too";
+        "speed-up = iteration gain × (M_BD's time per iteration / the two-level one's): here the iteration gain "
+        "is at most " + ratio(iter_gain_hi) + " (this scaled case 3 has no plateau to remove, figure 3) while a "
+        "two-level iteration costs up to " + ratio(1 / per_iter_lo) + " an M_BD one (figure 10), and the "
+        "a posteriori set-up is a whole prior solve";
     Claim a{"a posteriori: ~2.5× faster than M_BD (up to 3.5–4×)", "up to " + ratio(best_post),
             factor_verdict(best_post, 2.5), ""};
     Claim b{"a priori: ~1.5× faster than M_BD", "up to " + ratio(best_pri), factor_verdict(best_pri, 1.5), ""};
@@ -129,8 +143,10 @@ Section fig10_section(const std::string& results) {
             "two-level time per iteration at most " + ratio(worst) + " M_BD's",
             worst <= 1.3 ? Verdict::reproduced : (worst <= 2 ? Verdict::partly : Verdict::not_reproduced), ""};
     if (c.verdict != Verdict::reproduced)
-      c.reason = "the coarse-space products (n × dim Z per application) are not small against A·x at this "
-                 "scaled size: the pixel domain is large for the number of samples";
+      c.reason = "an application of the two-level M costs a few n × dim Z products in pixel space (dim Z = 128 "
+                 "a priori here, one column per interval), and with 8192 samples per interval the pixel domain is "
+                 "large against the samples, so they are not small against A·x (the preconditioner column); the "
+                 "paper's intervals are 1e6 samples";
     s.claims = {c};
   } catch (const std::exception& e) {
     s.missing = e.what();
