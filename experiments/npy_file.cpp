@@ -185,12 +185,20 @@ NpyHeader read_npy_header(const std::string& path) {
   return h;
 }
 
+namespace {
+// memcpy of n bytes; n = 0 is allowed with the null data() of empty vectors
+// (memcpy itself must not be given a null pointer even then: UBSan).
+void copy_bytes(void* dst, const void* src, std::size_t n) {
+  if (n > 0) std::memcpy(dst, src, n);
+}
+}  // namespace
+
 std::vector<double> read_npy_f8(const std::string& path, const NpyHeader& h, std::size_t row_begin,
                                 std::size_t row_end) {
   if (h.type != NpyType::f8) fail(path, "dtype '" + to_descr(h.type) + "', expected '<f8'");
   const auto bytes = read_rows(path, h, row_begin, row_end);
   std::vector<double> v(bytes.size() / 8);
-  std::memcpy(v.data(), bytes.data(), bytes.size());
+  copy_bytes(v.data(), bytes.data(), bytes.size());
   return v;
 }
 
@@ -200,10 +208,10 @@ std::vector<int64_t> read_npy_int(const std::string& path, const NpyHeader& h, s
   const auto bytes = read_rows(path, h, row_begin, row_end);
   std::vector<int64_t> v(bytes.size() / item_size(h.type));
   if (h.type == NpyType::i8) {
-    std::memcpy(v.data(), bytes.data(), bytes.size());
+    copy_bytes(v.data(), bytes.data(), bytes.size());
   } else {
     std::vector<int32_t> narrow(v.size());
-    std::memcpy(narrow.data(), bytes.data(), bytes.size());
+    copy_bytes(narrow.data(), bytes.data(), bytes.size());
     for (std::size_t i = 0; i < v.size(); ++i) v[i] = narrow[i];
   }
   return v;
