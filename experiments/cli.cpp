@@ -171,7 +171,7 @@ Parsed parse_command_args(const std::vector<std::string>& a, std::size_t i, bool
 // anything is allocated. Every process checks its own machine; one reduction
 // makes them agree, so none goes on alone into a collective.
 void guard_memory(const ExperimentSpec& spec, const Parsed& p, const Communicator& comm) {
-  if (p.force || spec.mode != "solve") return;  // sizes and inputs allocate no TOD
+  if (p.force || spec.mode != "solve") return;  // sizes, inputs and noise_filter allocate no TOD
   const auto limit = memory_limit(p.memory_limit_gib);
   if (!limit) {
     spdlog::warn("cannot tell the available memory (no /proc/meminfo, no sysconf): no memory check");
@@ -205,8 +205,8 @@ int cmd_check(const Parsed& p, const Communicator& comm) {
                 imported ? "-" : sim::to_string(r.scan.polariser).c_str(), m.size.samples, m.size.pixels_estimate,
                 human_bytes(m.peak_bytes).c_str(), r.label.c_str());
   }
-  if (spec.mode == "sizes")
-    std::printf("mode sizes: the runs are only counted; a solve of the largest would need about %s\n",
+  if (spec.mode != "solve")  // sizes, inputs and noise_filter allocate no TOD: the column is what a solve would need
+    std::printf("mode %s: nothing is solved; a solve of the largest run would need about %s\n", spec.mode.c_str(),
                 human_bytes(worst).c_str());
   else
     std::printf("runs execute one after another: peak memory about %s\n", human_bytes(worst).c_str());
