@@ -40,16 +40,14 @@ struct Arrays {
   }
 };
 
-class BadData : public ::testing::Test {
+class BadData : public mm::test::ScratchDirTest {
  protected:
+  BadData() : ScratchDirTest("bad") {}
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("mapmaker_bad_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
+    ScratchDirTest::SetUp();
     fs::create_directories(dir_ / "in");
     std::ofstream(dir_ / "imp.yaml") << "name: imp\ninput: {dir: in}\noutput: {plots: false}\n";
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   // Writes the arrays and a manifest that describes them as they are.
   void write(const Arrays& a, const std::string& tod_dtype = "<f8") {
@@ -83,7 +81,6 @@ class BadData : public ::testing::Test {
     EXPECT_FALSE(fs::exists(dir_ / "out" / "runs.tsv"));
   }
 
-  fs::path dir_;
 };
 
 TEST_F(BadData, TheUnchangedProblemSolves) {

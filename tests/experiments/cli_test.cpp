@@ -22,13 +22,11 @@ using mm::test::mapmaker;
 using mm::test::read_tsv;
 using mm::test::slurp;
 
-class Cli : public ::testing::Test {
+class Cli : public mm::test::ScratchDirTest {
  protected:
+  Cli() : ScratchDirTest("cli") {}
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("mapmaker_cli_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    ScratchDirTest::SetUp();
     std::ofstream(dir_ / "tiny.yaml") << "name: tiny\n"
                                          "seed: 5\n"
                                          "scan: {nside: 32, polariser: fast, grid: {lines: 24, passes: 2}}\n"
@@ -36,8 +34,6 @@ class Cli : public ::testing::Test {
                                          "solver: {lambda_t: 128}\n"
                                          "sweep:\n  noise.fknee_hz: [0.5, 1.0]\n";
   }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
 };
 
 TEST_F(Cli, RunWritesTablesHistoryTheSpecAndAPlot) {

@@ -9,19 +9,16 @@
 #include <filesystem>
 #include <fstream>
 
+#include "run_mapmaker.hpp"
+
 namespace mm::exp {
 namespace {
 
 namespace fs = std::filesystem;
 
-class NpyFile : public ::testing::Test {
+class NpyFile : public mm::test::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("mapmaker_npy_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
+  NpyFile() : ScratchDirTest("npy") {}
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
 
   // A file with the given header dict (padded so the data start at a multiple
@@ -50,7 +47,6 @@ class NpyFile : public ::testing::Test {
     return "";
   }
 
-  fs::path dir_;
 };
 
 TEST_F(NpyFile, DoublesRoundTripWithShapeAndValues) {

@@ -24,13 +24,11 @@ using mm::test::mapmaker;
 using mm::test::read_tsv;
 using mm::test::slurp;
 
-class Export : public ::testing::Test {
+class Export : public mm::test::ScratchDirTest {
  protected:
+  Export() : ScratchDirTest("export") {}
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("mapmaker_export_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    ScratchDirTest::SetUp();
     std::ofstream(dir_ / "tiny.yaml") << "name: tiny\n"
                                          "seed: 5\n"
                                          "scan: {nside: 32, polariser: fast, grid: {lines: 24, passes: 2}}\n"
@@ -39,9 +37,7 @@ class Export : public ::testing::Test {
                                          "output: {plots: false, maps: true}\n"
                                          "sweep:\n  noise.fknee_hz: [0.5, 1.0]\n";
   }
-  void TearDown() override { fs::remove_all(dir_); }
   std::string at(const char* name) const { return (dir_ / name).string(); }
-  fs::path dir_;
 };
 
 // Columns of runs.tsv that an import must reproduce (not the times, nor what

@@ -1,6 +1,8 @@
 #pragma once
 // Helpers for the tests that run build/bin/mapmaker end to end.
+#include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -49,5 +51,23 @@ inline std::vector<std::vector<std::string>> read_tsv(const std::filesystem::pat
   }
   return rows;
 }
+
+// A fresh, empty folder per test, removed afterwards: temp/mapmaker_<prefix>_<pid>_<test name>.
+class ScratchDirTest : public ::testing::Test {
+ protected:
+  explicit ScratchDirTest(std::string prefix) : prefix_(std::move(prefix)) {}
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("mapmaker_" + prefix_ + "_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::filesystem::path dir_;
+
+ private:
+  std::string prefix_;
+};
 
 }  // namespace mm::test
