@@ -71,6 +71,37 @@ Section fig3_section(const std::string& results) {
     s.tables.push_back(md_table({"polariser", "K", "M_BD", "a priori (gain)", "a posteriori (gain)",
                                  "dim Z_D (ε 0.2)"},
                                 rows));
+    // Evidence beside the figure: the same scan with longer circles (fig3_length.yaml).
+    std::string length_evidence;
+    try {
+      const auto len = read_runs(results + "/fig3_length/runs.tsv");
+      std::map<double, std::map<std::string, Run>> by_len;
+      for (const Run& r : len) by_len[r.samples][r.kind()] = r;
+      std::vector<std::vector<std::string>> lrows;
+      for (auto& [samples, by] : by_len) {
+        if (!by.count("bd") || !by.count("a_priori") || !by.count("a_posteriori")) continue;
+        const int per_rev = static_cast<int>(samples / (32.0 * 4));
+        lrows.push_back({std::to_string(per_rev), its(by["bd"]),
+                         its(by["a_priori"]) + " (" + ratio(gain(by["bd"], by["a_priori"])) + ")",
+                         its(by["a_posteriori"]) + " (" + ratio(gain(by["bd"], by["a_posteriori"])) + ")",
+                         std::to_string(by["a_posteriori"].dim_z)});
+        length_evidence += (length_evidence.empty() ? "" : ", ") + its(by["bd"]) + " iterations at " +
+                           std::to_string(per_rev) + " samples a revolution (a posteriori " +
+                           ratio(gain(by["bd"], by["a_posteriori"])) + ")";
+      }
+      if (!lrows.empty()) {
+        s.tables.push_back("The same scan with longer circles (`experiments/paper/fig3_length.yaml`: K = 32, medium "
+                           "polariser, 4 revolutions):\n\n" +
+                           md_table({"samples a revolution", "M_BD", "a priori (gain)", "a posteriori (gain)",
+                                     "dim Z_D (ε 0.2)"},
+                                    lrows));
+        length_evidence = " Longer circles (experiments/paper/fig3_length.yaml, table): M_BD " + length_evidence +
+                          ": the slower the scan against f_knee, the longer M_BD takes, yet the small eigenvalues stay a "
+                           "continuum that a few dozen or a hundred Ritz vectors do not remove";
+      }
+    } catch (const std::exception&) {
+      // fig3_length not run: the reason goes without it.
+    }
     Claim a{"a priori: up to 2× fewer iterations than M_BD", "up to " + ratio(pri.factor) + " (" + pri.where + ")",
             factor_verdict(pri.factor, 2.0), ""};
     Claim b{"a posteriori: up to 3.5× fewer iterations than M_BD",
@@ -88,7 +119,8 @@ Section fig3_section(const std::string& results) {
         "ones Z_D holds " + std::to_string(dim_lo) + "–" + std::to_string(dim_hi) +
         " Ritz vectors below ε_tol and still gains little, so the slow part of M_BD A's spectrum is a continuum, "
         "not a few outliers. The paper's circles are 120× longer (1e6 samples) at nside 512, which this machine "
-        "cannot hold at K ≥ 32; its plateau regime was not found at this scale";
+        "cannot hold at K ≥ 32; its plateau regime was not found at this scale." +
+        length_evidence;
     if (a.verdict != Verdict::reproduced) a.reason = scaled;
     if (b.verdict != Verdict::reproduced) b.reason = scaled;
     s.claims = {a, b};

@@ -25,7 +25,7 @@ while [ $# -gt 0 ]; do
   esac
 done
 [ -x build/bin/mapmaker ] && [ -x build/bin/mapmaker-report ] || bash scripts/setup.sh
-studies=(table1 fig1 fig2 fig11 fig4 fig6 fig7 fig3 fig5 fig8)
+studies=(table1 fig1 fig2 fig11 fig4 fig6 fig7 fig3 fig3_length fig5 fig8)
 mkdir -p results/reproduce
 wanted() { [ -z "$only" ] || [[ " $only " == *" $1 "* ]]; }
 if [ $report_only = 0 ]; then
