@@ -22,7 +22,7 @@ TwoLevel::TwoLevel(const BlockDiagonal& base, CoarseSpace z, const SystemMatrix&
                                 std::to_string(a.rows()));
   if (r == 0) throw std::invalid_argument("TwoLevel: empty coarse space");
   const double t0 = now_s();
-  az_.assign(n * r, 0.0);
+  correction_.assign(n * r, 0.0);  // holds A Z until E is formed, then C = Z − M_BD A Z
   const InverseNoise& noise = a.noise();
   const double n_samples = static_cast<double>(a.pointing().n_samples());
   if (z_.is_sparse()) {
@@ -37,13 +37,13 @@ TwoLevel::TwoLevel(const BlockDiagonal& base, CoarseSpace z, const SystemMatrix&
           for (uint32_t g : z_.columns_of_pixel(static_cast<std::size_t>(pix[t]))) active[g][j] = 1;
     for (std::size_t g = 0; g < r; ++g) {
       const auto col = z_.column(g);
-      a.apply_on_intervals(col, std::span<double>(az_).subspan(g * n, n), active[g]);
+      a.apply_on_intervals(col, std::span<double>(correction_).subspan(g * n, n), active[g]);
       for (std::size_t j = 0; j < k; ++j)
         if (active[g][j])
           setup_.az_a_products += static_cast<double>(noise.interval_end(j) - noise.interval_begin(j)) / n_samples;
     }
   } else {
-    for (std::size_t g = 0; g < r; ++g) a.apply(z_.column(g), std::span<double>(az_).subspan(g * n, n));
+    for (std::size_t g = 0; g < r; ++g) a.apply(z_.column(g), std::span<double>(correction_).subspan(g * n, n));
     setup_.az_a_products = static_cast<double>(r);
   }
   const double t1 = now_s();
@@ -52,7 +52,7 @@ TwoLevel::TwoLevel(const BlockDiagonal& base, CoarseSpace z, const SystemMatrix&
   // E = Zᵀ A Z, each column's local part then one reduction of r² values.
   std::vector<double> e(r * r);
   for (std::size_t g = 0; g < r; ++g)
-    z_.apply_transpose_local(std::span<const double>(az_).subspan(g * n, n), *domain_,
+    z_.apply_transpose_local(std::span<const double>(correction_).subspan(g * n, n), *domain_,
                              std::span<double>(e).subspan(g * r, r));
   domain_->comm().allreduce_sum(e);
   e_ = Eigen::Map<Eigen::MatrixXd>(e.data(), static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(r));
@@ -60,35 +60,42 @@ TwoLevel::TwoLevel(const BlockDiagonal& base, CoarseSpace z, const SystemMatrix&
   e_solve_.emplace(e_);
   setup_.e_rank = static_cast<long>(e_solve_->rank());
   setup_.factor_s = now_s() - t1;
-  work_.resize(n);
-  coarse_.resize(2 * r);
+
+  // C = Z − M_BD A Z, overwriting A Z: with it both variants need one pass
+  // over an n × r matrix and one over Z per application instead of three
+  // (A-DEF1: M_BD r + C E⁻¹ Zᵀ r; A-DEF2: M_BD r + Z E⁻¹ Cᵀ r, since M_BD is
+  // symmetric). No cancellation: M_BD A z = λ z − … with λ small on the
+  // columns deflation is for, so C ≈ (1 − λ) Z.
+  const double t2 = now_s();
+  std::vector<double> mbd_az(n);
+  for (std::size_t g = 0; g < r; ++g) {
+    const std::span<double> col = std::span<double>(correction_).subspan(g * n, n);
+    base.apply(col, mbd_az);
+    const auto zg = z_.column(g);
+    for (std::size_t i = 0; i < n; ++i) col[i] = zg[i] - mbd_az[i];
+  }
+  setup_.correction_s = now_s() - t2;
+  coarse_.resize(r);
 }
 
 void TwoLevel::apply_impl(std::span<const double> r, std::span<double> out) const {
   const std::size_t n = z_.rows(), dim = z_.dim();
   const auto rd = static_cast<Eigen::Index>(dim), nd = static_cast<Eigen::Index>(n);
-  // A Z as an n × r column-major matrix: its products are single-pass GEMVs.
-  const Eigen::Map<const Eigen::MatrixXd> az(az_.data(), nd, rd);
-  std::span<double> c1(coarse_.data(), dim), c2(coarse_.data() + dim, dim);
-  if (variant_ == DeflationVariant::adef1) {
-    // e = E⁻¹ Zᵀ r;  out = M_BD (r − A Z e) + Z e
-    z_.apply_transpose_local(r, *domain_, c1);
-    domain_->comm().allreduce_sum(c1);
-    const Eigen::VectorXd e = e_solve_->solve(Eigen::Map<const Eigen::VectorXd>(c1.data(), rd));
-    Eigen::Map<Eigen::VectorXd>(work_.data(), nd) = Eigen::Map<const Eigen::VectorXd>(r.data(), nd) - az * e;
-    base_->apply(work_, out);
-    z_.apply_add(std::span<const double>(e.data(), dim), out);
-    return;
-  }
-  // A-DEF2: y = M_BD r;  out = y + Z E⁻¹ (Zᵀ r − Zᵀ A y), with Zᵀ A = (A Z)ᵀ.
+  std::span<double> c(coarse_.data(), dim);
+  // Both variants: out = M_BD r + (one of C, Z) E⁻¹ (the other)ᵀ r.
+  if (variant_ == DeflationVariant::adef1)
+    z_.apply_transpose_local(r, *domain_, c);
+  else
+    weighted_transpose_product(correction_, dim, r, *domain_, c);
+  domain_->comm().allreduce_sum(c);
+  const Eigen::VectorXd e = e_solve_->solve(Eigen::Map<const Eigen::VectorXd>(c.data(), rd));
   base_->apply(r, out);
-  weighted_transpose_product(az_, z_.dim(), out, *domain_, c1);
-  z_.apply_transpose_local(r, *domain_, c2);
-  domain_->comm().allreduce_sum(coarse_);  // both in one reduction
-  Eigen::VectorXd rhs(rd);
-  for (std::size_t g = 0; g < dim; ++g) rhs(static_cast<Eigen::Index>(g)) = c2[g] - c1[g];
-  const Eigen::VectorXd e = e_solve_->solve(rhs);
-  z_.apply_add(std::span<const double>(e.data(), dim), out);
+  if (variant_ == DeflationVariant::adef1) {
+    // C as an n × r column-major matrix: a single-pass GEMV.
+    Eigen::Map<Eigen::VectorXd>(out.data(), nd) += Eigen::Map<const Eigen::MatrixXd>(correction_.data(), nd, rd) * e;
+  } else {
+    z_.apply_add(std::span<const double>(e.data(), dim), out);
+  }
 }
 
 }  // namespace mm

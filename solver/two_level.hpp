@@ -5,11 +5,15 @@
 //   A-DEF2:  M = (I − Z E⁻¹ Zᵀ A) M_BD + Z E⁻¹ Zᵀ          (appendix B)
 //   E = Zᵀ A Z  (r × r), factorised once (pseudo-inverted if singular: coarse_solve.hpp).
 //
+// Both are applied as M_BD r plus a rank-r term, with C = Z − M_BD A Z
+// formed once in the set-up (M_BD is symmetric):
+//   A-DEF1:  M r = M_BD r + C E⁻¹ Zᵀ r
+//   A-DEF2:  M r = M_BD r + Z E⁻¹ Cᵀ r
 // Set-up: A Z (r A-products, fewer for a sparse Z: only the intervals that see
-// a column's pixels are multiplied), E, and its factorisation.
-// per application, A-DEF1: 1 M_BD, Zᵀ r (1 reduction of r values), E⁻¹ (r² flops),
-// A Z e and Z e (n·r flops). A-DEF2: 1 M_BD, (A Z)ᵀ y and Zᵀ r fused in one
-// reduction of 2r values, E⁻¹, Z e.
+// a column's pixels are multiplied), E and its factorisation, C (r M_BD).
+// Per application: 1 M_BD, one product with Zᵀ or Cᵀ (1 reduction of r
+// values), E⁻¹ (r² flops), one with C or Z. A dense Z costs two passes over
+// n × r matrices; a sparse Z_S one dense pass (over C).
 #include <Eigen/Dense>
 #include <memory>
 #include <optional>
@@ -33,6 +37,7 @@ struct TwoLevelSetup {
   double factor_s = 0;      // E = Zᵀ A Z and its factorisation
   double az_a_products = 0; // cost of A Z in units of one full A-product (samples multiplied / n_samples)
   long e_rank = 0;          // rank of E: dim Z unless columns of Z are dependent (then E⁺ is used)
+  double correction_s = 0;  // C = Z − M_BD A Z
 };
 
 class TwoLevel final : public Preconditioner {
@@ -51,9 +56,9 @@ class TwoLevel final : public Preconditioner {
   const TwoLevelSetup& setup() const { return setup_; }
   // E = Zᵀ A Z.
   const Eigen::MatrixXd& coarse_matrix() const { return e_; }
-  // A Z, column j (length n).
-  std::span<const double> az_column(std::size_t j) const {
-    return std::span<const double>(az_).subspan(j * z_.rows(), z_.rows());
+  // C = Z − M_BD A Z, column j (length n).
+  std::span<const double> correction_column(std::size_t j) const {
+    return std::span<const double>(correction_).subspan(j * z_.rows(), z_.rows());
   }
 
  private:
@@ -64,12 +69,11 @@ class TwoLevel final : public Preconditioner {
   CoarseSpace z_;
   const PixelDomain* domain_;
   DeflationVariant variant_;
-  std::vector<double> az_;  // (n × r) column-major
+  std::vector<double> correction_;  // (n × r) column-major: A Z during the set-up, then C = Z − M_BD A Z
   Eigen::MatrixXd e_;
   std::optional<CoarseSolve> e_solve_;
   TwoLevelSetup setup_;
-  mutable std::vector<double> work_;      // (n)
-  mutable std::vector<double> coarse_;    // (2r)
+  mutable std::vector<double> coarse_;    // (r)
 };
 
 }  // namespace mm

@@ -82,16 +82,20 @@ TEST(CoarseSpace, TransposeIsTheAdjointOfApply) {
   EXPECT_NEAR(a, b, 1e-12 * std::abs(a));
 }
 
-TEST(TwoLevel, SparseAzEqualsTheFullProductOfEachColumn) {
+TEST(TwoLevel, CorrectionColumnsAreZMinusMbdTimesTheFullProductOfEachColumn) {
+  // The sparse A Z multiplies only the intervals that see a column's pixels;
+  // C = Z − M_BD A Z built from it must equal the one from full products.
   Fixture f;
   const auto tl = TwoLevel::build(f.bd, CoarseSpace::a_priori(*f.pb.pointing, *f.pb.noise), *f.pb.a,
                                   DeflationVariant::adef1);
   for (std::size_t j = 0; j < tl->coarse_space().dim(); ++j) {
     const auto col = tl->coarse_space().column(j);
-    std::vector<double> az(col.size());
+    std::vector<double> az(col.size()), mbd_az(col.size());
     f.pb.a->apply(col, az);
-    const auto got = tl->az_column(j);
-    for (std::size_t i = 0; i < az.size(); ++i) ASSERT_NEAR(got[i], az[i], 1e-12 * test::as_eigen(az).norm());
+    f.bd.apply(az, mbd_az);
+    const auto got = tl->correction_column(j);
+    for (std::size_t i = 0; i < az.size(); ++i)
+      ASSERT_NEAR(got[i], col[i] - mbd_az[i], 1e-12 * (test::as_eigen(mbd_az).norm() + 1)) << "column " << j;
   }
   // Random pixels are seen by every interval here, so no product is saved.
   EXPECT_NEAR(tl->setup().az_a_products, 4.0, 1e-12);
@@ -114,8 +118,9 @@ TEST(TwoLevel, Adef1MapsAZOntoZ) {
                                   DeflationVariant::adef1);
   for (std::size_t j = 0; j < tl->coarse_space().dim(); ++j) {
     const auto zj = tl->coarse_space().column(j);
-    std::vector<double> mazj(zj.size());
-    tl->apply(tl->az_column(j), mazj);
+    std::vector<double> azj(zj.size()), mazj(zj.size());
+    f.pb.a->apply(zj, azj);
+    tl->apply(azj, mazj);
     for (std::size_t i = 0; i < zj.size(); ++i) ASSERT_NEAR(mazj[i], zj[i], 1e-10) << "column " << j;
   }
 }
