@@ -15,8 +15,6 @@
 namespace mm::report {
 namespace {
 
-constexpr double kUnseen = -1.6375e30;
-
 // RMS difference of two solved maps in μK over the pixels both solved, I
 // with its mean difference removed (1/f noise leaves the monopole free),
 // and Q, U together. NaN if a file is missing.
@@ -33,7 +31,8 @@ std::pair<double, double> map_distance_uk(const std::string& a_path, const std::
       break;  // an I-only map has one column
     }
   }
-  auto seen = [](double v) { return v > kUnseen * 0.5; };
+  // Unsolved pixels hold HEALPix's undefined value (experiments/fits_maps.hpp).
+  auto seen = [](double v) { return v > 0.5 * Healpix_undef; };
   const int npix = a[0].Npix();
   double mean = 0;
   long n = 0;

@@ -80,7 +80,8 @@ Section fig3_section(const std::string& results) {
       std::vector<std::vector<std::string>> lrows;
       for (auto& [samples, by] : by_len) {
         if (!by.count("bd") || !by.count("a_priori") || !by.count("a_posteriori")) continue;
-        const int per_rev = static_cast<int>(samples / (32.0 * 4));
+        // One interval per circle, of fig3_length.yaml's 4 revolutions.
+        const int per_rev = static_cast<int>(samples / by["bd"].intervals / 4);
         lrows.push_back({std::to_string(per_rev), its(by["bd"]),
                          its(by["a_priori"]) + " (" + ratio(gain(by["bd"], by["a_priori"])) + ")",
                          its(by["a_posteriori"]) + " (" + ratio(gain(by["bd"], by["a_posteriori"])) + ")",

@@ -57,13 +57,6 @@ std::vector<Run> read_runs(const std::string& path) {
   return out;
 }
 
-std::vector<Run> of_kind(const std::vector<Run>& runs, const std::string& kind) {
-  std::vector<Run> out;
-  for (const Run& r : runs)
-    if (r.kind() == kind) out.push_back(r);
-  return out;
-}
-
 double gain(const Run& bd, const Run& other) {
   return static_cast<double>(bd.iterations) / std::max(1, other.iterations);
 }

@@ -24,9 +24,6 @@ struct Run {
 // path: a runs.tsv (or scaling.tsv, whose first column is the process count).
 std::vector<Run> read_runs(const std::string& path);
 
-// The runs of `kind` among runs, in order.
-std::vector<Run> of_kind(const std::vector<Run>& runs, const std::string& kind);
-
 // Iterations of bd over those of other (the paper's "× fewer iterations").
 double gain(const Run& bd, const Run& other);
 // "289", or "1000 (not converged)".
