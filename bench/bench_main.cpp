@@ -142,6 +142,8 @@ int main(int argc, char** argv) {
 
     spdlog::info("pointing kernels");
     for (auto& r : bench::pointing_rows(*pb.pointing, bw1, settings)) rows.push_back(r);
+    if (pb.pointing->weights_in_table())
+      for (auto& r : bench::pointing_rows(pb.pointing->with_dense_weights(), bw1, settings)) rows.push_back(r);
     {
       // The same scan, total intensity only.
       auto iscan = sim::grid_scan(run.scan.grid, sim::Polariser::none);
@@ -181,7 +183,7 @@ int main(int argc, char** argv) {
 
     // What the solve holds, counted from the data structures: the compressed
     // pointing, one FFT buffer per thread, and the pixel-domain vectors.
-    const double pointing_bytes = 4.0 * static_cast<double>(n) + 8.0 * static_cast<double>(pb.pointing->weights().size());
+    const double pointing_bytes = pb.pointing->bytes_per_sample() * static_cast<double>(n);
     const double fft_bytes = 8.0 * 1.5 * static_cast<double>(pb.noise->max_block_length());
     const double pixel_bytes = 8.0 * static_cast<double>(pb.domain->size()) * (6 + 2 + 1);  // PCG vectors, M_BD
     rows.push_back({"solve data: pointing", "bytes per sample", 1, n, pointing_bytes / static_cast<double>(n), "", 0});

@@ -47,11 +47,11 @@ std::vector<Row> pointing_rows(const Pointing& p, double triad_gbs_1, const Sett
   const std::size_t n = p.n_samples();
   std::vector<double> tod(n, 1.0), map(p.cols(), 1.0);
   const double ns = 1e9 / static_cast<double>(n);
-  // Bytes streamed per sample: int32 index + weights (16 B for IQU) + the TOD
-  // value (read or written); the map itself stays in cache.
-  const double bytes = 4.0 + (p.n_stokes() == 3 ? 16.0 : 0.0) + 8.0;
+  // Bytes streamed per sample: int32 index + weights (16 B dense, 1 B tabled,
+  // none for I) + the TOD value (read or written); the map itself stays in cache.
+  const double bytes = p.bytes_per_sample() + 8.0;
   const double floor = bytes / triad_gbs_1;  // GB/s = bytes per ns
-  const std::string v = p.n_stokes() == 3 ? "IQU" : "I";
+  const std::string v = p.n_stokes() == 1 ? "I" : p.weights_in_table() ? "IQU tabled weights" : "IQU dense weights";
   const Timing dep = time_median([&] { p.depoint(map, 0, n, tod.data()); }, s.repeats);
   const Timing pt = time_median([&] { p.point_add(tod.data(), 0, n, map); }, s.repeats);
   return {{"P x (de-pointing)", v, 1, n, dep.median_s * ns, "stream bytes / triad", floor},
@@ -132,6 +132,12 @@ std::vector<Row> system_rows(const exp::Problem& pb, int threads, double fft_flo
   std::vector<double> x(a.cols(), 1e-5), y(a.cols());
   const Timing ta = time_median([&] { a.apply(x, y); }, s.repeats);
   rows.push_back({"A*x", v, threads, n, ta.median_s * per, "FFT pairs alone (1 thread)", fft_floor_ns});
+  if (pb.pointing->weights_in_table()) {  // the same product with the weights held dense, for the gain
+    const Pointing dense = pb.pointing->with_dense_weights();
+    const SystemMatrix ad(dense, *pb.noise, *pb.domain, threads);
+    const Timing td = time_median([&] { ad.apply(x, y); }, s.repeats);
+    rows.push_back({"A*x, dense weights", v, threads, n, td.median_s * per, "FFT pairs alone (1 thread)", fft_floor_ns});
+  }
 
   // The split, from a separate timed pass (the clocks cost a little).
   a.set_timing(true);

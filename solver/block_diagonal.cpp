@@ -21,7 +21,6 @@ PixelBlocks PixelBlocks::accumulate(const Pointing& pointing, const InverseNoise
   b.hits.assign(np, 0.0);
   b.values.assign(np * (b.n_stokes == 3 ? 6 : 1), 0.0);
   const auto pix = pointing.pixel_index();
-  const auto w = pointing.weights();
   for (std::size_t j = 0; j < noise.n_intervals(); ++j) {
     const double c0 = noise.diagonal(j);
     for (std::size_t t = noise.interval_begin(j); t < noise.interval_end(j); ++t) {
@@ -33,7 +32,7 @@ PixelBlocks PixelBlocks::accumulate(const Pointing& pointing, const InverseNoise
         b.values[up] += c0;
         continue;
       }
-      const double c = w[2 * t], s = w[2 * t + 1];
+      const auto [c, s] = pointing.qu_weight(t);
       double* v = &b.values[6 * up];
       v[0] += c0;
       v[1] += c0 * c;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -10,13 +11,73 @@
 
 namespace mm {
 
+namespace {
+
+// The two ways of reading sample t's (cos 2ψ, sin 2ψ); the kernels below are
+// written once over either.
+struct DenseWeights {
+  const double* w;
+  double c(std::size_t t) const { return w[2 * t]; }
+  double s(std::size_t t) const { return w[2 * t + 1]; }
+};
+struct TableWeights {
+  const uint8_t* pair;
+  const double* table;
+  double c(std::size_t t) const { return table[2 * std::size_t{pair[t]}]; }
+  double s(std::size_t t) const { return table[2 * std::size_t{pair[t]} + 1]; }
+};
+
+// IQU: run by run of equal pixel index, as point_add: the map values are
+// loaded once per run and the inner loop is a plain streaming multiply-add.
+template <class Weights>
+void depoint_iqu(const int32_t* pix, const double* m, Weights w, std::size_t begin, std::size_t end, double* out) {
+  std::size_t t = begin;
+  while (t < end) {
+    const int32_t p = pix[t];
+    double m0 = 0.0, m1 = 0.0, m2 = 0.0;
+    if (p >= 0) {
+      const double* mp = m + 3 * static_cast<std::ptrdiff_t>(p);
+      m0 = mp[0];
+      m1 = mp[1];
+      m2 = mp[2];
+    }
+    for (; t < end && pix[t] == p; ++t) out[t - begin] = m0 + w.c(t) * m1 + w.s(t) * m2;
+  }
+}
+
+// Consecutive samples often see the same pixel (tens of samples per pixel
+// crossing): sum each run in registers and touch the map once per run. A
+// read-modify-write per sample would chain every sample of a run through
+// store-to-load forwarding.
+template <class Weights>
+void point_add_iqu(const int32_t* pix, const double* tod, Weights w, std::size_t begin, std::size_t end, double* m) {
+  std::size_t t = begin;
+  while (t < end) {
+    const int32_t p = pix[t];
+    double a0 = 0.0, a1 = 0.0, a2 = 0.0;
+    for (; t < end && pix[t] == p; ++t) {
+      const double y = tod[t - begin];
+      a0 += y;
+      a1 += w.c(t) * y;
+      a2 += w.s(t) * y;
+    }
+    if (p < 0) continue;
+    double* mp = m + 3 * static_cast<std::ptrdiff_t>(p);
+    mp[0] += a0;
+    mp[1] += a1;
+    mp[2] += a2;
+  }
+}
+
+}  // namespace
+
 Pointing Pointing::build(std::span<const int64_t> sky_pixel, std::span<const double> psi_rad, int n_stokes,
-                         int64_t n_sky_pixels) {
+                         int64_t n_sky_pixels, WeightStorage storage) {
   if (n_stokes == 3 && psi_rad.size() != sky_pixel.size())
     throw std::invalid_argument("Pointing: " + std::to_string(psi_rad.size()) + " angles for " +
                                 std::to_string(sky_pixel.size()) + " samples");
   return from_weights(sky_pixel, n_stokes == 3 ? polariser_weights(psi_rad) : std::vector<double>{}, n_stokes,
-                      n_sky_pixels);
+                      n_sky_pixels, storage);
 }
 
 std::vector<double> Pointing::polariser_weights(std::span<const double> psi_rad) {
@@ -29,7 +90,7 @@ std::vector<double> Pointing::polariser_weights(std::span<const double> psi_rad)
 }
 
 Pointing Pointing::from_weights(std::span<const int64_t> sky_pixel, std::vector<double> qu_weights, int n_stokes,
-                                int64_t n_sky_pixels) {
+                                int64_t n_sky_pixels, WeightStorage storage) {
   if (n_stokes != 1 && n_stokes != 3) throw std::invalid_argument("Pointing: n_stokes must be 1 or 3");
   if (n_stokes == 3 && qu_weights.size() != 2 * sky_pixel.size())
     throw std::invalid_argument("Pointing: " + std::to_string(qu_weights.size()) + " Q, U weights for " +
@@ -55,13 +116,58 @@ Pointing Pointing::from_weights(std::span<const int64_t> sky_pixel, std::vector<
   }
   p.pixel_.resize(sky_pixel.size());
   for (std::size_t t = 0; t < sky_pixel.size(); ++t) p.pixel_[t] = local[static_cast<std::size_t>(sky_pixel[t])];
-  if (n_stokes == 3) p.weights_ = std::move(qu_weights);
+  if (n_stokes == 3) {
+    p.weights_ = std::move(qu_weights);
+    if (storage == WeightStorage::automatic) p.tabulate_weights();
+  }
   return p;
 }
 
+void Pointing::tabulate_weights() {
+  // Pairs are told apart by their bits, not by ==, so that the table returns
+  // exactly the doubles it was given (−0.0 included).
+  using Bits = std::array<uint64_t, 2>;
+  std::vector<Bits> seen;
+  std::vector<uint8_t> pair(pixel_.size());
+  std::size_t last = 0;
+  for (std::size_t t = 0; t < pixel_.size(); ++t) {
+    Bits b;
+    std::memcpy(b.data(), &weights_[2 * t], sizeof b);
+    if (last >= seen.size() || seen[last] != b) {
+      last = static_cast<std::size_t>(std::find(seen.begin(), seen.end(), b) - seen.begin());
+      if (last == seen.size()) {
+        if (seen.size() == kMaxWeightPairs) return;  // too many distinct pairs: stay dense
+        seen.push_back(b);
+      }
+    }
+    pair[t] = static_cast<uint8_t>(last);
+  }
+  table_.resize(2 * seen.size());
+  std::memcpy(table_.data(), seen.data(), 8 * table_.size());
+  pair_ = std::move(pair);
+  std::vector<double>().swap(weights_);
+}
+
+Pointing Pointing::with_dense_weights() const {
+  Pointing p = *this;
+  if (!weights_in_table()) return p;
+  p.weights_.resize(2 * n_samples());
+  for (std::size_t t = 0; t < n_samples(); ++t) {
+    const auto [c, s] = qu_weight(t);
+    p.weights_[2 * t] = c;
+    p.weights_[2 * t + 1] = s;
+  }
+  std::vector<double>().swap(p.table_);
+  std::vector<uint8_t>().swap(p.pair_);
+  return p;
+}
+
+double Pointing::bytes_per_sample() const {
+  const double n = std::max<double>(1.0, static_cast<double>(n_samples()));
+  return static_cast<double>(sizeof(int32_t) * pixel_.size() + sizeof(double) * weights_.size() + pair_.size()) / n;
+}
+
 void Pointing::depoint(std::span<const double> map, std::size_t begin, std::size_t end, double* out) const {
-  // IQU: run by run of equal pixel index, as point_add: the map values are
-  // loaded once per run and the inner loop is a plain streaming multiply-add.
   const int32_t* pix = pixel_.data();
   const double* m = map.data();
   if (n_stokes_ == 1) {  // a plain gather is faster than runs here (mapmaker-bench)
@@ -71,29 +177,16 @@ void Pointing::depoint(std::span<const double> map, std::size_t begin, std::size
     }
     return;
   }
-  std::size_t t = begin;
-  const double* w = weights_.data();
-  while (t < end) {
-    const int32_t p = pix[t];
-    double m0 = 0.0, m1 = 0.0, m2 = 0.0;
-    if (p >= 0) {
-      const double* mp = m + 3 * static_cast<std::ptrdiff_t>(p);
-      m0 = mp[0];
-      m1 = mp[1];
-      m2 = mp[2];
-    }
-    for (; t < end && pix[t] == p; ++t) out[t - begin] = m0 + w[2 * t] * m1 + w[2 * t + 1] * m2;
-  }
+  if (weights_in_table())
+    depoint_iqu(pix, m, TableWeights{pair_.data(), table_.data()}, begin, end, out);
+  else
+    depoint_iqu(pix, m, DenseWeights{weights_.data()}, begin, end, out);
 }
 
 void Pointing::point_add(const double* tod, std::size_t begin, std::size_t end, std::span<double> map) const {
-  // Consecutive samples often see the same pixel (tens of samples per pixel
-  // crossing): sum each run in registers and touch the map once per run. A
-  // read-modify-write per sample would chain every sample of a run through
-  // store-to-load forwarding.
   const int32_t* pix = pixel_.data();
   double* m = map.data();
-  if (n_stokes_ == 1) {
+  if (n_stokes_ == 1) {  // runs of equal pixel summed in a register, as for IQU
     std::size_t t = begin;
     while (t < end) {
       const int32_t p = pix[t];
@@ -103,23 +196,10 @@ void Pointing::point_add(const double* tod, std::size_t begin, std::size_t end, 
     }
     return;
   }
-  const double* w = weights_.data();
-  std::size_t t = begin;
-  while (t < end) {
-    const int32_t p = pix[t];
-    double a0 = 0.0, a1 = 0.0, a2 = 0.0;
-    for (; t < end && pix[t] == p; ++t) {
-      const double y = tod[t - begin];
-      a0 += y;
-      a1 += w[2 * t] * y;
-      a2 += w[2 * t + 1] * y;
-    }
-    if (p < 0) continue;
-    double* mp = m + 3 * static_cast<std::ptrdiff_t>(p);
-    mp[0] += a0;
-    mp[1] += a1;
-    mp[2] += a2;
-  }
+  if (weights_in_table())
+    point_add_iqu(pix, tod, TableWeights{pair_.data(), table_.data()}, begin, end, m);
+  else
+    point_add_iqu(pix, tod, DenseWeights{weights_.data()}, begin, end, m);
 }
 
 void Pointing::apply_impl(std::span<const double> map, std::span<double> tod) const {

@@ -4,7 +4,13 @@
 // compressed to the observed ones; samples of excluded pixels have an all-zero
 // row (index −1).
 //
-// Memory per sample: 4 B pixel index, plus 16 B (cos 2ψ, sin 2ψ) for IQU.
+// Memory per sample: 4 B pixel index, plus for IQU either 16 B (cos 2ψ, sin 2ψ)
+// or, when the samples take at most 256 distinct (cos 2ψ, sin 2ψ) pairs, 1 B:
+// the pair's index in a table. Every simulated polariser schedule steps by 45°
+// and takes 4 pairs. The table holds the very doubles it was given, so the two
+// storages give bit-identical products; the table streams 5 B per sample
+// instead of 20.
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -13,16 +19,23 @@
 
 namespace mm {
 
+// How the Q, U weights are held: `table` where the data allow it (at most
+// kMaxWeightPairs distinct pairs), else `dense`; `dense` forces the dense form
+// (the benchmark's and the tests' reference).
+enum class WeightStorage { automatic, dense };
+
 class Pointing final : public LinearOperator {
  public:
+  static constexpr std::size_t kMaxWeightPairs = 256;
+
   // sky_pixel: (n_samples) HEALPix index of each sample, in [0, n_sky_pixels).
   // psi_rad:   (n_samples) polariser angle, read only when n_stokes == 3.
   static Pointing build(std::span<const int64_t> sky_pixel, std::span<const double> psi_rad, int n_stokes,
-                        int64_t n_sky_pixels);
+                        int64_t n_sky_pixels, WeightStorage storage = WeightStorage::automatic);
   // The same from the Q and U weights themselves (imported data):
   // qu_weights: (n_samples × 2) cos 2ψ, sin 2ψ interleaved, read only when n_stokes == 3.
   static Pointing from_weights(std::span<const int64_t> sky_pixel, std::vector<double> qu_weights, int n_stokes,
-                               int64_t n_sky_pixels);
+                               int64_t n_sky_pixels, WeightStorage storage = WeightStorage::automatic);
   // (n_samples × 2) cos 2ψ_t, sin 2ψ_t: the one formula for the simulated
   // pointing and for what the export writes, so an import is bit for bit the same.
   static std::vector<double> polariser_weights(std::span<const double> psi_rad);
@@ -37,8 +50,19 @@ class Pointing final : public LinearOperator {
   const std::vector<int64_t>& sky_pixels() const { return sky_pixels_; }
   // (n_samples) local pixel index of each sample, −1 where excluded.
   std::span<const int32_t> pixel_index() const { return pixel_; }
-  // (n_samples × 2) cos 2ψ, sin 2ψ interleaved; empty for total intensity.
-  std::span<const double> weights() const { return weights_; }
+  // cos 2ψ_t, sin 2ψ_t of sample t (IQU only).
+  std::array<double, 2> qu_weight(std::size_t t) const {
+    const double* w = table_.empty() ? &weights_[2 * t] : &table_[2 * std::size_t{pair_[t]}];
+    return {w[0], w[1]};
+  }
+  // Whether the weights are held as a table of pairs, and how many pairs it has.
+  bool weights_in_table() const { return !table_.empty(); }
+  std::size_t weight_pairs() const { return table_.size() / 2; }
+  // Bytes held per sample: pixel index plus weights (the table itself excluded).
+  double bytes_per_sample() const;
+  // A copy with the weights held dense: the reference the table is measured
+  // and tested against.
+  Pointing with_dense_weights() const;
 
   // out[t − begin] = (P map)_t for t in [begin, end).  map: (n_pixels × n_stokes).
   void depoint(std::span<const double> map, std::size_t begin, std::size_t end, double* out) const;
@@ -53,9 +77,14 @@ class Pointing final : public LinearOperator {
   void apply_impl(std::span<const double> map, std::span<double> tod) const override;
   void apply_transpose_impl(std::span<const double> tod, std::span<double> map) const override;
 
+  // Fills table_ and pair_ from weights_ when it has few enough distinct pairs.
+  void tabulate_weights();
+
   int n_stokes_ = 1;
   std::vector<int32_t> pixel_;
-  std::vector<double> weights_;
+  std::vector<double> weights_;  // (n_samples × 2) dense cos 2ψ, sin 2ψ, or empty
+  std::vector<double> table_;    // (pairs × 2) the distinct cos 2ψ, sin 2ψ, or empty
+  std::vector<uint8_t> pair_;    // (n_samples) index into table_ of each sample
   std::vector<int64_t> sky_pixels_;
 };
 

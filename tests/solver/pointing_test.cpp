@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
+#include <utility>
+
 #include "tiny_problem.hpp"
 
 namespace mm {
@@ -72,6 +76,85 @@ TEST(Pointing, RemovedPixelsGetZeroRowsAndTheRestAreRenumbered) {
   std::vector<double> tod(4);
   p.apply(x, tod);
   EXPECT_EQ(tod, (std::vector<double>{10, 0, 30, 0}));
+}
+
+// Angles on the simulated schedules' 45° steps: 4 distinct weight pairs.
+test::TinyData stepped_data(std::size_t n, int64_t n_sky, unsigned seed) {
+  auto d = test::tiny_data({n}, n_sky, seed, 3);
+  for (std::size_t t = 0; t < d.psi.size(); ++t) d.psi[t] = std::numbers::pi / 4 * static_cast<double>((t / 2) % 4);
+  return d;
+}
+
+TEST(PointingWeights, FewDistinctPairsAreTabledAtOneBytePerSample) {
+  const auto d = stepped_data(200, 30, 7);
+  const Pointing tabled = Pointing::build(d.sky_pixel, d.psi, 3, d.n_sky);
+  const Pointing dense = Pointing::build(d.sky_pixel, d.psi, 3, d.n_sky, WeightStorage::dense);
+  ASSERT_TRUE(tabled.weights_in_table());
+  EXPECT_EQ(tabled.weight_pairs(), 4u);
+  EXPECT_DOUBLE_EQ(tabled.bytes_per_sample(), 5.0);
+  EXPECT_FALSE(dense.weights_in_table());
+  EXPECT_DOUBLE_EQ(dense.bytes_per_sample(), 20.0);
+  for (std::size_t t = 0; t < d.psi.size(); ++t) {
+    EXPECT_EQ(tabled.qu_weight(t)[0], std::cos(2 * d.psi[t]));
+    EXPECT_EQ(tabled.qu_weight(t)[1], std::sin(2 * d.psi[t]));
+  }
+}
+
+TEST(PointingWeights, TabledAndDenseProductsAreBitForBitEqualOnEverySampleRange) {
+  const auto d = stepped_data(300, 40, 8);
+  const Pointing tabled = Pointing::build(d.sky_pixel, d.psi, 3, d.n_sky);
+  const Pointing dense = Pointing::build(d.sky_pixel, d.psi, 3, d.n_sky, WeightStorage::dense);
+  ASSERT_TRUE(tabled.weights_in_table());
+  const auto x = test::random_vector(dense.cols(), 9), y = test::random_vector(dense.rows(), 10);
+  // The products A·x makes: windows that start and end inside runs of a pixel.
+  for (const auto& [b, e] : std::vector<std::pair<std::size_t, std::size_t>>{{0, 300}, {1, 299}, {17, 130}, {131, 132}}) {
+    std::vector<double> out_t(e - b), out_d(e - b), map_t(dense.cols(), 0.5), map_d(dense.cols(), 0.5);
+    tabled.depoint(x, b, e, out_t.data());
+    dense.depoint(x, b, e, out_d.data());
+    EXPECT_EQ(out_t, out_d) << "de-pointing [" << b << ", " << e << ")";
+    tabled.point_add(y.data() + b, b, e, map_t);
+    dense.point_add(y.data() + b, b, e, map_d);
+    EXPECT_EQ(map_t, map_d) << "pointing [" << b << ", " << e << ")";
+  }
+  EXPECT_TRUE(test::dense_pointing(tabled).isApprox(test::dense_pointing(dense), 0.0));
+}
+
+TEST(PointingWeights, TheDenseCopyOfATableHoldsTheSameWeights) {
+  const auto d = stepped_data(120, 20, 11);
+  const Pointing tabled = Pointing::build(d.sky_pixel, d.psi, 3, d.n_sky);
+  const Pointing copy = tabled.with_dense_weights();
+  EXPECT_FALSE(copy.weights_in_table());
+  for (std::size_t t = 0; t < d.psi.size(); ++t) EXPECT_EQ(copy.qu_weight(t), tabled.qu_weight(t));
+}
+
+TEST(PointingWeights, MoreThan256DistinctPairsStayDense) {
+  // Exactly the table's capacity is tabled; one more pair is not.
+  for (const std::size_t pairs : {Pointing::kMaxWeightPairs, Pointing::kMaxWeightPairs + 1}) {
+    std::vector<int64_t> sky(2 * pairs);
+    std::vector<double> psi(2 * pairs);
+    for (std::size_t t = 0; t < sky.size(); ++t) {
+      sky[t] = static_cast<int64_t>(t % 5);
+      psi[t] = 0.01 * static_cast<double>(t % pairs);
+    }
+    const Pointing p = Pointing::build(sky, psi, 3, 5);
+    EXPECT_EQ(p.weights_in_table(), pairs <= Pointing::kMaxWeightPairs) << pairs << " pairs";
+    if (p.weights_in_table()) {
+      EXPECT_EQ(p.weight_pairs(), pairs);
+    }
+  }
+  const auto d = test::tiny_data({400}, 20, 12);  // continuous random angles
+  EXPECT_FALSE(Pointing::build(d.sky_pixel, d.psi, 3, d.n_sky).weights_in_table());
+}
+
+TEST(PointingWeights, TheTableTellsPairsApartByTheirBits) {
+  // 0.0 and −0.0 compare equal but are different doubles: both are kept.
+  const std::vector<int64_t> sky{0, 1, 0, 1};
+  const std::vector<double> w{1.0, 0.0, 1.0, -0.0, 1.0, 0.0, 1.0, -0.0};
+  const Pointing p = Pointing::from_weights(sky, w, 3, 2);
+  ASSERT_TRUE(p.weights_in_table());
+  EXPECT_EQ(p.weight_pairs(), 2u);
+  EXPECT_FALSE(std::signbit(p.qu_weight(0)[1]));
+  EXPECT_TRUE(std::signbit(p.qu_weight(1)[1]));
 }
 
 TEST(Pointing, ChecksOperandSizes) {

@@ -53,7 +53,6 @@ inline double one_over_f_psd(double f, double fknee) {
 inline Eigen::MatrixXd dense_pointing(const Pointing& p) {
   Eigen::MatrixXd m = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(p.rows()), static_cast<Eigen::Index>(p.cols()));
   const auto pix = p.pixel_index();
-  const auto w = p.weights();
   for (std::size_t t = 0; t < p.rows(); ++t) {
     if (pix[t] < 0) continue;
     const auto r = static_cast<Eigen::Index>(t);
@@ -61,8 +60,9 @@ inline Eigen::MatrixXd dense_pointing(const Pointing& p) {
       m(r, pix[t]) = 1;
     } else {
       m(r, 3 * pix[t]) = 1;
-      m(r, 3 * pix[t] + 1) = w[2 * t];
-      m(r, 3 * pix[t] + 2) = w[2 * t + 1];
+      const auto [c, s] = p.qu_weight(t);
+      m(r, 3 * pix[t] + 1) = c;
+      m(r, 3 * pix[t] + 2) = s;
     }
   }
   return m;
