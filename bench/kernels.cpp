@@ -114,11 +114,13 @@ std::vector<Row> two_level_rows(const exp::Problem& pb, const std::vector<std::s
       for (std::size_t i = 0; i < np; ++i) c[i] = std::cos(k * static_cast<double>(i)) + 1e-3 * std::sin(static_cast<double>(i * (cols.size() + 3)));
       cols.push_back(std::move(c));
     }
-    const auto tl = TwoLevel::build(*pb.bd, CoarseSpace::dense(cols, np, pb.domain->n_stokes()), *pb.a,
-                                    DeflationVariant::adef1);
-    const Timing t = time_median([&] { tl->apply(r, z); }, s.repeats);
-    out.push_back({"two-level A-DEF1 application", "dim_z=" + std::to_string(d), 1, n, t.median_s * per, "A*x",
-                   ta.median_s * per});
+    for (const CoarseStorage storage : {CoarseStorage::float32, CoarseStorage::float64}) {
+      const auto tl = TwoLevel::build(*pb.bd, CoarseSpace::dense(cols, np, pb.domain->n_stokes()), *pb.a,
+                                      DeflationVariant::adef1, storage);
+      const Timing t = time_median([&] { tl->apply(r, z); }, s.repeats);
+      out.push_back({"two-level A-DEF1 application", "dim_z=" + std::to_string(d) + " " + to_string(storage), 1, n,
+                     t.median_s * per, "A*x", ta.median_s * per});
+    }
   }
   return out;
 }

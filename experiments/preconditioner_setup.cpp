@@ -56,7 +56,7 @@ PreconditionerSetup setup_preconditioner(const Problem& pb, const SolverSpec& sp
                                "): nothing to deflate");
     z = std::move(rs.z);
   }
-  auto tl = TwoLevel::build(*pb.bd, std::move(z), *pb.a, variant);
+  auto tl = TwoLevel::build(*pb.bd, std::move(z), *pb.a, variant, coarse_storage_from_string(spec.coarse_storage));
   out.a_products += tl->setup().az_a_products;
   out.dim_z = tl->coarse_space().dim();
   if (static_cast<std::size_t>(tl->setup().e_rank) < out.dim_z)

@@ -47,6 +47,7 @@ struct SolverSpec {
   int rank = 0;                       // a_priori: interval groups (0 = one per interval); a posteriori: cap on dim Z (0 = none)
   double eps_tol = 0.2;               // a posteriori: keep Ritz values below this
   std::string variant = "adef1";      // adef1 | adef2
+  std::string coarse_storage = "float32";  // float32 | float64: how C and a dense Z are held for the application
   int krylov_steps = 500;             // a_posteriori: most Arnoldi steps of the prior solve
   double reference_tolerance = 0;     // > 0: also solve with M_BD to this tolerance and report the map error against it
   double tolerance = 1e-6;            // stop on ‖b − A x‖/‖b‖ below this

@@ -4,6 +4,7 @@ add_library(mapmaker_solver
   coarse_solve.cpp
   coarse_space.cpp
   fft_plans.cpp
+  float_columns.cpp
   inverse_noise.cpp
   pcg.cpp
   pixel_domain.cpp

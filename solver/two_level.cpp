@@ -9,13 +9,22 @@ namespace mm {
 
 std::string to_string(DeflationVariant v) { return v == DeflationVariant::adef1 ? "adef1" : "adef2"; }
 
-std::unique_ptr<TwoLevel> TwoLevel::build(const BlockDiagonal& base, CoarseSpace z, const SystemMatrix& a,
-                                          DeflationVariant variant) {
-  return std::unique_ptr<TwoLevel>(new TwoLevel(base, std::move(z), a, variant));
+std::string to_string(CoarseStorage s) { return s == CoarseStorage::float32 ? "float32" : "float64"; }
+
+CoarseStorage coarse_storage_from_string(const std::string& s) {
+  if (s == "float32") return CoarseStorage::float32;
+  if (s == "float64") return CoarseStorage::float64;
+  throw std::invalid_argument("expected float32 | float64");
 }
 
-TwoLevel::TwoLevel(const BlockDiagonal& base, CoarseSpace z, const SystemMatrix& a, DeflationVariant variant)
-    : base_(&base), z_(std::move(z)), domain_(&a.domain()), variant_(variant) {
+std::unique_ptr<TwoLevel> TwoLevel::build(const BlockDiagonal& base, CoarseSpace z, const SystemMatrix& a,
+                                          DeflationVariant variant, CoarseStorage storage) {
+  return std::unique_ptr<TwoLevel>(new TwoLevel(base, std::move(z), a, variant, storage));
+}
+
+TwoLevel::TwoLevel(const BlockDiagonal& base, CoarseSpace z, const SystemMatrix& a, DeflationVariant variant,
+                   CoarseStorage storage)
+    : base_(&base), z_(std::move(z)), domain_(&a.domain()), variant_(variant), storage_(storage) {
   const std::size_t n = z_.rows(), r = z_.dim();
   if (n != a.rows() || n != base.rows())
     throw std::invalid_argument("TwoLevel: coarse space of " + std::to_string(n) + " rows for a system of " +
@@ -74,8 +83,53 @@ TwoLevel::TwoLevel(const BlockDiagonal& base, CoarseSpace z, const SystemMatrix&
     const auto zg = z_.column(g);
     for (std::size_t i = 0; i < n; ++i) col[i] = zg[i] - mbd_az[i];
   }
+  if (storage_ == CoarseStorage::float32) {
+    correction_f_ = FloatColumns(correction_, n, r);
+    std::vector<double>().swap(correction_);
+    if (!z_.is_sparse()) {
+      std::vector<double> dense(n * r);
+      for (std::size_t g = 0; g < r; ++g) {
+        const auto zg = z_.column(g);
+        std::copy(zg.begin(), zg.end(), dense.begin() + static_cast<std::ptrdiff_t>(g * n));
+      }
+      z_f_ = FloatColumns(dense, n, r);
+    }
+    if (!domain_->is_unweighted()) weighted_.resize(n);
+  }
   setup_.correction_s = now_s() - t2;
   coarse_.resize(r);
+}
+
+std::vector<double> TwoLevel::correction_column(std::size_t j) const {
+  const std::size_t n = z_.rows();
+  if (storage_ == CoarseStorage::float64)
+    return {correction_.begin() + static_cast<std::ptrdiff_t>(j * n),
+            correction_.begin() + static_cast<std::ptrdiff_t>((j + 1) * n)};
+  std::vector<double> e(z_.dim(), 0.0), out(n, 0.0);
+  e[j] = 1.0;
+  correction_f_.add_product(e, out);
+  return out;
+}
+
+void TwoLevel::stored_transpose_product(bool of_c, std::span<const double> r, std::span<double> c) const {
+  if (storage_ == CoarseStorage::float64) {
+    if (of_c)
+      weighted_transpose_product(correction_, z_.dim(), r, *domain_, c);
+    else
+      z_.apply_transpose_local(r, *domain_, c);
+    return;
+  }
+  if (!of_c && z_.is_sparse()) {
+    z_.apply_transpose_local(r, *domain_, c);
+    return;
+  }
+  std::span<const double> v = r;
+  if (!domain_->is_unweighted()) {  // shared pixels counted once over the processes
+    const auto ns = static_cast<std::size_t>(domain_->n_stokes());
+    for (std::size_t i = 0; i < r.size(); ++i) weighted_[i] = domain_->weight(i / ns) * r[i];
+    v = weighted_;
+  }
+  (of_c ? correction_f_ : z_f_).transpose_product(v, c);
 }
 
 void TwoLevel::apply_impl(std::span<const double> r, std::span<double> out) const {
@@ -83,18 +137,21 @@ void TwoLevel::apply_impl(std::span<const double> r, std::span<double> out) cons
   const auto rd = static_cast<Eigen::Index>(dim), nd = static_cast<Eigen::Index>(n);
   std::span<double> c(coarse_.data(), dim);
   // Both variants: out = M_BD r + (one of C, Z) E⁻¹ (the other)ᵀ r.
-  if (variant_ == DeflationVariant::adef1)
-    z_.apply_transpose_local(r, *domain_, c);
-  else
-    weighted_transpose_product(correction_, dim, r, *domain_, c);
+  const bool adef1 = variant_ == DeflationVariant::adef1;
+  stored_transpose_product(!adef1, r, c);
   domain_->comm().allreduce_sum(c);
   const Eigen::VectorXd e = e_solve_->solve(Eigen::Map<const Eigen::VectorXd>(c.data(), rd));
+  const std::span<const double> es(e.data(), dim);
   base_->apply(r, out);
-  if (variant_ == DeflationVariant::adef1) {
+  if (adef1 && storage_ == CoarseStorage::float64) {
     // C as an n × r column-major matrix: a single-pass GEMV.
     Eigen::Map<Eigen::VectorXd>(out.data(), nd) += Eigen::Map<const Eigen::MatrixXd>(correction_.data(), nd, rd) * e;
+  } else if (adef1) {
+    correction_f_.add_product(es, out);
+  } else if (storage_ == CoarseStorage::float32 && !z_.is_sparse()) {
+    z_f_.add_product(es, out);
   } else {
-    z_.apply_add(std::span<const double>(e.data(), dim), out);
+    z_.apply_add(es, out);
   }
 }
 

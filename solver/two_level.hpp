@@ -14,6 +14,11 @@
 // Per application: 1 M_BD, one product with Zᵀ or Cᵀ (1 reduction of r
 // values), E⁻¹ (r² flops), one with C or Z. A dense Z costs two passes over
 // n × r matrices; a sparse Z_S one dense pass (over C).
+//
+// Storage of those n × r matrices (C, and Z when dense) for the application:
+// float32 by default, which halves the bytes each application streams; the
+// set-up (A Z, E, C) is in double either way. float64 keeps the exact
+// identities (M A Z = Z to round-off) for tests and for comparison.
 #include <Eigen/Dense>
 #include <memory>
 #include <optional>
@@ -24,6 +29,7 @@
 #include "solver/block_diagonal.hpp"
 #include "solver/coarse_solve.hpp"
 #include "solver/coarse_space.hpp"
+#include "solver/float_columns.hpp"
 #include "solver/preconditioner.hpp"
 #include "solver/system_matrix.hpp"
 
@@ -31,6 +37,11 @@ namespace mm {
 
 enum class DeflationVariant { adef1, adef2 };
 std::string to_string(DeflationVariant v);
+
+enum class CoarseStorage { float32, float64 };
+std::string to_string(CoarseStorage s);
+// Throws std::invalid_argument naming the accepted values.
+CoarseStorage coarse_storage_from_string(const std::string& s);
 
 struct TwoLevelSetup {
   double az_s = 0;          // building A Z
@@ -45,7 +56,7 @@ class TwoLevel final : public Preconditioner {
   // base, a: must outlive the preconditioner. Throws if E has no positive
   // direction; a singular E (dependent columns of Z) is pseudo-inverted.
   static std::unique_ptr<TwoLevel> build(const BlockDiagonal& base, CoarseSpace z, const SystemMatrix& a,
-                                         DeflationVariant variant);
+                                         DeflationVariant variant, CoarseStorage storage = CoarseStorage::float32);
 
   std::size_t rows() const override { return z_.rows(); }
   std::size_t cols() const override { return z_.rows(); }
@@ -53,27 +64,33 @@ class TwoLevel final : public Preconditioner {
 
   const CoarseSpace& coarse_space() const { return z_; }
   DeflationVariant variant() const { return variant_; }
+  CoarseStorage storage() const { return storage_; }
   const TwoLevelSetup& setup() const { return setup_; }
   // E = Zᵀ A Z.
   const Eigen::MatrixXd& coarse_matrix() const { return e_; }
-  // C = Z − M_BD A Z, column j (length n).
-  std::span<const double> correction_column(std::size_t j) const {
-    return std::span<const double>(correction_).subspan(j * z_.rows(), z_.rows());
-  }
+  // C = Z − M_BD A Z, column j (length n), as stored (rounded to float32 under that storage).
+  std::vector<double> correction_column(std::size_t j) const;
 
  private:
-  TwoLevel(const BlockDiagonal& base, CoarseSpace z, const SystemMatrix& a, DeflationVariant variant);
+  TwoLevel(const BlockDiagonal& base, CoarseSpace z, const SystemMatrix& a, DeflationVariant variant,
+           CoarseStorage storage);
   void apply_impl(std::span<const double> r, std::span<double> out) const override;
+  // c = Mᵀ W r for the stored C (of_c) or dense Z: this process's part.
+  void stored_transpose_product(bool of_c, std::span<const double> r, std::span<double> c) const;
 
   const BlockDiagonal* base_;
   CoarseSpace z_;
   const PixelDomain* domain_;
   DeflationVariant variant_;
-  std::vector<double> correction_;  // (n × r) column-major: A Z during the set-up, then C = Z − M_BD A Z
+  CoarseStorage storage_;
+  std::vector<double> correction_;  // (n × r) column-major: A Z during the set-up, then C (float64 only)
+  FloatColumns correction_f_;       // C (float32 only)
+  FloatColumns z_f_;                // a dense Z (float32 only)
   Eigen::MatrixXd e_;
   std::optional<CoarseSolve> e_solve_;
   TwoLevelSetup setup_;
   mutable std::vector<double> coarse_;    // (r)
+  mutable std::vector<double> weighted_;  // (n) W r, when the domain has weights (float32 only)
 };
 
 }  // namespace mm

@@ -24,6 +24,7 @@ mapmaker_test(solver_tests
     solver/inverse_noise_test.cpp
     solver/pcg_test.cpp
     solver/pixel_domain_test.cpp
+    solver/float_columns_test.cpp
     solver/pointing_test.cpp
     solver/system_matrix_test.cpp
     solver/coarse_solve_test.cpp

@@ -82,12 +82,22 @@ TEST(CoarseSpace, TransposeIsTheAdjointOfApply) {
   EXPECT_NEAR(a, b, 1e-12 * std::abs(a));
 }
 
-TEST(TwoLevel, CorrectionColumnsAreZMinusMbdTimesTheFullProductOfEachColumn) {
+// The identities hold to round-off with the float64 storage, and to the
+// float32 rounding of C and Z (relative 6e-8, with margin) with the default one.
+class TwoLevelStorage : public ::testing::TestWithParam<CoarseStorage> {
+ protected:
+  double tol(double float64_tol) const { return GetParam() == CoarseStorage::float64 ? float64_tol : 1e-6; }
+};
+INSTANTIATE_TEST_SUITE_P(Float64AndFloat32, TwoLevelStorage,
+                         ::testing::Values(CoarseStorage::float64, CoarseStorage::float32),
+                         [](const auto& p) { return to_string(p.param); });
+
+TEST_P(TwoLevelStorage, CorrectionColumnsAreZMinusMbdTimesTheFullProductOfEachColumn) {
   // The sparse A Z multiplies only the intervals that see a column's pixels;
   // C = Z − M_BD A Z built from it must equal the one from full products.
   Fixture f;
   const auto tl = TwoLevel::build(f.bd, CoarseSpace::a_priori(*f.pb.pointing, *f.pb.noise), *f.pb.a,
-                                  DeflationVariant::adef1);
+                                  DeflationVariant::adef1, GetParam());
   for (std::size_t j = 0; j < tl->coarse_space().dim(); ++j) {
     const auto col = tl->coarse_space().column(j);
     std::vector<double> az(col.size()), mbd_az(col.size());
@@ -95,7 +105,7 @@ TEST(TwoLevel, CorrectionColumnsAreZMinusMbdTimesTheFullProductOfEachColumn) {
     f.bd.apply(az, mbd_az);
     const auto got = tl->correction_column(j);
     for (std::size_t i = 0; i < az.size(); ++i)
-      ASSERT_NEAR(got[i], col[i] - mbd_az[i], 1e-12 * (test::as_eigen(mbd_az).norm() + 1)) << "column " << j;
+      ASSERT_NEAR(got[i], col[i] - mbd_az[i], tol(1e-12) * (test::as_eigen(mbd_az).norm() + 1)) << "column " << j;
   }
   // Random pixels are seen by every interval here, so no product is saved.
   EXPECT_NEAR(tl->setup().az_a_products, 4.0, 1e-12);
@@ -112,16 +122,16 @@ TEST(TwoLevel, CoarseMatrixIsSymmetricPositiveDefinite) {
   EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(e).eigenvalues().minCoeff(), 0.0);
 }
 
-TEST(TwoLevel, Adef1MapsAZOntoZ) {
+TEST_P(TwoLevelStorage, Adef1MapsAZOntoZ) {
   Fixture f;
   const auto tl = TwoLevel::build(f.bd, CoarseSpace::a_priori(*f.pb.pointing, *f.pb.noise), *f.pb.a,
-                                  DeflationVariant::adef1);
+                                  DeflationVariant::adef1, GetParam());
   for (std::size_t j = 0; j < tl->coarse_space().dim(); ++j) {
     const auto zj = tl->coarse_space().column(j);
     std::vector<double> azj(zj.size()), mazj(zj.size());
     f.pb.a->apply(zj, azj);
     tl->apply(azj, mazj);
-    for (std::size_t i = 0; i < zj.size(); ++i) ASSERT_NEAR(mazj[i], zj[i], 1e-10) << "column " << j;
+    for (std::size_t i = 0; i < zj.size(); ++i) ASSERT_NEAR(mazj[i], zj[i], tol(1e-10)) << "column " << j;
   }
 }
 
@@ -141,19 +151,59 @@ TEST(TwoLevel, Adef1ActsLikeMbdOnVectorsAOrthogonalToZ) {
   for (std::size_t i = 0; i < m2.size(); ++i) EXPECT_NEAR(m2[i], mbd[i], 1e-9 * test::as_eigen(mbd).norm());
 }
 
-TEST(TwoLevel, BothVariantsMatchTheirDenseFormulas) {
+TEST_P(TwoLevelStorage, BothVariantsMatchTheirDenseFormulas) {
   Fixture f;
   const Eigen::MatrixXd a = f.pb.dense_a(), mbd = dense_of(f.bd);
   for (auto v : {DeflationVariant::adef1, DeflationVariant::adef2}) {
-    const auto tl = TwoLevel::build(f.bd, CoarseSpace::a_priori(*f.pb.pointing, *f.pb.noise, 3), *f.pb.a, v);
+    const auto tl = TwoLevel::build(f.bd, CoarseSpace::a_priori(*f.pb.pointing, *f.pb.noise, 3), *f.pb.a, v, GetParam());
     const Eigen::MatrixXd z = dense_z(tl->coarse_space());
     const Eigen::MatrixXd einv = (z.transpose() * a * z).inverse();
     const Eigen::MatrixXd i = Eigen::MatrixXd::Identity(a.rows(), a.cols());
     const Eigen::MatrixXd want = v == DeflationVariant::adef1
                                      ? Eigen::MatrixXd(mbd * (i - a * z * einv * z.transpose()) + z * einv * z.transpose())
                                      : Eigen::MatrixXd((i - z * einv * z.transpose() * a) * mbd + z * einv * z.transpose());
-    EXPECT_LT((dense_of(*tl) - want).norm(), 1e-9 * want.norm()) << to_string(v);
+    EXPECT_LT((dense_of(*tl) - want).norm(), tol(1e-9) * want.norm()) << to_string(v);
   }
+}
+
+TEST_P(TwoLevelStorage, ADenseCoarseSpaceMatchesItsDenseFormula) {
+  // Dense (Ritz-like) columns: under float32 both Z and C are stored rounded.
+  Fixture f;
+  const Eigen::MatrixXd a = f.pb.dense_a(), mbd = dense_of(f.bd);
+  std::vector<std::vector<double>> cols;
+  for (unsigned k = 0; k < 5; ++k) cols.push_back(test::random_vector(a.rows(), 40 + k));
+  for (auto v : {DeflationVariant::adef1, DeflationVariant::adef2}) {
+    const auto tl = TwoLevel::build(f.bd, CoarseSpace::dense(cols, cols[0].size(), 3), *f.pb.a, v, GetParam());
+    const Eigen::MatrixXd z = dense_z(tl->coarse_space());
+    const Eigen::MatrixXd einv = (z.transpose() * a * z).inverse();
+    const Eigen::MatrixXd i = Eigen::MatrixXd::Identity(a.rows(), a.cols());
+    const Eigen::MatrixXd want = v == DeflationVariant::adef1
+                                     ? Eigen::MatrixXd(mbd * (i - a * z * einv * z.transpose()) + z * einv * z.transpose())
+                                     : Eigen::MatrixXd((i - z * einv * z.transpose() * a) * mbd + z * einv * z.transpose());
+    EXPECT_LT((dense_of(*tl) - want).norm(), tol(1e-9) * want.norm()) << to_string(v);
+  }
+}
+
+TEST(TwoLevel, Float32StorageSolvesToTheSameMapAsFloat64To1e10) {
+  // The precision trade of issue 6: the stored C and Z are rounded, the
+  // system is not, so a tight solve lands on the same map. Both coarse spaces,
+  // both variants.
+  Fixture f;
+  const auto b = test::random_vector(f.pb.a->rows(), 31);
+  std::vector<std::vector<double>> cols;
+  for (unsigned k = 0; k < 3; ++k) cols.push_back(test::random_vector(f.pb.a->rows(), 50 + k));
+  for (const bool sparse : {true, false})
+    for (auto v : {DeflationVariant::adef1, DeflationVariant::adef2}) {
+      auto z = [&] { return sparse ? CoarseSpace::a_priori(*f.pb.pointing, *f.pb.noise) : CoarseSpace::dense(cols, cols[0].size(), 3); };
+      const auto exact = TwoLevel::build(f.bd, z(), *f.pb.a, v, CoarseStorage::float64);
+      const auto rounded = TwoLevel::build(f.bd, z(), *f.pb.a, v, CoarseStorage::float32);
+      const auto x64 = pcg(*f.pb.a, *exact, b, *f.pb.domain, {1e-14, 2000});
+      const auto x32 = pcg(*f.pb.a, *rounded, b, *f.pb.domain, {1e-14, 2000});
+      ASSERT_TRUE(x64.converged() && x32.converged()) << to_string(v) << (sparse ? " Z_S" : " dense Z");
+      EXPECT_LE(std::abs(x32.iterations - x64.iterations), 1) << to_string(v) << (sparse ? " Z_S" : " dense Z");
+      const double diff = (test::as_eigen(x32.x) - test::as_eigen(x64.x)).norm() / test::as_eigen(x64.x).norm();
+      EXPECT_LT(diff, 1e-10) << to_string(v) << (sparse ? " Z_S" : " dense Z");
+    }
 }
 
 TEST(TwoLevel, PcgReachesTheSameMapAsWithMbd) {
