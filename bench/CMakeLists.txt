@@ -11,7 +11,7 @@ if(MAPMAKER_NATIVE)
   string(APPEND MAPMAKER_FLAGS " -march=native")
 endif()
 
-add_executable(mapmaker-bench bench_main.cpp kernels.cpp timer.cpp)
+add_executable(mapmaker-bench bench_main.cpp fft_layouts.cpp kernels.cpp timer.cpp)
 add_dependencies(mapmaker-bench mapmaker_commit_header)
 target_include_directories(mapmaker-bench PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(mapmaker-bench PRIVATE MAPMAKER_FLAGS="${MAPMAKER_FLAGS}"

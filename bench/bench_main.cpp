@@ -10,6 +10,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "bench/fft_layouts.hpp"
 #include "bench/kernels.hpp"
 #include "mapmaker_commit.hpp"
 #include "bench/timer.hpp"
@@ -133,6 +134,10 @@ int main(int argc, char** argv) {
     const double fft_floor = pair_s * static_cast<double>(blk.n_blocks()) / static_cast<double>(n) * 1e9;
     rows.push_back({"FFT pairs alone", "L=" + std::to_string(blk.block_length()) + " blocks=" +
                                            std::to_string(blk.n_blocks()), 1, n, fft_floor, "", 0});
+
+    spdlog::info("FFT layouts at the problem's block length");
+    for (auto& r : bench::fft_layout_rows(blk.block_length(), {1, 2, 3, static_cast<int>(blk.n_blocks())}, settings))
+      rows.push_back(r);
 
     spdlog::info("FFT pairs by length");
     for (std::size_t L = quick ? (1u << 10) : (1u << 12); L <= (quick ? (1u << 14) : (1u << 21)); L <<= 1) {
