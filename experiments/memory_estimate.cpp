@@ -20,6 +20,8 @@ MemoryEstimate estimate_memory(const RunSpec& run, const OutputSpec& output) {
   // interval is drawn on 2n real samples plus n complex bins.
   // Imported: the pixel indices, the TOD, the weights as read and their Q, U copy.
   m.simulation_bytes = imported ? (16 + 8 * n_stokes + (n_stokes == 3 ? 16 : 0)) * n : 24 * n + 32 * longest;
+  // Dense Q, U weights (16 B): an upper bound, since the weights are tabled at
+  // 1 B per sample only once the data are seen to take few distinct pairs.
   const double pointing = (4 + (n_stokes == 3 ? 16 : 0)) * n;
   const double pixels = static_cast<double>(m.size.pixels_estimate) * 1.1;  // edge pixels
   // PCG's x, r, z, p, q, b and M_BD's blocks and inverse, per pixel.
@@ -46,15 +48,18 @@ MemoryEstimate estimate_memory(const RunSpec& run, const OutputSpec& output) {
   if (steps > 0) krylov = std::max(krylov, (steps + 1) * vec + steps * steps * 8);
   m.krylov_bytes = krylov;
   if (sv.preconditioner == "two_level") {
+    // The set-up's peak: A Z (then C) in double, plus C's float32 copy made
+    // before the double one is freed; float64 keeps C alone.
+    const double c_peak = sv.coarse_storage == "float32" ? 1.5 : 1.0;
     double dim = 0;
     if (sv.coarse_space == "a_priori") {
       dim = static_cast<double>(m.size.intervals);
       if (sv.rank > 0) dim = std::min(dim, static_cast<double>(sv.rank));
-      m.coarse_bytes = dim * vec;  // A Z only: Z_S is one group index per interval
+      m.coarse_bytes = c_peak * dim * vec;  // A Z / C only: Z_S is one group index per interval
     } else {
       dim = basis;
       if (sv.rank > 0) dim = std::min(dim, static_cast<double>(sv.rank));
-      m.coarse_bytes = 2 * dim * vec + dim * dim * 8;  // Z, A Z, and E = Zᵀ A Z
+      m.coarse_bytes = (1 + c_peak) * dim * vec + dim * dim * 8;  // Z, A Z / C, and E = Zᵀ A Z
     }
   }
   // A reference solve holds a second set of PCG vectors.

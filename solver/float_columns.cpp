@@ -16,6 +16,11 @@ FloatColumns::FloatColumns(std::span<const double> m, std::size_t n, std::size_t
   for (std::size_t i = 0; i < values_.size(); ++i) values_[i] = static_cast<float>(m[i]);
 }
 
+void FloatColumns::set_column(std::size_t j, std::span<const double> col) {
+  MM_ASSERT(j < r_ && col.size() == n_, "FloatColumns::set_column: column index or length");
+  for (std::size_t i = 0; i < n_; ++i) values_[j * n_ + i] = static_cast<float>(col[i]);
+}
+
 void FloatColumns::add_product(std::span<const double> e, std::span<double> out) const {
   MM_ASSERT(e.size() == r_ && out.size() == n_, "FloatColumns::add_product operand sizes");
   double* o = out.data();

@@ -17,6 +17,10 @@ class FloatColumns {
   FloatColumns() = default;
   // m: (n × r) column-major doubles, rounded to float.
   FloatColumns(std::span<const double> m, std::size_t n, std::size_t r);
+  // n × r zeros, to be filled column by column (no n × r double copy needed).
+  FloatColumns(std::size_t n, std::size_t r) : n_(n), r_(r), values_(n * r, 0.0f) {}
+  // Column j := col, rounded to float.
+  void set_column(std::size_t j, std::span<const double> col);
 
   std::size_t rows() const { return n_; }
   std::size_t cols() const { return r_; }

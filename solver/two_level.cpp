@@ -87,12 +87,8 @@ TwoLevel::TwoLevel(const BlockDiagonal& base, CoarseSpace z, const SystemMatrix&
     correction_f_ = FloatColumns(correction_, n, r);
     std::vector<double>().swap(correction_);
     if (!z_.is_sparse()) {
-      std::vector<double> dense(n * r);
-      for (std::size_t g = 0; g < r; ++g) {
-        const auto zg = z_.column(g);
-        std::copy(zg.begin(), zg.end(), dense.begin() + static_cast<std::ptrdiff_t>(g * n));
-      }
-      z_f_ = FloatColumns(dense, n, r);
+      z_f_ = FloatColumns(n, r);
+      for (std::size_t g = 0; g < r; ++g) z_f_.set_column(g, z_.column(g));
     }
     if (!domain_->is_unweighted()) weighted_.resize(n);
   }
