@@ -26,7 +26,7 @@
 
 namespace {
 
-const char* kHelp = R"(usage: mapmaker-bench [--out DIR] [--repeats N] [--planning estimate|measure]
+const char* kHelp = R"(usage: mapmaker-bench [--out DIR] [--repeats N] [--planning estimate|measure|patient]
                       [--wisdom FILE] [--lambda-max N] [--quick]
 
 Times, in ns per sample and as the median of N repetitions (default 7), the
@@ -76,8 +76,11 @@ int main(int argc, char** argv) {
       else if (a == "--quick") quick = true;
       else if (a == "--planning") {
         const std::string v = value();
-        if (v != "estimate" && v != "measure") throw std::invalid_argument("--planning: expected estimate | measure, got " + v);
-        settings.planning = v == "measure" ? FftPlanning::measure : FftPlanning::estimate;
+        try {
+          settings.planning = fft_planning_from_string(v);
+        } catch (const std::invalid_argument& e) {
+          throw std::invalid_argument(std::string("--planning: ") + e.what());
+        }
       } else throw std::invalid_argument("unknown option " + a);
     }
   } catch (const std::exception& e) {
@@ -98,7 +101,7 @@ int main(int argc, char** argv) {
       spec["sky"]["nside"] = 64;
       spec["solver"]["lambda_t"] = 512;
     }
-    spec["solver"]["fft_planning"] = settings.planning == FftPlanning::measure ? "measure" : "estimate";
+    spec["solver"]["fft_planning"] = to_string(settings.planning);
     spec["solver"]["fft_wisdom"] = settings.wisdom;
     const exp::RunSpec run = exp::parse_experiment(spec, "bench", MAPMAKER_SOURCE_ROOT).runs.at(0);
 
@@ -232,7 +235,7 @@ int main(int argc, char** argv) {
       table.add({r.kernel, r.variant, "1", std::to_string(r.threads), std::to_string(r.samples),
                  exp::fmt_double(r.ns_per_sample), r.floor_name, exp::fmt_double(r.floor_ns_per_sample),
                  ratio > 0 ? exp::fmt_double(ratio) : "", std::to_string(settings.repeats),
-                 settings.planning == FftPlanning::measure ? "measure" : "estimate", MAPMAKER_COMMIT, MAPMAKER_FLAGS});
+                 to_string(settings.planning), MAPMAKER_COMMIT, MAPMAKER_FLAGS});
       std::printf("%-34s %-28s %4d %12.3f %12.3f %8.2f\n", r.kernel.c_str(), r.variant.c_str(), r.threads,
                   r.ns_per_sample, r.floor_ns_per_sample, ratio);
       if (r.kernel == "N^-1 y")

@@ -45,7 +45,7 @@ double pair_seconds_per_block(const PlanPair& p, double* keep_bounded, int block
 }  // namespace
 
 std::vector<Row> fft_layout_rows(std::size_t L, const std::vector<int>& batches, const Settings& s) {
-  const unsigned flags = s.planning == FftPlanning::measure ? FFTW_MEASURE : FFTW_ESTIMATE;
+  const unsigned flags = fftw_planner_flag(s.planning);
   const int n = static_cast<int>(L);
   const double per = 1e9 / static_cast<double>(L);
   std::vector<Row> rows;

@@ -177,7 +177,7 @@ SolverSpec parse_solver(YamlSection s) {
   if (v.fft_block != 0 && ((v.fft_block & (v.fft_block - 1)) != 0 || v.fft_block <= 2 * v.lambda_t))
     s.fail("fft_block", "must be 0 (automatic) or a power of two above 2·lambda_t = " + std::to_string(2 * v.lambda_t) +
                             ", got " + std::to_string(v.fft_block));
-  v.fft_planning = s.one_of("fft_planning", v.fft_planning, {"estimate", "measure"});
+  v.fft_planning = s.one_of("fft_planning", v.fft_planning, {"estimate", "measure", "patient"});
   v.fft_wisdom = s.get<std::string>("fft_wisdom", v.fft_wisdom);
   v.threads = s.int_at_least("threads", v.threads, 1);
   s.finish();

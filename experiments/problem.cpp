@@ -40,7 +40,7 @@ Problem assemble_problem(TimeDomain td, const SolverSpec& spec, const Communicat
   pb.total_intervals = td.origin.first_interval + td.ninv_rows.size();  // the caller sets the whole scan's count
   const int64_t n_sky = 12ll * td.nside * td.nside;
   pb.plans = std::make_unique<FftPlanCache>(
-      spec.fft_planning == "measure" ? FftPlanning::measure : FftPlanning::estimate, spec.fft_wisdom);
+      fft_planning_from_string(spec.fft_planning), spec.fft_wisdom);
   pb.noise = std::make_unique<InverseNoise>(td.interval_begin, std::move(td.ninv_rows), *pb.plans,
                                             static_cast<std::size_t>(spec.fft_block));
 

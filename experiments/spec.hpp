@@ -58,7 +58,7 @@ struct SolverSpec {
   bool apodize = false;               // Gaussian apodization of the N⁻¹ rows
   double rcond_threshold = 1e-3;      // pixels whose 3×3 block has rcond below this are excluded
   int fft_block = 0;                  // overlap-save FFT length, 0 = automatic
-  std::string fft_planning = "estimate";  // estimate | measure
+  std::string fft_planning = "estimate";  // estimate | measure | patient
   std::string fft_wisdom;             // FFTW wisdom file ("" = none)
   int threads = 1;                    // OpenMP threads per process
 };

@@ -38,6 +38,31 @@ FftBuffer::~FftBuffer() {
   fftw_free(spectrum_);
 }
 
+std::string to_string(FftPlanning p) {
+  switch (p) {
+    case FftPlanning::estimate: return "estimate";
+    case FftPlanning::measure: return "measure";
+    case FftPlanning::patient: return "patient";
+  }
+  return "?";
+}
+
+FftPlanning fft_planning_from_string(const std::string& s) {
+  if (s == "estimate") return FftPlanning::estimate;
+  if (s == "measure") return FftPlanning::measure;
+  if (s == "patient") return FftPlanning::patient;
+  throw std::invalid_argument("expected estimate | measure | patient, got \"" + s + "\"");
+}
+
+unsigned fftw_planner_flag(FftPlanning p) {
+  switch (p) {
+    case FftPlanning::estimate: return FFTW_ESTIMATE;
+    case FftPlanning::measure: return FFTW_MEASURE;
+    case FftPlanning::patient: return FFTW_PATIENT;
+  }
+  return FFTW_ESTIMATE;
+}
+
 FftPlanCache::FftPlanCache(FftPlanning planning, std::string wisdom_file)
     : planning_(planning), wisdom_file_(std::move(wisdom_file)) {
   if (!wisdom_file_.empty()) {
@@ -48,7 +73,7 @@ FftPlanCache::FftPlanCache(FftPlanning planning, std::string wisdom_file)
 
 FftPlanCache::~FftPlanCache() {
   std::lock_guard lock(planner_mutex());
-  if (!wisdom_file_.empty() && planning_ == FftPlanning::measure)
+  if (!wisdom_file_.empty() && planning_ != FftPlanning::estimate)
     fftw_export_wisdom_to_filename(wisdom_file_.c_str());
   for (auto& [n, p] : plans_) {
     fftw_destroy_plan(p.forward);
@@ -59,8 +84,8 @@ FftPlanCache::~FftPlanCache() {
 const FftPlanCache::Plans& FftPlanCache::get(std::size_t n) {
   if (auto it = plans_.find(n); it != plans_.end()) return it->second;
   std::lock_guard lock(planner_mutex());
-  const unsigned flags = planning_ == FftPlanning::measure ? FFTW_MEASURE : FFTW_ESTIMATE;
-  // MEASURE overwrites the arrays it plans with, so plan on scratch buffers of
+  const unsigned flags = fftw_planner_flag(planning_);
+  // MEASURE and PATIENT overwrite the arrays it plans with, so plan on scratch buffers of
   // the same alignment as every FftBuffer.
   FftBuffer scratch(n);
   const int len = static_cast<int>(n);

@@ -11,7 +11,16 @@
 
 namespace mm {
 
-enum class FftPlanning { estimate, measure };
+// FFTW planner effort. measure and patient time candidate plans (seconds to
+// a minute per length for patient); their wisdom is kept on disk so that a
+// machine pays it once. On case 1, patient's plans make a PCG iteration
+// 11 % faster than measure's (docs/performance.md, "FFTW planner effort").
+enum class FftPlanning { estimate, measure, patient };
+std::string to_string(FftPlanning p);
+// Throws std::invalid_argument naming the accepted values.
+FftPlanning fft_planning_from_string(const std::string& s);
+// The FFTW planner flag of each effort.
+unsigned fftw_planner_flag(FftPlanning p);
 
 // A real buffer of length n and a complex one of length n/2 + 1, aligned as
 // FFTW's planner assumes.

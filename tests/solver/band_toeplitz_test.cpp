@@ -60,6 +60,34 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{5000, 100, 0},                  // automatic choice
                       Case{10, 30, 0}));                   // band wider than the interval
 
+TEST(BandToeplitz, EveryPlannerEffortGivesTheDirectSum) {
+  // MEASURE and PATIENT choose other algorithms than ESTIMATE; the product
+  // must not depend on which (small lengths keep PATIENT's planning short).
+  const auto row = decaying_row(10);
+  const auto x = test::random_vector(300, 8);
+  const auto want = direct_product(row, x);
+  for (const auto effort : {FftPlanning::estimate, FftPlanning::measure, FftPlanning::patient}) {
+    FftPlanCache plans(effort);
+    const BandToeplitz t(row, x.size(), plans, 64);
+    FftBuffer buf(t.block_length());
+    std::vector<double> y(x.size());
+    t.apply(x, y, buf);
+    for (std::size_t i = 0; i < x.size(); ++i) ASSERT_NEAR(y[i], want[i], 1e-12) << to_string(effort) << " sample " << i;
+  }
+}
+
+TEST(FftPlanning, NamesRoundTripAndAnUnknownOneIsRefusedByName) {
+  for (const auto effort : {FftPlanning::estimate, FftPlanning::measure, FftPlanning::patient})
+    EXPECT_EQ(fft_planning_from_string(to_string(effort)), effort);
+  try {
+    (void)fft_planning_from_string("exhaustive");
+    FAIL() << "accepted an unknown effort";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("estimate | measure | patient"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("exhaustive"), std::string::npos) << e.what();
+  }
+}
+
 TEST(BandToeplitz, RejectsABlockLengthThatCannotHoldTheBand) {
   FftPlanCache plans;
   EXPECT_THROW(BandToeplitz(decaying_row(16), 100, plans, 32), std::invalid_argument);
