@@ -16,6 +16,11 @@ FloatColumns::FloatColumns(std::span<const double> m, std::size_t n, std::size_t
   for (std::size_t i = 0; i < values_.size(); ++i) values_[i] = static_cast<float>(m[i]);
 }
 
+std::array<const float*, 4> FloatColumns::group(std::size_t j) const {
+  const float* c0 = values_.data() + j * n_;  // n = 0 (a process without pixels): no element to index
+  return {c0, c0 + n_, c0 + 2 * n_, c0 + 3 * n_};
+}
+
 void FloatColumns::set_column(std::size_t j, std::span<const double> col) {
   MM_ASSERT(j < r_ && col.size() == n_, "FloatColumns::set_column: column index or length");
   for (std::size_t i = 0; i < n_; ++i) values_[j * n_ + i] = static_cast<float>(col[i]);
@@ -26,10 +31,7 @@ void FloatColumns::add_product(std::span<const double> e, std::span<double> out)
   double* o = out.data();
   std::size_t j = 0;
   for (; j + kGroup <= r_; j += kGroup) {
-    const float* c0 = &values_[j * n_];
-    const float* c1 = c0 + n_;
-    const float* c2 = c1 + n_;
-    const float* c3 = c2 + n_;
+    const auto [c0, c1, c2, c3] = group(j);
     const double e0 = e[j], e1 = e[j + 1], e2 = e[j + 2], e3 = e[j + 3];
 #pragma omp simd
     for (std::size_t i = 0; i < n_; ++i)
@@ -37,7 +39,7 @@ void FloatColumns::add_product(std::span<const double> e, std::span<double> out)
               (static_cast<double>(c2[i]) * e2 + static_cast<double>(c3[i]) * e3);
   }
   for (; j < r_; ++j) {
-    const float* c = &values_[j * n_];
+    const float* c = values_.data() + j * n_;
     const double ej = e[j];
 #pragma omp simd
     for (std::size_t i = 0; i < n_; ++i) o[i] += static_cast<double>(c[i]) * ej;
@@ -49,10 +51,7 @@ void FloatColumns::transpose_product(std::span<const double> v, std::span<double
   const double* x = v.data();
   std::size_t j = 0;
   for (; j + kGroup <= r_; j += kGroup) {
-    const float* c0 = &values_[j * n_];
-    const float* c1 = c0 + n_;
-    const float* c2 = c1 + n_;
-    const float* c3 = c2 + n_;
+    const auto [c0, c1, c2, c3] = group(j);
     double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
 #pragma omp simd reduction(+ : s0, s1, s2, s3)
     for (std::size_t i = 0; i < n_; ++i) {
@@ -67,7 +66,7 @@ void FloatColumns::transpose_product(std::span<const double> v, std::span<double
     c[j + 3] = s3;
   }
   for (; j < r_; ++j) {
-    const float* cj = &values_[j * n_];
+    const float* cj = values_.data() + j * n_;
     double s = 0;
 #pragma omp simd reduction(+ : s)
     for (std::size_t i = 0; i < n_; ++i) s += static_cast<double>(cj[i]) * x[i];

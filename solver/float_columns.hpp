@@ -6,6 +6,7 @@
 // are rounded (relative 6e-8), which perturbs the preconditioner, not the
 // system: PCG still solves A x = b (tests/solver/two_level_test.cpp checks
 // the map against the float64 path).
+#include <array>
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -33,6 +34,9 @@ class FloatColumns {
   void transpose_product(std::span<const double> v, std::span<double> c) const;
 
  private:
+  // Columns j … j + 3.
+  std::array<const float*, 4> group(std::size_t j) const;
+
   std::size_t n_ = 0, r_ = 0;
   std::vector<float> values_;
 };

@@ -125,7 +125,9 @@ Pointing Pointing::from_weights(std::span<const int64_t> sky_pixel, std::vector<
 
 void Pointing::tabulate_weights() {
   // Pairs are told apart by their bits, not by ==, so that the table returns
-  // exactly the doubles it was given (−0.0 included).
+  // exactly the doubles it was given (−0.0 included). No samples (a process
+  // without data): nothing to tabulate, and an empty table means dense.
+  if (pixel_.empty()) return;
   using Bits = std::array<uint64_t, 2>;
   std::vector<Bits> seen;
   std::vector<uint8_t> pair(pixel_.size());

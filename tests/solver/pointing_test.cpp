@@ -146,6 +146,16 @@ TEST(PointingWeights, MoreThan256DistinctPairsStayDense) {
   EXPECT_FALSE(Pointing::build(d.sky_pixel, d.psi, 3, d.n_sky).weights_in_table());
 }
 
+TEST(PointingWeights, NoSamplesLeaveAnEmptyDensePointing) {
+  // A process that holds no interval builds its pointing from empty arrays.
+  const Pointing p = Pointing::from_weights({}, {}, 3, 12);
+  EXPECT_FALSE(p.weights_in_table());
+  EXPECT_EQ(p.n_samples(), 0u);
+  std::vector<double> map(p.cols(), 1.0);
+  p.point_add(nullptr, 0, 0, map);
+  EXPECT_TRUE(map.empty());
+}
+
 TEST(PointingWeights, TheTableTellsPairsApartByTheirBits) {
   // 0.0 and −0.0 compare equal but are different doubles: both are kept.
   const std::vector<int64_t> sky{0, 1, 0, 1};

@@ -151,37 +151,29 @@ TEST(TwoLevel, Adef1ActsLikeMbdOnVectorsAOrthogonalToZ) {
   for (std::size_t i = 0; i < m2.size(); ++i) EXPECT_NEAR(m2[i], mbd[i], 1e-9 * test::as_eigen(mbd).norm());
 }
 
-TEST_P(TwoLevelStorage, BothVariantsMatchTheirDenseFormulas) {
-  Fixture f;
-  const Eigen::MatrixXd a = f.pb.dense_a(), mbd = dense_of(f.bd);
-  for (auto v : {DeflationVariant::adef1, DeflationVariant::adef2}) {
-    const auto tl = TwoLevel::build(f.bd, CoarseSpace::a_priori(*f.pb.pointing, *f.pb.noise, 3), *f.pb.a, v, GetParam());
-    const Eigen::MatrixXd z = dense_z(tl->coarse_space());
-    const Eigen::MatrixXd einv = (z.transpose() * a * z).inverse();
-    const Eigen::MatrixXd i = Eigen::MatrixXd::Identity(a.rows(), a.cols());
-    const Eigen::MatrixXd want = v == DeflationVariant::adef1
-                                     ? Eigen::MatrixXd(mbd * (i - a * z * einv * z.transpose()) + z * einv * z.transpose())
-                                     : Eigen::MatrixXd((i - z * einv * z.transpose() * a) * mbd + z * einv * z.transpose());
-    EXPECT_LT((dense_of(*tl) - want).norm(), tol(1e-9) * want.norm()) << to_string(v);
-  }
+// The dense formulas of paper eq. 2 (A-DEF1) and appendix B (A-DEF2).
+Eigen::MatrixXd two_level_formula(const Eigen::MatrixXd& a, const Eigen::MatrixXd& mbd, const Eigen::MatrixXd& z,
+                                  DeflationVariant v) {
+  const Eigen::MatrixXd einv = (z.transpose() * a * z).inverse();
+  const Eigen::MatrixXd i = Eigen::MatrixXd::Identity(a.rows(), a.cols());
+  if (v == DeflationVariant::adef1) return mbd * (i - a * z * einv * z.transpose()) + z * einv * z.transpose();
+  return (i - z * einv * z.transpose() * a) * mbd + z * einv * z.transpose();
 }
 
-TEST_P(TwoLevelStorage, ADenseCoarseSpaceMatchesItsDenseFormula) {
-  // Dense (Ritz-like) columns: under float32 both Z and C are stored rounded.
+TEST_P(TwoLevelStorage, BothVariantsMatchTheirDenseFormulasForSparseAndDenseCoarseSpaces) {
+  // Dense (Ritz-like) columns: under float32 both Z and C are stored rounded;
+  // the sparse Z_S keeps Z exact and rounds only C.
   Fixture f;
   const Eigen::MatrixXd a = f.pb.dense_a(), mbd = dense_of(f.bd);
   std::vector<std::vector<double>> cols;
   for (unsigned k = 0; k < 5; ++k) cols.push_back(test::random_vector(a.rows(), 40 + k));
-  for (auto v : {DeflationVariant::adef1, DeflationVariant::adef2}) {
-    const auto tl = TwoLevel::build(f.bd, CoarseSpace::dense(cols, cols[0].size(), 3), *f.pb.a, v, GetParam());
-    const Eigen::MatrixXd z = dense_z(tl->coarse_space());
-    const Eigen::MatrixXd einv = (z.transpose() * a * z).inverse();
-    const Eigen::MatrixXd i = Eigen::MatrixXd::Identity(a.rows(), a.cols());
-    const Eigen::MatrixXd want = v == DeflationVariant::adef1
-                                     ? Eigen::MatrixXd(mbd * (i - a * z * einv * z.transpose()) + z * einv * z.transpose())
-                                     : Eigen::MatrixXd((i - z * einv * z.transpose() * a) * mbd + z * einv * z.transpose());
-    EXPECT_LT((dense_of(*tl) - want).norm(), tol(1e-9) * want.norm()) << to_string(v);
-  }
+  for (const bool sparse : {true, false})
+    for (auto v : {DeflationVariant::adef1, DeflationVariant::adef2}) {
+      auto z = sparse ? CoarseSpace::a_priori(*f.pb.pointing, *f.pb.noise, 3) : CoarseSpace::dense(cols, cols[0].size(), 3);
+      const auto tl = TwoLevel::build(f.bd, std::move(z), *f.pb.a, v, GetParam());
+      const Eigen::MatrixXd want = two_level_formula(a, mbd, dense_z(tl->coarse_space()), v);
+      EXPECT_LT((dense_of(*tl) - want).norm(), tol(1e-9) * want.norm()) << to_string(v) << (sparse ? " Z_S" : " dense Z");
+    }
 }
 
 TEST(TwoLevel, Float32StorageSolvesToTheSameMapAsFloat64To1e10) {
