@@ -19,8 +19,8 @@
 
 namespace mm {
 
-// How the Q, U weights are held: `table` where the data allow it (at most
-// kMaxWeightPairs distinct pairs), else `dense`; `dense` forces the dense form
+// How the Q, U weights are held. automatic: as a table where the data allow
+// it (at most kMaxWeightPairs distinct pairs), else dense. dense: always dense
 // (the benchmark's and the tests' reference).
 enum class WeightStorage { automatic, dense };
 
