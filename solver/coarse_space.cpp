@@ -128,9 +128,8 @@ void weighted_transpose_product(std::span<const double> matrix, std::size_t r, s
     Eigen::Map<Eigen::VectorXd>(c.data(), rd) = m.transpose() * Eigen::Map<const Eigen::VectorXd>(v.data(), nd);
     return;
   }
-  const auto ns = static_cast<std::size_t>(domain.n_stokes());
   Eigen::VectorXd wv(nd);
-  for (std::size_t i = 0; i < n; ++i) wv(static_cast<Eigen::Index>(i)) = domain.weight(i / ns) * v[i];
+  domain.weight_values(v, std::span<double>(wv.data(), n));
   Eigen::Map<Eigen::VectorXd>(c.data(), rd) = m.transpose() * wv;
 }
 

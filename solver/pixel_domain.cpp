@@ -75,6 +75,12 @@ double PixelDomain::local_dot(std::span<const double> a, std::span<const double>
   return s;
 }
 
+void PixelDomain::weight_values(std::span<const double> v, std::span<double> out) const {
+  MM_ASSERT(v.size() == out.size(), "weight_values: operand sizes");
+  const auto ns = static_cast<std::size_t>(n_stokes_);
+  for (std::size_t i = 0; i < v.size(); ++i) out[i] = weight(i / ns) * v[i];
+}
+
 double PixelDomain::dot(std::span<const double> a, std::span<const double> b) const {
   std::array<double, 1> v{local_dot(a, b)};
   comm_->allreduce_sum(v);

@@ -34,6 +34,8 @@ class PixelDomain {
   double weight(std::size_t p) const { return weights_.empty() ? 1.0 : weights_[p]; }
   // Whether every weight is 1 (no pixel shared with another process).
   bool is_unweighted() const { return weights_.empty(); }
+  // out = W v, each value times its pixel's weight.  v, out: (n_pixels × n_stokes).
+  void weight_values(std::span<const double> v, std::span<double> out) const;
 
   // Sums partial maps of all processes in place (one reduction).  map: (n_pixels × n_stokes).
   void reduce(std::span<double> map) const { reduce_blocks(map, static_cast<std::size_t>(n_stokes_)); }

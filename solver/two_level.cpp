@@ -108,47 +108,42 @@ std::vector<double> TwoLevel::correction_column(std::size_t j) const {
 }
 
 void TwoLevel::stored_transpose_product(bool of_c, std::span<const double> r, std::span<double> c) const {
-  if (storage_ == CoarseStorage::float64) {
-    if (of_c)
-      weighted_transpose_product(correction_, z_.dim(), r, *domain_, c);
-    else
-      z_.apply_transpose_local(r, *domain_, c);
-    return;
-  }
-  if (!of_c && z_.is_sparse()) {
+  if (!of_c && (z_.is_sparse() || storage_ == CoarseStorage::float64)) {
     z_.apply_transpose_local(r, *domain_, c);
-    return;
+  } else if (storage_ == CoarseStorage::float32) {
+    std::span<const double> v = r;
+    if (!domain_->is_unweighted()) {  // shared pixels counted once over the processes
+      domain_->weight_values(r, weighted_);
+      v = weighted_;
+    }
+    (of_c ? correction_f_ : z_f_).transpose_product(v, c);
+  } else {
+    weighted_transpose_product(correction_, z_.dim(), r, *domain_, c);
   }
-  std::span<const double> v = r;
-  if (!domain_->is_unweighted()) {  // shared pixels counted once over the processes
-    const auto ns = static_cast<std::size_t>(domain_->n_stokes());
-    for (std::size_t i = 0; i < r.size(); ++i) weighted_[i] = domain_->weight(i / ns) * r[i];
-    v = weighted_;
+}
+
+void TwoLevel::stored_add_product(bool of_c, std::span<const double> e, std::span<double> out) const {
+  if (!of_c && (z_.is_sparse() || storage_ == CoarseStorage::float64)) {
+    z_.apply_add(e, out);
+  } else if (storage_ == CoarseStorage::float32) {
+    (of_c ? correction_f_ : z_f_).add_product(e, out);
+  } else {  // C in double, an n × r column-major matrix: a single-pass GEMV
+    const auto nd = static_cast<Eigen::Index>(z_.rows()), rd = static_cast<Eigen::Index>(z_.dim());
+    Eigen::Map<Eigen::VectorXd>(out.data(), nd) +=
+        Eigen::Map<const Eigen::MatrixXd>(correction_.data(), nd, rd) * Eigen::Map<const Eigen::VectorXd>(e.data(), rd);
   }
-  (of_c ? correction_f_ : z_f_).transpose_product(v, c);
 }
 
 void TwoLevel::apply_impl(std::span<const double> r, std::span<double> out) const {
-  const std::size_t n = z_.rows(), dim = z_.dim();
-  const auto rd = static_cast<Eigen::Index>(dim), nd = static_cast<Eigen::Index>(n);
+  const std::size_t dim = z_.dim();
   std::span<double> c(coarse_.data(), dim);
   // Both variants: out = M_BD r + (one of C, Z) E⁻¹ (the other)ᵀ r.
   const bool adef1 = variant_ == DeflationVariant::adef1;
   stored_transpose_product(!adef1, r, c);
   domain_->comm().allreduce_sum(c);
-  const Eigen::VectorXd e = e_solve_->solve(Eigen::Map<const Eigen::VectorXd>(c.data(), rd));
-  const std::span<const double> es(e.data(), dim);
+  const Eigen::VectorXd e = e_solve_->solve(Eigen::Map<const Eigen::VectorXd>(c.data(), static_cast<Eigen::Index>(dim)));
   base_->apply(r, out);
-  if (adef1 && storage_ == CoarseStorage::float64) {
-    // C as an n × r column-major matrix: a single-pass GEMV.
-    Eigen::Map<Eigen::VectorXd>(out.data(), nd) += Eigen::Map<const Eigen::MatrixXd>(correction_.data(), nd, rd) * e;
-  } else if (adef1) {
-    correction_f_.add_product(es, out);
-  } else if (storage_ == CoarseStorage::float32 && !z_.is_sparse()) {
-    z_f_.add_product(es, out);
-  } else {
-    z_.apply_add(es, out);
-  }
+  stored_add_product(adef1, std::span<const double>(e.data(), dim), out);
 }
 
 }  // namespace mm

@@ -75,8 +75,10 @@ class TwoLevel final : public Preconditioner {
   TwoLevel(const BlockDiagonal& base, CoarseSpace z, const SystemMatrix& a, DeflationVariant variant,
            CoarseStorage storage);
   void apply_impl(std::span<const double> r, std::span<double> out) const override;
-  // c = Mᵀ W r for the stored C (of_c) or dense Z: this process's part.
+  // c = Mᵀ W r for M the stored C (of_c) or Z: this process's part.
   void stored_transpose_product(bool of_c, std::span<const double> r, std::span<double> c) const;
+  // out += M e for M the stored C (of_c) or Z.
+  void stored_add_product(bool of_c, std::span<const double> e, std::span<double> out) const;
 
   const BlockDiagonal* base_;
   CoarseSpace z_;
