@@ -48,12 +48,13 @@ global options:
   --help, -h         this text; `mapmaker <command> --help` for a command
 
 exit status: 0 success, 1 failure while running (or a run too large for the memory),
-2 bad usage or bad experiment file, 3 `run --strict` with a solve that did not converge.
+2 bad usage or bad experiment file, 3 `run --strict` with a solve that did not converge,
+4 `run` where a run failed and the others completed (its row says reason error).
 Experiment keys are documented in docs/experiments.md.
 )";
 
-const char* kRunHelp = R"(usage: mapmaker run FILE.yaml [--out DIR] [--set key.path=value]... [--resume] [--strict]
-                    [--memory-limit GiB] [--force]
+const char* kRunHelp = R"(usage: mapmaker run FILE.yaml [--out DIR] [--set key.path=value]... [--resume]
+                    [--retry-failed] [--strict] [--memory-limit GiB] [--force]
 
 Simulates and solves every point of the experiment's sweep and writes, under
 results/NAME/ (or DIR): runs.tsv (one row per solve), history.tsv (residual per
@@ -66,8 +67,14 @@ options:
                           file, e.g. --set noise.fknee_hz=0.5 --set 'sweep.solver.lambda_t=[1024,8192]'
   --resume                skip the runs whose spec (spec_hash) already has a complete
                           journal entry in the output folder: an interrupted sweep goes on
+  --retry-failed          with --resume: solve again the runs whose entry records a failure
+                          (without it a recorded failure is taken from the journal as is)
   --strict                exit 3, after writing the tables, if any solve did not converge
                           (reason max_iterations, breakdown or stagnation)
+
+A run that fails (serially: an error while simulating or solving it) is recorded
+as its outcome, a row with reason "error" and the message in its detail column,
+and the sweep goes on; the exit status is then 4, after the tables are written.
   --memory-limit GiB      refuse a run estimated to need more than this (default: the
                           machine's MemAvailable)
   --force                 run even if a run's memory estimate exceeds the limit
@@ -117,7 +124,7 @@ struct Parsed {
   std::string file, out;
   std::vector<std::string> sets;
   bool help = false;
-  bool resume = false, strict = false;  // run only
+  bool resume = false, strict = false, retry_failed = false;  // run only
   bool force = false;                   // no memory check
   double memory_limit_gib = 0;          // 0: the machine's available memory
 };
@@ -156,6 +163,7 @@ Parsed parse_command_args(const std::vector<std::string>& a, std::size_t i, bool
     else if (allow_out && s.rfind("--out=", 0) == 0) p.out = s.substr(6);
     else if (allow_out && s == "--resume") p.resume = true;
     else if (allow_out && s == "--strict") p.strict = true;
+    else if (allow_out && s == "--retry-failed") p.retry_failed = true;
     else if (s == "--force") p.force = true;
     else if (s == "--memory-limit") p.memory_limit_gib = parse_gib(s, value(s));
     else if (s.rfind("--memory-limit=", 0) == 0) p.memory_limit_gib = parse_gib("--memory-limit", s.substr(15));
@@ -234,6 +242,7 @@ int cmd_run(const Parsed& p, const Communicator& comm) {
   RunnerOptions opt;
   opt.out_dir = p.out;
   opt.resume = p.resume;
+  opt.retry_failed = p.retry_failed;
   opt.progress = ::isatty(STDERR_FILENO) != 0;
   opt.comm = &comm;
   if (spec.mode != "solve") {
@@ -253,6 +262,13 @@ int cmd_run(const Parsed& p, const Communicator& comm) {
   std::printf("table: %s\nhistory: %s\n", out.runs_tsv.c_str(), out.history_tsv.c_str());
   if (!out.convergence_png.empty()) std::printf("plot: %s\n", out.convergence_png.c_str());
   for (const auto& f : out.map_pngs) std::printf("map plot: %s\n", f.c_str());
+  if (!out.failed.empty()) {  // the tables are written: fail only now
+    std::fflush(stdout);
+    std::fprintf(stderr, "mapmaker: %zu run%s failed (reason error in runs.tsv):\n", out.failed.size(),
+                 out.failed.size() == 1 ? "" : "s");
+    for (const auto& w : out.failed) std::fprintf(stderr, "  %s\n", w.c_str());
+    return 4;
+  }
   if (p.strict && !out.not_converged.empty()) {  // the tables are written: fail only now
     std::fflush(stdout);
     std::fprintf(stderr, "mapmaker: --strict: %zu solve%s did not converge:\n", out.not_converged.size(),

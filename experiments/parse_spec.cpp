@@ -161,6 +161,7 @@ SolverSpec parse_solver(YamlSection s) {
   v.eps_tol = s.positive("eps_tol", v.eps_tol);
   v.variant = s.one_of("variant", v.variant, {"adef1", "adef2"});
   v.coarse_storage = s.one_of("coarse_storage", v.coarse_storage, {"float32", "float64"});
+  v.start = s.one_of("start", v.start, {"deflated", "zero"});
   v.krylov_steps = s.int_at_least("krylov_steps", v.krylov_steps, 1);
   v.reference_tolerance = s.non_negative("reference_tolerance", v.reference_tolerance);
   if (v.reference_tolerance >= 1)

@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "experiments/tsv_table.hpp"
+#include "solver/clock.hpp"
 #include "solver/ritz.hpp"
 #include "solver/two_level.hpp"
 
@@ -31,8 +32,11 @@ PreconditionerSetup setup_preconditioner(const Problem& pb, const SolverSpec& sp
                               pb.first_interval, pb.total_intervals);
   } else {
     RitzSpace rs;
+    const double t_prior = now_s();
     if (spec.coarse_space == "a_posteriori") {
       rs = arnoldi_ritz(*pb.a, *pb.bd, prior_b, *pb.domain, spec.tolerance, spec.krylov_steps, select);
+      out.ritz_s = rs.ritz_s;
+      out.prior_s = now_s() - t_prior - rs.ritz_s;
     } else {  // a_posteriori_cg
       SolveResult prior;
       if (!lanczos) {
@@ -41,19 +45,28 @@ PreconditionerSetup setup_preconditioner(const Problem& pb, const SolverSpec& sp
         prior = pcg(*pb.a, *pb.bd, prior_b, *pb.domain, {spec.tolerance, spec.max_iterations}, nullptr, opt);
         lanczos = &prior;
         rs.a_products = prior.iterations + 1;
+        out.prior_s = now_s() - t_prior;
       }
       const double a_products = rs.a_products;
+      const double t_ritz = now_s();
       rs = lanczos_ritz(*lanczos, *pb.domain, select);
       rs.a_products = a_products;
+      out.ritz_s = now_s() - t_ritz;
     }
     out.prior_iterations = static_cast<int>(rs.krylov_dim);
+    out.a_products = rs.a_products;
+    if (rs.z.dim() == 0) {
+      // Nothing to deflate: M_BD is what two-level would reduce to, so solve
+      // with it and say so rather than lose the run (and the sweep).
+      out.fallback = "no Ritz value below solver.eps_tol = " + fmt_double(spec.eps_tol) + " (smallest " +
+                     (rs.all_values.empty() ? std::string("none") : fmt_double(rs.all_values.front())) + " of " +
+                     std::to_string(rs.all_values.size()) + "): fell back to M_BD, dim Z = 0";
+      spdlog::warn("coarse space {}: {}", spec.coarse_space, out.fallback);
+      out.setup_s = seconds_since(t0);
+      return out;
+    }
     out.ritz_values = rs.values;
     out.ritz_residuals = rs.residuals;
-    out.a_products = rs.a_products;
-    if (rs.z.dim() == 0)
-      throw std::runtime_error("no Ritz value below solver.eps_tol = " + fmt_double(spec.eps_tol) + " (smallest " +
-                               (rs.all_values.empty() ? std::string("none") : fmt_double(rs.all_values.front())) +
-                               "): nothing to deflate");
     z = std::move(rs.z);
   }
   auto tl = TwoLevel::build(*pb.bd, std::move(z), *pb.a, variant, coarse_storage_from_string(spec.coarse_storage));
@@ -63,9 +76,13 @@ PreconditionerSetup setup_preconditioner(const Problem& pb, const SolverSpec& sp
     spdlog::warn("coarse space: E = Zᵀ A Z has rank {} for dim Z = {} (dependent columns, e.g. intervals that "
                  "observe the same pixels alike); its pseudo-inverse is used",
                  tl->setup().e_rank, out.dim_z);
+  out.az_s = tl->setup().az_s;
+  out.factor_s = tl->setup().factor_s;
+  out.correction_s = tl->setup().correction_s;
   out.m = tl.get();
+  out.two_level = tl.get();
   out.owned = std::move(tl);
-  out.setup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.setup_s = seconds_since(t0);
   return out;
 }
 

@@ -10,18 +10,27 @@
 #include "experiments/spec.hpp"
 #include "solver/pcg.hpp"
 #include "solver/preconditioner.hpp"
+#include "solver/two_level.hpp"
 
 namespace mm::exp {
 
 struct PreconditionerSetup {
   std::unique_ptr<Preconditioner> owned;  // the two-level one; M_BD lives in the Problem
   const Preconditioner* m = nullptr;      // what PCG uses
+  const TwoLevel* two_level = nullptr;    // m when it is two-level, for the deflated start
   std::string coarse_space = "none";
   std::size_t dim_z = 0;
   std::vector<double> ritz_values, ritz_residuals;  // a posteriori: the kept Ritz pairs
   double setup_s = 0;       // coarse-space set-up: prior solve, A Z, E
   double a_products = 0;    // the same in units of one A·x
   int prior_iterations = 0; // iterations of the prior solve (a posteriori)
+  // The split of setup_s (runs.tsv): the prior solve (Arnoldi or PCG; 0 when
+  // its Lanczos coefficients came from an earlier solve), the Ritz vectors
+  // from its basis, then TwoLevel's A Z, E and its factorisation, C.
+  double prior_s = 0, ritz_s = 0, az_s = 0, factor_s = 0, correction_s = 0;
+  // Non-empty when the run asked for two-level and fell back to M_BD (an a
+  // posteriori space with no Ritz value below eps_tol): why, for runs.tsv.
+  std::string fallback;
 };
 
 // prior_b: the right-hand side of the "previous system" (same A) that the a

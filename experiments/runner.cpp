@@ -85,6 +85,16 @@ std::string join_values(const std::vector<double>& v, std::size_t most) {
   return s.empty() ? "-" : s;
 }
 
+// The detail column: why a run fell back or stopped short, "-" when neither.
+// One TSV cell: tabs and line breaks become spaces.
+std::string detail_text(const std::string& fallback, const std::string& stop_detail) {
+  std::string s = fallback;
+  if (!stop_detail.empty()) s += (s.empty() ? "" : "; ") + stop_detail;
+  for (char& c : s)
+    if (c == '\t' || c == '\n' || c == '\r') c = ' ';
+  return s.empty() ? "-" : s;
+}
+
 // Extreme Ritz values of M A after `steps` Arnoldi steps from b: the 20
 // smallest and largest go to the table; returns their ratio (κ estimate).
 double spectrum_study(const Problem& pb, const Preconditioner& m, std::span<const double> b, int steps, int solve_id,
@@ -148,7 +158,10 @@ const std::vector<std::string>& run_columns() {
       "iterations",   "converged",    "reason",         "rel_residual",     "true_rel_residual", "map_err_i_uk",
       "map_err_qu_uk", "ref_err_uk",  "sim_s",          "setup_s",          "coarse_setup_s",  "setup_a_products",
       "setup_amortised_s", "solve_s", "iter_s",         "depoint_ms",       "noise_ms",       "point_ms",
-      "reduce_ms",    "precond_ms",   "ritz_values",    "ritz_residuals",   "kappa",          "label"};
+      "reduce_ms",    "precond_ms",   "ritz_values",    "ritz_residuals",   "kappa",          "label",
+      // Appended (scripts read the columns above by position): why a run fell
+      // back or stopped short, and the coarse set-up split into its parts.
+      "detail",       "prior_s",      "ritz_s",         "az_s",             "factor_s",        "correction_s"};
   return c;
 }
 
@@ -213,6 +226,11 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
     ProgressLine progress(cx.options.progress && writer, run.index, n_runs, label);
     PcgOptions popt;
     popt.keep_lanczos_vectors = bd_first;
+    std::vector<double> x0;  // the deflated start: Zᵀ r₀ = 0 (docs/two_level.md)
+    if (!bd_first && pre.two_level && sv.start == "deflated") {
+      x0 = pre.two_level->deflated_start(data.bs[ks]);
+      popt.x0 = x0;
+    }
     const Preconditioner& m = bd_first ? static_cast<const Preconditioner&>(*pb.bd) : *pre.m;
     // The per-iteration breakdown (paper figure 10): A·x's parts and M's application.
     const TimedPreconditioner timed(m);
@@ -288,10 +306,42 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
                per_product_ms(after.point_s, before.point_s), per_product_ms(after.reduce_s, before.reduce_s),
                fmt_double(1e3 * timed.seconds() / std::max(1, timed.applications())),
                two_level ? join_values(pre.ritz_values, 8) : "-", two_level ? join_values(pre.ritz_residuals, 8) : "-",
-               fmt_double(kappa), label};
+               fmt_double(kappa), label, detail_text(pre.fallback, res.detail), fmt_seconds(pre.prior_s),
+               fmt_seconds(pre.ritz_s), fmt_seconds(pre.az_s), fmt_seconds(pre.factor_s), fmt_seconds(pre.correction_s)};
     for (double r : res.rel_residual) out.history.push_back(fmt_double(r));
     rec.solves.push_back(std::move(out));
   }
+  return rec;
+}
+
+std::size_t reason_column() {
+  const auto& c = run_columns();
+  return static_cast<std::size_t>(std::find(c.begin(), c.end(), "reason") - c.begin());
+}
+
+// The record of a run that failed: one row with reason "error" and the
+// message as its detail, every measurement "-".
+RunRecord failure_record(const RunSpec& run, const std::string& message) {
+  const auto& cols = run_columns();
+  std::vector<std::string> row(cols.size(), "-");
+  auto set = [&](const char* name, std::string value) {
+    row[static_cast<std::size_t>(std::find(cols.begin(), cols.end(), name) - cols.begin())] = std::move(value);
+  };
+  const bool imported = run.input.enabled();
+  set("case", imported ? "-" : case_of(run.scan.type));
+  set("scan", imported ? "input" : run.scan.type);
+  set("polariser", imported ? "-" : sim::to_string(run.scan.polariser));
+  set("preconditioner", run.solver.preconditioner);
+  set("coarse_space", run.solver.coarse_space);
+  set("lambda_t", std::to_string(run.solver.lambda_t));
+  set("realisation", std::to_string(run.noise.realisation));
+  set("iterations", "0");
+  set("converged", "false");
+  set("reason", "error");
+  set("label", run.label);
+  set("detail", detail_text(message, ""));
+  RunRecord rec;
+  rec.solves.push_back({std::move(row), {}, {}, {}});
   return rec;
 }
 
@@ -304,7 +354,12 @@ std::optional<RunRecord> resumable(const RunSpec& run, const RunContext& cx, con
   if (cx.comm.rank() == 0) {
     std::string why;
     rec = read_journal_entry(cx.dir, hash, text, run_columns().size(), why);
-    if (rec && cx.spec.output.maps)
+    const bool recorded_failure = rec && !rec->solves.empty() && rec->solves.front().row[reason_column()] == "error";
+    if (recorded_failure && cx.options.retry_failed) {
+      why = "it records a failure, and --retry-failed";
+      rec.reset();
+    }
+    if (rec && cx.spec.output.maps && !recorded_failure)
       for (std::size_t k = 0; k < rec->solves.size() && rec; ++k)
         if (!fs::exists(journal_map_path(cx.dir, hash, k))) {
           why = "its map " + journal_map_path(cx.dir, hash, k) + " is missing";
@@ -361,7 +416,8 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
     const auto& c = run_columns();
     return static_cast<std::size_t>(std::find(c.begin(), c.end(), name) - c.begin());
   };
-  const std::size_t converged_col = column("converged"), reason_col = column("reason"), label_col = column("label");
+  const std::size_t converged_col = column("converged"), reason_col = column("reason"), label_col = column("label"),
+                    detail_col = column("detail");
 
   for (const RunSpec& run : spec.runs) {
     const std::string text = canonical_run_text(run, spec.output);
@@ -369,13 +425,23 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
     std::optional<RunRecord> rec;
     if (options.resume) rec = resumable(run, cx, hash, text);
     if (rec) {
-      spdlog::info("run {}/{}: {}: resumed from journal/{}.tsv, skipped", run.index, n_runs, run.label, hash);
+      if (writer && !rec->solves.empty() && rec->solves.front().row[reason_column()] == "error")
+        spdlog::warn("run {}/{}: {}: its recorded failure is taken from journal/{}.tsv (--retry-failed solves it "
+                     "again)", run.index, n_runs, run.label, hash);
+      else
+        spdlog::info("run {}/{}: {}: resumed from journal/{}.tsv, skipped", run.index, n_runs, run.label, hash);
       ++out.resumed_runs;
     } else {
       spdlog::info("run {}/{}: {}", run.index, n_runs, run.label);
       const auto mem = estimate_memory(run, spec.output);
       spdlog::debug("run {}: {} samples, about {} at peak", run.index, mem.size.samples, human_bytes(mem.peak_bytes));
-      rec = solve_run(run, cx, hash);
+      try {
+        rec = solve_run(run, cx, hash);
+      } catch (const std::exception& e) {
+        if (comm.size() > 1) throw;  // see runner.hpp: every process stops
+        spdlog::error("run {}/{} ({}) failed: {}", run.index, n_runs, run.label, e.what());
+        rec = failure_record(run, e.what());
+      }
       rec->spec_hash = hash;
       rec->spec_text = text;
       if (writer) write_journal_entry(out.dir, *rec);  // the run is complete: --resume may skip it from now on
@@ -393,13 +459,17 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
       row[0] = std::to_string(solve_id);
       row[label_col] = label;
       row.push_back(hash);
-      if (row[converged_col] != "true")
+      const bool failed = row[reason_col] == "error";  // nothing solved: no history, no map
+      if (failed)
+        out.failed.push_back("run " + std::to_string(solve_id) + " (" + label + "): " + row[detail_col]);
+      else if (row[converged_col] != "true")
         out.not_converged.push_back("run " + std::to_string(solve_id) + " (" + label + "): " + row[reason_col]);
       runs.add(std::move(row));
       for (std::size_t i = 0; i < s.history.size(); ++i)
         history.add({std::to_string(solve_id), std::to_string(i), s.history[i]});
       for (const auto& sp : s.spectrum) spectrum.add({std::to_string(solve_id), sp[0], sp[1], sp[2]});
       if (!s.kappa.empty()) spectrum_legend.emplace_back(solve_id, label + "  κ = " + s.kappa);
+      if (failed) continue;
       legend.emplace_back(solve_id, label);
       if (spec.output.maps)
         fs::copy_file(journal_map_path(out.dir, hash, k), dir / ("run" + std::to_string(solve_id) + "_map.fits"),
@@ -421,6 +491,7 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
                  n_runs - out.resumed_runs);
   if (!writer) return out;
   for (const auto& what : out.not_converged) spdlog::warn("not converged: {}", what);
+  for (const auto& what : out.failed) spdlog::error("failed: {}", what);
   // The sweep is complete: publish the description and the tables together.
   write_file_atomically(out.spec_yaml, spec.resolved_yaml + "\n");
   fs::rename(out.runs_tsv + ".partial", out.runs_tsv);

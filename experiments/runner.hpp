@@ -13,6 +13,11 @@
 // an earlier complete one. (Plots are redrawn after the tables.) Each run's
 // journal entry is written as soon as it completes: with resume, a run whose
 // spec_hash has a complete entry is taken from it instead of being solved.
+// A run that fails (on one process: with several, an error raised by only
+// some of them cannot be told apart from one raised by all, so it still stops
+// every process) is recorded as its outcome, journal entry included, and the
+// sweep goes on; resume takes a recorded failure from the journal too unless
+// retry_failed.
 #include <string>
 #include <vector>
 
@@ -29,6 +34,7 @@ struct RunnerOptions {
   // Every process computes; process 0 writes the tables and plots.
   const Communicator* comm = nullptr;
   bool resume = false;  // skip the runs with a complete journal entry
+  bool retry_failed = false;  // with resume: solve again the runs whose entry records a failure
 };
 
 struct ExperimentOutputs {
@@ -37,13 +43,17 @@ struct ExperimentOutputs {
   // Process 0 only: "run K (LABEL): REASON" of every solve that did not
   // converge, resumed ones included (the CLI's --strict fails on any).
   std::vector<std::string> not_converged;
+  // Process 0 only: "run K (LABEL): MESSAGE" of every run that failed (an
+  // exception while simulating or solving it, recorded as its outcome: its
+  // row says reason "error", the message in detail), resumed ones included.
+  std::vector<std::string> failed;
   int resumed_runs = 0;  // runs taken from the journal
 };
 
 ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions& options);
 
 // The columns of a run's row, in order: runs.tsv's first columns (scripts
-// read them by position, 1 … 42; never insert one in the middle).
+// read them by position, 1 … 48; never insert one in the middle, append).
 const std::vector<std::string>& run_columns();
 // The columns of runs.tsv: run_columns() then spec_hash (spec_hash.hpp).
 const std::vector<std::string>& run_table_columns();

@@ -81,6 +81,18 @@ CoarseSpace CoarseSpace::dense(std::vector<std::vector<double>> columns, std::si
   return z;
 }
 
+CoarseSpace CoarseSpace::dense_matrix(std::vector<double> column_major, std::size_t n, std::size_t r, int n_stokes) {
+  if (column_major.size() != n * r)
+    throw std::invalid_argument("CoarseSpace::dense_matrix: " + std::to_string(column_major.size()) +
+                                " values for " + std::to_string(n) + " × " + std::to_string(r));
+  CoarseSpace z;
+  z.n_ = n;
+  z.n_stokes_ = n_stokes;
+  z.dim_ = r;
+  z.dense_ = std::move(column_major);
+  return z;
+}
+
 void CoarseSpace::apply(std::span<const double> e, std::span<double> out) const {
   std::fill(out.begin(), out.end(), 0.0);
   apply_add(e, out);

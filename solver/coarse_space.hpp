@@ -36,6 +36,10 @@ class CoarseSpace {
                               std::size_t total_intervals = 0);
   // Dense columns, each of length n.
   static CoarseSpace dense(std::vector<std::vector<double>> columns, std::size_t n, int n_stokes);
+  // Dense, from an n × r column-major matrix (taken over, not copied).
+  static CoarseSpace dense_matrix(std::vector<double> column_major, std::size_t n, std::size_t r, int n_stokes);
+  // Dense only: the n × r column-major matrix.
+  std::span<const double> dense_values() const { return dense_; }
 
   std::size_t rows() const { return n_; }
   std::size_t dim() const { return dim_; }

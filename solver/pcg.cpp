@@ -31,16 +31,29 @@ SolveResult pcg(const LinearOperator& a, const Preconditioner& m, std::span<cons
   const std::size_t n = b.size();
   if (a.rows() != n || m.rows() != n || domain.size() != n)
     throw std::invalid_argument("pcg: operator, preconditioner, domain and right-hand side sizes differ");
+  if (options.x0 && options.x0->size() != n)
+    throw std::invalid_argument("pcg: a starting guess of " + std::to_string(options.x0->size()) + " values for " +
+                                std::to_string(n) + " unknowns");
   SolveResult res;
   res.x.assign(n, 0.0);
   std::vector<double> r(b.begin(), b.end()), z(n), p(n), q(n);
-
+  const double bb = domain.dot(r, r);
+  if (bb == 0.0) {  // x = 0 solves it exactly, whatever the start
+    res.rel_residual.push_back(0.0);
+    res.reason = StopReason::converged;
+    return res;
+  }
+  if (options.x0) {
+    res.x.assign(options.x0->begin(), options.x0->end());
+    a.apply(res.x, q);
+    for (std::size_t i = 0; i < n; ++i) r[i] -= q[i];
+  }
   m.apply(r, z);
   auto [rho, rr] = domain.dot2(r, z, r, r);
-  const double bb = rr;
-  res.rel_residual.push_back(1.0);
-  if (bb == 0.0) {
+  res.rel_residual.push_back(std::sqrt(rr / bb));
+  if (res.rel_residual.back() < stop.tolerance) {  // the start already solves it
     res.reason = StopReason::converged;
+    res.true_rel_residual = res.rel_residual.back();
     return res;
   }
   auto keep = [&](int i) {
@@ -52,8 +65,8 @@ SolveResult pcg(const LinearOperator& a, const Preconditioner& m, std::span<cons
   };
   if (!(rho > 0.0)) {  // bᵀM b: M not positive definite, or NaN
     res.reason = StopReason::breakdown;
-    res.detail = std::string("bᵀM b = ") + sci(rho) + " is not > 0: the preconditioner is not positive definite";
-    res.true_rel_residual = 1.0;  // x = 0
+    res.detail = std::string("r₀ᵀM r₀ = ") + sci(rho) + " is not > 0: the preconditioner is not positive definite";
+    res.true_rel_residual = res.rel_residual.back();  // x = x₀
     return res;
   }
   keep(0);

@@ -1,8 +1,10 @@
 #pragma once
-// Preconditioned conjugate gradient from x₀ = 0.
+// Preconditioned conjugate gradient, from x₀ = 0 or a given starting guess
+// (PcgOptions::x0, e.g. the deflated start of a two-level solve, two_level.hpp).
 //
 // per iteration: 1 A-product, 1 M application, 2 pixel-space reductions
 // (pᵀAp, then ‖r‖² and rᵀz fused), 3 axpy-like updates.
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -38,7 +40,7 @@ struct SolveResult {
   int iterations = 0;
   StopReason reason = StopReason::max_iterations;
   bool converged() const { return reason == StopReason::converged; }
-  std::vector<double> rel_residual;  // (iterations + 1) ‖rᵢ‖/‖b‖, entry 0 is 1
+  std::vector<double> rel_residual;  // (iterations + 1) ‖rᵢ‖/‖b‖; entry 0 is 1 from x₀ = 0, ‖b − A x₀‖/‖b‖ otherwise
   double true_rel_residual = 0;      // ‖b − A x‖/‖b‖ recomputed at the end
   // Why a solve stopped short, with the numbers ("pᵀAp = -3e-05 ≤ 0 at
   // iteration 12 ..."); empty when it converged. For logs, not for parsing.
@@ -54,6 +56,11 @@ struct SolveResult {
 
 struct PcgOptions {
   bool keep_lanczos_vectors = false;  // costs one pixel vector per iteration
+  // Starting guess (n values), or none for x₀ = 0. A guess costs one
+  // A-product for r₀ = b − A x₀; the residuals stay relative to ‖b‖. An
+  // optional, not an empty span: a process holding no pixels passes an empty
+  // guess and must still take part in that product.
+  std::optional<std::span<const double>> x0;
 };
 
 // Sees every iteration (progress displays, history writers); solvers never print.

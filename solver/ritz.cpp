@@ -6,24 +6,49 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "solver/clock.hpp"
+
 namespace mm {
 
 namespace {
 
-// Combines basis vectors: u = Σ_i y_i basis[i], normalised in the domain's
+// Ritz vectors U = V Y (n × k, column-major) from the basis V held as m
+// separate vectors and Y (m × k), each column normalised in the domain's
 // (global, weighted) norm so that every process scales its share alike.
-std::vector<double> combine(const std::vector<std::vector<double>>& basis, const Eigen::VectorXd& y,
+// Blocked over rows: each block of V is gathered once (kRows × m, in cache)
+// and multiplied by Y in one GEMM, so V is read once whatever k is, instead
+// of once per Ritz vector.
+std::vector<double> combine(const std::vector<std::vector<double>>& basis, const Eigen::MatrixXd& y,
                             const PixelDomain& domain) {
-  std::vector<double> u(basis.front().size(), 0.0);
-  for (Eigen::Index i = 0; i < y.size(); ++i) {
-    const double yi = y(i);
-    const auto& v = basis[static_cast<std::size_t>(i)];
-    for (std::size_t k = 0; k < u.size(); ++k) u[k] += yi * v[k];
+  constexpr std::size_t kRows = 256;
+  const std::size_t n = basis.front().size();
+  const auto m = y.rows(), k = y.cols();
+  std::vector<double> u(n * static_cast<std::size_t>(k));
+  Eigen::MatrixXd block(static_cast<Eigen::Index>(kRows), m);
+  Eigen::Map<Eigen::MatrixXd> um(u.data(), static_cast<Eigen::Index>(n), k);
+  for (std::size_t r0 = 0; r0 < n; r0 += kRows) {
+    const auto rows = static_cast<Eigen::Index>(std::min(kRows, n - r0));
+    for (Eigen::Index i = 0; i < m; ++i)
+      block.col(i).head(rows) = Eigen::Map<const Eigen::VectorXd>(basis[static_cast<std::size_t>(i)].data() + r0, rows);
+    um.middleRows(static_cast<Eigen::Index>(r0), rows).noalias() = block.topRows(rows) * y;
   }
-  const double norm = std::sqrt(domain.dot(u, u));
-  if (norm > 0)
-    for (double& x : u) x /= norm;
+  for (Eigen::Index j = 0; j < k; ++j) {
+    const std::span<double> col(u.data() + static_cast<std::size_t>(j) * n, n);
+    const double norm = std::sqrt(domain.dot(col, col));
+    if (norm > 0)
+      for (double& x : col) x /= norm;
+  }
   return u;
+}
+
+// Z_D from the kept coefficient vectors (each of length m): empty when none is kept.
+CoarseSpace ritz_vectors(const std::vector<std::vector<double>>& basis, const std::vector<Eigen::VectorXd>& kept,
+                         const PixelDomain& domain) {
+  const std::size_t n = basis.front().size();
+  if (kept.empty()) return CoarseSpace::dense({}, n, domain.n_stokes());
+  Eigen::MatrixXd y(kept.front().size(), static_cast<Eigen::Index>(kept.size()));
+  for (std::size_t j = 0; j < kept.size(); ++j) y.col(static_cast<Eigen::Index>(j)) = kept[j];
+  return CoarseSpace::dense_matrix(combine(basis, y, domain), n, kept.size(), domain.n_stokes());
 }
 
 }  // namespace
@@ -83,6 +108,7 @@ RitzSpace arnoldi_ritz(const LinearOperator& a, const Preconditioner& m, std::sp
   }
   out.krylov_dim = static_cast<std::size_t>(steps);
   out.a_products = steps;
+  const double t_ritz = now_s();
 
   const auto md = static_cast<Eigen::Index>(steps);
   Eigen::EigenSolver<Eigen::MatrixXd> eig(h.topLeftCorner(md, md));
@@ -93,23 +119,24 @@ RitzSpace arnoldi_ritz(const LinearOperator& a, const Preconditioner& m, std::sp
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](auto i, auto k) { return lam(i).real() < lam(k).real(); });
   const double h_next = h(md, md - 1);
-  std::vector<std::vector<double>> cols;
+  std::vector<Eigen::VectorXd> kept;  // coefficient vectors of the kept Ritz vectors in W_m
   for (auto i : order) {
     out.all_values.push_back(lam(i).real());
     if (!(lam(i).real() < select.eps_tol)) continue;
-    if (select.max_dim && cols.size() >= select.max_dim) continue;
+    if (select.max_dim && kept.size() >= select.max_dim) continue;
     const double resid = std::abs(h_next) * std::abs(y(md - 1, i)) / y.col(i).norm();
     if (lam(i).imag() < 0) continue;  // the conjugate's real and imaginary parts are taken with its twin
-    cols.push_back(combine(w, y.col(i).real(), domain));
+    kept.push_back(y.col(i).real());
     out.values.push_back(lam(i).real());
     out.residuals.push_back(resid);
-    if (lam(i).imag() > 0 && (!select.max_dim || cols.size() < select.max_dim)) {
-      cols.push_back(combine(w, y.col(i).imag(), domain));
+    if (lam(i).imag() > 0 && (!select.max_dim || kept.size() < select.max_dim)) {
+      kept.push_back(y.col(i).imag());
       out.values.push_back(lam(i).real());
       out.residuals.push_back(resid);
     }
   }
-  out.z = CoarseSpace::dense(std::move(cols), n, domain.n_stokes());
+  out.z = ritz_vectors(w, kept, domain);
+  out.ritz_s = now_s() - t_ritz;
   return out;
 }
 
@@ -128,19 +155,18 @@ RitzSpace lanczos_ritz(const SolveResult& r, const PixelDomain& domain, const Ri
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(t);
   RitzSpace out;
   out.krylov_dim = m;
-  const std::vector<std::vector<double>> basis(r.lanczos_vectors.begin(),
-                                              r.lanczos_vectors.begin() + static_cast<long>(m));
-  std::vector<std::vector<double>> cols;
+  const auto& basis = r.lanczos_vectors;  // its first m vectors: combine reads as many as Y has rows
+  std::vector<Eigen::VectorXd> kept;
   for (Eigen::Index i = 0; i < md; ++i) {  // ascending
     const double lam = eig.eigenvalues()(i);
     out.all_values.push_back(lam);
     if (!(lam < select.eps_tol)) continue;
-    if (select.max_dim && cols.size() >= select.max_dim) continue;
-    cols.push_back(combine(basis, eig.eigenvectors().col(i), domain));
+    if (select.max_dim && kept.size() >= select.max_dim) continue;
+    kept.push_back(eig.eigenvectors().col(i));
     out.values.push_back(lam);
     out.residuals.push_back(std::abs(t_next * eig.eigenvectors()(md - 1, i)));
   }
-  out.z = CoarseSpace::dense(std::move(cols), basis.front().size(), domain.n_stokes());
+  out.z = ritz_vectors(basis, kept, domain);
   return out;
 }
 

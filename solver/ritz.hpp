@@ -32,6 +32,7 @@ struct RitzSpace {
   std::vector<double> all_values;  // every Ritz value of the Krylov space (real parts), ascending
   std::size_t krylov_dim = 0;      // m
   double a_products = 0;           // spent building it
+  double ritz_s = 0;               // of the time spent, forming Z_D from the Krylov basis (arnoldi_ritz)
 };
 
 // Arnoldi from w₁ = M b / ‖M b‖, stopping when the GMRES residual estimate

@@ -1,5 +1,6 @@
 #include "solver/two_level.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 
@@ -16,6 +17,35 @@ CoarseStorage coarse_storage_from_string(const std::string& s) {
   if (s == "float64") return CoarseStorage::float64;
   throw std::invalid_argument("expected float32 | float64");
 }
+
+namespace {
+
+// e = Zᵀ W (A Z) for dense n × r column-major Z and A Z, W the pixel-domain
+// weights: this process's part. One GEMM (r GEMVs would stream Z r times);
+// with weights, over row blocks of W Z so that no weighted copy of Z is held.
+void dense_gram_local(std::span<const double> z, std::span<const double> az, std::size_t n, std::size_t r,
+                      const PixelDomain& domain, std::span<double> e) {
+  const auto nd = static_cast<Eigen::Index>(n), rd = static_cast<Eigen::Index>(r);
+  const Eigen::Map<const Eigen::MatrixXd> zm(z.data(), nd, rd), azm(az.data(), nd, rd);
+  Eigen::Map<Eigen::MatrixXd> em(e.data(), rd, rd);
+  if (domain.is_unweighted()) {
+    em.noalias() = zm.transpose() * azm;
+    return;
+  }
+  em.setZero();
+  const auto ns = static_cast<std::size_t>(domain.n_stokes());
+  constexpr std::size_t kPixels = 1024;
+  Eigen::MatrixXd block;
+  for (std::size_t p0 = 0; p0 < domain.n_pixels(); p0 += kPixels) {
+    const std::size_t p1 = std::min(domain.n_pixels(), p0 + kPixels);
+    const auto r0 = static_cast<Eigen::Index>(p0 * ns), rows = static_cast<Eigen::Index>((p1 - p0) * ns);
+    block = zm.middleRows(r0, rows);
+    for (std::size_t p = p0; p < p1; ++p) block.middleRows(static_cast<Eigen::Index>((p - p0) * ns), static_cast<Eigen::Index>(ns)) *= domain.weight(p);
+    em.noalias() += block.transpose() * azm.middleRows(r0, rows);
+  }
+}
+
+}  // namespace
 
 std::unique_ptr<TwoLevel> TwoLevel::build(const BlockDiagonal& base, CoarseSpace z, const SystemMatrix& a,
                                           DeflationVariant variant, CoarseStorage storage) {
@@ -58,11 +88,15 @@ TwoLevel::TwoLevel(const BlockDiagonal& base, CoarseSpace z, const SystemMatrix&
   const double t1 = now_s();
   setup_.az_s = t1 - t0;
 
-  // E = Zᵀ A Z, each column's local part then one reduction of r² values.
+  // E = Zᵀ A Z, the local part then one reduction of r² values.
   std::vector<double> e(r * r);
-  for (std::size_t g = 0; g < r; ++g)
-    z_.apply_transpose_local(std::span<const double>(correction_).subspan(g * n, n), *domain_,
-                             std::span<double>(e).subspan(g * r, r));
+  if (z_.is_sparse()) {
+    for (std::size_t g = 0; g < r; ++g)
+      z_.apply_transpose_local(std::span<const double>(correction_).subspan(g * n, n), *domain_,
+                               std::span<double>(e).subspan(g * r, r));
+  } else {
+    dense_gram_local(z_.dense_values(), correction_, n, r, *domain_, e);
+  }
   domain_->comm().allreduce_sum(e);
   e_ = Eigen::Map<Eigen::MatrixXd>(e.data(), static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(r));
   e_ = 0.5 * (e_ + e_.transpose()).eval();  // symmetric in exact arithmetic
@@ -105,6 +139,16 @@ std::vector<double> TwoLevel::correction_column(std::size_t j) const {
   e[j] = 1.0;
   correction_f_.add_product(e, out);
   return out;
+}
+
+std::vector<double> TwoLevel::deflated_start(std::span<const double> b) const {
+  const std::size_t dim = z_.dim();
+  std::vector<double> c(dim), x(z_.rows());
+  z_.apply_transpose_local(b, *domain_, c);
+  domain_->comm().allreduce_sum(c);
+  const Eigen::VectorXd e = e_solve_->solve(Eigen::Map<const Eigen::VectorXd>(c.data(), static_cast<Eigen::Index>(dim)));
+  z_.apply(std::span<const double>(e.data(), dim), x);
+  return x;
 }
 
 void TwoLevel::stored_transpose_product(bool of_c, std::span<const double> r, std::span<double> c) const {

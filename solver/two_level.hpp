@@ -70,6 +70,10 @@ class TwoLevel final : public Preconditioner {
   const Eigen::MatrixXd& coarse_matrix() const { return e_; }
   // C = Z − M_BD A Z, column j (length n), as stored (rounded to float32 under that storage).
   std::vector<double> correction_column(std::size_t j) const;
+  // x₀ = Z E⁻¹ Zᵀ b (Z in double, whatever the storage): the start that makes
+  // Zᵀ r₀ = 0, so that A-DEF2's PCG is CG on the deflated system (docs/two_level.md,
+  // "The deflated start"). Collective: one reduction of dim Z values.
+  std::vector<double> deflated_start(std::span<const double> b) const;
 
  private:
   TwoLevel(const BlockDiagonal& base, CoarseSpace z, const SystemMatrix& a, DeflationVariant variant,

@@ -29,6 +29,7 @@ mapmaker_test(solver_tests
     solver/system_matrix_test.cpp
     solver/coarse_solve_test.cpp
     solver/two_level_test.cpp
+    solver/deflated_start_test.cpp
     solver/ritz_test.cpp
   LIBS mapmaker_solver)
 
@@ -98,4 +99,13 @@ foreach(key grid circles intensity schedules)
             ${CMAKE_CURRENT_SOURCE_DIR}/regression/baseline.tsv ${CMAKE_BINARY_DIR}/regression/timings.tsv
             $<CONFIG> ${CMAKE_CURRENT_SOURCE_DIR}/regression/${key}.yaml)
   set_tests_properties(RegressionIterationsMatchTheBaseline.${key} PROPERTIES LABELS regression TIMEOUT 120)
+endforeach()
+
+# Issue 15: the a priori two-level solve never stalls where M_BD converges.
+foreach(key grid_intensity grid_fast_fknee5)
+  add_test(NAME TwoLevelNeverLosesToMbd.${key}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/two_level/never_loses.sh $<TARGET_FILE:mapmaker>
+            ${CMAKE_CURRENT_SOURCE_DIR}/two_level/${key}.yaml
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(TwoLevelNeverLosesToMbd.${key} PROPERTIES LABELS regression TIMEOUT 300)
 endforeach()

@@ -73,12 +73,24 @@ class BadData : public mm::test::ScratchDirTest {
         << "  ninv_rows: {file: ninv_rows.npy, dtype: <f8, shape: " << shape(a.k, kLambda + 1) << "}\n";
   }
 
-  // Runs the import; expects the exit status and the message.
+  // Runs the import; expects the exit status and the message. Status 4: the
+  // run failed and is recorded as such (reason error, the message as its
+  // detail); status 2: refused before any run, no table.
   void expect_failure(int status, const std::string& message) {
     const auto r = mapmaker({"run", "imp.yaml", "--out", "out"}, dir_);
     EXPECT_EQ(r.status, status) << r.output;
     EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
-    EXPECT_FALSE(fs::exists(dir_ / "out" / "runs.tsv"));
+    if (status != 4) {
+      EXPECT_FALSE(fs::exists(dir_ / "out" / "runs.tsv"));
+      return;
+    }
+    const auto rows = mm::test::read_tsv(dir_ / "out" / "runs.tsv");
+    ASSERT_EQ(rows.size(), 2u);
+    const auto col = [&](const char* name) {
+      return static_cast<std::size_t>(std::find(rows[0].begin(), rows[0].end(), name) - rows[0].begin());
+    };
+    EXPECT_EQ(rows[1][col("reason")], "error");
+    EXPECT_NE(rows[1][col("detail")].find(message), std::string::npos) << rows[1][col("detail")];
   }
 
 };
@@ -94,42 +106,42 @@ TEST_F(BadData, ANanInTheTodNamesItsIntervalAndSample) {
   Arrays a;
   a.tod[700] = std::nan("");
   write(a);
-  expect_failure(1, "input in: tod is nan at sample 700 (interval 1, its sample 100)");
+  expect_failure(4, "input in: tod is nan at sample 700 (interval 1, its sample 100)");
 }
 
 TEST_F(BadData, AnInfiniteWeightNamesItsStokesIntervalAndSample) {
   Arrays a;
   a.weights[3 * 5 + 2] = std::numeric_limits<double>::infinity();
   write(a);
-  expect_failure(1, "pointing weight U (sin 2ψ) is inf at sample 5 (interval 0, its sample 5)");
+  expect_failure(4, "pointing weight U (sin 2ψ) is inf at sample 5 (interval 0, its sample 5)");
 }
 
 TEST_F(BadData, AnIWeightOtherThanOneIsRefused) {
   Arrays a;
   a.weights[3 * 601] = 0.5;
   write(a);
-  expect_failure(1, "pointing weight I is 0.5 at sample 601 (interval 1, its sample 1)");
+  expect_failure(4, "pointing weight I is 0.5 at sample 601 (interval 1, its sample 1)");
 }
 
 TEST_F(BadData, AnIntervalShorterThanTheNoiseBandNamesItsLengthAndLambda) {
   Arrays a;
   a.intervals = {0, 1190, 1190, 1200};  // interval 1: 10 samples, its row 17 lags
   write(a);
-  expect_failure(1, "interval 1 has 10 samples, shorter than its N⁻¹ band of 17 lags (lambda_t = 16)");
+  expect_failure(4, "interval 1 has 10 samples, shorter than its N⁻¹ band of 17 lags (lambda_t = 16)");
 }
 
 TEST_F(BadData, IntervalsThatDoNotTileTheSamplesAreRefused) {
   Arrays a;
   a.intervals = {0, 600, 601, 1200};
   write(a);
-  expect_failure(1, "intervals row 1 is [601, 1200)");
+  expect_failure(4, "intervals row 1 is [601, 1200)");
 }
 
 TEST_F(BadData, APixelOutsideTheMapNamesTheSampleAndValue) {
   Arrays a;
   a.pixels[42] = 192;
   write(a);
-  expect_failure(1, "sample 42 (interval 0, its sample 42) has pixel 192, outside the map: [0, 192) at nside 4");
+  expect_failure(4, "sample 42 (interval 0, its sample 42) has pixel 192, outside the map: [0, 192) at nside 4");
 }
 
 TEST_F(BadData, AnEmptyObservationIsRefused) {
@@ -141,7 +153,7 @@ TEST_F(BadData, AnEmptyObservationIsRefused) {
   a.rows.clear();
   a.n = a.k = 0;
   write(a);
-  expect_failure(1, "input in: no samples: nothing to solve for");
+  expect_failure(4, "input in: no samples: nothing to solve for");
 }
 
 TEST_F(BadData, NoPixelLeftAfterTheRcondExclusionIsRefused) {
@@ -151,7 +163,7 @@ TEST_F(BadData, NoPixelLeftAfterTheRcondExclusionIsRefused) {
     a.weights[3 * t + 2] = 0.0;
   }
   write(a);
-  expect_failure(1, "no pixel left to solve for: all 192 observed pixels have rcond below solver.rcond_threshold = 0.001");
+  expect_failure(4, "no pixel left to solve for: all 192 observed pixels have rcond below solver.rcond_threshold = 0.001");
 }
 
 TEST_F(BadData, ArraysOfMismatchedLengthsAreNamedWithTheirLengths) {

@@ -216,22 +216,49 @@ TEST_F(Cli, BadOverrideStopsBeforeAnyWork) {
   EXPECT_FALSE(fs::exists(dir_ / "out"));
 }
 
-TEST_F(Cli, AFailedRunLeavesTheEarlierCompleteResultIntact) {
-  ASSERT_EQ(mapmaker({"run", "tiny.yaml", "--out", "out"}, dir_).status, 0);
-  const std::string before = slurp(dir_ / "out" / "runs.tsv");
-  // A C_ell table that parses as a file but stops short fails during simulation.
-  std::ofstream(dir_ / "short.dat") << "# L TT EE BB TE\n2 1 1 1 1\n";
-  const auto r = mapmaker({"run", "tiny.yaml", "--out", "out", "--set", "sky.cl_file=short.dat"}, dir_);
-  EXPECT_EQ(r.status, 1) << r.output;
-  EXPECT_NE(r.output.find("short.dat: table stops at L = 2"), std::string::npos) << r.output;
-  EXPECT_EQ(slurp(dir_ / "out" / "runs.tsv"), before);
-}
-
 // The column of a header row.
 std::size_t column(const std::vector<std::string>& header, const std::string& name) {
   const auto it = std::find(header.begin(), header.end(), name);
   EXPECT_NE(it, header.end()) << name;
   return static_cast<std::size_t>(it - header.begin());
+}
+
+TEST_F(Cli, AFailedRunIsRecordedAsItsOutcomeAndTheSweepGoesOn) {
+  // A C_ell table that parses as a file but stops short fails during
+  // simulation: the sweep's second point only.
+  std::ofstream(dir_ / "short.dat") << "# L TT EE BB TE\n2 1 1 1 1\n";
+  const auto r = mapmaker({"run", "tiny.yaml", "--out", "out", "--set", "output.plots=false", "--set",
+                           "sweep.sky.cl_file=[" MAPMAKER_SOURCE_ROOT "/data/FFP10_wdipole_lensedCls.dat, short.dat, "
+                           MAPMAKER_SOURCE_ROOT "/data/FFP10_wdipole_lensedCls.dat]"},
+                          dir_);
+  EXPECT_EQ(r.status, 4) << r.output;
+  EXPECT_NE(r.output.find("2 runs failed"), std::string::npos) << r.output;
+  const auto rows = read_tsv(dir_ / "out" / "runs.tsv");
+  ASSERT_EQ(rows.size(), 7u);  // 2 knee frequencies (the slower key) × 3 files
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const bool bad = i == 2 || i == 5;
+    EXPECT_EQ(rows[i][column(rows[0], "reason")], bad ? "error" : "converged") << "row " << i;
+    if (bad) {
+      EXPECT_NE(rows[i][column(rows[0], "detail")].find("short.dat: table stops at L = 2"), std::string::npos);
+    }
+  }
+}
+
+TEST_F(Cli, AnAPosterioriSpaceWithNoRitzValueFallsBackToMbdAndSaysSo) {
+  // White noise: M_BD A = I, every Ritz value is 1, nothing below eps_tol.
+  const auto r = mapmaker({"run", "tiny.yaml", "--out", "out", "--set", "output.plots=false", "--set",
+                           "solver.preconditioner=two_level", "--set", "solver.coarse_space=a_posteriori", "--set",
+                           "sweep.noise.fknee_hz=[0, 1]"},
+                          dir_);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("fell back to M_BD"), std::string::npos) << r.output;
+  const auto rows = read_tsv(dir_ / "out" / "runs.tsv");
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[1][column(rows[0], "dim_z")], "0");
+  EXPECT_EQ(rows[1][column(rows[0], "converged")], "true");
+  EXPECT_NE(rows[1][column(rows[0], "detail")].find("no Ritz value below solver.eps_tol"), std::string::npos);
+  EXPECT_NE(rows[2][column(rows[0], "dim_z")], "0");  // the 1/f point deflates
+  EXPECT_EQ(rows[2][column(rows[0], "detail")], "-");
 }
 
 TEST_F(Cli, ASolveThatDoesNotConvergeIsRecordedWarnedAndFailsOnlyUnderStrict) {
@@ -261,10 +288,11 @@ TEST_F(Cli, ASolveThatDoesNotConvergeIsRecordedWarnedAndFailsOnlyUnderStrict) {
   EXPECT_EQ(mapmaker({"run", "tiny.yaml", "--out", "ok", "--strict", "--set", "output.plots=false"}, dir_).status, 0);
 }
 
-// An interrupted sweep, resumed, gives the tables of an uninterrupted one. The
-// interruption: the second run's C_ell table is cut short, so it fails after
-// the first run's journal entry is written; the table is then mended (same
-// path, so the same spec) and the sweep resumed.
+// A sweep with a failed run, resumed, gives the tables of an uninterrupted one.
+// The failure: the second run's C_ell table is cut short, so it fails (and is
+// journalled as failed) after the first run's journal entry is written; the
+// table is then mended (same path, so the same spec) and the sweep resumed,
+// first as is (the recorded failure stays), then with --retry-failed.
 TEST_F(Cli, AResumedSweepSkipsFinishedRunsAndMatchesAnUninterruptedOne) {
   fs::copy_file(MAPMAKER_SOURCE_ROOT "/data/FFP10_wdipole_lensedCls.dat", dir_ / "a.dat");
   fs::copy_file(MAPMAKER_SOURCE_ROOT "/data/FFP10_wdipole_lensedCls.dat", dir_ / "b.dat");
@@ -279,12 +307,15 @@ TEST_F(Cli, AResumedSweepSkipsFinishedRunsAndMatchesAnUninterruptedOne) {
   fs::copy_file(dir_ / "b.dat", dir_ / "b.good");
   std::ofstream(dir_ / "b.dat", std::ios::trunc) << "# L TT EE BB TE\n2 1 1 1 1\n";
   const auto broken = mapmaker({"run", "two.yaml", "--out", "res"}, dir_);
-  ASSERT_EQ(broken.status, 1) << broken.output;
-  EXPECT_FALSE(fs::exists(dir_ / "res" / "runs.tsv"));
-  EXPECT_EQ(read_tsv(dir_ / "res" / "runs.tsv.partial").size(), 2u);  // the first run only
+  ASSERT_EQ(broken.status, 4) << broken.output;
+  EXPECT_EQ(read_tsv(dir_ / "res" / "runs.tsv").size(), 3u);
   fs::copy_file(dir_ / "b.good", dir_ / "b.dat", fs::copy_options::overwrite_existing);
 
-  const auto resumed = mapmaker({"run", "two.yaml", "--out", "res", "--resume"}, dir_);
+  const auto kept = mapmaker({"run", "two.yaml", "--out", "res", "--resume"}, dir_);
+  EXPECT_EQ(kept.status, 4) << kept.output;
+  EXPECT_NE(kept.output.find("its recorded failure is taken from journal/"), std::string::npos) << kept.output;
+
+  const auto resumed = mapmaker({"run", "two.yaml", "--out", "res", "--resume", "--retry-failed"}, dir_);
   ASSERT_EQ(resumed.status, 0) << resumed.output;
   EXPECT_NE(resumed.output.find("run 1/2: sky.cl_file=a.dat: resumed from journal/"), std::string::npos)
       << resumed.output;
@@ -295,9 +326,10 @@ TEST_F(Cli, AResumedSweepSkipsFinishedRunsAndMatchesAnUninterruptedOne) {
   ASSERT_EQ(got.size(), 3u);
   ASSERT_EQ(got[0], want[0]);
   EXPECT_EQ(got[0].back(), "spec_hash");
-  EXPECT_EQ(got[0].size(), 43u);  // 42 columns, then spec_hash
+  EXPECT_EQ(got[0].size(), 49u);  // 48 columns, then spec_hash
   const std::set<std::string> timing{"sim_s", "setup_s", "coarse_setup_s", "setup_amortised_s", "solve_s", "iter_s",
-                                     "depoint_ms", "noise_ms", "point_ms", "reduce_ms", "precond_ms"};
+                                     "depoint_ms", "noise_ms", "point_ms", "reduce_ms", "precond_ms", "prior_s",
+                                     "ritz_s", "az_s", "factor_s", "correction_s"};
   for (std::size_t r = 1; r < got.size(); ++r)
     for (std::size_t c = 0; c < got[0].size(); ++c)
       if (!timing.count(got[0][c])) {
