@@ -1,6 +1,7 @@
 // mapmaker-bench: ns per sample of every kernel of the standard solver on the
 // paper's case 1, each beside a floor measured in the same process. Writes
 // results/bench/bench.tsv and bench_noise.png; see docs/performance.md.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <malloc.h>
@@ -27,7 +28,7 @@
 namespace {
 
 const char* kHelp = R"(usage: mapmaker-bench [--out DIR] [--repeats N] [--planning estimate|measure|patient]
-                      [--wisdom FILE] [--lambda-max N] [--quick]
+                      [--wisdom FILE] [--lambda-max N] [--quick] [--only SECTIONS]
 
 Times, in ns per sample and as the median of N repetitions (default 7), the
 kernels of the standard map-making solver on the paper's case 1 (grid scan,
@@ -39,7 +40,13 @@ DIR/bench.tsv (default results/bench) and DIR/bench_noise.png.
   --wisdom FILE     FFTW wisdom file (default DIR/fftw.wisdom)
   --lambda-max N    largest lambda_t of the N^-1 sweep (default 524288 = 2^19)
   --quick           a small problem and short sweep (a smoke test, seconds)
+  --only SECTIONS   comma-separated sections to run (default all): triad, fft,
+                    pointing, system, two_level, setup, fft_length, noise, scans
+                    (the memory rows come with every run)
 )";
+
+const std::vector<std::string> kSections{"triad", "fft", "pointing", "system", "two_level",
+                                         "setup", "fft_length", "noise", "scans"};
 
 // Resident set size now, after returning freed heap pages to the system (so
 // the figure counts live data, not what malloc keeps for reuse).
@@ -59,6 +66,7 @@ int main(int argc, char** argv) {
   bench::Settings settings;
   std::size_t lambda_max = std::size_t{1} << 19;
   bool quick = false;
+  std::vector<std::string> only;  // empty: every section
   try {
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
@@ -74,6 +82,15 @@ int main(int argc, char** argv) {
       else if (a == "--wisdom") wisdom = value();
       else if (a == "--lambda-max") lambda_max = std::stoul(value());
       else if (a == "--quick") quick = true;
+      else if (a == "--only") {
+        std::stringstream list(value());
+        for (std::string s; std::getline(list, s, ',');) {
+          if (std::find(kSections.begin(), kSections.end(), s) == kSections.end())
+            throw std::invalid_argument("--only: unknown section \"" + s + "\" (expected triad, fft, pointing, system, "
+                                        "two_level, setup, fft_length, noise, scans)");
+          only.push_back(s);
+        }
+      }
       else if (a == "--planning") {
         const std::string v = value();
         try {
@@ -123,12 +140,17 @@ int main(int argc, char** argv) {
     const double rss_solve = current_rss_bytes();
 
     std::vector<bench::Row> rows;
+    const auto want = [&](const char* section) {
+      return only.empty() || std::find(only.begin(), only.end(), section) != only.end();
+    };
     spdlog::info("triad");
     const std::size_t triad_n = quick ? (1u << 20) : (1u << 24);
     const double bw1 = bench::triad_gbs(triad_n, 1, settings.repeats);
     const double bw2 = bench::triad_gbs(triad_n, 2, settings.repeats);
-    rows.push_back({"triad", "GB/s", 1, triad_n, bw1, "", 0});
-    rows.push_back({"triad", "GB/s", 2, triad_n, bw2, "", 0});
+    if (want("triad")) {
+      rows.push_back({"triad", "GB/s", 1, triad_n, bw1, "", 0});
+      rows.push_back({"triad", "GB/s", 2, triad_n, bw2, "", 0});
+    }
 
     spdlog::info("FFT floor at the problem's block length");
     FftPlanCache plans(settings.planning, settings.wisdom);
@@ -138,39 +160,50 @@ int main(int argc, char** argv) {
     rows.push_back({"FFT pairs alone", "L=" + std::to_string(blk.block_length()) + " blocks=" +
                                            std::to_string(blk.n_blocks()), 1, n, fft_floor, "", 0});
 
-    spdlog::info("FFT layouts at the problem's block length");
-    for (auto& r : bench::fft_layout_rows(blk.block_length(), {1, 2, 3, static_cast<int>(blk.n_blocks())}, settings))
-      rows.push_back(r);
+    if (want("fft")) {
+      spdlog::info("FFT layouts at the problem's block length");
+      for (auto& r : bench::fft_layout_rows(blk.block_length(), {1, 2, 3, static_cast<int>(blk.n_blocks())}, settings))
+        rows.push_back(r);
 
-    spdlog::info("FFT pairs by length");
-    for (std::size_t L = quick ? (1u << 10) : (1u << 12); L <= (quick ? (1u << 14) : (1u << 21)); L <<= 1) {
-      const double t = bench::fft_pair_seconds(L, plans, settings.repeats);
-      rows.push_back({"FFT pair (r2c + c2r)", "L=" + std::to_string(L), 1, L, t / static_cast<double>(L) * 1e9, "", 0});
+      spdlog::info("FFT pairs by length");
+      for (std::size_t L = quick ? (1u << 10) : (1u << 12); L <= (quick ? (1u << 14) : (1u << 21)); L <<= 1) {
+        const double t = bench::fft_pair_seconds(L, plans, settings.repeats);
+        rows.push_back({"FFT pair (r2c + c2r)", "L=" + std::to_string(L), 1, L, t / static_cast<double>(L) * 1e9, "", 0});
+      }
     }
 
-    spdlog::info("pointing kernels");
-    for (auto& r : bench::pointing_rows(*pb.pointing, bw1, settings)) rows.push_back(r);
-    if (pb.pointing->weights_in_table())
-      for (auto& r : bench::pointing_rows(pb.pointing->with_dense_weights(), bw1, settings)) rows.push_back(r);
-    {
+    if (want("pointing")) {
+      spdlog::info("pointing kernels");
+      for (auto& r : bench::pointing_rows(*pb.pointing, bw1, settings)) rows.push_back(r);
+      if (pb.pointing->weights_in_table())
+        for (auto& r : bench::pointing_rows(pb.pointing->with_dense_weights(), bw1, settings)) rows.push_back(r);
       // The same scan, total intensity only.
       auto iscan = sim::grid_scan(run.scan.grid, sim::Polariser::none);
       const Pointing ip = Pointing::build(iscan.pixels, iscan.psi_rad, 1, 12ll * run.scan.nside * run.scan.nside);
       for (auto& r : bench::pointing_rows(ip, bw1, settings)) rows.push_back(r);
     }
 
-    spdlog::info("A*x, M_BD and PCG iterations");
-    for (int t : {1, 2})
-      for (auto& r : bench::system_rows(pb, t, fft_floor, settings)) rows.push_back(r);
+    if (want("system")) {
+      spdlog::info("A*x, M_BD and PCG iterations");
+      for (int t : {1, 2})
+        for (auto& r : bench::system_rows(pb, t, fft_floor, settings)) rows.push_back(r);
+    }
 
-    spdlog::info("two-level application for dim Z = 1 ... 128");
-    {
+    if (want("two_level")) {
+      spdlog::info("two-level application for dim Z = 1 ... 128");
       std::vector<std::size_t> dims;
       for (std::size_t d = 1; d <= (quick ? 8u : 128u); d *= 2) dims.push_back(d);
       for (auto& r : bench::two_level_rows(pb, dims, settings)) rows.push_back(r);
     }
 
-    if (!quick) {
+    if (want("setup")) {
+      spdlog::info("a posteriori set-up for dim Z = 64, 256, 512");
+      for (auto& r : bench::setup_rows(pb, quick ? std::vector<std::size_t>{8, 16} : std::vector<std::size_t>{64, 256, 512},
+                                       quick ? 24 : 600, settings))
+        rows.push_back(r);
+    }
+
+    if (!quick && want("fft_length")) {
       spdlog::info("A*x by FFT length");
       std::vector<std::vector<double>> noise_rows;
       for (std::size_t j = 0; j < pb.noise->n_intervals(); ++j) {
@@ -184,10 +217,12 @@ int main(int argc, char** argv) {
       for (auto& r : bench::block_length_rows(pb, lengths, noise_rows, settings)) rows.push_back(r);
     }
 
-    spdlog::info("N^-1 y for lambda_t = 2^10 ... {}", lambda_max);
-    std::vector<std::size_t> lambdas;
-    for (std::size_t l = quick ? 256 : 1024; l <= lambda_max; l <<= 1) lambdas.push_back(l);
-    for (auto& r : bench::inverse_noise_rows(n, lambdas, run.scan.sample_rate_hz, settings)) rows.push_back(r);
+    if (want("noise")) {
+      spdlog::info("N^-1 y for lambda_t = 2^10 ... {}", lambda_max);
+      std::vector<std::size_t> lambdas;
+      for (std::size_t l = quick ? 256 : 1024; l <= lambda_max; l <<= 1) lambdas.push_back(l);
+      for (auto& r : bench::inverse_noise_rows(n, lambdas, run.scan.sample_rate_hz, settings)) rows.push_back(r);
+    }
 
     // What the solve holds, counted from the data structures: the compressed
     // pointing, one FFT buffer per thread, and the pixel-domain vectors.
@@ -201,8 +236,9 @@ int main(int argc, char** argv) {
 
     // Simulation cost of each scan at its default size: the pointing (pixels
     // and angles), the 1/f noise of its intervals, and the bytes it holds.
-    spdlog::info("scan and noise generation");
+    if (want("scans")) spdlog::info("scan and noise generation");
     for (const char* type : {"grid", "small_circles", "big_circles"}) {
+      if (!want("scans")) break;
       YAML::Node t = YAML::Load("name: scans\n");
       t["scan"]["type"] = type;
       if (quick) t["scan"]["nside"] = 64, t["scan"]["circles"]["count"] = 8, t["scan"]["grid"]["lines"] = 16;

@@ -2,12 +2,15 @@
 
 #include <omp.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <memory>
 
 #include "bench/timer.hpp"
 #include "solver/pcg.hpp"
+#include "solver/ritz.hpp"
 #include "solver/two_level.hpp"
 
 namespace mm::bench {
@@ -120,6 +123,57 @@ std::vector<Row> two_level_rows(const exp::Problem& pb, const std::vector<std::s
       const Timing t = time_median([&] { tl->apply(r, z); }, s.repeats);
       out.push_back({"two-level A-DEF1 application", "dim_z=" + std::to_string(d) + " " + to_string(storage), 1, n,
                      t.median_s * per, "A*x", ta.median_s * per});
+    }
+  }
+  return out;
+}
+
+std::vector<Row> setup_rows(const exp::Problem& pb, const std::vector<std::size_t>& dims, std::size_t krylov,
+                            const Settings& s) {
+  std::vector<Row> out;
+  const std::size_t n = pb.pointing->n_samples(), np = pb.domain->size();
+  const double per = 1e9 / static_cast<double>(n);
+  std::vector<double> b(np), ax(np);
+  for (std::size_t i = 0; i < np; ++i) b[i] = std::sin(0.37 * static_cast<double>(i)) + 0.1;
+  const Timing ta = time_median([&] { pb.a->apply(b, ax); }, s.repeats);
+  // The Krylov basis: an M_BD PCG of exactly `krylov` iterations (a tolerance
+  // it cannot reach), its Lanczos vectors and their products kept; the same
+  // without the products for the route that multiplies A Z anew.
+  PcgOptions opt;
+  opt.keep_lanczos_vectors = true;
+  opt.keep_lanczos_products = true;
+  const SolveResult with_products =
+      pcg(*pb.a, *pb.bd, b, *pb.domain, {1e-300, static_cast<int>(krylov)}, nullptr, opt);
+  SolveResult without = with_products;
+  without.lanczos_products.clear();
+  const std::string m = " m=" + std::to_string(with_products.iterations);
+  for (std::size_t d : dims) {
+    const double floor = static_cast<double>(d) * ta.median_s * per;
+    const std::string v = "dim_z=" + std::to_string(d) + m;
+    for (const SolveResult* prior : std::vector<const SolveResult*>{&without, &with_products}) {
+      const bool from_basis = prior == &with_products;
+      std::vector<double> ritz_s, az_s, factor_s, correction_s, total_s;
+      for (int rep = 0; rep < std::max(1, s.repeats / 3); ++rep) {
+        const auto t0 = std::chrono::steady_clock::now();
+        RitzSpace rs = lanczos_ritz(*prior, *pb.domain, {std::numeric_limits<double>::infinity(), d});
+        const double t_ritz = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const auto tl = from_basis && rs.has_az ? TwoLevel::build_with_products(*pb.bd, std::move(rs.z), std::move(rs.az), *pb.a,
+                                                                   DeflationVariant::adef2)
+                                   : TwoLevel::build(*pb.bd, std::move(rs.z), *pb.a, DeflationVariant::adef2);
+        total_s.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        ritz_s.push_back(t_ritz);
+        az_s.push_back(tl->setup().az_s);
+        factor_s.push_back(tl->setup().factor_s);
+        correction_s.push_back(tl->setup().correction_s);
+      }
+      const std::string k = from_basis ? "a posteriori set-up, A Z from the basis" : "a posteriori set-up, A Z anew";
+      const std::string f = "dim Z A-products";
+      out.push_back({k, v, 1, n, median(total_s) * per, f, floor});
+      out.push_back({"  Ritz vectors" + std::string(from_basis ? " and A Z = (A V) Y" : " Z = V Y"), v, 1, n,
+                     median(ritz_s) * per, f, floor});
+      if (!from_basis) out.push_back({"  A Z by A-products", v, 1, n, median(az_s) * per, f, floor});
+      out.push_back({"  E = Z^T A Z, factorised", v, 1, n, median(factor_s) * per, f, floor});
+      out.push_back({"  C = Z - M_BD A Z", v, 1, n, median(correction_s) * per, f, floor});
     }
   }
   return out;

@@ -48,6 +48,15 @@ std::vector<Row> block_length_rows(const exp::Problem& pb, const std::vector<std
 // random pixel vectors; A Z is built once per dimension (dim A-products).
 std::vector<Row> two_level_rows(const exp::Problem& pb, const std::vector<std::size_t>& dims, const Settings& s);
 
+// The a posteriori set-up beyond its prior solve, for each dimension in dims:
+// the Ritz vectors Z_D = V Y from m = krylov Lanczos vectors of an M_BD PCG
+// solve, then A Z, E = Zᵀ A Z with its factorisation, and C = Z − M_BD A Z;
+// A Z both anew (dim Z A-products) and from the basis' kept products
+// (A Z = (A V) Y, solver.az_from_krylov). Each beside dim Z A-products timed
+// in the same run, what A Z anew can cost no less than.
+std::vector<Row> setup_rows(const exp::Problem& pb, const std::vector<std::size_t>& dims, std::size_t krylov,
+                            const Settings& s);
+
 // A·x (with its split), M_BD and one PCG iteration of an assembled problem.
 std::vector<Row> system_rows(const exp::Problem& pb, int threads, double fft_floor_ns, const Settings& s);
 

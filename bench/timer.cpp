@@ -17,8 +17,14 @@ Timing time_median(const std::function<void()>& f, int repeats) {
     f();
     t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
-  std::sort(t.begin(), t.end());
-  return {t[t.size() / 2], *std::min_element(t.begin(), t.end()), repeats};
+  const double least = *std::min_element(t.begin(), t.end());
+  return {median(std::move(t)), least, repeats};
+}
+
+double median(std::vector<double> values) {
+  if (values.empty()) return 0;
+  std::sort(values.begin(), values.end());
+  return values[values.size() / 2];
 }
 
 double peak_rss_bytes() {

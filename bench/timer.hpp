@@ -15,6 +15,9 @@ struct Timing {
 // Calls f once to warm up, then `repeats` times, and returns the median duration.
 Timing time_median(const std::function<void()>& f, int repeats);
 
+// The median of values (the upper one of an even count, as time_median's).
+double median(std::vector<double> values);
+
 // Peak resident set size of this process so far, bytes.
 double peak_rss_bytes();
 

@@ -33,7 +33,7 @@ MemoryEstimate estimate_memory(const RunSpec& run, const OutputSpec& output) {
   // One pixel vector (x, r, b, a basis vector, a column of Z).
   const double vec = pixels * n_stokes * 8;
   const SolverSpec& sv = run.solver;
-  const bool posterior = sv.coarse_space == "a_posteriori" || sv.coarse_space == "a_posteriori_cg";
+  const bool posterior = sv.coarse_space == "a_posteriori" || sv.coarse_space == "a_posteriori_cg";  // a prior b
   const bool cg_from_first = sv.coarse_space == "a_posteriori_cg" && run.noise.realisations > 1;
   m.rhs_bytes = vec * (run.noise.realisations - 1 + (posterior && !cg_from_first ? 1 : 0));
   // a_posteriori: Arnoldi basis of krylov_steps + 1 vectors and the Hessenberg
@@ -42,7 +42,15 @@ MemoryEstimate estimate_memory(const RunSpec& run, const OutputSpec& output) {
   double basis = 0;
   if (sv.coarse_space == "a_posteriori") basis = sv.krylov_steps + 1.0;
   if (sv.coarse_space == "a_posteriori_cg") basis = sv.max_iterations + 1.0;
-  double krylov = basis * vec + basis * basis * 8;
+  // With az_from_krylov each basis vector's product A v is held beside it.
+  const double per_basis_vector = sv.az_from_krylov && basis > 0 ? 2 : 1;
+  double krylov = per_basis_vector * basis * vec + basis * basis * 8;
+  // a_posteriori_restart: the harvest keeps a Lanczos vector and its product
+  // per iteration, until Z_D and A Z_D are formed from them.
+  if (sv.coarse_space == "a_posteriori_restart") {
+    basis = std::min(sv.harvest_iterations, sv.max_iterations);
+    krylov = 2 * basis * vec + basis * basis * 8;
+  }
   // The spectrum study runs after the solve (the coarse space's basis is gone).
   const double steps = output.spectrum_steps;
   if (steps > 0) krylov = std::max(krylov, (steps + 1) * vec + steps * steps * 8);

@@ -149,13 +149,15 @@ SolverSpec parse_solver(YamlSection s) {
   v.preconditioner = s.one_of("preconditioner", v.preconditioner, {"none", "bd", "two_level"});
   const bool two_level = v.preconditioner == "two_level";
   if (two_level && !s.has("coarse_space"))
-    s.fail("coarse_space", "missing: solver.preconditioner two_level needs a_priori | a_posteriori | a_posteriori_cg");
+    s.fail("coarse_space",
+           "missing: solver.preconditioner two_level needs a_priori | a_posteriori | a_posteriori_cg | a_posteriori_restart");
   // With bd the coarse space is checked but not used, so that a sweep over the
   // preconditioner can keep one coarse_space for its two_level points.
   v.coarse_space = s.one_of("coarse_space", two_level ? "" : "none",
-                            {"none", "a_priori", "a_posteriori", "a_posteriori_cg"});
+                            {"none", "a_priori", "a_posteriori", "a_posteriori_cg", "a_posteriori_restart"});
   if (two_level && v.coarse_space == "none")
-    s.fail("coarse_space", "two_level needs a_priori | a_posteriori | a_posteriori_cg, got \"none\"");
+    s.fail("coarse_space",
+           "two_level needs a_priori | a_posteriori | a_posteriori_cg | a_posteriori_restart, got \"none\"");
   if (!two_level) v.coarse_space = "none";
   v.rank = s.int_at_least("rank", v.rank, 0);
   v.eps_tol = s.positive("eps_tol", v.eps_tol);
@@ -163,6 +165,8 @@ SolverSpec parse_solver(YamlSection s) {
   v.coarse_storage = s.one_of("coarse_storage", v.coarse_storage, {"float32", "float64"});
   v.start = s.one_of("start", v.start, {"deflated", "zero"});
   v.krylov_steps = s.int_at_least("krylov_steps", v.krylov_steps, 1);
+  v.harvest_iterations = s.int_at_least("harvest_iterations", v.harvest_iterations, 1);
+  v.az_from_krylov = s.get<bool>("az_from_krylov", v.az_from_krylov);
   v.reference_tolerance = s.non_negative("reference_tolerance", v.reference_tolerance);
   if (v.reference_tolerance >= 1)
     s.fail("reference_tolerance", "must be < 1, got " + fmt_number(v.reference_tolerance));

@@ -24,9 +24,12 @@ PreconditionerSetup setup_preconditioner(const Problem& pb, const SolverSpec& sp
 
   const auto t0 = std::chrono::steady_clock::now();
   out.coarse_space = spec.coarse_space;
+  if (spec.coarse_space == "a_posteriori_restart") return out;  // M_BD until the solve harvests Z_D (runner)
   const auto variant = spec.variant == "adef2" ? DeflationVariant::adef2 : DeflationVariant::adef1;
   const RitzSelection select{spec.eps_tol, static_cast<std::size_t>(spec.rank)};
   CoarseSpace z;
+  std::vector<double> az;  // A Z from the Krylov basis' products, when kept (has_az)
+  bool has_az = false;
   if (spec.coarse_space == "a_priori") {
     z = CoarseSpace::a_priori(*pb.pointing, *pb.noise, static_cast<std::size_t>(spec.rank), pb.domain.get(),
                               pb.first_interval, pb.total_intervals);
@@ -34,7 +37,8 @@ PreconditionerSetup setup_preconditioner(const Problem& pb, const SolverSpec& sp
     RitzSpace rs;
     const double t_prior = now_s();
     if (spec.coarse_space == "a_posteriori") {
-      rs = arnoldi_ritz(*pb.a, *pb.bd, prior_b, *pb.domain, spec.tolerance, spec.krylov_steps, select);
+      rs = arnoldi_ritz(*pb.a, *pb.bd, prior_b, *pb.domain, spec.tolerance, spec.krylov_steps, select,
+                        spec.az_from_krylov);
       out.ritz_s = rs.ritz_s;
       out.prior_s = now_s() - t_prior - rs.ritz_s;
     } else {  // a_posteriori_cg
@@ -42,6 +46,7 @@ PreconditionerSetup setup_preconditioner(const Problem& pb, const SolverSpec& sp
       if (!lanczos) {
         PcgOptions opt;
         opt.keep_lanczos_vectors = true;
+        opt.keep_lanczos_products = spec.az_from_krylov;
         prior = pcg(*pb.a, *pb.bd, prior_b, *pb.domain, {spec.tolerance, spec.max_iterations}, nullptr, opt);
         lanczos = &prior;
         rs.a_products = prior.iterations + 1;
@@ -68,8 +73,12 @@ PreconditionerSetup setup_preconditioner(const Problem& pb, const SolverSpec& sp
     out.ritz_values = rs.values;
     out.ritz_residuals = rs.residuals;
     z = std::move(rs.z);
+    az = std::move(rs.az);
+    has_az = rs.has_az;
   }
-  auto tl = TwoLevel::build(*pb.bd, std::move(z), *pb.a, variant, coarse_storage_from_string(spec.coarse_storage));
+  const auto storage = coarse_storage_from_string(spec.coarse_storage);
+  auto tl = !has_az ? TwoLevel::build(*pb.bd, std::move(z), *pb.a, variant, storage)
+                       : TwoLevel::build_with_products(*pb.bd, std::move(z), std::move(az), *pb.a, variant, storage);
   out.a_products += tl->setup().az_a_products;
   out.dim_z = tl->coarse_space().dim();
   if (static_cast<std::size_t>(tl->setup().e_rank) < out.dim_z)

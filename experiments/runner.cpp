@@ -29,6 +29,7 @@
 #include "sim/grid_scan.hpp"
 #include "sim/observation.hpp"
 #include "solver/clock.hpp"
+#include "solver/deflated_restart.hpp"
 #include "solver/ritz.hpp"
 
 namespace mm::exp {
@@ -83,6 +84,25 @@ std::string join_values(const std::vector<double>& v, std::size_t most) {
   }
   if (v.size() > most) s += ",...";
   return s.empty() ? "-" : s;
+}
+
+// What a restarted solve's row reports as its coarse set-up: the Ritz
+// vectors, E and C (no prior solve, no A-product for A Z); the harvest is in
+// the solve. The two-level preconditioner itself lived inside the solve.
+PreconditionerSetup restart_setup(const RestartResult& rr) {
+  PreconditionerSetup pre;
+  pre.coarse_space = "a_posteriori_restart";
+  pre.dim_z = rr.dim_z;
+  pre.ritz_values = rr.ritz_values;
+  pre.ritz_residuals = rr.ritz_residuals;
+  pre.prior_iterations = rr.harvest_iterations;
+  pre.ritz_s = rr.ritz_s;
+  pre.factor_s = rr.factor_s;
+  pre.correction_s = rr.correction_s;
+  pre.setup_s = rr.ritz_s + rr.factor_s + rr.correction_s;
+  pre.a_products = rr.restarted ? 1 : 0;  // r_m = b − A x_m (PCG's own r₀ is counted in its iterations)
+  pre.fallback = rr.fallback;
+  return pre;
 }
 
 // The detail column: why a run fell back or stopped short, "-" when neither.
@@ -199,6 +219,8 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
   const int n_rhs = run.noise.realisations;
   // Monte-Carlo with a_posteriori_cg: the first solve (M_BD) yields Z_D for the others.
   const bool cg_from_first = sv.coarse_space == "a_posteriori_cg" && n_rhs > 1;
+  // a_posteriori_restart: each solve harvests its own Z_D (deflated_restart.hpp).
+  const bool restart = sv.preconditioner == "two_level" && sv.coarse_space == "a_posteriori_restart";
 
   // Imported data bring their own input sky (zeros when the export has none).
   if (run.input.enabled() && !cx.imported_sky) cx.imported_sky = read_input_sky(run.input);
@@ -226,6 +248,7 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
     ProgressLine progress(cx.options.progress && writer, run.index, n_runs, label);
     PcgOptions popt;
     popt.keep_lanczos_vectors = bd_first;
+    popt.keep_lanczos_products = bd_first && sv.az_from_krylov;
     std::vector<double> x0;  // the deflated start: Zᵀ r₀ = 0 (docs/two_level.md)
     if (!bd_first && pre.two_level && sv.start == "deflated") {
       x0 = pre.two_level->deflated_start(data.bs[ks]);
@@ -236,7 +259,21 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
     const TimedPreconditioner timed(m);
     pb.a->set_timing(true);
     const ProductTimings before = pb.a->timings();
-    const SolveResult res = pcg(*pb.a, timed, data.bs[ks], *pb.domain, stop, &progress, popt);
+    SolveResult res;
+    if (restart) {
+      const RestartOptions ro{sv.harvest_iterations, {sv.eps_tol, static_cast<std::size_t>(sv.rank)},
+                              sv.variant == "adef1" ? DeflationVariant::adef1 : DeflationVariant::adef2,
+                              coarse_storage_from_string(sv.coarse_storage)};
+      RestartResult rr = deflated_restart_pcg(*pb.a, *pb.bd, data.bs[ks], stop, ro, &progress);
+      res = std::move(rr.solve);
+      pre = restart_setup(rr);
+      if (rr.restarted)
+        spdlog::info("run {}: restarted after {} M_BD iterations with a coarse space of dimension {} ({:.2f} s)",
+                     run.index, rr.harvest_iterations, rr.dim_z, pre.setup_s);
+      if (!rr.fallback.empty()) spdlog::warn("run {}: {}", run.index, rr.fallback);
+    } else {
+      res = pcg(*pb.a, timed, data.bs[ks], *pb.domain, stop, &progress, popt);
+    }
     const double solve_s = seconds_since(t_solve);
     pb.a->set_timing(false);
     const ProductTimings& after = pb.a->timings();
@@ -291,8 +328,8 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
     const bool imported = run.input.enabled();
     out.row = {"", imported ? "-" : case_of(run.scan.type), imported ? "input" : run.scan.type,
                imported ? "-" : sim::to_string(run.scan.polariser),
-               m.name(), two_level ? pre.coarse_space : "none", two_level ? sv.variant : "-",
-               std::to_string(two_level ? pre.dim_z : 0), posterior ? fmt_double(sv.eps_tol) : "-",
+               restart && two_level ? std::string("two_level") : m.name(), two_level ? pre.coarse_space : "none", two_level ? sv.variant : "-",
+               std::to_string(two_level ? pre.dim_z : 0), posterior || restart ? fmt_double(sv.eps_tol) : "-",
                std::to_string(sv.lambda_t), imported ? "-" : join_values(run.noise.fknee_list, 8),
                std::to_string(data.intervals),
                std::to_string(comm.size()), std::to_string(sv.threads), std::to_string(data.samples),
@@ -304,7 +341,7 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
                fmt_seconds(setup_s / n_rhs), fmt_seconds(solve_s), fmt_double(iter_s),
                per_product_ms(after.depoint_s, before.depoint_s), per_product_ms(after.fft_s, before.fft_s),
                per_product_ms(after.point_s, before.point_s), per_product_ms(after.reduce_s, before.reduce_s),
-               fmt_double(1e3 * timed.seconds() / std::max(1, timed.applications())),
+               restart ? "nan" : fmt_double(1e3 * timed.seconds() / std::max(1, timed.applications())),
                two_level ? join_values(pre.ritz_values, 8) : "-", two_level ? join_values(pre.ritz_residuals, 8) : "-",
                fmt_double(kappa), label, detail_text(pre.fallback, res.detail), fmt_seconds(pre.prior_s),
                fmt_seconds(pre.ritz_s), fmt_seconds(pre.az_s), fmt_seconds(pre.factor_s), fmt_seconds(pre.correction_s)};

@@ -43,13 +43,16 @@ struct SkySpec {
 
 struct SolverSpec {
   std::string preconditioner = "bd";  // none (plain CG) | bd | two_level
-  std::string coarse_space = "none";  // two_level: a_priori | a_posteriori | a_posteriori_cg
+  std::string coarse_space = "none";  // two_level: a_priori | a_posteriori | a_posteriori_cg | a_posteriori_restart
   int rank = 0;                       // a_priori: interval groups (0 = one per interval); a posteriori: cap on dim Z (0 = none)
   double eps_tol = 0.2;               // a posteriori: keep Ritz values below this
   std::string variant = "adef2";      // adef2 | adef1 (the paper's eq. 2; can stall, docs/two_level.md)
   std::string coarse_storage = "float32";  // float32 | float64: how C and a dense Z are held for the application
   std::string start = "deflated";     // two_level: deflated (x₀ = Z E⁻¹ Zᵀ b) | zero (x₀ = 0, the paper's)
   int krylov_steps = 500;             // a_posteriori: most Arnoldi steps of the prior solve
+  bool az_from_krylov = true;         // a posteriori: A Z_D from the Krylov basis' own products (one more pixel
+                                      // vector per basis vector held) instead of dim Z new A-products
+  int harvest_iterations = 100;       // a_posteriori_restart: M_BD iterations before Z_D is harvested and PCG restarted
   double reference_tolerance = 0;     // > 0: also solve with M_BD to this tolerance and report the map error against it
   double tolerance = 1e-6;            // stop on ‖b − A x‖/‖b‖ below this
   int max_iterations = 1000;

@@ -12,7 +12,9 @@ add_library(mapmaker_solver
   mpi_communicator.cpp
   ritz.cpp
   system_matrix.cpp
-  two_level.cpp)
+  tridiagonal_eigen.cpp
+  two_level.cpp
+  deflated_restart.cpp)
 target_include_directories(mapmaker_solver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mapmaker_solver
   PUBLIC mapmaker_fftw Eigen3::Eigen OpenMP::OpenMP_CXX MPI::MPI_CXX

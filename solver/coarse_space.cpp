@@ -147,6 +147,8 @@ void weighted_transpose_product(std::span<const double> matrix, std::size_t r, s
 
 std::vector<double> CoarseSpace::column(std::size_t j) const {
   MM_ASSERT(j < dim_, "column index");
+  if (!sparse_)  // a copy of the stored column (Z e_j as a GEMV would read all of Z)
+    return {dense_.begin() + static_cast<std::ptrdiff_t>(j * n_), dense_.begin() + static_cast<std::ptrdiff_t>((j + 1) * n_)};
   std::vector<double> e(dim_, 0.0), out(n_);
   e[j] = 1.0;
   apply(e, out);

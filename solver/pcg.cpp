@@ -72,8 +72,23 @@ SolveResult pcg(const LinearOperator& a, const Preconditioner& m, std::span<cons
   keep(0);
   p = z;
   std::vector<double> best{1.0};  // (iterations + 1) minⱼ≤ᵢ ‖rⱼ‖/‖b‖, for the stagnation rule
+  // keep_lanczos_products: A p of the previous iteration, and ρ of the vector
+  // whose product this iteration completes.
+  const bool products = options.keep_lanczos_vectors && options.keep_lanczos_products;
+  std::vector<double> q_prev(products ? n : 0);
   for (int it = 1; it <= stop.max_iterations; ++it) {
     a.apply(p, q);
+    if (products) {
+      // v_{it−1} = ±z_{it−1}/√ρ_{it−1} and z_{it−1} = p_{it−1} − β_{it−1} p_{it−2},
+      // so A v_{it−1} = ±(q − β_{it−1} q_prev)/√ρ_{it−1} (ρ is still ρ_{it−1} here).
+      const int i = it - 1;
+      const double scale = (i % 2 ? -1.0 : 1.0) / std::sqrt(rho);
+      const double beta = i > 0 ? res.beta[static_cast<std::size_t>(i - 1)] : 0.0;
+      std::vector<double> av(n);
+      for (std::size_t k = 0; k < n; ++k) av[k] = scale * (q[k] - beta * q_prev[k]);
+      res.lanczos_products.push_back(std::move(av));
+      q_prev = q;
+    }
     const double pq = domain.dot(p, q);
     if (!(pq > 0.0)) {  // A not positive definite along p, or NaN
       res.reason = StopReason::breakdown;

@@ -52,10 +52,15 @@ struct SolveResult {
   // (z_i = M r_i), one per iteration; with alpha and beta they give the Lanczos
   // relation of M A (ritz.hpp).
   std::vector<std::vector<double>> lanczos_vectors;
+  // With PcgOptions::keep_lanczos_products: A v_i for the same v_i, from PCG's
+  // own products (A z_i = A p_i − β_i A p_{i−1}), so that A Z_D = (A V) Y
+  // costs no A-product. One per iteration done (v_0 … v_{iterations−1}).
+  std::vector<std::vector<double>> lanczos_products;
 };
 
 struct PcgOptions {
   bool keep_lanczos_vectors = false;  // costs one pixel vector per iteration
+  bool keep_lanczos_products = false; // with keep_lanczos_vectors: one more pixel vector per iteration
   // Starting guess (n values), or none for x₀ = 0. A guess costs one
   // A-product for r₀ = b − A x₀; the residuals stay relative to ‖b‖. An
   // optional, not an empty span: a process holding no pixels passes an empty

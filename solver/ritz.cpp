@@ -7,19 +7,17 @@
 #include <stdexcept>
 
 #include "solver/clock.hpp"
+#include "solver/tridiagonal_eigen.hpp"
 
 namespace mm {
 
 namespace {
 
-// Ritz vectors U = V Y (n × k, column-major) from the basis V held as m
-// separate vectors and Y (m × k), each column normalised in the domain's
-// (global, weighted) norm so that every process scales its share alike.
-// Blocked over rows: each block of V is gathered once (kRows × m, in cache)
-// and multiplied by Y in one GEMM, so V is read once whatever k is, instead
-// of once per Ritz vector.
-std::vector<double> combine(const std::vector<std::vector<double>>& basis, const Eigen::MatrixXd& y,
-                            const PixelDomain& domain) {
+// U = V Y (n × k, column-major) from the basis V held as m separate vectors
+// and Y (m × k). Blocked over rows: each block of V is gathered once
+// (kRows × m, in cache) and multiplied by Y in one GEMM, so V is read once
+// whatever k is, instead of once per Ritz vector.
+std::vector<double> combine(const std::vector<std::vector<double>>& basis, const Eigen::MatrixXd& y) {
   constexpr std::size_t kRows = 256;
   const std::size_t n = basis.front().size();
   const auto m = y.rows(), k = y.cols();
@@ -32,33 +30,51 @@ std::vector<double> combine(const std::vector<std::vector<double>>& basis, const
       block.col(i).head(rows) = Eigen::Map<const Eigen::VectorXd>(basis[static_cast<std::size_t>(i)].data() + r0, rows);
     um.middleRows(static_cast<Eigen::Index>(r0), rows).noalias() = block.topRows(rows) * y;
   }
-  for (Eigen::Index j = 0; j < k; ++j) {
-    const std::span<double> col(u.data() + static_cast<std::size_t>(j) * n, n);
-    const double norm = std::sqrt(domain.dot(col, col));
-    if (norm > 0)
-      for (double& x : col) x /= norm;
-  }
   return u;
 }
 
-// Z_D from the kept coefficient vectors (each of length m): empty when none is kept.
+// Divides each of the k columns of u (and of its image au, when given) by the
+// column's norm in the domain's (global, weighted) norm, so that every
+// process scales its share alike.
+void normalise_columns(std::vector<double>& u, std::vector<double>* au, std::size_t n, std::size_t k,
+                       const PixelDomain& domain) {
+  for (std::size_t j = 0; j < k; ++j) {
+    const std::span<double> col(u.data() + j * n, n);
+    const double norm = std::sqrt(domain.dot(col, col));
+    if (!(norm > 0)) continue;
+    for (double& x : col) x /= norm;
+    if (au)
+      for (std::size_t i = 0; i < n; ++i) (*au)[j * n + i] /= norm;
+  }
+}
+
+// Z_D from the kept coefficient vectors (each of length m): empty when none is
+// kept. products: A v_i of the basis, when known; then az receives A Z_D.
 CoarseSpace ritz_vectors(const std::vector<std::vector<double>>& basis, const std::vector<Eigen::VectorXd>& kept,
-                         const PixelDomain& domain) {
+                         const PixelDomain& domain, const std::vector<std::vector<double>>* products = nullptr,
+                         std::vector<double>* az = nullptr, bool* has_az = nullptr) {
   const std::size_t n = basis.front().size();
   if (kept.empty()) return CoarseSpace::dense({}, n, domain.n_stokes());
   Eigen::MatrixXd y(kept.front().size(), static_cast<Eigen::Index>(kept.size()));
   for (std::size_t j = 0; j < kept.size(); ++j) y.col(static_cast<Eigen::Index>(j)) = kept[j];
-  return CoarseSpace::dense_matrix(combine(basis, y, domain), n, kept.size(), domain.n_stokes());
+  std::vector<double> u = combine(basis, y);
+  if (products && az) {
+    *az = combine(*products, y);
+    if (has_az) *has_az = true;
+  }
+  normalise_columns(u, products && az ? az : nullptr, n, kept.size(), domain);
+  return CoarseSpace::dense_matrix(std::move(u), n, kept.size(), domain.n_stokes());
 }
 
 }  // namespace
 
 RitzSpace arnoldi_ritz(const LinearOperator& a, const Preconditioner& m, std::span<const double> b,
-                       const PixelDomain& domain, double tol, int max_steps, const RitzSelection& select) {
+                       const PixelDomain& domain, double tol, int max_steps, const RitzSelection& select,
+                       bool with_products) {
   const std::size_t n = b.size();
   if (max_steps < 1) throw std::invalid_argument("arnoldi_ritz: max_steps must be >= 1");
   RitzSpace out;
-  std::vector<std::vector<double>> w;
+  std::vector<std::vector<double>> w, aw;  // the basis, and A w_j when with_products
   std::vector<double> t(n), q(n);
   m.apply(b, t);
   const double beta0 = std::sqrt(domain.dot(t, t));
@@ -74,6 +90,7 @@ RitzSpace arnoldi_ritz(const LinearOperator& a, const Preconditioner& m, std::sp
   int steps = 0;
   for (int j = 0; j < max_steps; ++j) {
     a.apply(w[static_cast<std::size_t>(j)], q);
+    if (with_products) aw.push_back(q);
     m.apply(q, t);
     const double t_norm = std::sqrt(domain.dot(t, t));
     // Modified Gram–Schmidt, twice: one pass loses orthogonality once Ritz
@@ -135,7 +152,7 @@ RitzSpace arnoldi_ritz(const LinearOperator& a, const Preconditioner& m, std::sp
       out.residuals.push_back(resid);
     }
   }
-  out.z = ritz_vectors(w, kept, domain);
+  out.z = ritz_vectors(w, kept, domain, with_products ? &aw : nullptr, &out.az, &out.has_az);
   out.ritz_s = now_s() - t_ritz;
   return out;
 }
@@ -145,28 +162,33 @@ RitzSpace lanczos_ritz(const SolveResult& r, const PixelDomain& domain, const Ri
   if (m == 0 || r.lanczos_vectors.size() < m || r.beta.size() < m)
     throw std::invalid_argument("lanczos_ritz: the PCG result holds no Lanczos information (keep_lanczos_vectors)");
   const auto md = static_cast<Eigen::Index>(m);
-  Eigen::MatrixXd t = Eigen::MatrixXd::Zero(md, md);
+  // T_m as its diagonal and sub-diagonal: the tridiagonal QR needs no
+  // reduction to tridiagonal form (a dense solver would spend 4/3 m³ on it).
+  Eigen::VectorXd diag(md), sub(std::max<Eigen::Index>(md - 1, 0));
   for (std::size_t i = 0; i < m; ++i) {
     const auto ii = static_cast<Eigen::Index>(i);
-    t(ii, ii) = 1.0 / r.alpha[i] + (i > 0 ? r.beta[i - 1] / r.alpha[i - 1] : 0.0);
-    if (i + 1 < m) t(ii, ii + 1) = t(ii + 1, ii) = std::sqrt(r.beta[i]) / r.alpha[i];
+    diag(ii) = 1.0 / r.alpha[i] + (i > 0 ? r.beta[i - 1] / r.alpha[i - 1] : 0.0);
+    if (i + 1 < m) sub(ii) = std::sqrt(r.beta[i]) / r.alpha[i];
   }
   const double t_next = std::sqrt(r.beta[m - 1]) / r.alpha[m - 1];  // T_{m+1,m}
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(t);
+  // Every eigenvalue, then eigenvectors for the kept ones only.
+  const Eigen::VectorXd values = tridiagonal_eigenvalues(diag, sub);  // ascending
   RitzSpace out;
   out.krylov_dim = m;
   const auto& basis = r.lanczos_vectors;  // its first m vectors: combine reads as many as Y has rows
-  std::vector<Eigen::VectorXd> kept;
-  for (Eigen::Index i = 0; i < md; ++i) {  // ascending
-    const double lam = eig.eigenvalues()(i);
+  for (Eigen::Index i = 0; i < md; ++i) {
+    const double lam = values(i);
     out.all_values.push_back(lam);
-    if (!(lam < select.eps_tol)) continue;
-    if (select.max_dim && kept.size() >= select.max_dim) continue;
-    kept.push_back(eig.eigenvectors().col(i));
-    out.values.push_back(lam);
-    out.residuals.push_back(std::abs(t_next * eig.eigenvectors()(md - 1, i)));
+    if (lam < select.eps_tol && (!select.max_dim || out.values.size() < select.max_dim)) out.values.push_back(lam);
   }
-  out.z = ritz_vectors(basis, kept, domain);
+  const Eigen::MatrixXd y = tridiagonal_eigenvectors(diag, sub, out.values);
+  std::vector<Eigen::VectorXd> kept;
+  for (Eigen::Index j = 0; j < y.cols(); ++j) {
+    kept.push_back(y.col(j));
+    out.residuals.push_back(std::abs(t_next * y(md - 1, j)));
+  }
+  const bool with_products = r.lanczos_products.size() >= m;
+  out.z = ritz_vectors(basis, kept, domain, with_products ? &r.lanczos_products : nullptr, &out.az, &out.has_az);
   return out;
 }
 

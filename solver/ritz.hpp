@@ -33,14 +33,23 @@ struct RitzSpace {
   std::size_t krylov_dim = 0;      // m
   double a_products = 0;           // spent building it
   double ritz_s = 0;               // of the time spent, forming Z_D from the Krylov basis (arnoldi_ritz)
+  // arnoldi_ritz with_products, or lanczos_ritz from a PCG result that kept
+  // its Lanczos products: A Z_D (n × dim Z, column-major), so that TwoLevel
+  // needs no A-product. Else empty.
+  std::vector<double> az;
+  bool has_az = false;  // whether az was formed (it is empty on a process holding no pixels)
 };
 
 // Arnoldi from w₁ = M b / ‖M b‖, stopping when the GMRES residual estimate
-// ‖M (b − A x_m)‖ / ‖M b‖ < tol or after max_steps.
+// ‖M (b − A x_m)‖ / ‖M b‖ < tol or after max_steps. with_products: keep
+// each step's A w_j too (one more pixel vector per step) and return A Z_D in
+// RitzSpace::az, so that the two-level set-up needs no A-product.
 RitzSpace arnoldi_ritz(const LinearOperator& a, const Preconditioner& m, std::span<const double> b,
-                       const PixelDomain& domain, double tol, int max_steps, const RitzSelection& select);
+                       const PixelDomain& domain, double tol, int max_steps, const RitzSelection& select,
+                       bool with_products = false);
 
-// From a PCG result made with PcgOptions::keep_lanczos_vectors.
+// From a PCG result made with PcgOptions::keep_lanczos_vectors (and, for
+// RitzSpace::az, keep_lanczos_products).
 RitzSpace lanczos_ritz(const SolveResult& pcg_result, const PixelDomain& domain, const RitzSelection& select);
 
 }  // namespace mm

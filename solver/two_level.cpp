@@ -49,11 +49,20 @@ void dense_gram_local(std::span<const double> z, std::span<const double> az, std
 
 std::unique_ptr<TwoLevel> TwoLevel::build(const BlockDiagonal& base, CoarseSpace z, const SystemMatrix& a,
                                           DeflationVariant variant, CoarseStorage storage) {
-  return std::unique_ptr<TwoLevel>(new TwoLevel(base, std::move(z), a, variant, storage));
+  return std::unique_ptr<TwoLevel>(new TwoLevel(base, std::move(z), a, variant, storage, std::nullopt));
+}
+
+std::unique_ptr<TwoLevel> TwoLevel::build_with_products(const BlockDiagonal& base, CoarseSpace z, std::vector<double> az,
+                                                        const SystemMatrix& a, DeflationVariant variant,
+                                                        CoarseStorage storage) {
+  if (az.size() != z.rows() * z.dim())
+    throw std::invalid_argument("TwoLevel: A Z of " + std::to_string(az.size()) + " values for " +
+                                std::to_string(z.rows()) + " × " + std::to_string(z.dim()));
+  return std::unique_ptr<TwoLevel>(new TwoLevel(base, std::move(z), a, variant, storage, std::move(az)));
 }
 
 TwoLevel::TwoLevel(const BlockDiagonal& base, CoarseSpace z, const SystemMatrix& a, DeflationVariant variant,
-                   CoarseStorage storage)
+                   CoarseStorage storage, std::optional<std::vector<double>> az)
     : base_(&base), z_(std::move(z)), domain_(&a.domain()), variant_(variant), storage_(storage) {
   const std::size_t n = z_.rows(), r = z_.dim();
   if (n != a.rows() || n != base.rows())
@@ -61,10 +70,14 @@ TwoLevel::TwoLevel(const BlockDiagonal& base, CoarseSpace z, const SystemMatrix&
                                 std::to_string(a.rows()));
   if (r == 0) throw std::invalid_argument("TwoLevel: empty coarse space");
   const double t0 = now_s();
-  correction_.assign(n * r, 0.0);  // holds A Z until E is formed, then C = Z − M_BD A Z
   const InverseNoise& noise = a.noise();
   const double n_samples = static_cast<double>(a.pointing().n_samples());
-  if (z_.is_sparse()) {
+  // Whether A Z is given must not depend on this process's share: a process
+  // holding no pixels has an empty A Z and must still skip the products.
+  if (az) {  // given: build_with_products
+    correction_ = std::move(*az);
+  } else if (z_.is_sparse()) {
+    correction_.assign(n * r, 0.0);  // holds A Z until E is formed, then C = Z − M_BD A Z
     // Column g's P z_g is non-zero only on samples whose pixel has an entry in
     // column g: multiply just the intervals holding such samples.
     const std::size_t k = noise.n_intervals();
@@ -82,6 +95,7 @@ TwoLevel::TwoLevel(const BlockDiagonal& base, CoarseSpace z, const SystemMatrix&
           setup_.az_a_products += static_cast<double>(noise.interval_end(j) - noise.interval_begin(j)) / n_samples;
     }
   } else {
+    correction_.assign(n * r, 0.0);
     for (std::size_t g = 0; g < r; ++g) a.apply(z_.column(g), std::span<double>(correction_).subspan(g * n, n));
     setup_.az_a_products = static_cast<double>(r);
   }

@@ -57,6 +57,11 @@ class TwoLevel final : public Preconditioner {
   // direction; a singular E (dependent columns of Z) is pseudo-inverted.
   static std::unique_ptr<TwoLevel> build(const BlockDiagonal& base, CoarseSpace z, const SystemMatrix& a,
                                          DeflationVariant variant, CoarseStorage storage = CoarseStorage::float32);
+  // The same with A Z already known (n × dim Z, column-major; e.g. from PCG's
+  // own products, RitzSpace::az): no A-product.
+  static std::unique_ptr<TwoLevel> build_with_products(const BlockDiagonal& base, CoarseSpace z, std::vector<double> az,
+                                                       const SystemMatrix& a, DeflationVariant variant,
+                                                       CoarseStorage storage = CoarseStorage::float32);
 
   std::size_t rows() const override { return z_.rows(); }
   std::size_t cols() const override { return z_.rows(); }
@@ -77,7 +82,7 @@ class TwoLevel final : public Preconditioner {
 
  private:
   TwoLevel(const BlockDiagonal& base, CoarseSpace z, const SystemMatrix& a, DeflationVariant variant,
-           CoarseStorage storage);
+           CoarseStorage storage, std::optional<std::vector<double>> az);
   void apply_impl(std::span<const double> r, std::span<double> out) const override;
   // c = Mᵀ W r for M the stored C (of_c) or Z: this process's part.
   void stored_transpose_product(bool of_c, std::span<const double> r, std::span<double> c) const;

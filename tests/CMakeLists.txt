@@ -30,6 +30,8 @@ mapmaker_test(solver_tests
     solver/coarse_solve_test.cpp
     solver/two_level_test.cpp
     solver/deflated_start_test.cpp
+    solver/deflated_restart_test.cpp
+    solver/tridiagonal_eigen_test.cpp
     solver/ritz_test.cpp
   LIBS mapmaker_solver)
 

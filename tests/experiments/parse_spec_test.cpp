@@ -124,7 +124,8 @@ TEST(ParseSpec, TwoLevelNeedsACoarseSpaceAndBdTakesNone) {
                 .find("solver.coarse_space: missing: solver.preconditioner two_level needs a_priori | a_posteriori"),
             std::string::npos);
   EXPECT_EQ(error_of("name: x\nsolver: {preconditioner: two_level, coarse_space: eigen}\n"),
-            "t.yaml: solver.coarse_space: expected none | a_priori | a_posteriori | a_posteriori_cg, got \"eigen\"");
+            "t.yaml: solver.coarse_space: expected none | a_priori | a_posteriori | a_posteriori_cg | "
+            "a_posteriori_restart, got \"eigen\"");
   EXPECT_NE(error_of("name: x\nsolver: {preconditioner: two_level, coarse_space: none}\n")
                 .find("solver.coarse_space: two_level needs a_priori"),
             std::string::npos);

@@ -46,8 +46,9 @@ TEST(Pcg, ARandomStartReachesTheSameSolutionAsTheZeroStart) {
   EXPECT_GT(from_x0.rel_residual.front(), 1.0);  // ‖b − A x₀‖/‖b‖, not 1
   EXPECT_LT((test::as_eigen(from_x0.x) - test::as_eigen(from_zero.x)).norm(),
             1e-8 * test::as_eigen(from_zero.x).norm());
-  EXPECT_THROW(pcg(*pb.a, bd, b, *pb.domain, {1e-6, 10}, nullptr, PcgOptions{false, std::span<const double>(x0).first(3)}),
-               std::invalid_argument);
+  PcgOptions short_guess;
+  short_guess.x0 = std::span<const double>(x0).first(3);
+  EXPECT_THROW(pcg(*pb.a, bd, b, *pb.domain, {1e-6, 10}, nullptr, short_guess), std::invalid_argument);
 }
 
 TEST(TwoLevel, TheDeflatedStartLeavesAResidualOrthogonalToZ) {
