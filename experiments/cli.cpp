@@ -198,9 +198,8 @@ void guard_memory(const ExperimentSpec& spec, const Parsed& p, const Communicato
     throw ResourceError(message.empty() ? std::string("a run needs more memory than another process has") : message);
 }
 
-int cmd_check(const Parsed& p, const Communicator& comm) {
-  const ExperimentSpec spec = load_experiment(p.file, p.sets, MAPMAKER_SOURCE_ROOT);
-  if (comm.rank() != 0) return 0;
+// check's table: the runs, their sizes and memory estimates (process 0).
+void print_check_table(const Parsed& p, const ExperimentSpec& spec) {
   std::printf("%s: valid, %zu run%s\n", p.file.c_str(), spec.runs.size(), spec.runs.size() == 1 ? "" : "s");
   std::printf("%-4s  %-13s  %-9s  %12s  %9s  %10s  %s\n", "run", "scan", "polariser", "samples", "pixels~",
               "peak mem", "label");
@@ -219,6 +218,13 @@ int cmd_check(const Parsed& p, const Communicator& comm) {
   else
     std::printf("runs execute one after another: peak memory about %s\n", human_bytes(worst).c_str());
   std::fflush(stdout);  // the table before a refusal's message on stderr
+}
+
+int cmd_check(const Parsed& p, const Communicator& comm) {
+  const ExperimentSpec spec = load_experiment(p.file, p.sets, MAPMAKER_SOURCE_ROOT);
+  if (comm.rank() == 0) print_check_table(p, spec);
+  // Every process, after the table: the guard's reduction is collective (a
+  // process that returned before it would leave the others waiting forever).
   guard_memory(spec, p, comm);
   return 0;
 }
@@ -243,7 +249,7 @@ int cmd_run(const Parsed& p, const Communicator& comm) {
   opt.out_dir = p.out;
   opt.resume = p.resume;
   opt.retry_failed = p.retry_failed;
-  opt.progress = ::isatty(STDERR_FILENO) != 0;
+  opt.progress = ::isatty(STDERR_FILENO) != 0 ? ProgressMode::terminal : ProgressMode::log;
   opt.comm = &comm;
   if (spec.mode != "solve") {
     if (comm.rank() != 0) return 0;  // counting and drawing need no second process

@@ -100,7 +100,7 @@ PreconditionerSetup restart_setup(const RestartResult& rr) {
   pre.factor_s = rr.factor_s;
   pre.correction_s = rr.correction_s;
   pre.setup_s = rr.ritz_s + rr.factor_s + rr.correction_s;
-  pre.a_products = rr.restarted ? 1 : 0;  // r_m = b − A x_m (PCG's own r₀ is counted in its iterations)
+  pre.a_products = rr.restarted ? 2 : 0;  // r_m = b − A x_m, then the restarted PCG's r₀ = b − A x₀
   pre.fallback = rr.fallback;
   return pre;
 }
@@ -245,7 +245,8 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
     const bool bd_first = cg_from_first && k == 0;
     const std::string label = solve_label(run, ks);
     const auto t_solve = std::chrono::steady_clock::now();
-    ProgressLine progress(cx.options.progress && writer, run.index, n_runs, label);
+    ProgressLine progress(writer ? cx.options.progress : ProgressMode::off, run.index, n_runs, label, sv.tolerance,
+                          sv.max_iterations);
     PcgOptions popt;
     popt.keep_lanczos_vectors = bd_first;
     popt.keep_lanczos_products = bd_first && sv.az_from_krylov;

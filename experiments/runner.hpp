@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "experiments/progress.hpp"
 #include "experiments/spec.hpp"
 #include "solver/communicator.hpp"
 #include "solver/pcg.hpp"
@@ -29,8 +30,10 @@ namespace mm::exp {
 
 struct RunnerOptions {
   std::string out_dir;    // results/<name> when empty
-  bool progress = false;  // show run k of n, iteration and residual on stderr (a terminal)
-  // The processes sharing the runs (design.md section 6); null: this one alone.
+  // Progress of each solve on stderr: redrawn in place on a terminal, a line
+  // every 30 s in a log (progress.hpp), or none.
+  ProgressMode progress = ProgressMode::off;
+  // The processes sharing the runs (docs/method.md, "Parallel layout"); null: this one alone.
   // Every process computes; process 0 writes the tables and plots.
   const Communicator* comm = nullptr;
   bool resume = false;  // skip the runs with a complete journal entry

@@ -1,7 +1,7 @@
 #pragma once
-// A two-level solve of a single right-hand side that pays for itself: the
-// coarse space is harvested from the M_BD solve's own first iterations
-// instead of a prior solve (which the paper counts in full).
+// A two-level solve of a single right-hand side with no prior solve (which
+// the paper counts in full): the coarse space is harvested from the M_BD
+// solve's own first iterations.
 //
 //   1. PCG with M_BD for `harvest_iterations` iterations, keeping its Lanczos
 //      vectors v_i and their products A v_i (PCG's own: no extra A-product).
@@ -14,8 +14,11 @@
 // Extra cost over M_BD: two pixel vectors per harvested iteration held until
 // the restart, two GEMMs of n × m × dim Z, E (n dim Z² flops), C (dim Z
 // M_BD applications), 2 A-products at the restart (r_m and PCG's r₀), and a
-// dearer M per iteration after it. Its gain: M_BD's plateau, when the Ritz
-// values that cause it have converged by iteration m (docs/two_level.md).
+// dearer M per iteration after it. What it cannot gain: in exact arithmetic
+// every iterate stays in M_BD's Krylov space, where M_BD's CG is optimal, so
+// it can only win back iterations that finite precision costs M_BD; measured
+// on case 1 and on case 3 at the paper's size it does not (docs/two_level.md,
+// "A single right-hand side").
 #include <span>
 #include <string>
 #include <vector>

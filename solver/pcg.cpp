@@ -72,8 +72,7 @@ SolveResult pcg(const LinearOperator& a, const Preconditioner& m, std::span<cons
   keep(0);
   p = z;
   std::vector<double> best{1.0};  // (iterations + 1) minⱼ≤ᵢ ‖rⱼ‖/‖b‖, for the stagnation rule
-  // keep_lanczos_products: A p of the previous iteration, and ρ of the vector
-  // whose product this iteration completes.
+  // keep_lanczos_products: q_prev holds A p of the previous iteration.
   const bool products = options.keep_lanczos_vectors && options.keep_lanczos_products;
   std::vector<double> q_prev(products ? n : 0);
   for (int it = 1; it <= stop.max_iterations; ++it) {

@@ -104,7 +104,7 @@ foreach(key grid circles intensity schedules)
 endforeach()
 
 # Issue 15: the a priori two-level solve never stalls where M_BD converges.
-foreach(key grid_intensity grid_fast_fknee5)
+foreach(key grid_intensity grid_fast_fknee5 small_circles_medium)
   add_test(NAME TwoLevelNeverLosesToMbd.${key}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/two_level/never_loses.sh $<TARGET_FILE:mapmaker>
             ${CMAKE_CURRENT_SOURCE_DIR}/two_level/${key}.yaml

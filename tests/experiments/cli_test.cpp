@@ -244,6 +244,20 @@ TEST_F(Cli, AFailedRunIsRecordedAsItsOutcomeAndTheSweepGoesOn) {
   }
 }
 
+TEST_F(Cli, ALongSolveLogsItsProgressWhenStderrIsNotATerminal) {
+  // The period is 30 s; the test hook makes it 0, a line per iteration.
+  ::setenv("MAPMAKER_PROGRESS_PERIOD_S", "0", 1);
+  const auto r = mapmaker({"run", "tiny.yaml", "--out", "out", "--set", "output.plots=false", "--set",
+                           "sweep.noise.fknee_hz=[1.0]"},
+                          dir_);
+  ::unsetenv("MAPMAKER_PROGRESS_PERIOD_S");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("run 1/1 (noise.fknee_hz=1.0): iteration 5 of at most 1000, residual "), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find(" elapsed, about "), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("\033[K"), std::string::npos);  // no terminal control codes in a log
+}
+
 TEST_F(Cli, AnAPosterioriSpaceWithNoRitzValueFallsBackToMbdAndSaysSo) {
   // White noise: M_BD A = I, every Ritz value is 1, nothing below eps_tol.
   const auto r = mapmaker({"run", "tiny.yaml", "--out", "out", "--set", "output.plots=false", "--set",

@@ -8,7 +8,9 @@
 #  3. an export of the 6-interval problem, imported on 1 and 3 processes (each
 #     reading only its intervals' samples), gives the simulated solve's
 #     iterations and residuals (BD and a priori: the imports refuse a posteriori);
-#  4. a spec error stops every process with one message and exit status 2.
+#  4. a spec error stops every process with one message and exit status 2;
+#  5. `check` of a valid file ends on 1, 2 and 3 processes (its memory guard is
+#     collective), printing its table once.
 # usage: mpi_equivalence.sh MPIEXEC MAPMAKER SOURCE_DIR
 set -euo pipefail
 mpiexec=$1 mapmaker=$2 src=$3
@@ -66,4 +68,16 @@ set -e
 n=$(grep -c "noise.fknee: unknown key" <<<"$msg" || true)
 [ "$n" -eq 1 ] || { echo "FAIL: the spec error was printed $n times"; echo "$msg"; exit 1; }
 echo "ok: a spec error stops all 3 processes with one message (exit $rc)"
+
+for np in 1 2 3; do
+  set +e
+  out=$(timeout 60 "$mpiexec" --oversubscribe --mca pml ob1 --mca btl self,vader -np "$np" "$mapmaker" check \
+    "$src/tests/mpi/tiny_circles.yaml" 2>&1)
+  rc=$?
+  set -e
+  [ "$rc" -eq 0 ] || { echo "FAIL: check on $np processes exited $rc (124: it hung)"; echo "$out"; exit 1; }
+  n=$(grep -c ": valid, " <<<"$out" || true)
+  [ "$n" -eq 1 ] || { echo "FAIL: check on $np processes printed its table $n times"; exit 1; }
+done
+echo "ok: check ends on 1, 2 and 3 processes with one table"
 echo "1 passed, 0 failed"
