@@ -17,7 +17,7 @@ inline sim::Scan make_scan(const ScanSpec& s) {
 }
 
 // Process `rank`'s share of the scan among `size` (intervals balanced by
-// samples, design.md section 6), generated alone: no process builds the
+// samples, docs/method.md, "Parallel layout"), generated alone: no process builds the
 // pointing of intervals it does not hold.
 inline sim::Scan make_scan_share(const ScanSpec& s, int rank, int size) {
   if (size == 1) return make_scan(s);

@@ -1,6 +1,6 @@
 #pragma once
-// One section of docs/reproduction.md: a study of the paper (design.md
-// section 5), its plots, the paper's claims beside what was measured here,
+// One section of docs/reproduction.md: a study of the paper (docs/method.md,
+// "The paper's studies"), its plots, the paper's claims beside what was measured here,
 // and a verdict with its reason.
 #include <limits>
 #include <string>

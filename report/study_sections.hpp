@@ -1,5 +1,5 @@
 #pragma once
-// One function per study of design.md section 5: each reads its study's
+// One function per study of the paper (docs/method.md, "The paper's studies"): each reads its study's
 // results (results/<name>/…), draws the paper-style plot where the runner's
 // own plot is not enough, and states the paper's claims beside the measured
 // values. A study whose results are missing gives a section saying so.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs every study of the paper (experiments/paper/*.yaml, design.md section 5)
+# Runs every study of the paper (experiments/paper/*.yaml, docs/method.md)
 # and writes docs/reproduction.md: for table 1 and figures 1–11, the plots and
 # the paper's claims beside the values measured here, with verdicts.
 # About 16 minutes on this 2-core machine (results/reproduce/times.tsv has each study's).

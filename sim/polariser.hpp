@@ -1,5 +1,5 @@
 #pragma once
-// Polariser schedules φ_t (paper section 4.1.2, design.md section 4).
+// Polariser schedules φ_t (paper section 4.1.2; docs/method.md, "Polariser schedules").
 #include <string>
 #include <string_view>
 

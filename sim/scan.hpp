@@ -19,7 +19,7 @@ struct Scan {
 };
 
 // Intervals [first, last) of a scan, as a scan of their own: the share of one
-// process (design.md section 6). Its noise keys stay those of the whole scan.
+// process (docs/method.md, "Parallel layout"). Its noise keys stay those of the whole scan.
 Scan slice_intervals(const Scan& scan, std::size_t first, std::size_t last);
 
 // Splits n intervals of the given lengths into `parts` contiguous ranges of

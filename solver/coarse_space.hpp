@@ -1,6 +1,6 @@
 #pragma once
 // A deflation subspace Z (n × r, n = n_pixels · n_stokes): the columns a
-// two-level preconditioner treats exactly (design.md section 3).
+// two-level preconditioner treats exactly (paper section 3.2; docs/two_level.md).
 //
 // Two storages: sparse I-only columns (the a priori Z_S, whose entry (p, j) is
 // the fraction of pixel p's hits in interval group j, so a pixel row holds as

@@ -1,7 +1,7 @@
 #pragma once
 // The one place where processes talk to each other. Algorithms take a
 // Communicator by reference; SerialCommunicator serves tests and single-process
-// runs, the MPI implementation (design.md section 6) slots in behind the same
+// runs, the MPI implementation (docs/method.md, "Parallel layout") slots in behind the same
 // interface.
 #include <cstdint>
 #include <span>

@@ -1,6 +1,6 @@
 #pragma once
 // The inverse time-domain noise covariance N⁻¹: block-diagonal, one symmetric
-// band-limited Toeplitz block per stationary interval (design.md section 2).
+// band-limited Toeplitz block per stationary interval (docs/method.md, "Inverse noise N⁻¹").
 #include <cstddef>
 #include <functional>
 #include <span>

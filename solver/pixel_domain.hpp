@@ -21,7 +21,7 @@ class PixelDomain {
 
   // The pixels this process observes, within the union over all processes:
   // each pixel weighs 1 / (number of processes holding it) in dot products,
-  // and reductions sum partial maps over the union (design.md section 6).
+  // and reductions sum partial maps over the union (docs/method.md, "Parallel layout").
   // With one process this is the plain constructor.
   static PixelDomain distributed(std::vector<int64_t> sky_pixels, int n_stokes, const Communicator& comm);
 

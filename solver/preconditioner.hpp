@@ -1,6 +1,6 @@
 #pragma once
 // A preconditioner is an operator z = M r applying M ≈ A⁻¹. The two-level
-// preconditioners (design.md section 3) implement the same interface and wrap
+// preconditioners (paper section 3.2; docs/two_level.md) implement the same interface and wrap
 // a base preconditioner and a coarse space.
 #include <algorithm>
 #include <string>

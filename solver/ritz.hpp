@@ -1,6 +1,6 @@
 #pragma once
 // A posteriori coarse spaces Z_D from approximate eigenvectors of M A with
-// small eigenvalues (paper section 3.3.2; design.md section 3).
+// small eigenvalues (paper section 3.3.2; docs/two_level.md).
 //
 //   arnoldi_ritz: Arnoldi on M A (the Krylov basis W_m and Hessenberg H_m of a
 //     left-preconditioned GMRES solve of A x = b); Ritz pairs (λ, y) of H_m with
