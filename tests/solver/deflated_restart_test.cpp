@@ -17,16 +17,21 @@ struct SlowProblem {
   std::vector<double> b = test::random_vector(pb.a->rows(), 3);
 };
 
+// `iterations` of M_BD PCG that cannot converge, its Lanczos vectors and products kept.
+SolveResult harvest(const SlowProblem& f, int iterations) {
+  PcgOptions o;
+  o.keep_lanczos_vectors = true;
+  o.keep_lanczos_products = true;
+  return pcg(*f.pb.a, f.bd, f.b, *f.pb.domain, {1e-30, iterations}, nullptr, o);
+}
+
 double relative_distance(const std::vector<double>& x, const std::vector<double>& y) {
   return (test::as_eigen(x) - test::as_eigen(y)).norm() / test::as_eigen(y).norm();
 }
 
 TEST(Pcg, KeptLanczosProductsAreTheProductsOfTheLanczosVectors) {
   SlowProblem f;
-  PcgOptions o;
-  o.keep_lanczos_vectors = true;
-  o.keep_lanczos_products = true;
-  const auto res = pcg(*f.pb.a, f.bd, f.b, *f.pb.domain, {1e-30, 40}, nullptr, o);
+  const auto res = harvest(f, 40);
   ASSERT_EQ(res.lanczos_products.size(), 40u);
   ASSERT_GE(res.lanczos_vectors.size(), 40u);
   std::vector<double> av(f.b.size());
@@ -38,10 +43,7 @@ TEST(Pcg, KeptLanczosProductsAreTheProductsOfTheLanczosVectors) {
 
 TEST(LanczosRitz, WithProductsGivesAZOfTheRitzVectors) {
   SlowProblem f;
-  PcgOptions o;
-  o.keep_lanczos_vectors = true;
-  o.keep_lanczos_products = true;
-  const auto res = pcg(*f.pb.a, f.bd, f.b, *f.pb.domain, {1e-30, 60}, nullptr, o);
+  const auto res = harvest(f, 60);
   const RitzSpace rs = lanczos_ritz(res, *f.pb.domain, {0.3, 0});
   ASSERT_GT(rs.z.dim(), 0u);
   const std::size_t n = rs.z.rows();

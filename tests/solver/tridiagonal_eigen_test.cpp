@@ -25,22 +25,25 @@ void expect_eigenpairs(const Eigen::VectorXd& d, const Eigen::VectorXd& e, const
   EXPECT_LT((y.transpose() * y - Eigen::MatrixXd::Identity(y.cols(), y.cols())).norm(), 1e-8);
 }
 
-TEST(TridiagonalEigen, ValuesMatchTheDenseSolver) {
-  std::mt19937 rng(4);
+// A random m × m tridiagonal: its diagonal d and sub-diagonal e, standard normal entries.
+void random_tridiagonal(unsigned seed, Eigen::Index m, Eigen::VectorXd& d, Eigen::VectorXd& e) {
+  std::mt19937 rng(seed);
   std::normal_distribution<double> g;
-  Eigen::VectorXd d(80), e(79);
+  d.resize(m), e.resize(m - 1);
   for (auto& x : d) x = g(rng);
   for (auto& x : e) x = g(rng);
+}
+
+TEST(TridiagonalEigen, ValuesMatchTheDenseSolver) {
+  Eigen::VectorXd d, e;
+  random_tridiagonal(4, 80, d, e);
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ref(dense(d, e));
   EXPECT_LT((tridiagonal_eigenvalues(d, e) - ref.eigenvalues()).norm(), 1e-12 * ref.eigenvalues().norm());
 }
 
 TEST(TridiagonalEigen, InverseIterationGivesOrthonormalEigenvectorsOfARandomMatrix) {
-  std::mt19937 rng(5);
-  std::normal_distribution<double> g;
-  Eigen::VectorXd d(200), e(199);
-  for (auto& x : d) x = g(rng);
-  for (auto& x : e) x = g(rng);
+  Eigen::VectorXd d, e;
+  random_tridiagonal(5, 200, d, e);
   const Eigen::VectorXd v = tridiagonal_eigenvalues(d, e);
   std::vector<double> some;
   for (Eigen::Index i = 0; i < v.size(); i += 7) some.push_back(v(i));
