@@ -1,6 +1,8 @@
 #include "experiments/parse_spec.hpp"
 
+#include <cmath>
 #include <filesystem>
+#include <numbers>
 #include <sstream>
 
 #include "experiments/problem_import.hpp"
@@ -106,6 +108,22 @@ ScanSpec parse_scan(YamlSection s) {
       cs.int_at_least("samples_per_revolution", static_cast<int>(c.samples_per_revolution), 8));
   c.radius_deg = cs.positive("radius_deg", c.radius_deg);
   if (c.radius_deg > 89) cs.fail("radius_deg", "must be <= 89, got " + fmt_number(c.radius_deg));
+  if (scan.type != "grid" && s.has("scan_speed_deg_s")) {
+    // A circle's speed sets its samples per revolution: the circle is
+    // 360° · sin(radius) long on the sky, covered at speed / rate per sample.
+    const double derived = 360.0 * std::sin(c.radius_deg * std::numbers::pi / 180) * scan.sample_rate_hz /
+                           g.scan_speed_deg_s;
+    const auto spr = static_cast<long>(std::lround(derived));
+    if (spr < 8)
+      s.fail("scan_speed_deg_s", "gives " + std::to_string(spr) + " samples per revolution at circles.radius_deg = " +
+                                     fmt_number(c.radius_deg) + " and sample_rate_hz = " +
+                                     fmt_number(scan.sample_rate_hz) + " (at least 8): slow it down");
+    if (cs.has("samples_per_revolution") && static_cast<long>(c.samples_per_revolution) != spr)
+      s.fail("scan_speed_deg_s", fmt_number(g.scan_speed_deg_s) + " deg/s gives " + std::to_string(spr) +
+                                     " samples per revolution, but scan.circles.samples_per_revolution is " +
+                                     std::to_string(c.samples_per_revolution) + ": give one of the two");
+    c.samples_per_revolution = static_cast<std::size_t>(spr);
+  }
   c.centres_span_deg = cs.non_negative("centres_span_deg", c.centres_span_deg);
   if (c.centres_span_deg > 360) cs.fail("centres_span_deg", "must be <= 360, got " + fmt_number(c.centres_span_deg));
   c.first_centre_lon_deg = cs.get<double>("first_centre_lon_deg", c.first_centre_lon_deg);

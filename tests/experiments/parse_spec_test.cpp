@@ -33,6 +33,27 @@ TEST(ParseSpec, RejectsANameThatIsNotAPlainFolderName) {
         << name;
 }
 
+TEST(ParseSpec, ACircleScanSpeedSetsTheSamplesPerRevolutionOrIsRefused) {
+  // 360° sin(7.5°) = 46.99° per revolution: at 50 Hz and 2°/s, 1175 samples.
+  const auto c = parse("name: x\nscan: {type: small_circles, scan_speed_deg_s: 2.0}\n").runs[0].scan.circles;
+  EXPECT_EQ(c.samples_per_revolution, 1175u);
+  const auto big = parse("name: x\nscan: {type: big_circles, sample_rate_hz: 200, scan_speed_deg_s: 6.0, "
+                         "circles: {radius_deg: 89}}\n");
+  EXPECT_EQ(big.runs[0].scan.circles.samples_per_revolution, 11998u);  // 359.95° at 0.03° per sample
+  EXPECT_EQ(parse("name: x\nscan: {type: small_circles}\n").runs[0].scan.circles.samples_per_revolution, 3906u);
+  // Both keys: accepted when they agree, refused naming both when not.
+  EXPECT_EQ(parse("name: x\nscan: {type: small_circles, scan_speed_deg_s: 2.0, circles: {samples_per_revolution: "
+                  "1175}}\n").runs[0].scan.circles.samples_per_revolution, 1175u);
+  const std::string both =
+      error_of("name: x\nscan: {type: small_circles, scan_speed_deg_s: 2.0, circles: {samples_per_revolution: 3906}}\n");
+  EXPECT_NE(both.find("scan.scan_speed_deg_s"), std::string::npos) << both;
+  EXPECT_NE(both.find("scan.circles.samples_per_revolution is 3906"), std::string::npos) << both;
+  EXPECT_NE(error_of("name: x\nscan: {type: small_circles, scan_speed_deg_s: 500}\n").find("samples per revolution"),
+            std::string::npos);
+  // The grid keeps reading it as its line speed.
+  EXPECT_EQ(parse("name: x\nscan: {type: grid, scan_speed_deg_s: 2.0}\n").runs[0].scan.grid.scan_speed_deg_s, 2.0);
+}
+
 TEST(ParseSpec, ReadsTheStagnationWindowAndRejectsANegativeOne) {
   EXPECT_EQ(parse("name: x\n").runs[0].solver.stagnation_window, 0);
   EXPECT_EQ(parse("name: x\nsolver: {stagnation_window: 500}\n").runs[0].solver.stagnation_window, 500);
