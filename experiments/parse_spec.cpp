@@ -373,15 +373,47 @@ ExperimentSpec parse_experiment(YAML::Node root, const std::string& file, const 
   return spec;
 }
 
+namespace {
+
+// yaml-cpp keeps every pair of a mapping, so a key given twice is seen by
+// iteration, while lookups find only the first: refuse it, naming both lines.
+void refuse_duplicate_keys(const YAML::Node& node, const std::string& file, const std::string& path) {
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) refuse_duplicate_keys(node[i], file, path);
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::vector<std::pair<std::string, int>> seen;  // key, line (1-based)
+  for (const auto& kv : node) {
+    const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "";
+    const int line = kv.first.Mark().line + 1;
+    const std::string where = path.empty() ? key : path + "." + key;
+    for (const auto& [k, l] : seen)
+      if (!key.empty() && k == key)
+        throw SpecError(file, where,
+                        "given twice, on lines " + std::to_string(l) + " and " + std::to_string(line) + ": keep one");
+    seen.emplace_back(key, line);
+    refuse_duplicate_keys(kv.second, file, where);
+  }
+}
+
+}  // namespace
+
 ExperimentSpec load_experiment(const std::string& file, const std::vector<std::string>& overrides,
                                const std::string& data_root) {
   if (!fs::exists(file)) throw SpecError(file, "", "no such file");
+  if (fs::is_directory(file)) throw SpecError(file, "", "is a directory, not an experiment file");
   YAML::Node root;
   try {
-    root = YAML::LoadFile(file);
+    const std::vector<YAML::Node> documents = YAML::LoadAllFromFile(file);
+    if (documents.size() > 1)
+      throw SpecError(file, "", std::to_string(documents.size()) + " YAML documents (--- separators): an experiment "
+                                "file holds one");
+    root = documents.empty() ? YAML::Node() : documents.front();
   } catch (const YAML::Exception& e) {
     throw SpecError(file, "", "not valid YAML: " + e.msg + " (line " + std::to_string(e.mark.line + 1) + ")");
   }
+  refuse_duplicate_keys(root, file, "");
   for (const auto& o : overrides) apply_override(root, o, file);
   return parse_experiment(root, file, data_root);
 }

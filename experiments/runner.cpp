@@ -323,6 +323,8 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
                  solve_s, err_i);
     if (!res.converged())
       spdlog::warn("run {} ({}) did not converge: {}: {}", run.index, label, to_string(res.reason), res.detail);
+    else if (!res.detail.empty())
+      spdlog::warn("run {} ({}): {}", run.index, label, res.detail);
     const bool two_level = !bd_first && pre.dim_z > 0;
     const double setup_s = data.operators_s + pre.setup_s;
     // An imported problem has no scan type, polariser or knee frequency: "-" (its scan column says input).

@@ -41,6 +41,14 @@ SolveResult pcg(const LinearOperator& a, const Preconditioner& m, std::span<cons
   if (bb == 0.0) {  // x = 0 solves it exactly, whatever the start
     res.rel_residual.push_back(0.0);
     res.reason = StopReason::converged;
+    res.detail = "b = 0: x = 0 solves it (a time stream of zeros?)";
+    return res;
+  }
+  if (!std::isfinite(bb)) {  // before M sees it: a NaN would read as an indefinite preconditioner
+    res.rel_residual.push_back(std::nan(""));
+    res.true_rel_residual = std::nan("");
+    res.reason = StopReason::breakdown;
+    res.detail = "the right-hand side b has a non-finite value (NaN or infinity): the data or N⁻¹ hold one";
     return res;
   }
   if (options.x0) {

@@ -43,7 +43,8 @@ struct SolveResult {
   std::vector<double> rel_residual;  // (iterations + 1) ‖rᵢ‖/‖b‖; entry 0 is 1 from x₀ = 0, ‖b − A x₀‖/‖b‖ otherwise
   double true_rel_residual = 0;      // ‖b − A x‖/‖b‖ recomputed at the end
   // Why a solve stopped short, with the numbers ("pᵀAp = -3e-05 ≤ 0 at
-  // iteration 12 ..."); empty when it converged. For logs, not for parsing.
+  // iteration 12 ..."), or why a converged one is odd (b = 0); empty
+  // otherwise. For logs, not for parsing.
   std::string detail;
   // PCG's Lanczos coefficients: αᵢ, βᵢ of each iteration (the tridiagonal of
   // M A's Lanczos process follows from them).

@@ -244,6 +244,21 @@ TEST_F(Cli, AFailedRunIsRecordedAsItsOutcomeAndTheSweepGoesOn) {
   }
 }
 
+TEST_F(Cli, AKeyGivenTwiceASecondDocumentOrADirectoryIsRefusedWithWhere) {
+  std::ofstream(dir_ / "dup.yaml") << "name: d\nscan: {nside: 32}\nsolver:\n  lambda_t: 128\n  lambda_t: 256\n";
+  auto r = mapmaker({"check", "dup.yaml"}, dir_);
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("dup.yaml: solver.lambda_t: given twice, on lines 4 and 5"), std::string::npos) << r.output;
+  std::ofstream(dir_ / "two.yaml") << "name: d\n---\nname: e\n";
+  r = mapmaker({"run", "two.yaml"}, dir_);
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("two.yaml: 2 YAML documents"), std::string::npos) << r.output;
+  fs::create_directories(dir_ / "folder.yaml");
+  r = mapmaker({"check", "folder.yaml"}, dir_);
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("folder.yaml: is a directory"), std::string::npos) << r.output;
+}
+
 TEST_F(Cli, ALongSolveLogsItsProgressWhenStderrIsNotATerminal) {
   // The period is 30 s; the test hook makes it 0, a line per iteration.
   ::setenv("MAPMAKER_PROGRESS_PERIOD_S", "0", 1);

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+
+#include <cmath>
 
 #include "solver/block_diagonal.hpp"
 #include "solver/fft_plans.hpp"
@@ -60,6 +63,22 @@ TEST(Pcg, ZeroRightHandSideGivesZeroAtOnce) {
   EXPECT_TRUE(res.converged());
   EXPECT_EQ(res.iterations, 0);
   for (double v : res.x) EXPECT_EQ(v, 0.0);
+  EXPECT_EQ(res.rel_residual.front(), 0.0);  // not 1: there is nothing left to reduce
+  EXPECT_NE(res.detail.find("b = 0"), std::string::npos) << res.detail;
+}
+
+TEST(Pcg, ANonFiniteRightHandSideIsNamedAsSuchNotAsTheFaultOfThePreconditioner) {
+  test::TinyProblem pb({300}, 20, 1, 8);
+  const BlockDiagonal m = BlockDiagonal::from(PixelBlocks::accumulate(*pb.pointing, *pb.noise));
+  for (double bad : {std::nan(""), std::numeric_limits<double>::infinity()}) {
+    std::vector<double> b = test::random_vector(pb.a->rows(), 4);
+    b[7] = bad;
+    const SolveResult res = pcg(*pb.a, m, b, *pb.domain, {});
+    EXPECT_EQ(res.reason, StopReason::breakdown);
+    EXPECT_EQ(res.iterations, 0);
+    EXPECT_NE(res.detail.find("right-hand side b has a non-finite value"), std::string::npos) << res.detail;
+    EXPECT_EQ(res.detail.find("preconditioner"), std::string::npos) << res.detail;
+  }
 }
 
 // −I: pᵀAp < 0 on the first step.
