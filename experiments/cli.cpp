@@ -147,6 +147,12 @@ double parse_gib(const std::string& opt, const std::string& v) {
   return x;
 }
 
+// --out's folder: refused when empty, which would quietly mean results/NAME.
+std::string non_empty_out(const std::string& dir) {
+  if (dir.empty()) throw UsageError("--out needs a folder, got an empty one (leave --out out for results/NAME)");
+  return dir;
+}
+
 // allow_out: the options of `run` (--out, --resume, --strict) are accepted.
 Parsed parse_command_args(const std::vector<std::string>& a, std::size_t i, bool allow_out) {
   Parsed p;
@@ -159,8 +165,8 @@ Parsed parse_command_args(const std::vector<std::string>& a, std::size_t i, bool
     if (s == "--help" || s == "-h") p.help = true;
     else if (s == "--set") p.sets.push_back(value(s));
     else if (s.rfind("--set=", 0) == 0) p.sets.push_back(s.substr(6));
-    else if (allow_out && s == "--out") p.out = value(s);
-    else if (allow_out && s.rfind("--out=", 0) == 0) p.out = s.substr(6);
+    else if (allow_out && s == "--out") p.out = non_empty_out(value(s));
+    else if (allow_out && s.rfind("--out=", 0) == 0) p.out = non_empty_out(s.substr(6));
     else if (allow_out && s == "--resume") p.resume = true;
     else if (allow_out && s == "--strict") p.strict = true;
     else if (allow_out && s == "--retry-failed") p.retry_failed = true;
@@ -267,6 +273,7 @@ int cmd_run(const Parsed& p, const Communicator& comm) {
   if (comm.rank() != 0) return 0;
   std::printf("table: %s\nhistory: %s\n", out.runs_tsv.c_str(), out.history_tsv.c_str());
   if (!out.convergence_png.empty()) std::printf("plot: %s\n", out.convergence_png.c_str());
+  for (const auto& f : out.map_fits) std::printf("map: %s\n", f.c_str());
   for (const auto& f : out.map_pngs) std::printf("map plot: %s\n", f.c_str());
   if (!out.failed.empty()) {  // the tables are written: fail only now
     std::fflush(stdout);
@@ -353,7 +360,9 @@ int cli_main(const std::vector<std::string>& args, const Communicator& comm) {
     if (comm.size() > 1) std::fprintf(stderr, "mapmaker: error on process %d: %s\n", comm.rank(), e.what());
     else std::fprintf(stderr, "mapmaker: error: %s\n", e.what());
     std::fflush(stderr);
-    comm.abort(1);
+    // Alone there is no other process to stop: return, and Open MPI prints
+    // no MPI_ABORT banner after the message.
+    if (comm.size() > 1) comm.abort(1);
     return 1;
   }
 }

@@ -61,12 +61,17 @@ void set_path(YAML::Node& root, const std::string& path, const YAML::Node& value
 
 std::string resolve_file(YamlSection& s, const std::string& key, const std::string& value,
                          const std::string& data_root) {
-  if (fs::exists(value)) return value;
-  if (fs::path(value).is_relative() && !data_root.empty()) {
-    const fs::path alt = fs::path(data_root) / value;
-    if (fs::exists(alt)) return alt.string();
+  std::string found;
+  if (fs::exists(value)) {
+    found = value;
+  } else if (fs::path(value).is_relative() && !data_root.empty() && fs::exists(fs::path(data_root) / value)) {
+    found = (fs::path(data_root) / value).string();
+  } else {
+    s.fail(key, "file not found: " + value);
   }
-  s.fail(key, "file not found: " + value);
+  if (!fs::is_regular_file(found)) s.fail(key, "not a regular file: " + found);
+  if (fs::file_size(found) == 0) s.fail(key, "empty file: " + found);
+  return found;
 }
 
 ScanSpec parse_scan(YamlSection s) {

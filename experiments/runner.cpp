@@ -511,9 +511,11 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
       if (!s.kappa.empty()) spectrum_legend.emplace_back(solve_id, label + "  κ = " + s.kappa);
       if (failed) continue;
       legend.emplace_back(solve_id, label);
-      if (spec.output.maps)
-        fs::copy_file(journal_map_path(out.dir, hash, k), dir / ("run" + std::to_string(solve_id) + "_map.fits"),
-                      fs::copy_options::overwrite_existing);
+      if (spec.output.maps) {
+        const fs::path fits = dir / ("run" + std::to_string(solve_id) + "_map.fits");
+        fs::copy_file(journal_map_path(out.dir, hash, k), fits, fs::copy_options::overwrite_existing);
+        out.map_fits.push_back(fits.string());
+      }
       if (draw_maps)
         for (const char* view : {"_input_i.png", "_map_i.png", "_residual_i.png"}) {
           const fs::path from = dir / "journal" / (map_png_tag(hash, k) + view);

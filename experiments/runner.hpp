@@ -42,6 +42,7 @@ struct RunnerOptions {
 
 struct ExperimentOutputs {
   std::string dir, runs_tsv, history_tsv, spec_yaml, convergence_png;  // png empty when not drawn
+  std::vector<std::string> map_fits;  // output.maps: run<k>_map.fits, in order
   std::vector<std::string> map_pngs;  // output.maps with plots: run<k>_{input,map,residual}_i.png, in order
   // Process 0 only: "run K (LABEL): REASON" of every solve that did not
   // converge, resumed ones included (the CLI's --strict fails on any).

@@ -1,6 +1,7 @@
 #include "experiments/yaml_section.hpp"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace mm::exp {
@@ -49,6 +50,17 @@ T YamlSection::get(const std::string& key, T fallback) {
     }
     return out;
   } catch (const YAML::BadConversion&) {
+    if constexpr (std::is_same_v<T, int> || std::is_same_v<T, uint64_t>) {
+      // An integer that does not fit is out of range, not "not an integer".
+      const std::string& t = v.Scalar();
+      const std::size_t digits_from = !t.empty() && (t[0] == '-' || t[0] == '+') ? 1 : 0;
+      if (t.size() > digits_from && t.find_first_not_of("0123456789", digits_from) == std::string::npos) {
+        if (std::is_same_v<T, uint64_t> && t[0] == '-') fail(key, "must be >= 0, got " + t);
+        fail(key, "out of range: at most " + std::to_string(std::numeric_limits<T>::max()) +
+                      (std::is_same_v<T, int> ? ", at least " + std::to_string(std::numeric_limits<int>::min()) : "") +
+                      ", got " + t);
+      }
+    }
     fail(key, std::string("expected ") + type_name<T>() + ", got " + show(v));
   }
 }

@@ -154,6 +154,7 @@ TEST_F(Cli, SolvedMapsAreWrittenAsHealpixFitsWithUnseenOutside) {
                            "sweep.noise.fknee_hz=[1.0]"},
                           dir_);
   ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("map: maps/run1_map.fits"), std::string::npos) << r.output;  // its path is printed
   Healpix_Map<double> i, u;
   read_Healpix_map_from_fits((dir_ / "maps" / "run1_map.fits").string(), i, 1);
   read_Healpix_map_from_fits((dir_ / "maps" / "run1_map.fits").string(), u, 3);
@@ -257,6 +258,33 @@ TEST_F(Cli, AKeyGivenTwiceASecondDocumentOrADirectoryIsRefusedWithWhere) {
   r = mapmaker({"check", "folder.yaml"}, dir_);
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("folder.yaml: is a directory"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, AnEmptyOutAnUnusableClTableAndAnOutOfRangeIntegerAreNamed) {
+  auto r = mapmaker({"run", "tiny.yaml", "--out", ""}, dir_);
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--out needs a folder, got an empty one"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "results"));
+  std::ofstream(dir_ / "empty.dat").close();
+  fs::create_directories(dir_ / "cl_dir");
+  for (const char* bad : {"empty.dat", "cl_dir"}) {
+    r = mapmaker({"check", "tiny.yaml", "--set", std::string("sky.cl_file=") + bad}, dir_);
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find(std::string("sky.cl_file: ") + (bad[0] == 'e' ? "empty file" : "not a regular file")),
+              std::string::npos)
+        << r.output;
+  }
+  r = mapmaker({"check", "tiny.yaml", "--set", "solver.max_iterations=99999999999"}, dir_);
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("solver.max_iterations: out of range: at most 2147483647"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, AnErrorOnOneProcessEndsWithItsMessageAndNoMpiAbortBanner) {
+  // export has no per-run recording: an unwritable folder ends it (exit 1).
+  const auto r = mapmaker({"export", "tiny.yaml", "--set", "sweep.noise.fknee_hz=[1.0]", "--out", "/proc/none"}, dir_);
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("mapmaker: error: "), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("MPI_ABORT"), std::string::npos) << r.output;
 }
 
 TEST_F(Cli, ALongSolveLogsItsProgressWhenStderrIsNotATerminal) {
