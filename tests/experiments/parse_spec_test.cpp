@@ -187,8 +187,8 @@ TEST(ParseSpec, WrongTypeIsNamedWithTheExpectedType) {
   EXPECT_EQ(error_of("name: x\nnoise: {fknee_hz: fast}\n"), "t.yaml: noise.fknee_hz: expected a number, got fast");
   EXPECT_EQ(error_of("name: x\nnoise: {enabled: maybe}\n"), "t.yaml: noise.enabled: expected true or false, got maybe");
   EXPECT_NE(error_of("name: x\nnoise: [1, 2]\n").find("noise: expected a mapping"), std::string::npos);
-  EXPECT_NE(error_of("name: x\nnoise: {realisation: -2}\n").find("noise.realisation: expected an integer"),
-            std::string::npos);
+  // An unsigned key given a negative integer: the rule it breaks, not its type.
+  EXPECT_EQ(error_of("name: x\nnoise: {realisation: -2}\n"), "t.yaml: noise.realisation: must be >= 0, got -2");
 }
 
 TEST(ParseSpec, ChoicesListTheAllowedValues) {
