@@ -38,6 +38,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// Above this share of the observed pixels excluded, a run warns and names the
+// likely cause (the polariser schedule aliasing with the scan).
+constexpr double kExcludedWarnPercent = 0.5;
+
 // RMS over the solved pixels (all processes, each pixel once) of the
 // difference d = a − b, μK: I after removing its mean, and sqrt((Q² + U²)/2).
 // The I mean is removed because 1/f noise leaves the map's monopole almost
@@ -227,9 +231,18 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
   const sim::SkyMaps& sky = run.input.enabled() ? *cx.imported_sky : cx.skies.get(run.sky, run.scan.nside);
   RunData data = prepare_run(run, sky, comm, posterior && !cg_from_first);
   Problem& pb = data.pb;
-  if (pb.excluded_pixels > 0)
-    spdlog::info("run {}: excluded {} of {} observed pixels (rcond < {})", run.index, pb.excluded_pixels,
-                 pb.observed_pixels, sv.rcond_threshold);
+  if (pb.excluded_pixels > 0) {
+    const double percent = 100.0 * static_cast<double>(pb.excluded_pixels) / static_cast<double>(pb.observed_pixels);
+    if (percent > kExcludedWarnPercent)
+      spdlog::warn("run {}: excluded {} of {} observed pixels ({:.1f} %, rcond < {}): they are seen at too few "
+                   "polariser angles for I, Q and U. The likely cause is a schedule commensurate with the scan (the "
+                   "fast polariser with samples per line or per revolution a multiple of 4, the medium one with a "
+                   "line count a multiple of 4) or, on a small scan, the pixels at its edge",
+                   run.index, pb.excluded_pixels, pb.observed_pixels, percent, sv.rcond_threshold);
+    else
+      spdlog::info("run {}: excluded {} of {} observed pixels ({:.2f} %, rcond < {})", run.index, pb.excluded_pixels,
+                   pb.observed_pixels, percent, sv.rcond_threshold);
+  }
 
   PreconditionerSetup pre;
   if (!cg_from_first) {

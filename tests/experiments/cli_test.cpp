@@ -287,6 +287,19 @@ TEST_F(Cli, AnErrorOnOneProcessEndsWithItsMessageAndNoMpiAbortBanner) {
   EXPECT_EQ(r.output.find("MPI_ABORT"), std::string::npos) << r.output;
 }
 
+TEST_F(Cli, ManyExcludedPixelsAreWarnedWithTheirShareAndTheLikelyCause) {
+  // The medium polariser on 24 lines (a multiple of 4): each line keeps its
+  // angle in every pass, so many pixels see too few angles.
+  const auto r = mapmaker({"run", "tiny.yaml", "--out", "out", "--set", "scan.polariser=medium", "--set",
+                           "sweep.noise.fknee_hz=[1.0]", "--set", "output.plots=false"},
+                          dir_);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("warning run 1: excluded "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(" %, rcond < 0.001): they are seen at too few polariser angles"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("a schedule commensurate with the scan"), std::string::npos) << r.output;
+}
+
 TEST_F(Cli, ALongSolveLogsItsProgressWhenStderrIsNotATerminal) {
   // The period is 30 s; the test hook makes it 0, a line per iteration.
   ::setenv("MAPMAKER_PROGRESS_PERIOD_S", "0", 1);
