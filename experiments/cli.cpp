@@ -1,5 +1,6 @@
 #include "experiments/cli.hpp"
 
+#include <healpix_cxx/error_handling.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
@@ -292,6 +293,17 @@ int cmd_run(const Parsed& p, const Communicator& comm) {
   return 0;
 }
 
+// A failure while running, possibly on this process alone: its message, then
+// every process is ended. Alone there is no other process to stop: return, and
+// Open MPI prints no MPI_ABORT banner after the message.
+int fail_running(const Communicator& comm, const std::string& what) {
+  if (comm.size() > 1) std::fprintf(stderr, "mapmaker: error on process %d: %s\n", comm.rank(), what.c_str());
+  else std::fprintf(stderr, "mapmaker: error: %s\n", what.c_str());
+  std::fflush(stderr);
+  if (comm.size() > 1) comm.abort(1);
+  return 1;
+}
+
 }  // namespace
 
 int cli_main(const std::vector<std::string>& args, const Communicator& comm) {
@@ -357,13 +369,9 @@ int cli_main(const std::vector<std::string>& args, const Communicator& comm) {
     if (first) std::fprintf(stderr, "mapmaker: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {  // possibly this process alone: end them all
-    if (comm.size() > 1) std::fprintf(stderr, "mapmaker: error on process %d: %s\n", comm.rank(), e.what());
-    else std::fprintf(stderr, "mapmaker: error: %s\n", e.what());
-    std::fflush(stderr);
-    // Alone there is no other process to stop: return, and Open MPI prints
-    // no MPI_ABORT banner after the message.
-    if (comm.size() > 1) comm.abort(1);
-    return 1;
+    return fail_running(comm, e.what());
+  } catch (const PlanckError& e) {  // HEALPix's own, not a std::exception
+    return fail_running(comm, std::string("HEALPix: ") + e.what());
   }
 }
 

@@ -1,5 +1,6 @@
 #include "experiments/fits_maps.hpp"
 
+#include <healpix_cxx/error_handling.h>
 #include <healpix_cxx/fitshandle.h>
 #include <healpix_cxx/healpix_map.h>
 #include <healpix_cxx/healpix_map_fitsio.h>
@@ -21,13 +22,21 @@ void write_healpix_fits(const std::string& path, const FitsColumns& columns) {
     maps.emplace_back(a, RING);
   }
   std::filesystem::remove(path);  // CFITSIO does not overwrite
-  fitshandle out;
-  out.create(path);
-  if (maps.size() == 1) write_Healpix_map_to_fits(out, maps[0], PLANCK_FLOAT64);
-  else write_Healpix_map_to_fits(out, maps[0], maps[1], maps[2], PLANCK_FLOAT64);
-  out.set_key("COORDSYS", columns.coordinates, "pixelisation coordinate system");
-  for (std::size_t k = 0; k < maps.size(); ++k)
-    if (!columns.units.empty()) out.set_key("TUNIT" + std::to_string(k + 1), columns.units, "physical unit");
+  // HEALPix reports CFITSIO's errors (a full disk, a folder without write
+  // permission) as PlanckError, which is no std::exception: name the file.
+  try {
+    fitshandle out;
+    out.create(path);
+    if (maps.size() == 1) write_Healpix_map_to_fits(out, maps[0], PLANCK_FLOAT64);
+    else write_Healpix_map_to_fits(out, maps[0], maps[1], maps[2], PLANCK_FLOAT64);
+    out.set_key("COORDSYS", columns.coordinates, "pixelisation coordinate system");
+    for (std::size_t k = 0; k < maps.size(); ++k)
+      if (!columns.units.empty()) out.set_key("TUNIT" + std::to_string(k + 1), columns.units, "physical unit");
+  } catch (const PlanckError& e) {
+    std::error_code ignored;
+    std::filesystem::remove(path, ignored);  // no partial map left behind
+    throw std::runtime_error(path + ": cannot write the FITS map: " + e.what());
+  }
 }
 
 std::vector<std::vector<double>> full_sky_maps(const PixelDomain& domain, const std::vector<double>& x, int nside) {

@@ -50,6 +50,7 @@ target_link_libraries(sim_tests PRIVATE mapmaker_fftw)
 
 mapmaker_test(experiments_tests
   SOURCES
+    experiments/fits_maps_test.cpp
     experiments/memory_estimate_test.cpp
     experiments/npy_file_test.cpp
     experiments/parse_spec_test.cpp
