@@ -144,8 +144,10 @@ std::vector<Row> setup_rows(const exp::Problem& pb, const std::vector<std::size_
   opt.keep_lanczos_products = true;
   const SolveResult with_products =
       pcg(*pb.a, *pb.bd, b, *pb.domain, {1e-300, static_cast<int>(krylov)}, nullptr, opt);
-  SolveResult without = with_products;
-  without.lanczos_products.clear();
+  SolveResult without;  // what lanczos_ritz reads, without the products (not copied only to be dropped)
+  without.alpha = with_products.alpha;
+  without.beta = with_products.beta;
+  without.lanczos_vectors = with_products.lanczos_vectors;
   const std::string m = " m=" + std::to_string(with_products.iterations);
   for (std::size_t d : dims) {
     const double floor = static_cast<double>(d) * ta.median_s * per;

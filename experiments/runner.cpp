@@ -367,19 +367,22 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
   return rec;
 }
 
-std::size_t reason_column() {
+// Position of a column in run_columns().
+std::size_t column_of(const char* name) {
   const auto& c = run_columns();
-  return static_cast<std::size_t>(std::find(c.begin(), c.end(), "reason") - c.begin());
+  return static_cast<std::size_t>(std::find(c.begin(), c.end(), name) - c.begin());
+}
+
+// Whether a journalled run is a recorded failure (failure_record below).
+bool records_failure(const RunRecord& rec) {
+  return !rec.solves.empty() && rec.solves.front().row[column_of("reason")] == "error";
 }
 
 // The record of a run that failed: one row with reason "error" and the
 // message as its detail, every measurement "-".
 RunRecord failure_record(const RunSpec& run, const std::string& message) {
-  const auto& cols = run_columns();
-  std::vector<std::string> row(cols.size(), "-");
-  auto set = [&](const char* name, std::string value) {
-    row[static_cast<std::size_t>(std::find(cols.begin(), cols.end(), name) - cols.begin())] = std::move(value);
-  };
+  std::vector<std::string> row(run_columns().size(), "-");
+  auto set = [&](const char* name, std::string value) { row[column_of(name)] = std::move(value); };
   const bool imported = run.input.enabled();
   set("case", imported ? "-" : case_of(run.scan.type));
   set("scan", imported ? "input" : run.scan.type);
@@ -407,7 +410,7 @@ std::optional<RunRecord> resumable(const RunSpec& run, const RunContext& cx, con
   if (cx.comm.rank() == 0) {
     std::string why;
     rec = read_journal_entry(cx.dir, hash, text, run_columns().size(), why);
-    const bool recorded_failure = rec && !rec->solves.empty() && rec->solves.front().row[reason_column()] == "error";
+    const bool recorded_failure = rec && records_failure(*rec);
     if (recorded_failure && cx.options.retry_failed) {
       why = "it records a failure, and --retry-failed";
       rec.reset();
@@ -465,12 +468,8 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
     draw_maps = false;
   }
   const RunContext cx{spec, options, comm, out.dir, skies, imported_sky, draw_maps};
-  const auto column = [](const char* name) {
-    const auto& c = run_columns();
-    return static_cast<std::size_t>(std::find(c.begin(), c.end(), name) - c.begin());
-  };
-  const std::size_t converged_col = column("converged"), reason_col = column("reason"), label_col = column("label"),
-                    detail_col = column("detail");
+  const std::size_t converged_col = column_of("converged"), reason_col = column_of("reason"),
+                    label_col = column_of("label"), detail_col = column_of("detail");
 
   for (const RunSpec& run : spec.runs) {
     const std::string text = canonical_run_text(run, spec.output);
@@ -478,7 +477,7 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
     std::optional<RunRecord> rec;
     if (options.resume) rec = resumable(run, cx, hash, text);
     if (rec) {
-      if (writer && !rec->solves.empty() && rec->solves.front().row[reason_column()] == "error")
+      if (writer && records_failure(*rec))
         spdlog::warn("run {}/{}: {}: its recorded failure is taken from journal/{}.tsv (--retry-failed solves it "
                      "again)", run.index, n_runs, run.label, hash);
       else

@@ -22,6 +22,15 @@ class OffsetObserver final : public IterationObserver {
   int offset_;
 };
 
+// The whole solve from its two phases: rest's iterations after first's, and one
+// residual history end to end (rest's entry 0, its r₀, adds no iteration).
+SolveResult joined(SolveResult first, SolveResult rest) {
+  first.rel_residual.insert(first.rel_residual.end(), rest.rel_residual.begin() + 1, rest.rel_residual.end());
+  rest.rel_residual = std::move(first.rel_residual);
+  rest.iterations += first.iterations;
+  return rest;
+}
+
 }  // namespace
 
 RestartResult deflated_restart_pcg(const SystemMatrix& a, const BlockDiagonal& bd, std::span<const double> b,
@@ -29,14 +38,12 @@ RestartResult deflated_restart_pcg(const SystemMatrix& a, const BlockDiagonal& b
                                    IterationObserver* observer) {
   const PixelDomain& domain = a.domain();
   RestartResult out;
-  const double t0 = now_s();
   PcgOptions keep;
   keep.keep_lanczos_vectors = true;
   keep.keep_lanczos_products = true;
   const int m = std::max(1, std::min(options.harvest_iterations, stop.max_iterations));
   SolveResult first = pcg(a, bd, b, domain, {stop.tolerance, m, stop.stagnation_window}, observer, keep);
   out.harvest_iterations = first.iterations;
-  out.harvest_s = now_s() - t0;
   if (first.reason != StopReason::max_iterations || first.iterations >= stop.max_iterations) {
     first.lanczos_vectors.clear();
     first.lanczos_products.clear();
@@ -49,7 +56,6 @@ RestartResult deflated_restart_pcg(const SystemMatrix& a, const BlockDiagonal& b
   std::vector<std::vector<double>>().swap(first.lanczos_vectors);  // the basis is no longer needed
   std::vector<std::vector<double>>().swap(first.lanczos_products);
   out.ritz_s = now_s() - t1;
-  const double t2 = now_s();
   const int left = stop.max_iterations - first.iterations;
   if (rs.z.dim() == 0) {
     // Nothing to deflate: go on with M_BD from where it stands.
@@ -59,11 +65,7 @@ RestartResult deflated_restart_pcg(const SystemMatrix& a, const BlockDiagonal& b
     from.x0 = first.x;
     OffsetObserver shifted(observer, first.iterations);
     SolveResult rest = pcg(a, bd, b, domain, {stop.tolerance, left, stop.stagnation_window}, &shifted, from);
-    first.rel_residual.insert(first.rel_residual.end(), rest.rel_residual.begin() + 1, rest.rel_residual.end());
-    rest.rel_residual = std::move(first.rel_residual);
-    rest.iterations += first.iterations;
-    out.solve = std::move(rest);
-    out.restart_s = now_s() - t2;
+    out.solve = joined(std::move(first), std::move(rest));
     return out;
   }
   out.dim_z = rs.z.dim();
@@ -83,15 +85,9 @@ RestartResult deflated_restart_pcg(const SystemMatrix& a, const BlockDiagonal& b
   PcgOptions from;
   from.x0 = x0;
   OffsetObserver shifted(observer, first.iterations);
-  SolveResult rest = pcg(a, *tl, b, domain, {stop.tolerance, left, stop.stagnation_window}, &shifted, from);
-  out.restart_s = now_s() - t2;
   out.restarted = true;
-  // One history end to end: the restart's entry 0 (its r₀) stands in for
-  // nothing new, the harvest's last entry already closes iteration m.
-  first.rel_residual.insert(first.rel_residual.end(), rest.rel_residual.begin() + 1, rest.rel_residual.end());
-  rest.rel_residual = std::move(first.rel_residual);
-  rest.iterations += first.iterations;
-  out.solve = std::move(rest);
+  SolveResult rest = pcg(a, *tl, b, domain, {stop.tolerance, left, stop.stagnation_window}, &shifted, from);
+  out.solve = joined(std::move(first), std::move(rest));
   return out;
 }
 

@@ -46,10 +46,8 @@ struct RestartResult {
   bool restarted = false;         // whether the two-level phase ran
   std::size_t dim_z = 0;
   std::vector<double> ritz_values, ritz_residuals;
-  double harvest_s = 0;           // the M_BD phase
   double ritz_s = 0;              // Z_D and A Z_D from the basis
   double factor_s = 0, correction_s = 0;  // E and its factorisation, C
-  double restart_s = 0;           // the two-level phase, its start included
   std::string fallback;           // why no restart happened although M_BD had not converged; empty otherwise
 };
 
