@@ -197,10 +197,9 @@ int main(int argc, char** argv) {
     }
 
     if (want("setup")) {
-      spdlog::info("a posteriori set-up for dim Z = 64, 256, 512");
-      for (auto& r : bench::setup_rows(pb, quick ? std::vector<std::size_t>{8, 16} : std::vector<std::size_t>{64, 256, 512},
-                                       quick ? 24 : 600, settings))
-        rows.push_back(r);
+      const std::vector<std::size_t> dims = quick ? std::vector<std::size_t>{8, 16} : std::vector<std::size_t>{64, 256, 512};
+      spdlog::info("a posteriori set-up for dim Z = {}", fmt::join(dims, ", "));
+      for (auto& r : bench::setup_rows(pb, dims, quick ? 24 : 600, settings)) rows.push_back(r);
     }
 
     if (!quick && want("fft_length")) {
