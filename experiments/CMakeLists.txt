@@ -17,6 +17,7 @@ add_library(mapmaker_experiments
   runner.cpp
   sizes_table.cpp
   sky_cache.cpp
+  thread_count.cpp
   spec_hash.cpp
   tsv_table.cpp
   validate_problem.cpp

@@ -1,3 +1,4 @@
+#include "experiments/thread_count.hpp"
 #include "experiments/cli.hpp"
 
 #include <healpix_cxx/error_handling.h>
@@ -205,6 +206,13 @@ void guard_memory(const ExperimentSpec& spec, const Parsed& p, const Communicato
     throw ResourceError(message.empty() ? std::string("a run needs more memory than another process has") : message);
 }
 
+// The experiment, with solver.threads: auto resolved for this process.
+ExperimentSpec load_for_this_process(const Parsed& p, const Communicator& comm) {
+  ExperimentSpec spec = load_experiment(p.file, p.sets, MAPMAKER_SOURCE_ROOT);
+  resolve_auto_threads(spec, comm);
+  return spec;
+}
+
 // check's table: the runs, their sizes and memory estimates (process 0).
 void print_check_table(const Parsed& p, const ExperimentSpec& spec) {
   std::printf("%s: valid, %zu run%s\n", p.file.c_str(), spec.runs.size(), spec.runs.size() == 1 ? "" : "s");
@@ -228,7 +236,7 @@ void print_check_table(const Parsed& p, const ExperimentSpec& spec) {
 }
 
 int cmd_check(const Parsed& p, const Communicator& comm) {
-  const ExperimentSpec spec = load_experiment(p.file, p.sets, MAPMAKER_SOURCE_ROOT);
+  const ExperimentSpec spec = load_for_this_process(p, comm);
   if (comm.rank() == 0) print_check_table(p, spec);
   // Every process, after the table: the guard's reduction is collective (a
   // process that returned before it would leave the others waiting forever).
@@ -238,7 +246,7 @@ int cmd_check(const Parsed& p, const Communicator& comm) {
 
 int cmd_export(const Parsed& p, const Communicator& comm) {
   if (p.out.empty()) throw UsageError("export needs --out DIR");
-  const ExperimentSpec spec = load_experiment(p.file, p.sets, MAPMAKER_SOURCE_ROOT);
+  const ExperimentSpec spec = load_for_this_process(p, comm);
   // Simulating the whole scan on one process is what an export is: writing
   // shares from several would need one file written by many.
   if (comm.size() > 1)
@@ -250,7 +258,7 @@ int cmd_export(const Parsed& p, const Communicator& comm) {
 }
 
 int cmd_run(const Parsed& p, const Communicator& comm) {
-  const ExperimentSpec spec = load_experiment(p.file, p.sets, MAPMAKER_SOURCE_ROOT);
+  const ExperimentSpec spec = load_for_this_process(p, comm);
   guard_memory(spec, p, comm);
   RunnerOptions opt;
   opt.out_dir = p.out;

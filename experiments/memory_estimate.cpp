@@ -26,7 +26,7 @@ MemoryEstimate estimate_memory(const RunSpec& run, const OutputSpec& output) {
   const double pixels = static_cast<double>(m.size.pixels_estimate) * 1.1;  // edge pixels
   // PCG's x, r, z, p, q, b and M_BD's blocks and inverse, per pixel.
   const double pixel_domain = pixels * (6 * n_stokes + 2 * (n_stokes == 3 ? 6 : 1) + 1) * 8;
-  const double fft = 2.0 * 24 * (1 << 20) * run.solver.threads;
+  const double fft = 2.0 * 24 * (1 << 20) * std::max(1, run.solver.threads);  // auto (0): before it is resolved
   const double dense_index = 4.0 * 12 * run.scan.nside * run.scan.nside;
   m.solver_bytes = pointing + pixel_domain + fft + dense_index;
 

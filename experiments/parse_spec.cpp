@@ -207,7 +207,12 @@ SolverSpec parse_solver(YamlSection s) {
                             ", got " + std::to_string(v.fft_block));
   v.fft_planning = s.one_of("fft_planning", v.fft_planning, {"estimate", "measure", "patient"});
   v.fft_wisdom = s.get<std::string>("fft_wisdom", v.fft_wisdom);
-  v.threads = s.int_at_least("threads", v.threads, 1);
+  // auto (0): chosen per process at start-up (experiments/thread_count.hpp).
+  if (s.has("threads") && s.raw("threads").IsScalar() && s.raw("threads").Scalar() == "auto") {
+    v.threads = 0;
+  } else if (s.has("threads")) {
+    v.threads = s.int_at_least("threads", v.threads, 1);
+  }
   s.finish();
   return v;
 }

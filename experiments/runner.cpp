@@ -39,7 +39,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // Above this share of the observed pixels excluded, a run warns and names the
-// likely cause (the polariser schedule aliasing with the scan).
+// likely causes (the schedules themselves never alias: sim/polariser.hpp).
 constexpr double kExcludedWarnPercent = 0.5;
 
 // RMS over the solved pixels (all processes, each pixel once) of the
@@ -235,9 +235,10 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
     const double percent = 100.0 * static_cast<double>(pb.excluded_pixels) / static_cast<double>(pb.observed_pixels);
     if (percent > kExcludedWarnPercent)
       spdlog::warn("run {}: excluded {} of {} observed pixels ({:.1f} %, rcond < {}): they are seen at too few "
-                   "polariser angles for I, Q and U. The likely cause is a schedule commensurate with the scan (the "
-                   "fast polariser with samples per line or per revolution a multiple of 4, the medium one with a "
-                   "line count a multiple of 4) or, on a small scan, the pixels at its edge",
+                   "polariser angles for I, Q and U. Likely causes: tracks retraced fewer than 3 times under the "
+                   "medium polariser (scan.circles.revolutions, scan.grid.passes), too few crossing scans, the "
+                   "pixels at a small scan's edge, or, for imported data, its own angles; solver.rcond_threshold "
+                   "sets the cut",
                    run.index, pb.excluded_pixels, pb.observed_pixels, percent, sv.rcond_threshold);
     else
       spdlog::info("run {}: excluded {} of {} observed pixels ({:.2f} %, rcond < {})", run.index, pb.excluded_pixels,

@@ -14,9 +14,9 @@ namespace mm::sim {
 namespace {
 constexpr double deg = std::numbers::pi / 180.0;
 
-// Calls f(direction, sample index t and revolution index over the whole scan,
-// circle, repetition) for every sample of the circle passes [first, last) (a
-// pass: one circle in one repetition, all its revolutions), in time order.
+// Calls f(direction, track position) for every sample of the circle passes
+// [first, last) (a pass: one circle in one repetition, all its revolutions),
+// in time order. The track is the circle; each revolution retraces it.
 template <class F>
 void for_each_sample(const CircleScanParams& p, std::size_t first, std::size_t last, F&& f) {
   const std::size_t s = p.samples_per_revolution;
@@ -28,14 +28,13 @@ void for_each_sample(const CircleScanParams& p, std::size_t first, std::size_t l
     const double lon = circle_centre_lon_deg(p, c) * deg;
     // Centre on the equator; e1 towards the north pole, e2 eastwards.
     const vec3 centre(std::cos(lon), std::sin(lon), 0.0), e1(0.0, 0.0, 1.0), e2(-std::sin(lon), std::cos(lon), 0.0);
-    for (std::size_t r = 0; r < revs; ++r) {
-      const std::size_t revolution = pass * revs + r;
-      for (std::size_t k = 0; k < s; ++k) {
-        const double phi = 2 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(s);
+    TrackPosition at{.first_segment = static_cast<std::size_t>(c) * revs, .repetition = rep};
+    for (at.retrace = 0; at.retrace < revs; ++at.retrace)
+      for (at.along = 0; at.along < s; ++at.along) {
+        const double phi = 2 * std::numbers::pi * static_cast<double>(at.along) / static_cast<double>(s);
         const vec3 dir = centre * std::cos(rho) + (e1 * std::cos(phi) + e2 * std::sin(phi)) * std::sin(rho);
-        f(dir, revolution * s + k, revolution, c, rep);
+        f(dir, at);
       }
-    }
   }
 }
 
@@ -104,9 +103,9 @@ Scan circle_scan(const CircleScanParams& p, Polariser polariser, std::size_t fir
   scan.first_interval = first;
   scan.pixels.reserve((pass_hi - pass_lo) * per_pass);
   scan.psi_rad.reserve((pass_hi - pass_lo) * per_pass);
-  for_each_sample(p, pass_lo, pass_hi, [&](const vec3& dir, std::size_t t, std::size_t revolution, int, int rep) {
+  for_each_sample(p, pass_lo, pass_hi, [&](const vec3& dir, const TrackPosition& at) {
     scan.pixels.push_back(hp.vec2pix(dir));
-    scan.psi_rad.push_back(polariser_angle(polariser, t, revolution, rep));
+    scan.psi_rad.push_back(polariser_angle(polariser, at));
   });
   scan.interval_begin = {0};
   if (p.interval_per_circle)
@@ -122,7 +121,7 @@ std::size_t count_observed_pixels(const CircleScanParams& p) {
   // Repetitions and revolutions retrace the same directions: one of each suffices.
   CircleScanParams once = p;
   once.revolutions = 1;
-  for_each_sample(once, 0, static_cast<std::size_t>(once.circles), [&](const vec3& dir, std::size_t, std::size_t, int, int) {
+  for_each_sample(once, 0, static_cast<std::size_t>(once.circles), [&](const vec3& dir, const TrackPosition&) {
     seen[static_cast<std::size_t>(hp.vec2pix(dir))] = true;
   });
   std::size_t n = 0;

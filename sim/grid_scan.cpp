@@ -44,13 +44,18 @@ Scan grid_scan(const GridScanParams& p, Polariser polariser) {
   const double half = 0.5 * p.patch_deg;
   const double spacing = p.patch_deg / p.lines;
   const double step = p.patch_deg / static_cast<double>(per_line);
-  std::size_t t = 0, segment = 0;
-  for (int rep = 0; rep < reps; ++rep)
+  // A track is one line in one orientation: pass p retraces the lines of pass p − 2.
+  const auto lines = static_cast<std::size_t>(p.lines);
+  TrackPosition at;
+  for (at.repetition = 0; at.repetition < reps; ++at.repetition)
     for (int pass = 0; pass < p.passes; ++pass)
-      for (int line = 0; line < p.lines; ++line, ++segment) {
+      for (int line = 0; line < p.lines; ++line) {
         const double across = -half + (line + 0.5) * spacing;
         const bool forward = (line % 2) == 0;
-        for (std::size_t i = 0; i < per_line; ++i, ++t) {
+        at.first_segment = static_cast<std::size_t>(pass % 2) * lines + static_cast<std::size_t>(line);
+        at.retrace = static_cast<std::size_t>(pass / 2);
+        for (std::size_t i = 0; i < per_line; ++i) {
+          at.along = i;
           const double k = forward ? static_cast<double>(i) : static_cast<double>(per_line - 1 - i);
           const double along = -half + (k + 0.5) * step;
           const bool rows = (pass % 2) == 0;  // rows: constant latitude
@@ -59,7 +64,7 @@ Scan grid_scan(const GridScanParams& p, Polariser polariser) {
           double phi = lon * deg;
           if (phi < 0) phi += 2 * std::numbers::pi;
           scan.pixels.push_back(hp.ang2pix(pointing(std::numbers::pi / 2 - lat * deg, phi)));
-          scan.psi_rad.push_back(polariser_angle(polariser, t, segment, rep));
+          scan.psi_rad.push_back(polariser_angle(polariser, at));
         }
       }
   scan.interval_begin = {0, scan.pixels.size()};

@@ -23,12 +23,13 @@ Polariser polariser_from_string(std::string_view s) {
   throw std::invalid_argument("expected fast | medium | slow | none");
 }
 
-double polariser_angle(Polariser p, std::size_t t, std::size_t segment, int repetition) {
+double polariser_angle(Polariser p, const TrackPosition& at) {
   constexpr double step = std::numbers::pi / 4;  // 45°
+  const auto quarter = [](std::size_t n) { return static_cast<double>(n % 4); };
   switch (p) {
-    case Polariser::fast: return step * static_cast<double>(t % 4);
-    case Polariser::medium: return step * static_cast<double>(segment % 4);
-    case Polariser::slow: return step * static_cast<double>(repetition % 4);
+    case Polariser::fast: return step * quarter(at.along + at.retrace);
+    case Polariser::medium: return step * quarter(at.first_segment + at.retrace);
+    case Polariser::slow: return step * quarter(static_cast<std::size_t>(at.repetition));
     case Polariser::none: return 0.0;
   }
   return 0.0;

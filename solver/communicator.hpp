@@ -14,6 +14,8 @@ class Communicator {
   virtual ~Communicator() = default;
   virtual int rank() const = 0;
   virtual int size() const = 0;
+  // Processes on this machine (this one included): they share its cores.
+  virtual int ranks_on_this_node() const = 0;
   // In-place element-wise sum over all processes.
   virtual void allreduce_sum(std::span<double> values) const = 0;
   // Every process's values, concatenated in rank order (same on all processes).
@@ -27,6 +29,7 @@ class SerialCommunicator final : public Communicator {
  public:
   int rank() const override { return 0; }
   int size() const override { return 1; }
+  int ranks_on_this_node() const override { return 1; }
   void allreduce_sum(std::span<double>) const override {}
   std::vector<int64_t> allgather(std::span<const int64_t> local) const override {
     return std::vector<int64_t>(local.begin(), local.end());

@@ -48,6 +48,11 @@ mapmaker_test(sim_tests
 # The noise test takes periodograms with FFTW directly (mapmaker_sim links it privately).
 target_link_libraries(sim_tests PRIVATE mapmaker_fftw)
 
+# The schedules against the solver's own exclusion rule.
+mapmaker_test(schedule_tests
+  SOURCES sim/schedule_coverage_test.cpp
+  LIBS mapmaker_sim mapmaker_solver)
+
 mapmaker_test(experiments_tests
   SOURCES
     experiments/fits_maps_test.cpp
@@ -56,6 +61,7 @@ mapmaker_test(experiments_tests
     experiments/parse_spec_test.cpp
     experiments/run_journal_test.cpp
     experiments/spec_hash_test.cpp
+    experiments/thread_count_test.cpp
     experiments/tsv_table_test.cpp
   LIBS mapmaker_experiments)
 

@@ -288,8 +288,8 @@ TEST_F(Cli, AnErrorOnOneProcessEndsWithItsMessageAndNoMpiAbortBanner) {
 }
 
 TEST_F(Cli, ManyExcludedPixelsAreWarnedWithTheirShareAndTheLikelyCause) {
-  // The medium polariser on 24 lines (a multiple of 4): each line keeps its
-  // angle in every pass, so many pixels see too few angles.
+  // The medium polariser on a grid of 2 passes: no line is retraced, so the
+  // pixels crossed by one line of each orientation see two angles.
   const auto r = mapmaker({"run", "tiny.yaml", "--out", "out", "--set", "scan.polariser=medium", "--set",
                            "sweep.noise.fknee_hz=[1.0]", "--set", "output.plots=false"},
                           dir_);
@@ -297,7 +297,8 @@ TEST_F(Cli, ManyExcludedPixelsAreWarnedWithTheirShareAndTheLikelyCause) {
   EXPECT_NE(r.output.find("warning run 1: excluded "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find(" %, rcond < 0.001): they are seen at too few polariser angles"), std::string::npos)
       << r.output;
-  EXPECT_NE(r.output.find("a schedule commensurate with the scan"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("tracks retraced fewer than 3 times under the medium polariser"), std::string::npos)
+      << r.output;
 }
 
 TEST_F(Cli, ALongSolveLogsItsProgressWhenStderrIsNotATerminal) {

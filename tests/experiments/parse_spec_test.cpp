@@ -74,6 +74,13 @@ TEST(ParseSpec, FillsDefaultsForAMinimalDescription) {
   EXPECT_DOUBLE_EQ(r.solver.tolerance, 1e-6);
   EXPECT_EQ(r.sky.seed, r.seed);  // sky seed 0 means the experiment's seed
   EXPECT_NE(r.sky.cl_file.find("FFP10"), std::string::npos);
+  EXPECT_EQ(r.solver.threads, 0);  // auto: every core (experiments/thread_count.hpp)
+}
+
+TEST(ParseSpec, ThreadsAreAutoOrAPositiveInteger) {
+  EXPECT_EQ(parse("name: x\nsolver: {threads: auto}\n").runs[0].solver.threads, 0);
+  EXPECT_EQ(parse("name: x\nsolver: {threads: 3}\n").runs[0].solver.threads, 3);
+  EXPECT_EQ(error_of("name: x\nsolver: {threads: 0}\n"), "t.yaml: solver.threads: must be >= 1, got 0");
 }
 
 TEST(ParseSpec, ReadsEveryKeyOfEverySection) {

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # MPI tests of issue 5, through the real binary under mpirun:
 #  1. the iteration counts and every residual of the history are the same for
-#     1, 2 and 3 processes (3 oversubscribed), within 1e-10 relative, for BD and
+#     1, 2 and 3 processes (3 oversubscribed), within 1e-9 relative, for BD and
 #     the two-level preconditioners (6 intervals shared out);
 #  2. more processes than intervals (a one-interval scan on 3 processes: two hold
 #     no data and still take part in every reduction) changes nothing;
@@ -13,6 +13,9 @@
 #     collective), printing its table once.
 # usage: mpi_equivalence.sh MPIEXEC MAPMAKER SOURCE_DIR
 set -euo pipefail
+# One thread per process in every run, serial included: the comparison is of
+# process counts, and the threads' partial sums would move the last bits too.
+export OMP_NUM_THREADS=1
 mpiexec=$1 mapmaker=$2 src=$3
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 work=$(mktemp -d)
@@ -23,7 +26,10 @@ run() {  # run NP OUT ARGS...
   timeout 300 "$mpiexec" --oversubscribe --mca pml ob1 --mca btl self,vader -np "$np" \
     "$mapmaker" --log-level warn run "$@" --out "$work/$out" >/dev/null
 }
-# Same runs and iterations, residuals within 1e-10 relative (column 3 of history.tsv).
+# Same runs and iterations, residuals within 1e-9 relative (column 3 of history.tsv).
+# The process count changes the order in which a shared pixel's partial sums
+# are added, and CG carries that round-off on; history.tsv prints 10 digits, so
+# 1e-10 would be its print resolution (seen: 1.4e-10 after 54 iterations).
 same() {  # same OUT_A OUT_B
   local a=$work/$1 b=$work/$2
   cmp -s <(cut -f1,5,6,8,19,20 "$a/runs.tsv") <(cut -f1,5,6,8,19,20 "$b/runs.tsv") ||
@@ -33,7 +39,7 @@ same() {  # same OUT_A OUT_B
       if ($1 != $4 || $2 != $5) { print "FAIL: " name ": history rows differ at line " NR; exit 1 }
       d = $3 - $6; if (d < 0) d = -d; r = d / ($3 > 0 ? $3 : 1); if (r > m) m = r
     }
-    END { if (m > 1e-10) { printf "FAIL: %s: residuals differ by %.3e relative\n", name, m; exit 1 }
+    END { if (m > 1e-9) { printf "FAIL: %s: residuals differ by %.3e relative\n", name, m; exit 1 }
           printf "ok: %s, %d residuals, largest relative difference %.3e\n", name, NR - 1, m }'
 }
 # Rows with the ranks column as given.

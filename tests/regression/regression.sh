@@ -12,6 +12,9 @@
 #        regression.sh refresh MAPMAKER BASELINE YAML...
 # A YAML's key in the baseline is its file name without .yaml (grid.yaml: grid).
 set -euo pipefail
+# The baselines are one-thread counts: solver.threads: auto would otherwise
+# follow the machine's cores, and the threads' partial sums move the last bits.
+export OMP_NUM_THREADS=1
 
 mode=$1 mapmaker=$2 baseline=$3
 shift 3

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/circle_scan.hpp"
 #include "sim/grid_scan.hpp"
 
 namespace mm::sim {
@@ -35,27 +36,35 @@ GridScanParams small_grid() {
           .scan_speed_deg_s = 1.0};
 }
 
-TEST(Polariser, FastAdvances45DegreesEverySample) {
-  for (std::size_t t = 0; t < 12; ++t)
-    EXPECT_DOUBLE_EQ(polariser_angle(Polariser::fast, t, 7, 2), kDeg45 * static_cast<double>(t % 4)) << "t = " << t;
-  // Only the sample index matters.
-  EXPECT_EQ(polariser_angle(Polariser::fast, 5, 0, 0), polariser_angle(Polariser::fast, 5, 99, 3));
+TrackPosition at(std::size_t along, std::size_t first_segment, std::size_t retrace, int repetition = 0) {
+  return {.along = along, .first_segment = first_segment, .retrace = retrace, .repetition = repetition};
 }
 
-TEST(Polariser, MediumAdvances45DegreesEverySegment) {
+TEST(Polariser, FastAdvances45DegreesEverySampleAndEachRetraceStartsOneStepOn) {
+  for (std::size_t t = 0; t < 12; ++t)
+    EXPECT_DOUBLE_EQ(polariser_angle(Polariser::fast, at(t, 7, 0)), kDeg45 * static_cast<double>(t % 4)) << "t = " << t;
+  // The same place on the track in four traces: four different angles.
+  for (std::size_t r = 0; r < 4; ++r)
+    EXPECT_DOUBLE_EQ(polariser_angle(Polariser::fast, at(10, 3, r)), kDeg45 * static_cast<double>((10 + r) % 4));
+  EXPECT_EQ(polariser_angle(Polariser::fast, at(5, 0, 1, 0)), polariser_angle(Polariser::fast, at(5, 99, 1, 3)));
+}
+
+TEST(Polariser, MediumAdvances45DegreesEverySegmentAndEachRetraceStartsOneStepOn) {
   for (std::size_t seg = 0; seg < 12; ++seg)
-    EXPECT_DOUBLE_EQ(polariser_angle(Polariser::medium, 1000 + seg, seg, 0), kDeg45 * static_cast<double>(seg % 4));
-  EXPECT_EQ(polariser_angle(Polariser::medium, 0, 6, 0), polariser_angle(Polariser::medium, 12345, 6, 3));
+    EXPECT_DOUBLE_EQ(polariser_angle(Polariser::medium, at(1000, seg, 0)), kDeg45 * static_cast<double>(seg % 4));
+  for (std::size_t r = 0; r < 4; ++r)
+    EXPECT_DOUBLE_EQ(polariser_angle(Polariser::medium, at(0, 6, r)), kDeg45 * static_cast<double>((6 + r) % 4));
+  EXPECT_EQ(polariser_angle(Polariser::medium, at(0, 6, 1)), polariser_angle(Polariser::medium, at(12345, 6, 1, 3)));
 }
 
 TEST(Polariser, SlowAdvances45DegreesEveryRepetition) {
-  for (int rep = 0; rep < 4; ++rep) EXPECT_DOUBLE_EQ(polariser_angle(Polariser::slow, 17, 3, rep), kDeg45 * rep);
-  EXPECT_EQ(polariser_angle(Polariser::slow, 0, 0, 2), polariser_angle(Polariser::slow, 999, 55, 2));
+  for (int rep = 0; rep < 4; ++rep) EXPECT_DOUBLE_EQ(polariser_angle(Polariser::slow, at(17, 3, 2, rep)), kDeg45 * rep);
+  EXPECT_EQ(polariser_angle(Polariser::slow, at(0, 0, 0, 2)), polariser_angle(Polariser::slow, at(999, 55, 7, 2)));
 }
 
 TEST(Polariser, NoneIsAlwaysZero) {
   for (std::size_t t = 0; t < 8; ++t)
-    EXPECT_EQ(polariser_angle(Polariser::none, t, t / 2, static_cast<int>(t % 4)), 0.0);
+    EXPECT_EQ(polariser_angle(Polariser::none, at(t, t / 2, t / 3, static_cast<int>(t % 4))), 0.0);
 }
 
 TEST(Polariser, OnlySlowRepeatsTheScan) {
@@ -80,24 +89,71 @@ TEST(Polariser, NamesRoundTripAndBadNamesAreRejectedWithTheAcceptedList) {
   }
 }
 
-TEST(Polariser, FastOnTheGridFollowsTheWholeScanSampleIndex) {
-  const Scan scan = grid_scan(small_grid(), Polariser::fast);
-  ASSERT_EQ(scan.psi_rad.size(), scan.n_samples());
-  for (std::size_t t = 0; t < scan.n_samples(); ++t)
-    ASSERT_DOUBLE_EQ(scan.psi_rad[t], kDeg45 * static_cast<double>(t % 4)) << "t = " << t;
+// The grid's samples line by line: line j of the whole scan is [j·per_line, (j+1)·per_line).
+struct GridLines {
+  std::size_t per_line, lines, passes;
+  std::size_t begin(std::size_t pass, std::size_t line) const { return (pass * lines + line) * per_line; }
+};
+
+GridLines lines_of(const GridScanParams& p) {
+  return {samples_per_line(p), static_cast<std::size_t>(p.lines), static_cast<std::size_t>(p.passes)};
 }
 
-TEST(Polariser, MediumOnTheGridIsConstantAlongALineAndTurns45DegreesBetweenLines) {
+TEST(Polariser, FastOnTheGridSteps45DegreesPerSampleAndEachRetracedLineStartsOneStepOn) {
+  const GridScanParams p = small_grid();
+  const Scan scan = grid_scan(p, Polariser::fast);
+  const GridLines g = lines_of(p);
+  ASSERT_EQ(scan.n_samples(), g.passes * g.lines * g.per_line);
+  for (std::size_t pass = 0; pass < g.passes; ++pass)
+    for (std::size_t line = 0; line < g.lines; ++line) {
+      const std::size_t b = g.begin(pass, line);
+      for (std::size_t i = 0; i < g.per_line; ++i)
+        ASSERT_NEAR(advance_mod_pi(scan.psi_rad[b], scan.psi_rad[b + i]), kDeg45 * static_cast<double>(i % 4), 1e-12)
+            << "pass " << pass << " line " << line << " sample " << i;
+      if (pass >= 2) {  // pass − 2 traced the same line, in the same direction, one step behind
+        ASSERT_EQ(scan.pixels[b], scan.pixels[g.begin(pass - 2, line)]);
+        EXPECT_NEAR(advance_mod_pi(scan.psi_rad[g.begin(pass - 2, line)], scan.psi_rad[b]), kDeg45, 1e-12)
+            << "pass " << pass << " line " << line;
+      }
+    }
+}
+
+TEST(Polariser, MediumOnTheGridIsConstantAlongALineTurns45DegreesBetweenLinesAndMovesOnWhenALineIsRetraced) {
   const GridScanParams p = small_grid();
   const Scan scan = grid_scan(p, Polariser::medium);
-  const std::size_t per_line = samples_per_line(p);
-  const std::size_t n_lines = static_cast<std::size_t>(p.passes) * static_cast<std::size_t>(p.lines);
-  ASSERT_EQ(scan.n_samples(), n_lines * per_line);
-  for (std::size_t line = 0; line < n_lines; ++line) {
-    const double first = scan.psi_rad[line * per_line];
-    for (std::size_t i = 1; i < per_line; ++i) ASSERT_EQ(scan.psi_rad[line * per_line + i], first) << "line " << line;
-    if (line + 1 < n_lines) {  // across passes too: every line reverses or turns the scan
-      EXPECT_NEAR(advance_mod_pi(first, scan.psi_rad[(line + 1) * per_line]), kDeg45, 1e-12) << "line " << line;
+  const GridLines g = lines_of(p);
+  ASSERT_EQ(scan.n_samples(), g.passes * g.lines * g.per_line);
+  for (std::size_t pass = 0; pass < g.passes; ++pass)
+    for (std::size_t line = 0; line < g.lines; ++line) {
+      const std::size_t b = g.begin(pass, line);
+      for (std::size_t i = 1; i < g.per_line; ++i) ASSERT_EQ(scan.psi_rad[b + i], scan.psi_rad[b]) << "line " << line;
+      if (line + 1 < g.lines) {
+        EXPECT_NEAR(advance_mod_pi(scan.psi_rad[b], scan.psi_rad[g.begin(pass, line + 1)]), kDeg45, 1e-12)
+            << "pass " << pass << " line " << line;
+      }
+      if (pass >= 2) {
+        EXPECT_NEAR(advance_mod_pi(scan.psi_rad[g.begin(pass - 2, line)], scan.psi_rad[b]), kDeg45, 1e-12)
+            << "pass " << pass << " line " << line;
+      }
+    }
+}
+
+TEST(Polariser, OnACircleEachRevolutionSeesEveryPlaceOneStepOnForAnySamplesPerRevolution) {
+  for (std::size_t spr : {400u, 401u, 402u, 403u}) {  // every residue mod 4
+    CircleScanParams p = CircleScanParams::small_circles();
+    p.circles = 2;
+    p.revolutions = 4;
+    p.samples_per_revolution = spr;
+    for (Polariser pol : {Polariser::fast, Polariser::medium}) {
+      const Scan scan = circle_scan(p, pol);
+      for (std::size_t c = 0; c < 2; ++c)
+        for (std::size_t r = 1; r < 4; ++r)
+          for (std::size_t k : {std::size_t{0}, std::size_t{1}, spr / 2, spr - 1}) {
+            const std::size_t now = (c * 4 + r) * spr + k, before = now - spr;
+            ASSERT_EQ(scan.pixels[now], scan.pixels[before]);
+            EXPECT_NEAR(advance_mod_pi(scan.psi_rad[before], scan.psi_rad[now]), kDeg45, 1e-12)
+                << to_string(pol) << ", " << spr << " samples per revolution, circle " << c << " revolution " << r;
+          }
     }
   }
 }

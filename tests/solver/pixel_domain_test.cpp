@@ -10,6 +10,7 @@ class TwoCopies final : public Communicator {
  public:
   int rank() const override { return 0; }
   int size() const override { return 2; }
+  int ranks_on_this_node() const override { return 2; }
   void allreduce_sum(std::span<double> v) const override {
     for (auto& x : v) x *= 2;
   }
@@ -26,6 +27,7 @@ class TwoProcesses final : public Communicator {
  public:
   int rank() const override { return 0; }
   int size() const override { return 2; }
+  int ranks_on_this_node() const override { return 2; }
   void allreduce_sum(std::span<double> v) const override {
     // The other process's partial map, in the union's order (1, 5, 7, 9): 0, 10, 0, 20.
     const double other[] = {0, 10, 0, 20};

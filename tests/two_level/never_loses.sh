@@ -3,6 +3,8 @@
 # converges in at most 1.1× the iterations of the M_BD run (issue 15's bound).
 # usage: never_loses.sh MAPMAKER FILE.yaml
 set -euo pipefail
+# One thread, as the regression baselines: the counts must not follow the machine's cores.
+export OMP_NUM_THREADS=1
 mapmaker=$1 yaml=$2
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
