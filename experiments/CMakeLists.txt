@@ -12,6 +12,7 @@ add_library(mapmaker_experiments
   fits_maps.cpp
   inputs_figure.cpp
   noise_filter_figure.cpp
+  peak_memory.cpp
   run_data.cpp
   run_journal.cpp
   runner.cpp

@@ -1,4 +1,3 @@
-#include "experiments/thread_count.hpp"
 #include "experiments/cli.hpp"
 
 #include <healpix_cxx/error_handling.h>
@@ -21,6 +20,7 @@
 #include "experiments/runner.hpp"
 #include "experiments/sizes_table.hpp"
 #include "experiments/spec_error.hpp"
+#include "experiments/thread_count.hpp"
 
 #ifndef MAPMAKER_VERSION
 #define MAPMAKER_VERSION "unknown"

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -13,6 +14,7 @@
 #include "experiments/fits_maps.hpp"
 #include "experiments/memory_estimate.hpp"
 #include "experiments/parse_spec.hpp"
+#include "experiments/peak_memory.hpp"
 #include "experiments/preconditioner_setup.hpp"
 #include "experiments/problem_import.hpp"
 #include "experiments/problem.hpp"
@@ -185,7 +187,9 @@ const std::vector<std::string>& run_columns() {
       "reduce_ms",    "precond_ms",   "ritz_values",    "ritz_residuals",   "kappa",          "label",
       // Appended (scripts read the columns above by position): why a run fell
       // back or stopped short, and the coarse set-up split into its parts.
-      "detail",       "prior_s",      "ritz_s",         "az_s",             "factor_s",        "correction_s"};
+      "detail",       "prior_s",      "ritz_s",         "az_s",             "factor_s",        "correction_s",
+      // The run's peak resident memory (largest over processes) and check's estimate of it, MiB.
+      "peak_rss_mib", "estimate_mib"};
   return c;
 }
 
@@ -374,6 +378,25 @@ std::size_t column_of(const char* name) {
   return static_cast<std::size_t>(std::find(c.begin(), c.end(), name) - c.begin());
 }
 
+// The largest of every process's value (collective).
+double largest_over_processes(double v, const Communicator& comm) {
+  const std::array<int64_t, 1> mine{static_cast<int64_t>(v)};
+  const auto all = comm.allgather(mine);
+  return static_cast<double>(*std::max_element(all.begin(), all.end()));
+}
+
+// Fills the memory columns of every solve of a run: measured peak (0: not
+// known here, written "-") and check's estimate.
+void record_memory(RunRecord& rec, double peak_bytes, double estimate_bytes) {
+  constexpr double mib = 1024.0 * 1024.0;
+  const std::size_t peak_col = column_of("peak_rss_mib"), estimate_col = column_of("estimate_mib");
+  for (auto& s : rec.solves) {
+    s.row.resize(run_columns().size(), "-");
+    s.row[peak_col] = peak_bytes > 0 ? fmt_double(std::round(peak_bytes / mib)) : "-";
+    s.row[estimate_col] = fmt_double(std::round(estimate_bytes / mib));
+  }
+}
+
 // Whether a journalled run is a recorded failure (failure_record below).
 bool records_failure(const RunRecord& rec) {
   return !rec.solves.empty() && rec.solves.front().row[column_of("reason")] == "error";
@@ -488,6 +511,7 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
       spdlog::info("run {}/{}: {}", run.index, n_runs, run.label);
       const auto mem = estimate_memory(run, spec.output);
       spdlog::debug("run {}: {} samples, about {} at peak", run.index, mem.size.samples, human_bytes(mem.peak_bytes));
+      const bool peak_known = reset_peak_rss();
       try {
         rec = solve_run(run, cx, hash);
       } catch (const std::exception& e) {
@@ -495,6 +519,7 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
         spdlog::error("run {}/{} ({}) failed: {}", run.index, n_runs, run.label, e.what());
         rec = failure_record(run, e.what());
       }
+      record_memory(*rec, peak_known ? largest_over_processes(peak_rss_bytes(), comm) : 0.0, mem.peak_bytes);
       rec->spec_hash = hash;
       rec->spec_text = text;
       if (writer) write_journal_entry(out.dir, *rec);  // the run is complete: --resume may skip it from now on

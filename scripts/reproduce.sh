@@ -4,45 +4,56 @@
 # the paper's claims beside the values measured here, with verdicts.
 # About 11 minutes on this 2-core machine (643 s when last run; results/reproduce/times.tsv has each study's).
 #
-# usage: scripts/reproduce.sh [--only "fig3 fig7 …"] [--report-only] [--processes "1 2"]
-#   --only         run just these studies (names of experiments/paper/*.yaml,
+# usage: scripts/reproduce.sh [--paper-size] [--only "fig3 fig7 …"] [--report-only] [--processes "1 2"]
+#   --paper-size   the paper-size profile instead (experiments/paper_size/*.yaml):
+#                  figures 3, 5 and 8–10 at the paper's circle length (10⁶ samples,
+#                  nside 512, K = 32); at most 2 hours on 2 cores, resumed from the
+#                  runs already done after a kill (every run goes through --resume)
+#   --only         run just these studies (names of the profile's YAML files,
 #                  fig8 for both scaling studies), then rewrite the report
 #   --report-only  rewrite the report from the results already there
 #   --processes    process counts of the scaling studies (default "1 2")
-# Each study writes results/<name>/; the log of each run is
-# results/reproduce/<name>.log, and the time of each study is appended to
-# results/reproduce/times.tsv.
+# Each study writes results/<name>/ (results/<name>_paper_size/ for the
+# paper-size profile); the log of each run is results/reproduce/<name>.log, and
+# the time of each study is appended to results/reproduce/times.tsv.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-only="" report_only=0 processes="1 2"
+only="" report_only=0 processes="1 2" paper_size=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --only) only=$2; shift 2 ;;
     --report-only) report_only=1; shift ;;
     --processes) processes=$2; shift 2 ;;
-    -h|--help) sed -n 2,15p "$0"; exit 0 ;;
-    *) echo "reproduce: unknown argument '$1'" >&2; sed -n 2,15p "$0" >&2; exit 2 ;;
+    --paper-size) paper_size=1; shift ;;
+    -h|--help) sed -n 2,18p "$0"; exit 0 ;;
+    *) echo "reproduce: unknown argument '$1'" >&2; sed -n 2,18p "$0" >&2; exit 2 ;;
   esac
 done
 [ -x build/bin/mapmaker ] && [ -x build/bin/mapmaker-report ] || bash scripts/setup.sh
-studies=(table1 fig1 fig2 fig11 fig4 fig6 fig7 fig3 fig3_length fig5 fig8)
+if [ $paper_size = 1 ]; then
+  # Most telling first: a kill late in the budget loses the least.
+  studies=(fig3 fig8 fig3_slow fig5) dir=experiments/paper_size suffix=_paper_size resume=(--resume) weak=16
+else
+  studies=(table1 fig1 fig2 fig11 fig4 fig6 fig7 fig3 fig3_length fig5 fig8)
+  dir=experiments/paper suffix="" resume=() weak=64
+fi
 mkdir -p results/reproduce
 wanted() { [ -z "$only" ] || [[ " $only " == *" $1 "* ]]; }
 if [ $report_only = 0 ]; then
   for s in "${studies[@]}"; do
     wanted "$s" || continue
     start=$(date +%s)
-    echo "reproduce: $s ($(date +%H:%M:%S))" >&2
+    echo "reproduce: $s$suffix ($(date +%H:%M:%S))" >&2
     if [ "$s" = fig8 ]; then
-      bash scripts/scaling.sh experiments/paper/fig8_strong.yaml "$processes" results/scaling_fig8_strong \
-        >results/reproduce/fig8_strong.log 2>&1
-      bash scripts/scaling.sh --weak 64 experiments/paper/fig8_weak.yaml "$processes" results/scaling_fig8_weak \
-        >results/reproduce/fig8_weak.log 2>&1
+      bash scripts/scaling.sh "${resume[@]}" "$dir/fig8_strong.yaml" "$processes" "results/scaling_fig8_strong$suffix" \
+        >"results/reproduce/fig8_strong$suffix.log" 2>&1
+      bash scripts/scaling.sh "${resume[@]}" --weak $weak "$dir/fig8_weak.yaml" "$processes" \
+        "results/scaling_fig8_weak$suffix" >"results/reproduce/fig8_weak$suffix.log" 2>&1
     else
-      build/bin/mapmaker run "experiments/paper/$s.yaml" >"results/reproduce/$s.log" 2>&1 ||
-        { echo "reproduce: $s failed, see results/reproduce/$s.log" >&2; exit 1; }
+      build/bin/mapmaker run "$dir/$s.yaml" "${resume[@]}" --out "results/$s$suffix" >"results/reproduce/$s$suffix.log" 2>&1 ||
+        { echo "reproduce: $s$suffix failed, see results/reproduce/$s$suffix.log" >&2; exit 1; }
     fi
-    printf '%s\t%s\t%s\n' "$(date -Iseconds)" "$s" "$(($(date +%s) - start))" >>results/reproduce/times.tsv
+    printf '%s\t%s\t%s\n' "$(date -Iseconds)" "$s$suffix" "$(($(date +%s) - start))" >>results/reproduce/times.tsv
   done
 fi
 build/bin/mapmaker-report --results results --out docs/reproduction.md --figures docs/figures/reproduction

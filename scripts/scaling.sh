@@ -4,25 +4,27 @@
 # gathers the runs.tsv files into one table with the process count in front and
 # draws time per iteration (with its breakdown) and solve time against processes.
 #
-# usage: scripts/scaling.sh [--weak CIRCLES_PER_PROCESS] [--mpirun "CMD"] FILE.yaml "1 2 4 ..." [OUT]
+# usage: scripts/scaling.sh [--weak CIRCLES_PER_PROCESS] [--mpirun "CMD"] [--resume] FILE.yaml "1 2 4 ..." [OUT]
 #   --weak K   grow the problem with the processes: scan.circles.count = K × N
 #   --mpirun   the launcher (default: mpirun --oversubscribe; on a cluster e.g. "srun")
+#   --resume   keep the runs each OUT/npN/ journal already holds (mapmaker run --resume)
 #   OUT        default results/scaling_<name of FILE>
 # Writes OUT/npN/ per count, OUT/scaling.tsv, OUT/speedup.tsv (two-level over BD
 # per process count), OUT/scaling_time.png, OUT/scaling_breakdown.png and
 # OUT/scaling_speedup.png.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-weak="" launcher="mpirun --oversubscribe"
+weak="" launcher="mpirun --oversubscribe" resume=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --weak) weak=$2; shift 2 ;;
     --mpirun) launcher=$2; shift 2 ;;
-    -h|--help) sed -n 2,14p "$0"; exit 0 ;;
+    --resume) resume=(--resume); shift ;;
+    -h|--help) sed -n 2,15p "$0"; exit 0 ;;
     *) break ;;
   esac
 done
-[ $# -ge 2 ] || { sed -n 2,14p "$0"; exit 2; }
+[ $# -ge 2 ] || { sed -n 2,15p "$0"; exit 2; }
 file=$1 counts=$2
 out=${3:-results/scaling_$(basename "$file" .yaml)}
 mkdir -p "$out"
@@ -34,7 +36,7 @@ for n in $counts; do
   [ -n "$weak" ] && extra=(--set "scan.circles.count=$((weak * n))")
   echo "scaling: $n process(es)" >&2
   # shellcheck disable=SC2086
-  $launcher -np "$n" build/bin/mapmaker --log-level warn run "$file" --out "$out/np$n" --set output.plots=false "${extra[@]}" >/dev/null
+  $launcher -np "$n" build/bin/mapmaker --log-level warn run "$file" --out "$out/np$n" --set output.plots=false "${extra[@]}" "${resume[@]}" >/dev/null
   if [ $first = 1 ]; then
     { printf 'processes\t'; head -1 "$out/np$n/runs.tsv"; } >"$out/scaling.tsv.tmp"
     first=0

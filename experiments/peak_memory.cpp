@@ -1,0 +1,29 @@
+#include "experiments/peak_memory.hpp"
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace mm::exp {
+
+bool reset_peak_rss() {
+  std::ofstream f("/proc/self/clear_refs");
+  f << "5";  // 5: reset the peak RSS (Documentation/filesystems/proc.rst)
+  f.flush();
+  return static_cast<bool>(f);
+}
+
+double peak_rss_bytes() {
+  std::ifstream f("/proc/self/status");
+  std::string line;
+  while (std::getline(f, line))
+    if (line.rfind("VmHWM:", 0) == 0) {
+      std::istringstream in(line.substr(6));
+      double kib = 0;
+      in >> kib;
+      return kib * 1024.0;
+    }
+  return 0;
+}
+
+}  // namespace mm::exp
