@@ -5,6 +5,8 @@ add_library(mapmaker_report
   convergence_sections.cpp
   inputs_sections.cpp
   markdown.cpp
+  paper_size_sections.cpp
+  residual_levels.cpp
   runs.cpp
   scaling_sections.cpp
   section.cpp

@@ -1,5 +1,6 @@
 #include "report/markdown.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 
@@ -24,11 +25,21 @@ std::string render_report(const std::vector<Section>& sections, const ReportCont
     for (const auto& t : s.tables) body += t + "\n";
     if (!s.claims.empty()) {
       std::vector<std::vector<std::string>> rows;
+      const bool sized = std::any_of(s.claims.begin(), s.claims.end(), [](const Claim& c) { return !c.paper_size.empty(); });
       for (const Claim& c : s.claims) {
-        rows.push_back({c.paper, c.measured, "**" + to_string(c.verdict) + "**", c.reason.empty() ? "–" : c.reason});
+        const std::string verdict = "**" + to_string(c.verdict) + "**", reason = c.reason.empty() ? "–" : c.reason;
+        if (sized)
+          rows.push_back({c.paper, c.measured, c.paper_size.empty() ? "–" : c.paper_size, verdict, reason});
+        else
+          rows.push_back({c.paper, c.measured, verdict, reason});
         ++count[c.verdict];
       }
-      body += md_table({"paper", "measured here", "verdict", "why it differs"}, rows) + "\n";
+      if (sized)
+        body += md_table({"paper", "measured here, scaled", "measured here, paper size", "verdict (paper size)",
+                          "why it differs"},
+                         rows) + "\n";
+      else
+        body += md_table({"paper", "measured here", "verdict", "why it differs"}, rows) + "\n";
       std::string verdicts;
       for (const Claim& c : s.claims) verdicts += (verdicts.empty() ? "" : ", ") + to_string(c.verdict);
       overview.push_back({s.heading, std::to_string(s.claims.size()), verdicts});
@@ -46,7 +57,9 @@ std::string render_report(const std::vector<Section>& sections, const ReportCont
       "deterministic.\n\n" +
       "Verdicts: **reproduced** (the measured factor reaches 80 % of the paper's, or the qualitative claim "
       "holds), **partly reproduced** (a real effect, at least 1.2×, but smaller), **not reproduced**. The sizes "
-      "are scaled to this machine; each section says how, and how to reach the paper's sizes.\n\n";
+      "are scaled to this machine; each section says how, and how to reach the paper's sizes. Figures 3, 5 and 8–10 "
+      "also have a paper-size profile (10⁶-sample circles at nside 512, `scripts/reproduce.sh --paper-size`): "
+      "where it was run, their claims show both measurements and the verdict is the paper-size one.\n\n";
   head += md_table({"study", "claims", "verdicts"}, overview) + "\n";
   head += "Totals: " + std::to_string(count[Verdict::reproduced]) + " reproduced, " +
           std::to_string(count[Verdict::partly]) + " partly, " + std::to_string(count[Verdict::not_reproduced]) +

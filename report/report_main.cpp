@@ -11,6 +11,7 @@
 
 #include "mapmaker_commit.hpp"
 #include "report/markdown.hpp"
+#include "report/paper_size_sections.hpp"
 #include "report/study_sections.hpp"
 
 namespace {
@@ -19,7 +20,8 @@ const char* kUsage =
     "usage: mapmaker-report [--results DIR] [--out FILE] [--figures DIR]\n"
     "\n"
     "Reads the results of the paper studies (experiments/paper/*.yaml, run by\n"
-    "scripts/reproduce.sh) and writes a markdown report: for table 1 and\n"
+    "scripts/reproduce.sh, and the paper-size profile experiments/paper_size/*.yaml,\n"
+    "run by scripts/reproduce.sh --paper-size) and writes a markdown report: for table 1 and\n"
     "figures 1 to 11, the plots and the paper's claims beside the values\n"
     "measured here, with a verdict and its reason. A study not yet run is\n"
     "listed as such.\n"
@@ -65,10 +67,17 @@ int main(int argc, char** argv) {
     }
   }
   try {
+    // Figures 3, 5 and 8–10 with the paper-size profile beside the scaled studies.
+    Section fig3 = fig3_section(results), fig5 = fig5_section(results), fig8_9 = fig8_9_section(results),
+            fig10 = fig10_section(results);
+    add_fig3_paper_size(fig3, results);
+    add_fig5_paper_size(fig5, results);
+    add_fig8_9_paper_size(fig8_9, results);
+    add_fig10_paper_size(fig10, results);
     std::vector<Section> sections = {table1_section(results), fig1_section(results), fig2_section(results),
-                                     fig3_section(results),   fig4_section(results), fig5_section(results),
-                                     fig6_section(results),   fig7_section(results), fig8_9_section(results),
-                                     fig10_section(results),  fig11_section(results)};
+                                     fig3,                    fig4_section(results), fig5,
+                                     fig6_section(results),   fig7_section(results), fig8_9,
+                                     fig10,                   fig11_section(results)};
     fs::create_directories(figures);
     if (fs::path(out).has_parent_path()) fs::create_directories(fs::path(out).parent_path());
     // Plots are copied under names that say their study: fig3_panels.png, fig2_run1_hits.png, …

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <string>
 
+#include "report/section.hpp"
 #include "report/tsv_reader.hpp"
 
 namespace mm::report {
@@ -52,6 +53,9 @@ std::vector<Run> read_runs(const std::string& path) {
     x.point_ms = t.number(r, "point_ms");
     x.reduce_ms = t.number(r, "reduce_ms");
     x.precond_ms = t.number(r, "precond_ms");
+    x.ritz_values = t.has("ritz_values") ? t.text(r, "ritz_values") : "-";
+    x.peak_rss_mib = t.has("peak_rss_mib") ? t.number(r, "peak_rss_mib") : kNaN;
+    x.estimate_mib = t.has("estimate_mib") ? t.number(r, "estimate_mib") : kNaN;
     out.push_back(x);
   }
   return out;

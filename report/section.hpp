@@ -15,9 +15,12 @@ std::string to_string(Verdict v);
 
 struct Claim {
   std::string paper;     // the claim, in the paper's terms
-  std::string measured;  // the value measured here, with its configuration
+  std::string measured;  // the value measured here, with its configuration (the scaled profile)
   Verdict verdict = Verdict::not_run;
   std::string reason;    // why it differs, with the evidence (empty when reproduced)
+  // The same at the paper's size (scripts/reproduce.sh --paper-size), empty
+  // when that profile was not run; when set, verdict and reason are its.
+  std::string paper_size = {};
 };
 
 struct Section {

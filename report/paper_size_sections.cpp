@@ -1,0 +1,379 @@
+#include "report/paper_size_sections.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <optional>
+
+#include "report/convergence_plot.hpp"
+#include "report/residual_levels.hpp"
+#include "report/runs.hpp"
+
+namespace mm::report {
+namespace {
+
+const char* kHowToRun =
+    "The paper-size profile was not run here (`scripts/reproduce.sh --paper-size`, at most 2 hours on 2 cores): "
+    "the verdicts are the scaled ones.";
+
+// One study of the profile: its runs and their histories.
+struct Study {
+  std::string dir;
+  std::vector<Run> runs;
+  std::map<int, std::vector<double>> histories;
+  const std::vector<double>& history(const Run& r) const {
+    static const std::vector<double> none;
+    const auto it = histories.find(r.run);
+    return it == histories.end() ? none : it->second;
+  }
+};
+
+std::optional<Study> read_study(const std::string& dir) {
+  namespace fs = std::filesystem;
+  if (!fs::exists(dir + "/runs.tsv") || !fs::exists(dir + "/history.tsv")) return std::nullopt;
+  return Study{dir, read_runs(dir + "/runs.tsv"), read_histories(dir + "/history.tsv")};
+}
+
+std::string level_text(double level) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "1e%d", static_cast<int>(std::lround(std::log10(level))));
+  return buf;
+}
+
+// "1354", or "–" when the run never reached the level.
+std::string at_level(const std::vector<double>& h, double level) {
+  const int i = first_below(h, level);
+  return i < 0 ? "–" : std::to_string(i);
+}
+
+// The iteration gain of other over bd at the deepest level both reached, with that level.
+struct LevelGain {
+  double level = 0, factor = kNaN;
+  int bd_its = 0, other_its = 0;
+};
+LevelGain gain_at_common_level(const std::vector<double>& bd, const std::vector<double>& other) {
+  LevelGain g;
+  g.level = deepest_common_level({&bd, &other});
+  if (g.level <= 0) return g;
+  g.bd_its = first_below(bd, g.level);
+  g.other_its = first_below(other, g.level);
+  g.factor = static_cast<double>(g.bd_its) / std::max(1, g.other_its);
+  return g;
+}
+
+std::string gain_text(const LevelGain& g) {
+  if (std::isnan(g.factor)) return "no common level reached";
+  return ratio(g.factor) + " at " + level_text(g.level) + " (" + std::to_string(g.bd_its) + " / " +
+         std::to_string(g.other_its) + ")";
+}
+
+// How a run ended: "converged at 812", or "stopped at 2500, residual 6.8e-06".
+std::string ending(const Run& r, const std::vector<double>& h) {
+  if (r.converged) return "converged at " + std::to_string(r.iterations);
+  return "stopped at " + std::to_string(r.iterations) + ", residual " + sci(h.empty() ? kNaN : h.back());
+}
+
+// The Ritz values below ε_tol as the table keeps them: how many, the smallest eight.
+std::string ritz_text(const Run& r) {
+  if (r.ritz_values == "-" || r.ritz_values.empty()) return "no Ritz value below ε_tol";
+  std::string smallest = r.ritz_values;
+  std::replace(smallest.begin(), smallest.end(), ',', ' ');
+  return std::to_string(r.dim_z) + " Ritz values below ε_tol, the smallest " + smallest;
+}
+
+// Peak resident memory against check's estimate, as a sentence.
+std::string memory_text(const std::vector<Run>& runs) {
+  double worst = 0, peak_hi = 0, est = kNaN;
+  for (const Run& r : runs) {
+    if (std::isnan(r.peak_rss_mib) || std::isnan(r.estimate_mib) || r.estimate_mib <= 0) continue;
+    worst = std::max(worst, std::abs(r.peak_rss_mib / r.estimate_mib - 1));
+    if (r.peak_rss_mib > peak_hi) peak_hi = r.peak_rss_mib, est = r.estimate_mib;
+  }
+  if (std::isnan(est)) return "";
+  return "Peak resident memory " + fixed(peak_hi, 0) + " MiB against check's estimate of " + fixed(est, 0) +
+         " MiB (largest run); the estimates are within " + fixed(100 * worst, 0) + " % of every run's peak.";
+}
+
+// One row of a convergence table: the run, its ending, when it crossed each
+// level, its longest plateau, its time per iteration and coarse set-up.
+std::vector<std::string> level_row(const std::string& first, const Run& r, const std::vector<double>& h) {
+  std::vector<std::string> row{first, r.kind_title(), r.kind() == "bd" ? "–" : std::to_string(r.dim_z), ending(r, h)};
+  for (double level : {1e-4, 1e-5, 1e-6}) row.push_back(at_level(h, level));
+  row.push_back(describe(longest_plateau(h)));
+  row.push_back(fixed(1e3 * r.iter_s, 0));
+  row.push_back(r.kind() == "bd" ? "–" : fixed(r.coarse_setup_s, 1));
+  return row;
+}
+const std::vector<std::string> kLevelHeader{"case", "M", "dim Z", "ending", "1e-4 at", "1e-5 at", "1e-6 at",
+                                            "longest plateau (2× drop)", "ms / iteration", "coarse set-up (s)"};
+
+// The runs of one study, grouped by a key (the polariser), then by kind.
+std::map<std::string, std::map<std::string, Run>> by_key_and_kind(const std::vector<Run>& runs, bool by_polariser) {
+  std::map<std::string, std::map<std::string, Run>> out;
+  for (const Run& r : runs) {
+    auto& g = out[by_polariser ? r.polariser : std::string("all")];
+    if (!g.count(r.kind())) g[r.kind()] = r;
+  }
+  return out;
+}
+
+Panel panel_of(const std::string& title, const std::vector<Run>& runs, const std::string& polariser) {
+  Panel p{title, {}};
+  int dash = 1;
+  for (const Run& r : runs)
+    if (polariser.empty() || r.polariser == polariser)
+      p.lines.push_back({r.run, r.kind_title() + (r.kind() == "bd" ? "" : ", dim Z = " + std::to_string(r.dim_z)),
+                         preconditioner_colour(r.preconditioner, r.coarse_space), r.kind() == "a_priori" ? dash++ : 1});
+  return p;
+}
+
+}  // namespace
+
+void add_fig3_paper_size(Section& s, const std::string& results) {
+  const auto main = read_study(results + "/fig3_paper_size");
+  const auto slow = read_study(results + "/fig3_slow_paper_size");
+  if (!main && !slow) {
+    s.tables.push_back(std::string(kHowToRun) + "\n");
+    return;
+  }
+  s.experiment += "; paper size: `experiments/paper_size/fig3.yaml`, `experiments/paper_size/fig3_slow.yaml`";
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> pri_text, post_text, evidence;
+  double pri_best = kNaN, post_best = kNaN;
+  std::vector<Run> all;
+  for (const Study* st : {main ? &*main : nullptr, slow ? &*slow : nullptr}) {
+    if (!st) continue;
+    std::vector<Panel> panels;
+    for (auto& [pol, by] : by_key_and_kind(st->runs, true)) {
+      const std::string where = pol + ", K = " + std::to_string(by.begin()->second.intervals);
+      panels.push_back(panel_of("paper size, polariser " + where, st->runs, pol));
+      for (const std::string k : {"bd", "a_priori", "a_posteriori"})
+        if (by.count(k)) rows.push_back(level_row(where, by[k], st->history(by[k])));
+      if (!by.count("bd")) continue;
+      const Run& bd = by["bd"];
+      const auto& hb = st->history(bd);
+      const Plateau pb = longest_plateau(hb);
+      evidence.push_back(where + ": M_BD " + ending(bd, hb) + ", longest plateau " + describe(pb));
+      auto upd = [](double& b, double v) { b = std::isnan(b) ? v : std::max(b, v); };
+      if (by.count("a_priori")) {
+        const LevelGain g = gain_at_common_level(hb, st->history(by["a_priori"]));
+        pri_text.push_back(where + ": " + gain_text(g));
+        upd(pri_best, g.factor);
+      }
+      if (by.count("a_posteriori")) {
+        const Run& post = by["a_posteriori"];
+        const LevelGain g = gain_at_common_level(hb, st->history(post));
+        post_text.push_back(where + ": " + gain_text(g));
+        upd(post_best, g.factor);
+        evidence.push_back(where + ": Z_D from an Arnoldi run holds " + ritz_text(post) + "; a two-level iteration "
+                           "costs " + ratio(post.iter_s / bd.iter_s) + " an M_BD one");
+      }
+    }
+    const std::string name = std::filesystem::path(st->dir).filename().string() + "_panels.png";
+    const std::string png = draw_convergence_panels(st->dir, name, panels, static_cast<int>(panels.size()));
+    if (!png.empty()) s.plots.push_back(png);
+    all.insert(all.end(), st->runs.begin(), st->runs.end());
+  }
+  s.tables.push_back("At the paper's size (16 revolutions × 62,500 samples a circle, nside 512, λ_T = 8192, at "
+                     "most 2500 iterations; the iteration at which each residual level was first reached):\n\n" +
+                     md_table(kLevelHeader, rows) + "\n" + memory_text(all) + "\n");
+  auto join = [](const std::vector<std::string>& v) {
+    std::string out;
+    for (const auto& x : v) out += (out.empty() ? "" : "; ") + x;
+    return out;
+  };
+  std::string reason = join(evidence) +
+                       ". The gains are counted at the deepest residual level that both runs reached, since M_BD "
+                       "does not reach 1e-6 within the profile's iterations.";
+  if (s.claims.size() >= 2) {
+    s.claims[0].paper_size = join(pri_text);
+    s.claims[0].verdict = factor_verdict(pri_best, 2.0);
+    s.claims[0].reason = s.claims[0].verdict == Verdict::reproduced ? "" : reason;
+    s.claims[1].paper_size = join(post_text);
+    s.claims[1].verdict = factor_verdict(post_best, 3.5);
+    s.claims[1].reason = s.claims[1].verdict == Verdict::reproduced ? "" : reason;
+  }
+}
+
+void add_fig5_paper_size(Section& s, const std::string& results) {
+  const auto st = read_study(results + "/fig5_paper_size");
+  if (!st) {
+    s.tables.push_back(std::string(kHowToRun) + "\n");
+    return;
+  }
+  s.experiment += "; paper size: `experiments/paper_size/fig5.yaml`";
+  std::vector<std::vector<std::string>> rows;
+  std::vector<Panel> panels;
+  std::map<std::string, std::string> measured;
+  std::map<std::string, Verdict> verdicts;
+  for (const std::string pol : {"medium", "none"}) {
+    const std::string stokes = pol == "none" ? "I only" : "I Q U";
+    panels.push_back(panel_of("paper size, " + stokes, st->runs, pol));
+    const Run* bd = nullptr;
+    const Run* full = nullptr;
+    const Run* one = nullptr;
+    for (const Run& r : st->runs) {
+      if (r.polariser != pol) continue;
+      rows.push_back(level_row(stokes + ", K = " + std::to_string(r.intervals), r, st->history(r)));
+      if (r.kind() == "bd") bd = &r;
+      if (r.kind() == "a_priori" && (!full || r.dim_z > full->dim_z)) full = &r;
+      if (r.kind() == "a_priori" && r.dim_z == 1) one = &r;
+    }
+    if (!bd || !full || !one) continue;
+    const auto &hb = st->history(*bd), &hf = st->history(*full), &h1 = st->history(*one);
+    const double level = deepest_common_level({&hb, &hf, &h1});
+    if (level <= 0) continue;
+    const int b = first_below(hb, level), f = first_below(hf, level), o = first_below(h1, level);
+    const double total = b - f, share = total > 0 ? (b - o) / total : kNaN;
+    measured[pol] = "at " + level_text(level) + ": M_BD " + std::to_string(b) + ", rank 1 " + std::to_string(o) +
+                    ", rank " + std::to_string(full->dim_z) + " " + std::to_string(f) +
+                    (total > 0 ? ": rank 1 holds " + fixed(100 * share, 0) + " % of the gain" : ": no gain at any rank");
+    verdicts[pol] = total <= 0 ? Verdict::not_reproduced : share >= 0.6 ? Verdict::reproduced : Verdict::partly;
+  }
+  const std::string png = draw_convergence_panels(st->dir, "fig5_paper_size_panels.png", panels, 2);
+  if (!png.empty()) s.plots.push_back(png);
+  s.tables.push_back("At the paper's circle length (K = 8 circles of 16 × 62,500 samples, nside 512, λ_T = 8192):\n\n" +
+                     md_table(kLevelHeader, rows) + "\n" + memory_text(st->runs) + "\n");
+  const std::string keys[] = {"medium", "none"};
+  for (std::size_t i = 0; i < s.claims.size() && i < 2; ++i) {
+    if (!measured.count(keys[i])) continue;
+    s.claims[i].paper_size = measured[keys[i]];
+    s.claims[i].verdict = verdicts[keys[i]];
+    s.claims[i].reason = verdicts[keys[i]] == Verdict::reproduced ? ""
+                         : verdicts[keys[i]] == Verdict::partly
+                             ? "the gain grows with the rank at the paper's circle length (table)"
+                             : "no rank of Z_S cuts M_BD's iterations at the deepest level all reached (table)";
+  }
+}
+
+namespace {
+
+// The strong-scaling runs at the paper's size with figure 3's iteration counts:
+// a run's time to a level is its set-up plus those iterations at its measured
+// time per iteration (the iterations do not depend on the process count).
+struct Projection {
+  double level = 0;
+  std::map<std::string, int> iterations;  // kind → figure 3's (medium polariser) iterations to the level
+};
+
+std::optional<Projection> projection_from_fig3(const std::string& results) {
+  const auto st = read_study(results + "/fig3_paper_size");
+  if (!st) return std::nullopt;
+  auto groups = by_key_and_kind(st->runs, true);
+  if (!groups.count("medium")) return std::nullopt;
+  auto& by = groups["medium"];
+  std::vector<const std::vector<double>*> hs;
+  for (auto& [k, r] : by) hs.push_back(&st->history(r));
+  Projection p;
+  p.level = deepest_common_level(hs);
+  if (p.level <= 0) return std::nullopt;
+  for (auto& [k, r] : by) p.iterations[k] = first_below(st->history(r), p.level);
+  return p;
+}
+
+std::vector<Run> read_scaling_runs(const std::string& results, const std::string& name) {
+  const std::string path = results + "/scaling_fig8_" + name + "_paper_size/scaling.tsv";
+  if (!std::filesystem::exists(path)) return {};
+  return read_runs(path);
+}
+
+}  // namespace
+
+void add_fig8_9_paper_size(Section& s, const std::string& results) {
+  const auto strong = read_scaling_runs(results, "strong"), weak = read_scaling_runs(results, "weak");
+  const auto proj = projection_from_fig3(results);
+  if (strong.empty() && weak.empty()) {
+    s.tables.push_back(std::string(kHowToRun) + "\n");
+    return;
+  }
+  s.experiment += "; paper size: `experiments/paper_size/fig8_strong.yaml`, `experiments/paper_size/fig8_weak.yaml`";
+  std::vector<std::vector<std::string>> rows;
+  double best_post = kNaN, best_pri = kNaN, best_post_setup = kNaN, best_pri_setup = kNaN;
+  auto upd = [](double& b, double v) { b = std::isnan(b) ? v : std::max(b, v); };
+  for (const auto& [name, runs] : {std::pair{std::string("strong"), strong}, std::pair{std::string("weak"), weak}}) {
+    std::map<int, std::map<std::string, Run>> by_np;
+    for (const Run& r : runs)
+      if (!by_np[r.processes].count(r.kind())) by_np[r.processes][r.kind()] = r;
+    for (auto& [np, by] : by_np) {
+      if (!by.count("bd")) continue;
+      std::vector<std::string> row{name, std::to_string(np), std::to_string(by["bd"].intervals)};
+      for (const std::string k : {"bd", "a_priori", "a_posteriori"})
+        row.push_back(by.count(k) ? fixed(1e3 * by[k].iter_s, 0) + (k == "bd" ? "" : " + " + fixed(by[k].coarse_setup_s, 1) + " s")
+                                  : "–");
+      // Time to figure 3's level, K = 32 only (the strong problem, and weak scaling's 2-process one).
+      const bool k32 = proj && by["bd"].intervals == 32;
+      auto time_to = [&](const std::string& k, bool setup) {
+        if (!k32 || !by.count(k) || !proj->iterations.count(k)) return kNaN;
+        return proj->iterations.at(k) * by[k].iter_s + (setup && k != "bd" ? by[k].coarse_setup_s : 0.0);
+      };
+      for (const std::string k : {"a_priori", "a_posteriori"})
+        for (bool setup : {false, true}) {
+          const double sp = time_to("bd", setup) / time_to(k, setup);
+          row.push_back(std::isnan(sp) ? "–" : ratio(sp));
+          if (name == "strong" || k32) upd(k == "a_priori" ? (setup ? best_pri_setup : best_pri)
+                                                           : (setup ? best_post_setup : best_post), sp);
+        }
+      rows.push_back(row);
+    }
+  }
+  s.tables.push_back(
+      "At the paper's circle length (nside 512, 16 × 62,500 samples a circle, λ_T = 8192, medium polariser), 150 "
+      "iterations a run; the speed-ups take figure 3's paper-size iteration counts to " +
+      (proj ? level_text(proj->level) : std::string("–")) +
+      " (the deepest level every preconditioner reached) at each run's measured time per iteration:\n\n" +
+      md_table({"scaling", "processes", "K", "M_BD ms / iteration", "a priori ms / it. + set-up",
+                "a posteriori ms / it. + set-up", "speed-up a priori", "with set-up", "speed-up a posteriori",
+                "with set-up"},
+               rows) + "\n");
+  if (s.claims.size() < 3 || !proj) return;
+  s.claims[0].paper_size = "up to " + ratio(best_post) + " (to " + level_text(proj->level) + ")";
+  s.claims[0].verdict = factor_verdict(best_post, 2.5);
+  s.claims[1].paper_size = "up to " + ratio(best_pri) + " (to " + level_text(proj->level) + ")";
+  s.claims[1].verdict = factor_verdict(best_pri, 1.5);
+  s.claims[2].paper_size = "a posteriori up to " + ratio(best_post_setup) + ", a priori up to " + ratio(best_pri_setup);
+  s.claims[2].verdict = best_post_setup >= 1.6 && best_pri_setup > 1 ? Verdict::reproduced
+                        : best_post_setup > 1 || best_pri_setup > 1   ? Verdict::partly
+                                                                      : Verdict::not_reproduced;
+  const std::string why = "speed-up = iteration gain × (M_BD's time per iteration / the two-level one's); at the "
+                          "paper's size the iteration gain is figure 3's (its table and reason), and the a posteriori "
+                          "set-up is an Arnoldi run of several hundred A-products";
+  for (Claim& c : s.claims) c.reason = c.verdict == Verdict::reproduced ? "" : why;
+}
+
+void add_fig10_paper_size(Section& s, const std::string& results) {
+  const auto strong = read_scaling_runs(results, "strong"), weak = read_scaling_runs(results, "weak");
+  if (strong.empty() && weak.empty()) {
+    s.tables.push_back(std::string(kHowToRun) + "\n");
+    return;
+  }
+  std::vector<std::vector<std::string>> rows;
+  double worst = 0;
+  for (const auto& [name, runs] : {std::pair{std::string("strong"), strong}, std::pair{std::string("weak"), weak}}) {
+    std::map<int, std::map<std::string, Run>> by_np;
+    for (const Run& r : runs)
+      if (!by_np[r.processes].count(r.kind())) by_np[r.processes][r.kind()] = r;
+    for (auto& [np, by] : by_np)
+      for (const std::string k : {"bd", "a_priori", "a_posteriori"}) {
+        if (!by.count(k)) continue;
+        const Run& r = by[k];
+        if (by.count("bd")) worst = std::max(worst, r.iter_s / by["bd"].iter_s);
+        rows.push_back({name, std::to_string(np), r.kind_title(), fixed(1e3 * r.iter_s, 1), fixed(r.depoint_ms, 1),
+                        fixed(r.noise_ms, 1), fixed(r.point_ms, 1), fixed(r.reduce_ms, 2), fixed(r.precond_ms, 2)});
+      }
+  }
+  s.tables.push_back("At the paper's circle length (as figures 8 and 9):\n\n" +
+                     md_table({"scaling", "processes", "M", "ms / iteration", "de-point", "N⁻¹", "point", "reduce",
+                               "preconditioner"},
+                              rows) + "\n");
+  if (s.claims.empty()) return;
+  s.claims[0].paper_size = "two-level time per iteration at most " + ratio(worst) + " M_BD's";
+  s.claims[0].verdict = worst <= 1.3 ? Verdict::reproduced : (worst <= 2 ? Verdict::partly : Verdict::not_reproduced);
+  s.claims[0].reason = s.claims[0].verdict == Verdict::reproduced
+                           ? ""
+                           : "the coarse correction's n × dim Z products in pixel space weigh more against a "
+                             "product with A when dim Z is large (table)";
+}
+
+}  // namespace mm::report

@@ -1,0 +1,124 @@
+// The paper-size profile's report: residual levels, plateaus, and claims whose
+// verdict comes from the paper-size runs beside the scaled measurement.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "report/markdown.hpp"
+#include "report/paper_size_sections.hpp"
+#include "report/residual_levels.hpp"
+
+namespace mm::report {
+namespace {
+namespace fs = std::filesystem;
+
+TEST(ResidualLevels, FirstBelowIsTheFirstIterationAtOrUnderTheLevel) {
+  const std::vector<double> h{1, 0.1, 0.01, 1e-3, 1e-3, 1e-4};
+  EXPECT_EQ(first_below(h, 1e-2), 2);
+  EXPECT_EQ(first_below(h, 1e-3), 3);
+  EXPECT_EQ(first_below(h, 1e-5), -1);
+  EXPECT_DOUBLE_EQ(deepest_common_level({&h}), 1e-4);
+  const std::vector<double> shallow{1, 0.5, 2e-4};
+  EXPECT_DOUBLE_EQ(deepest_common_level({&h, &shallow}), 1e-3);
+  EXPECT_DOUBLE_EQ(deepest_common_level({&shallow, &shallow}), 1e-3);
+  const std::vector<double> none{1, 0.9};
+  EXPECT_DOUBLE_EQ(deepest_common_level({&h, &none}), 0.0);
+}
+
+TEST(ResidualLevels, TheLongestPlateauIsTheLongestStretchWithoutAHalving) {
+  // Falls 10× per iteration, sits near 1e-3 for 50 iterations, then falls again.
+  std::vector<double> h{1, 0.1, 0.01, 1e-3};
+  for (int i = 0; i < 50; ++i) h.push_back(1e-3 * (1 - 0.005 * i));
+  for (int i = 0; i < 5; ++i) h.push_back(h.back() / 10);
+  const Plateau p = longest_plateau(h);
+  EXPECT_EQ(p.start, 3);
+  EXPECT_EQ(p.length, 51);  // iteration 54 is the first under 5e-4
+  EXPECT_DOUBLE_EQ(p.level, 1e-3);
+  EXPECT_FALSE(p.open);
+  EXPECT_EQ(describe(p), "1.0e-03 from iteration 3 for 51 iterations");
+  // A run that stops on its plateau says so.
+  const std::vector<double> stuck{1, 0.1, 0.09, 0.08, 0.07, 0.06};
+  const Plateau q = longest_plateau(stuck);
+  EXPECT_EQ(q.start, 1);
+  EXPECT_TRUE(q.open);
+  EXPECT_NE(describe(q).find("still on it at the stop"), std::string::npos);
+}
+
+// A results folder holding a fake fig3_paper_size study.
+struct Results {
+  fs::path root = fs::temp_directory_path() / ("mapmaker_paper_size_test_" + std::to_string(::getpid()));
+  Results() { fs::create_directories(root / "fig3_paper_size"); }
+  ~Results() { fs::remove_all(root); }
+};
+
+// Residual 10^(−i / rate) for n + 1 iterations.
+std::vector<double> geometric(int n, double per_decade) {
+  std::vector<double> h;
+  for (int i = 0; i <= n; ++i) h.push_back(std::pow(10.0, -i / per_decade));
+  return h;
+}
+
+TEST(PaperSizeFig3, GainsAreTakenAtTheDeepestLevelBothReachedAndDecideTheVerdict) {
+  Results r;
+  // M_BD: a decade per 500 iterations, stops at 2500 (1e-5); a priori 2.5× as
+  // fast per decade; a posteriori 1.25×.
+  const std::vector<std::vector<double>> hs{geometric(2500, 500), geometric(1300, 200), geometric(2000, 400)};
+  const char* kinds[][3] = {{"bd", "none", "0"}, {"two_level", "a_priori", "32"}, {"two_level", "a_posteriori", "90"}};
+  std::ofstream runs(r.root / "fig3_paper_size" / "runs.tsv");
+  runs << "run\tscan\tpolariser\tpreconditioner\tcoarse_space\tlabel\tdim_z\tintervals\tlambda_t\titerations\t"
+          "converged\tfknee_hz\tsamples\tmap_err_i_uk\tmap_err_qu_uk\tsetup_s\tcoarse_setup_s\tsolve_s\titer_s\t"
+          "depoint_ms\tnoise_ms\tpoint_ms\treduce_ms\tprecond_ms\tritz_values\tpeak_rss_mib\testimate_mib\n";
+  std::ofstream hist(r.root / "fig3_paper_size" / "history.tsv");
+  hist << "run\titer\trel_residual\n";
+  for (int k = 0; k < 3; ++k) {
+    const bool conv = hs[k].back() <= 1e-6;
+    runs << k + 1 << "\tbig_circles\tmedium\t" << kinds[k][0] << "\t" << kinds[k][1] << "\tx\t" << kinds[k][2]
+         << "\t32\t8192\t" << hs[k].size() - 1 << "\t" << (conv ? "true" : "false")
+         << "\t0.5,1\t3.2e7\t1\t1\t10\t3\t400\t0.18\t1\t1\t1\t0\t0\t" << (k == 2 ? "4.5e-05,1.4e-04" : "-")
+         << "\t2000\t2100\n";
+    for (std::size_t i = 0; i < hs[k].size(); ++i) hist << k + 1 << "\t" << i << "\t" << hs[k][i] << "\n";
+  }
+  runs.close();
+  hist.close();
+  Section s;
+  s.heading = "Figure 3";
+  s.claims = {{"a priori: up to 2×", "up to 1.1×", Verdict::not_reproduced, "scaled"},
+              {"a posteriori: up to 3.5×", "up to 1.2×", Verdict::not_reproduced, "scaled"}};
+  add_fig3_paper_size(s, r.root.string());
+  ASSERT_EQ(s.claims.size(), 2u);
+  // Both reach 1e-5: M_BD at 2500, a priori at 1000 (2.5×), a posteriori at 2000 (1.25×).
+  EXPECT_NE(s.claims[0].paper_size.find("2.50× at 1e-5 (2500 / 1000)"), std::string::npos) << s.claims[0].paper_size;
+  EXPECT_EQ(s.claims[0].verdict, Verdict::reproduced);
+  EXPECT_NE(s.claims[1].paper_size.find("1.25× at 1e-5"), std::string::npos) << s.claims[1].paper_size;
+  EXPECT_EQ(s.claims[1].verdict, Verdict::partly);
+  EXPECT_NE(s.claims[1].reason.find("90 Ritz values below ε_tol, the smallest 4.5e-05 1.4e-04"), std::string::npos) << s.claims[1].reason;
+  EXPECT_EQ(s.claims[0].measured, "up to 1.1×");  // the scaled measurement stays beside it
+  ASSERT_FALSE(s.tables.empty());
+  EXPECT_NE(s.tables.back().find("Peak resident memory 2000 MiB against check's estimate of 2100 MiB"),
+            std::string::npos)
+      << s.tables.back();
+  const std::string md = render_report({s}, ReportContext{});
+  EXPECT_NE(md.find("measured here, paper size"), std::string::npos);
+}
+
+TEST(PaperSizeFig3, WithoutTheProfileTheScaledVerdictsStayAndTheSectionSaysHowToRunIt) {
+  const fs::path empty = fs::temp_directory_path() / ("mapmaker_paper_size_none_" + std::to_string(::getpid()));
+  fs::create_directories(empty);
+  Section s;
+  s.claims = {{"a priori", "up to 1.1×", Verdict::not_reproduced, "scaled"},
+              {"a posteriori", "up to 1.2×", Verdict::not_reproduced, "scaled"}};
+  add_fig3_paper_size(s, empty.string());
+  fs::remove_all(empty);
+  EXPECT_TRUE(s.claims[0].paper_size.empty());
+  EXPECT_EQ(s.claims[0].reason, "scaled");
+  ASSERT_FALSE(s.tables.empty());
+  EXPECT_NE(s.tables.back().find("scripts/reproduce.sh --paper-size"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace mm::report
