@@ -6,7 +6,9 @@
 #
 # usage: scripts/scaling.sh [--weak CIRCLES_PER_PROCESS] [--mpirun "CMD"] [--resume] FILE.yaml "1 2 4 ..." [OUT]
 #   --weak K   grow the problem with the processes: scan.circles.count = K × N
-#   --mpirun   the launcher (default: mpirun --oversubscribe; on a cluster e.g. "srun")
+#   --mpirun   the launcher; {n} in it stands for the process count, else "-np N" is
+#              appended (default: mpirun --oversubscribe; on Slurm: "srun -n {n}",
+#              as scripts/scaling_slurm.sh does)
 #   --resume   keep the runs each OUT/npN/ journal already holds (mapmaker run --resume)
 #   OUT        default results/scaling_<name of FILE>
 # Writes OUT/npN/ per count, OUT/scaling.tsv, OUT/speedup.tsv (two-level over BD
@@ -20,11 +22,11 @@ while [ $# -gt 0 ]; do
     --weak) weak=$2; shift 2 ;;
     --mpirun) launcher=$2; shift 2 ;;
     --resume) resume=(--resume); shift ;;
-    -h|--help) sed -n 2,15p "$0"; exit 0 ;;
+    -h|--help) sed -n 2,17p "$0"; exit 0 ;;
     *) break ;;
   esac
 done
-[ $# -ge 2 ] || { sed -n 2,15p "$0"; exit 2; }
+[ $# -ge 2 ] || { sed -n 2,17p "$0"; exit 2; }
 file=$1 counts=$2
 out=${3:-results/scaling_$(basename "$file" .yaml)}
 mkdir -p "$out"
@@ -35,8 +37,9 @@ for n in $counts; do
   extra=()
   [ -n "$weak" ] && extra=(--set "scan.circles.count=$((weak * n))")
   echo "scaling: $n process(es)" >&2
+  if [[ $launcher == *"{n}"* ]]; then launch=${launcher//\{n\}/$n}; else launch="$launcher -np $n"; fi
   # shellcheck disable=SC2086
-  $launcher -np "$n" build/bin/mapmaker --log-level warn run "$file" --out "$out/np$n" --set output.plots=false "${extra[@]}" "${resume[@]}" >/dev/null
+  $launch build/bin/mapmaker --log-level warn run "$file" --out "$out/np$n" --set output.plots=false "${extra[@]}" "${resume[@]}" >/dev/null
   if [ $first = 1 ]; then
     { printf 'processes\t'; head -1 "$out/np$n/runs.tsv"; } >"$out/scaling.tsv.tmp"
     first=0
@@ -81,7 +84,7 @@ set ylabel 'seconds'
 set logscale y
 plot 'scaling.tsv' skip 1 using 1:(strcol($pre) eq 'bd' ? column($so) : NaN) with linespoints lw 2 title 'solve, BD', \
      '' skip 1 using 1:(strcol($pre) eq 'two_level' ? column($so) : NaN) with linespoints lw 2 title 'solve, two-level', \
-     '' skip 1 using 1:(column($su)) with points pt 6 title 'set-up (each run)'
+     '' skip 1 using 1:(column($su) > 0 ? column($su) : NaN) with points pt 6 title 'set-up (each run)'
 set output 'scaling_breakdown.png'
 set title 'Time per A·x (BD runs) and per preconditioner application'
 set ylabel 'ms'
@@ -101,7 +104,7 @@ set yrange [0:*]
 plot 'speedup.tsv' skip 1 using 1:4 with linespoints lw 2 title 'solve', \
      '' skip 1 using 1:5 with linespoints lw 2 title 'solve + set-up', 1 with lines dt 2 notitle
 GP
-  )
+  ) || echo "scaling: warning: gnuplot failed, the plots may be missing; the tables are written" >&2
 fi
 echo "table: $out/scaling.tsv"
 echo "speed-up: $out/speedup.tsv"

@@ -97,6 +97,12 @@ add_test(NAME MpiResultsDoNotDependOnTheProcessCount
           ${PROJECT_SOURCE_DIR})
 set_tests_properties(MpiResultsDoNotDependOnTheProcessCount PROPERTIES LABELS mpi TIMEOUT 900)
 
+# The Slurm batch script, with a stand-in srun over mpirun. scripts/scaling.sh
+# runs build/bin/mapmaker of the source tree, so the test needs that build.
+add_test(NAME ScalingSlurmScriptRunsAndResumes
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/scaling_slurm_test.sh ${MPIEXEC_EXECUTABLE} ${PROJECT_SOURCE_DIR})
+set_tests_properties(ScalingSlurmScriptRunsAndResumes PROPERTIES LABELS mpi TIMEOUT 600)
+
 # Regression benchmarks (docs/regression.md): small fixed-seed experiments whose
 # iteration counts, converged flags and dim Z must equal tests/regression/baseline.tsv
 # (refresh: scripts/refresh_regression_baseline.sh). Time per iteration is
