@@ -292,6 +292,32 @@ void apply_override(YAML::Node& root, const std::string& assignment, const std::
   set_path(root, path, value, file);
 }
 
+namespace {
+
+// scan.grid or scan.circles given (in the file, a --set or a sweep) while no
+// run of the experiment has a scan of that kind: its keys would be parsed and
+// never read. A sweep over scan.type may keep both sections.
+void refuse_unused_scan_sections(const YAML::Node& root, const ExperimentSpec& spec, const std::string& file) {
+  if (spec.runs.empty() || spec.runs.front().input.enabled()) return;
+  bool any_grid = false, any_circles = false;
+  for (const auto& r : spec.runs) (r.scan.type == "grid" ? any_grid : any_circles) = true;
+  const std::string types = any_grid ? "grid" : spec.runs.front().scan.type;
+  for (const auto& [section, used] : {std::pair{std::string("grid"), any_grid}, std::pair{std::string("circles"), any_circles}}) {
+    if (used) continue;
+    std::string where;
+    const YAML::Node scan = root["scan"];
+    if (scan.IsMap() && scan[section].IsDefined() && !scan[section].IsNull()) where = "scan." + section;
+    for (const auto& k : spec.swept_keys)
+      if (where.empty() && k.rfind("scan." + section + ".", 0) == 0) where = "sweep." + k;
+    if (!where.empty())
+      throw SpecError(file, where,
+                      "given, but no run uses a " + std::string(section == "grid" ? "grid" : "circle") +
+                          " scan (scan.type is " + types + " in every run): remove it or change scan.type");
+  }
+}
+
+}  // namespace
+
 ExperimentSpec parse_experiment(YAML::Node root, const std::string& file, const std::string& data_root) {
   if (!root.IsMap()) throw SpecError(file, "", "expected a mapping at the top level");
   ExperimentSpec spec;
@@ -329,37 +355,70 @@ ExperimentSpec parse_experiment(YAML::Node root, const std::string& file, const 
   base.remove("input");
   top.get<uint64_t>("seed", 1);  // marks the run-level keys as known to this section
   for (const char* s : {"scan", "noise", "sky", "solver"}) top.section(s);
-  std::vector<std::pair<std::string, std::vector<YAML::Node>>> axes;
+  // One axis per swept key, crossed with the others; a zip group is one axis
+  // whose points set several keys together.
+  struct Axis {
+    std::vector<std::string> keys;
+    std::vector<std::vector<YAML::Node>> points;  // (points) × (keys) values
+  };
+  std::vector<Axis> axes;
+  auto checked_values = [&](const std::string& key, const YAML::Node& list, const std::string& kpath) {
+    const auto head = split_path(key).front();
+    if (head != "scan" && head != "noise" && head != "sky" && head != "solver" && head != "seed")
+      throw SpecError(file, kpath, "only scan, noise, sky, solver keys and seed can be swept");
+    if (input.enabled() && head != "solver")
+      throw SpecError(file, kpath, "with input.dir the data come from the files: only solver keys can be swept");
+    if (!list.IsSequence() || list.size() == 0)
+      throw SpecError(file, kpath, "expected a non-empty list of values, got " + scalar_text(list));
+    spec.swept_keys.push_back(key);
+    return std::vector<YAML::Node>(list.begin(), list.end());
+  };
   if (top.has("sweep")) {
     const YAML::Node sw = root["sweep"];
     if (!sw.IsMap()) throw SpecError(file, "sweep", "expected a mapping of key path → list of values");
     for (const auto& kv : sw) {
       const std::string key = kv.first.as<std::string>();
-      const std::string kpath = "sweep." + key;
-      const auto head = split_path(key).front();
-      if (head != "scan" && head != "noise" && head != "sky" && head != "solver" && head != "seed")
-        throw SpecError(file, kpath, "only scan, noise, sky, solver keys and seed can be swept");
-      if (input.enabled() && head != "solver")
-        throw SpecError(file, kpath, "with input.dir the data come from the files: only solver keys can be swept");
-      if (!kv.second.IsSequence() || kv.second.size() == 0)
-        throw SpecError(file, kpath, "expected a non-empty list of values, got " + scalar_text(kv.second));
-      std::vector<YAML::Node> values(kv.second.begin(), kv.second.end());
-      axes.emplace_back(key, values);
-      spec.swept_keys.push_back(key);
+      if (key == "zip") {
+        if (!kv.second.IsMap() || kv.second.size() == 0)
+          throw SpecError(file, "sweep.zip", "expected a mapping of key paths → lists of one length, varied together");
+        Axis zip;
+        std::string first;
+        for (const auto& z : kv.second) {
+          const std::string zkey = z.first.as<std::string>();
+          const auto values = checked_values(zkey, z.second, "sweep.zip." + zkey);
+          if (zip.keys.empty()) {
+            zip.points.resize(values.size());
+            first = zkey;
+          } else if (values.size() != zip.points.size()) {
+            throw SpecError(file, "sweep.zip." + zkey,
+                            "has " + std::to_string(values.size()) + " values, sweep.zip." + first + " has " +
+                                std::to_string(zip.points.size()) + ": zipped lists need one length");
+          }
+          zip.keys.push_back(zkey);
+          for (std::size_t p = 0; p < values.size(); ++p) zip.points[p].push_back(values[p]);
+        }
+        axes.push_back(std::move(zip));
+        continue;
+      }
+      Axis a{{key}, {}};
+      for (const auto& v : checked_values(key, kv.second, "sweep." + key)) a.points.push_back({v});
+      axes.push_back(std::move(a));
     }
   }
   top.finish();
 
   std::size_t total = 1;
-  for (const auto& a : axes) total *= a.second.size();
+  for (const auto& a : axes) total *= a.points.size();
   std::vector<std::size_t> idx(axes.size(), 0);
   for (std::size_t k = 0; k < total; ++k) {
     YAML::Node tree = YAML::Clone(base);
     std::string label;
-    for (std::size_t a = 0; a < axes.size(); ++a) {
-      set_path(tree, axes[a].first, axes[a].second[idx[a]], file);
-      label += (label.empty() ? "" : " ") + axes[a].first + "=" + scalar_text(axes[a].second[idx[a]]);
-    }
+    for (std::size_t a = 0; a < axes.size(); ++a)
+      for (std::size_t j = 0; j < axes[a].keys.size(); ++j) {
+        const YAML::Node& v = axes[a].points[idx[a]][j];
+        set_path(tree, axes[a].keys[j], v, file);
+        label += (label.empty() ? "" : " ") + axes[a].keys[j] + "=" + scalar_text(v);
+      }
     RunSpec run;
     try {
       run = parse_run(tree, file, data_root);
@@ -372,10 +431,12 @@ ExperimentSpec parse_experiment(YAML::Node root, const std::string& file, const 
     run.label = label.empty() ? spec.name : label;
     spec.runs.push_back(run);
     for (std::size_t a = axes.size(); a-- > 0;) {  // last key fastest
-      if (++idx[a] < axes[a].second.size()) break;
+      if (++idx[a] < axes[a].points.size()) break;
       idx[a] = 0;
     }
   }
+
+  refuse_unused_scan_sections(root, spec, file);
 
   YAML::Emitter e;
   e << root;

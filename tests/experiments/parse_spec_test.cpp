@@ -291,3 +291,47 @@ TEST(LoadExperiment, MissingOrBrokenFilesAreErrors) {
 
 }  // namespace
 }  // namespace mm::exp
+
+namespace mm::exp {
+namespace {
+
+TEST(ParseSpecSweep, AZipGroupVariesItsKeysTogetherAndIsCrossedWithTheOtherKeys) {
+  const auto s = parse(
+      "name: x\nsweep:\n  zip:\n    scan.sample_rate_hz: [50, 200]\n    scan.scan_speed_deg_s: [1, 4]\n"
+      "  noise.fknee_hz: [0.5, 1.0, 2.0]\n");
+  ASSERT_EQ(s.runs.size(), 6u);  // 2 zipped points × 3
+  EXPECT_DOUBLE_EQ(s.runs[0].scan.sample_rate_hz, 50);
+  EXPECT_DOUBLE_EQ(s.runs[0].scan.grid.scan_speed_deg_s, 1);
+  EXPECT_DOUBLE_EQ(s.runs[2].noise.fknee_hz, 2.0);
+  EXPECT_DOUBLE_EQ(s.runs[3].scan.sample_rate_hz, 200);
+  EXPECT_DOUBLE_EQ(s.runs[3].scan.grid.scan_speed_deg_s, 4);
+  EXPECT_DOUBLE_EQ(s.runs[3].noise.fknee_hz, 0.5);
+  EXPECT_EQ(s.runs[3].label, "scan.sample_rate_hz=200 scan.scan_speed_deg_s=4 noise.fknee_hz=0.5");
+  EXPECT_EQ(s.swept_keys, (std::vector<std::string>{"scan.sample_rate_hz", "scan.scan_speed_deg_s", "noise.fknee_hz"}));
+}
+
+TEST(ParseSpecSweep, ZippedListsOfDifferentLengthsOrANonMappingZipAreRefused) {
+  EXPECT_EQ(error_of("name: x\nsweep:\n  zip:\n    scan.sample_rate_hz: [50, 200, 100]\n    scan.scan_speed_deg_s: [1, 4]\n"),
+            "t.yaml: sweep.zip.scan.scan_speed_deg_s: has 2 values, sweep.zip.scan.sample_rate_hz has 3: zipped lists "
+            "need one length");
+  EXPECT_NE(error_of("name: x\nsweep:\n  zip: [1, 2]\n").find("t.yaml: sweep.zip: expected a mapping"), std::string::npos);
+  EXPECT_NE(error_of("name: x\nsweep:\n  zip:\n    output.plots: [true]\n").find("sweep.zip.output.plots: only scan"),
+            std::string::npos);
+}
+
+TEST(ParseSpec, AScanSectionNoRunUsesIsRefusedUnlessASweepUsesItsType) {
+  EXPECT_EQ(error_of("name: x\nscan: {type: big_circles, grid: {lines: 24}}\n"),
+            "t.yaml: scan.grid: given, but no run uses a grid scan (scan.type is big_circles in every run): remove it "
+            "or change scan.type");
+  EXPECT_NE(error_of("name: x\nscan: {circles: {count: 4}}\n").find("t.yaml: scan.circles: given, but no run uses a "
+                                                                    "circle scan"),
+            std::string::npos);
+  EXPECT_NE(error_of("name: x\nsweep:\n  scan.circles.count: [4, 8]\n").find("t.yaml: sweep.scan.circles.count: given"),
+            std::string::npos);
+  EXPECT_EQ(parse("name: x\nscan: {circles: {count: 4}, grid: {lines: 24}}\nsweep:\n  scan.type: [grid, big_circles]\n")
+                .runs.size(),
+            2u);
+}
+
+}  // namespace
+}  // namespace mm::exp
