@@ -240,7 +240,11 @@ int main(int argc, char** argv) {
       if (!want("scans")) break;
       YAML::Node t = YAML::Load("name: scans\n");
       t["scan"]["type"] = type;
-      if (quick) t["scan"]["nside"] = 64, t["scan"]["circles"]["count"] = 8, t["scan"]["grid"]["lines"] = 16;
+      if (quick) {  // only the section of the scan type: the other would be refused as unused
+        t["scan"]["nside"] = 64;
+        if (std::string(type) == "grid") t["scan"]["grid"]["lines"] = 16;
+        else t["scan"]["circles"]["count"] = 8;
+      }
       const exp::RunSpec rs = exp::parse_experiment(t, "bench", MAPMAKER_SOURCE_ROOT).runs.at(0);
       sim::Scan sc;
       const bench::Timing tg = bench::time_median([&] { sc = exp::make_scan(rs.scan); }, std::max(1, settings.repeats / 3));

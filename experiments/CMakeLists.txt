@@ -9,13 +9,16 @@ add_library(mapmaker_experiments
   problem_export.cpp
   problem_import.cpp
   progress.cpp
+  file_digest.cpp
   fits_maps.cpp
+  folder_lock.cpp
   inputs_figure.cpp
   noise_filter_figure.cpp
   peak_memory.cpp
   run_data.cpp
   run_journal.cpp
   runner.cpp
+  scan_coverage.cpp
   sizes_table.cpp
   sky_cache.cpp
   thread_count.cpp

@@ -9,6 +9,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
+#include <sstream>
 #include <stdexcept>
 
 #include "experiments/memory_estimate.hpp"
@@ -18,7 +20,9 @@
 #include "experiments/noise_filter_figure.hpp"
 #include "experiments/problem_export.hpp"
 #include "experiments/runner.hpp"
+#include "experiments/scan_coverage.hpp"
 #include "experiments/sizes_table.hpp"
+#include "experiments/spec_hash.hpp"
 #include "experiments/spec_error.hpp"
 #include "experiments/thread_count.hpp"
 
@@ -111,7 +115,10 @@ options:
 const char* kCheckHelp = R"(usage: mapmaker check FILE.yaml [--set key.path=value]... [--memory-limit GiB] [--force]
 
 Validates the experiment (every key, type, range and file), prints the expanded
-list of runs with their sizes and an estimate of their peak memory, and runs nothing.
+list of runs with their sizes, the observed pixels and those the solve will
+exclude (from the scan alone, by the solver's rcond rule; a few seconds per 10⁷
+samples, shared by runs with the same scan and noise), and an estimate of their
+peak memory, and runs nothing. Warns when a run would exclude more than 0.5 %.
 Exits 2 naming the bad key if the description is invalid, 1 if a run's memory
 estimate exceeds the limit (as `mapmaker run` would refuse it).
 
@@ -213,19 +220,48 @@ ExperimentSpec load_for_this_process(const Parsed& p, const Communicator& comm) 
   return spec;
 }
 
-// check's table: the runs, their sizes and memory estimates (process 0).
+// The part of a run's description that decides which pixels it excludes:
+// runs that differ only in other keys share one coverage count.
+std::string coverage_key(const RunSpec& r, const OutputSpec& output) {
+  std::string key;
+  std::istringstream lines(canonical_run_text(r, output));
+  for (std::string line; std::getline(lines, line);)
+    for (const char* prefix : {"scan.", "noise.fknee_hz=", "noise.sigma2_k2=", "solver.lambda_t=", "solver.apodize=",
+                               "solver.rcond_threshold="})
+      if (line.rfind(prefix, 0) == 0) key += line + "\n";
+  return key;
+}
+
+// check's table: the runs, their sizes, the pixels each will exclude and the
+// memory estimates (process 0).
 void print_check_table(const Parsed& p, const ExperimentSpec& spec) {
   std::printf("%s: valid, %zu run%s\n", p.file.c_str(), spec.runs.size(), spec.runs.size() == 1 ? "" : "s");
-  std::printf("%-4s  %-13s  %-9s  %12s  %9s  %10s  %s\n", "run", "scan", "polariser", "samples", "pixels~",
-              "peak mem", "label");
+  std::printf("%-4s  %-13s  %-9s  %12s  %9s  %17s  %10s  %s\n", "run", "scan", "polariser", "samples", "pixels",
+              "excluded", "peak mem", "label");
   double worst = 0;
+  std::map<std::string, ScanCoverage> coverages;
+  std::vector<std::string> warnings;
   for (const auto& r : spec.runs) {
     const auto m = estimate_memory(r, spec.output);
     worst = std::max(worst, m.peak_bytes);
     const bool imported = r.input.enabled();
-    std::printf("%-4d  %-13s  %-9s  %12zu  %9zu  %10s  %s\n", r.index, imported ? "input" : r.scan.type.c_str(),
-                imported ? "-" : sim::to_string(r.scan.polariser).c_str(), m.size.samples, m.size.pixels_estimate,
-                human_bytes(m.peak_bytes).c_str(), r.label.c_str());
+    std::string pixels = std::to_string(m.size.pixels_estimate) + "~", excluded = "-";
+    if (!imported && spec.mode == "solve") {
+      const std::string key = coverage_key(r, spec.output);
+      auto it = coverages.find(key);
+      if (it == coverages.end()) it = coverages.emplace(key, scan_coverage(r)).first;
+      const ScanCoverage& c = it->second;
+      char buf[48];
+      std::snprintf(buf, sizeof buf, "%zu (%.2f %%)", c.excluded, c.excluded_percent());
+      pixels = std::to_string(c.observed);
+      excluded = buf;
+      if (c.excluded_percent() > kExcludedWarnPercent)
+        warnings.push_back("run " + std::to_string(r.index) + ": " +
+                           excluded_pixels_warning(c.excluded, c.observed, r.solver.rcond_threshold));
+    }
+    std::printf("%-4d  %-13s  %-9s  %12zu  %9s  %17s  %10s  %s\n", r.index, imported ? "input" : r.scan.type.c_str(),
+                imported ? "-" : sim::to_string(r.scan.polariser).c_str(), m.size.samples, pixels.c_str(),
+                excluded.c_str(), human_bytes(m.peak_bytes).c_str(), r.label.c_str());
   }
   if (spec.mode != "solve")  // sizes, inputs and noise_filter allocate no TOD: the column is what a solve would need
     std::printf("mode %s: nothing is solved; a solve of the largest run would need about %s\n", spec.mode.c_str(),
@@ -233,6 +269,7 @@ void print_check_table(const Parsed& p, const ExperimentSpec& spec) {
   else
     std::printf("runs execute one after another: peak memory about %s\n", human_bytes(worst).c_str());
   std::fflush(stdout);  // the table before a refusal's message on stderr
+  for (const auto& w : warnings) spdlog::warn("{}", w);
 }
 
 int cmd_check(const Parsed& p, const Communicator& comm) {

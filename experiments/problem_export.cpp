@@ -6,6 +6,7 @@
 #include <chrono>
 #include <filesystem>
 
+#include "experiments/folder_lock.hpp"
 #include "experiments/memory_estimate.hpp"
 #include "experiments/npy_file.hpp"
 #include "experiments/problem.hpp"
@@ -73,6 +74,9 @@ std::string manifest_text(const RunSpec& run, const ExperimentSpec& spec, int n_
 ExportedProblem export_run(const RunSpec& run, const ExperimentSpec& spec, SkyCache& skies, const fs::path& dir) {
   const auto t0 = std::chrono::steady_clock::now();
   fs::create_directories(dir);
+  // An old manifest goes first: until the new one is written last, the folder
+  // reads as incomplete, never as the old problem with some new arrays.
+  fs::remove(dir / "manifest.yaml");
   const SerialCommunicator serial;
   const sim::SkyMaps& sky = skies.get(run.sky, run.scan.nside);
   const sim::Observation obs = simulate_observation(run, sky, serial);
@@ -144,6 +148,7 @@ std::vector<ExportedProblem> export_problems(const ExperimentSpec& spec, const s
                       "export writes one TOD per run: must be 1 (choose it with noise.realisation), got " +
                           std::to_string(run.noise.realisations));
   }
+  const FolderLock lock = FolderLock::acquire(out_dir, "export");  // one writer per folder
   SkyCache skies;
   std::vector<ExportedProblem> out;
   const bool one = spec.runs.size() == 1;

@@ -50,6 +50,7 @@ void write_journal_entry(const std::string& out_dir, const RunRecord& record) {
       s << '\n';
     }
     if (!sv.kappa.empty()) s << "kappa\t" << k << '\t' << sv.kappa << '\n';
+    if (!sv.map_digest.empty()) s << "map\t" << k << '\t' << sv.map_digest << '\n';
   }
   s << "end\t" << record.solves.size() << '\n';
   fs::create_directories(fs::path(out_dir) / "journal");
@@ -89,7 +90,7 @@ std::optional<RunRecord> read_journal_entry(const std::string& out_dir, const st
     } else if (tag == "solve") {
       if (c.size() != n_columns + 2 || c[1] != std::to_string(rec.solves.size()))
         return bad("a solve line of " + std::to_string(c.size()) + " cells, expected " + std::to_string(n_columns + 2));
-      rec.solves.push_back({{c.begin() + 2, c.end()}, {}, {}, {}});
+      rec.solves.push_back({{c.begin() + 2, c.end()}, {}, {}, {}, {}});
     } else if (tag == "history" && c.size() == 3) {
       SolveRecord* s = solve_of(c);
       if (!s) return bad("history of an unknown solve");
@@ -102,6 +103,10 @@ std::optional<RunRecord> read_journal_entry(const std::string& out_dir, const st
       SolveRecord* s = solve_of(c);
       if (!s) return bad("kappa of an unknown solve");
       s->kappa = c[2];
+    } else if (tag == "map" && c.size() == 3) {
+      SolveRecord* s = solve_of(c);
+      if (!s) return bad("map of an unknown solve");
+      s->map_digest = c[2];
     } else if (tag == "end" && c.size() == 2) {
       if (c[1] != std::to_string(rec.solves.size())) return bad("end line counts " + c[1] + " solves");
       ended = true;

@@ -13,9 +13,10 @@
 //   history <k> <rel_residual>                   (iterations 0, 1, … in order)
 //   spectrum <k> <which> <index> <value>
 //   kappa <k> <κ as printed in the spectrum legend>
+//   map <k> <file_digest() of journal_map_path(k)>   (with output.maps)
 //   end <number of solves>
 // An entry without its end line, or whose spec text differs from the run's,
-// is not used.
+// is not used; nor is one whose map is missing or no longer matches its digest.
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,6 +28,7 @@ struct SolveRecord {
   std::vector<std::string> history;  // (iterations + 1) rel_residual of iteration 0, 1, …
   std::vector<std::vector<std::string>> spectrum;  // rows (which, index, value) of spectrum.tsv
   std::string kappa;  // κ for the spectrum plot's legend; empty without a spectrum
+  std::string map_digest = {};  // file_digest() of its journal map; empty without output.maps
 };
 
 struct RunRecord {

@@ -11,8 +11,11 @@
 #include <limits>
 #include <optional>
 
+#include "experiments/file_digest.hpp"
 #include "experiments/fits_maps.hpp"
+#include "experiments/folder_lock.hpp"
 #include "experiments/memory_estimate.hpp"
+#include "experiments/memory_guard.hpp"
 #include "experiments/parse_spec.hpp"
 #include "experiments/peak_memory.hpp"
 #include "experiments/preconditioner_setup.hpp"
@@ -21,6 +24,7 @@
 #include "experiments/progress.hpp"
 #include "experiments/run_data.hpp"
 #include "experiments/run_journal.hpp"
+#include "experiments/scan_coverage.hpp"
 #include "experiments/sky_cache.hpp"
 #include "experiments/spec_hash.hpp"
 #include "experiments/timed_preconditioner.hpp"
@@ -40,9 +44,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Above this share of the observed pixels excluded, a run warns and names the
-// likely causes (the schedules themselves never alias: sim/polariser.hpp).
-constexpr double kExcludedWarnPercent = 0.5;
 
 // RMS over the solved pixels (all processes, each pixel once) of the
 // difference d = a − b, μK: I after removing its mean, and sqrt((Q² + U²)/2).
@@ -238,12 +239,8 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
   if (pb.excluded_pixels > 0) {
     const double percent = 100.0 * static_cast<double>(pb.excluded_pixels) / static_cast<double>(pb.observed_pixels);
     if (percent > kExcludedWarnPercent)
-      spdlog::warn("run {}: excluded {} of {} observed pixels ({:.1f} %, rcond < {}): they are seen at too few "
-                   "polariser angles for I, Q and U. Likely causes: tracks retraced fewer than 3 times under the "
-                   "medium polariser (scan.circles.revolutions, scan.grid.passes), too few crossing scans, the "
-                   "pixels at a small scan's edge, or, for imported data, its own angles; solver.rcond_threshold "
-                   "sets the cut",
-                   run.index, pb.excluded_pixels, pb.observed_pixels, percent, sv.rcond_threshold);
+      spdlog::warn("run {}: {}", run.index,
+                   excluded_pixels_warning(pb.excluded_pixels, pb.observed_pixels, sv.rcond_threshold));
     else
       spdlog::info("run {}: excluded {} of {} observed pixels ({:.2f} %, rcond < {})", run.index, pb.excluded_pixels,
                    pb.observed_pixels, percent, sv.rcond_threshold);
@@ -330,6 +327,7 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
       if (writer) {
         fs::create_directories(fs::path(cx.dir) / "journal");
         write_healpix_fits(journal_map_path(cx.dir, hash, ks), {cols, "K_CMB"});
+        out.map_digest = file_digest(journal_map_path(cx.dir, hash, ks));
         // Drawn beside the journal's map, copied with it under the run's number.
         if (cx.draw_maps) draw_map_pngs(fs::path(cx.dir) / "journal", map_png_tag(hash, ks), maps[0], sky.i, label);
       }
@@ -440,11 +438,16 @@ std::optional<RunRecord> resumable(const RunSpec& run, const RunContext& cx, con
       rec.reset();
     }
     if (rec && cx.spec.output.maps && !recorded_failure)
-      for (std::size_t k = 0; k < rec->solves.size() && rec; ++k)
-        if (!fs::exists(journal_map_path(cx.dir, hash, k))) {
-          why = "its map " + journal_map_path(cx.dir, hash, k) + " is missing";
+      for (std::size_t k = 0; k < rec->solves.size() && rec; ++k) {
+        const std::string map = journal_map_path(cx.dir, hash, k);
+        if (!fs::exists(map)) {
+          why = "its map " + map + " is missing";
+          rec.reset();
+        } else if (const std::string& want = rec->solves[k].map_digest; want.empty() || file_digest(map) != want) {
+          why = "its map " + map + (want.empty() ? " has no digest in the entry" : " does not match the entry's digest (cut short or rewritten)");
           rec.reset();
         }
+      }
     if (!rec && why != "no entry") spdlog::warn("run {}: journal entry not used ({}): solving again", run.index, why);
     found = rec ? 1 : 0;
   }
@@ -470,6 +473,21 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
   const Communicator& comm = options.comm ? *options.comm : serial;
   const bool writer = comm.rank() == 0;  // every process computes, process 0 writes
   out.dir = options.out_dir.empty() ? (fs::path("results") / spec.name).string() : options.out_dir;
+  // One writer per folder (folder_lock.hpp): process 0 writes, so it holds
+  // the lock; the others learn of a refusal through one reduction.
+  std::optional<FolderLock> lock;
+  std::string lock_refused;
+  double refused = 0;
+  if (writer) {
+    try {
+      lock.emplace(FolderLock::acquire(out.dir, "run"));
+    } catch (const ResourceError& e) {
+      lock_refused = e.what();
+      refused = 1;
+    }
+  }
+  comm.allreduce_sum(std::span<double>(&refused, 1));
+  if (refused > 0) throw ResourceError(writer ? lock_refused : out.dir + " is in use by another writer");
   if (writer) fs::create_directories(fs::path(out.dir) / "journal");
   const fs::path dir(out.dir);
   out.runs_tsv = (dir / "runs.tsv").string();

@@ -129,6 +129,29 @@ Panel panel_of(const std::string& title, const std::vector<Run>& runs, const std
   return p;
 }
 
+// fig3_reuse.yaml: Z_D from the first solve's Lanczos vectors against M_BD,
+// both on the second right-hand side ("… r=1"), as a sentence; "" without it.
+std::string reuse_evidence(const std::string& results) {
+  const auto st = read_study(results + "/fig3_reuse_paper_size");
+  if (!st) return "";
+  const Run* bd = nullptr;
+  const Run* reused = nullptr;
+  const Run* priori = nullptr;
+  for (const Run& r : st->runs) {
+    if (r.label.size() < 4 || r.label.compare(r.label.size() - 4, 4, " r=1") != 0) continue;
+    if (r.label.find("a_posteriori_cg") != std::string::npos) reused = &r;
+    else if (r.kind() == "bd") bd = &r;
+    else if (r.kind() == "a_priori") priori = &r;
+  }
+  if (!bd || !reused) return "";
+  std::string out = "Z_D from the first solve's Lanczos vectors, applied to a second right-hand side "
+                    "(`experiments/paper_size/fig3_reuse.yaml`, K = " + std::to_string(bd->intervals) +
+                    "): dim Z = " + std::to_string(reused->dim_z) + ", " +
+                    gain_text(gain_at_common_level(st->history(*bd), st->history(*reused))) + " over M_BD";
+  if (priori) out += " (a priori " + gain_text(gain_at_common_level(st->history(*bd), st->history(*priori))) + ")";
+  return out;
+}
+
 }  // namespace
 
 void add_fig3_paper_size(Section& s, const std::string& results) {
@@ -138,7 +161,8 @@ void add_fig3_paper_size(Section& s, const std::string& results) {
     s.tables.push_back(std::string(kHowToRun) + "\n");
     return;
   }
-  s.experiment += "; paper size: `experiments/paper_size/fig3.yaml`, `experiments/paper_size/fig3_slow.yaml`";
+  s.experiment += "; paper size: `experiments/paper_size/fig3.yaml`, `experiments/paper_size/fig3_slow.yaml`, "
+                  "`experiments/paper_size/fig3_reuse.yaml`";
   std::vector<std::vector<std::string>> rows;
   std::vector<std::string> pri_text, post_text, evidence;
   double pri_best = kNaN, post_best = kNaN;
@@ -184,6 +208,7 @@ void add_fig3_paper_size(Section& s, const std::string& results) {
     for (const auto& x : v) out += (out.empty() ? "" : "; ") + x;
     return out;
   };
+  if (const std::string reuse = reuse_evidence(results); !reuse.empty()) evidence.push_back(reuse);
   std::string reason = join(evidence) +
                        ". The gains are counted at the deepest residual level that both runs reached, since M_BD "
                        "does not reach 1e-6 within the profile's iterations.";

@@ -32,7 +32,7 @@ done
 [ -x build/bin/mapmaker ] && [ -x build/bin/mapmaker-report ] || bash scripts/setup.sh
 if [ $paper_size = 1 ]; then
   # Most telling first: a kill late in the budget loses the least.
-  studies=(fig3 fig8 fig3_slow fig5) dir=experiments/paper_size suffix=_paper_size resume=(--resume) weak=16
+  studies=(fig3 fig8 fig3_slow fig5 fig3_reuse) dir=experiments/paper_size suffix=_paper_size resume=(--resume) weak=16
 else
   studies=(table1 fig1 fig2 fig11 fig4 fig6 fig7 fig3 fig3_length fig5 fig8)
   dir=experiments/paper suffix="" resume=() weak=64

@@ -73,6 +73,7 @@ mapmaker_test(cli_tests
   SOURCES
     experiments/bad_data_test.cpp
     experiments/cli_test.cpp
+    experiments/crash_safety_test.cpp
     experiments/problem_export_test.cpp
   LIBS mapmaker_experiments
   LABELS cli)

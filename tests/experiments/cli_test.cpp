@@ -301,6 +301,40 @@ TEST_F(Cli, ManyExcludedPixelsAreWarnedWithTheirShareAndTheLikelyCause) {
       << r.output;
 }
 
+TEST_F(Cli, CheckCountsTheExcludedPixelsAsTheRunDoes) {
+  const std::vector<std::string> sets{"--set", "scan.polariser=medium", "--set", "sweep.noise.fknee_hz=[1.0]",
+                                      "--set", "output.plots=false"};
+  std::vector<std::string> check{"check", "tiny.yaml"}, run{"run", "tiny.yaml", "--out", "out"};
+  check.insert(check.end(), sets.begin(), sets.end());
+  run.insert(run.end(), sets.begin(), sets.end());
+  const auto c = mapmaker(check, dir_);
+  ASSERT_EQ(c.status, 0) << c.output;
+  const auto r = mapmaker(run, dir_);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto rows = read_tsv(dir_ / "out" / "runs.tsv");
+  ASSERT_EQ(rows.size(), 2u);
+  const auto& head = rows[0];
+  const auto col = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(head.begin(), head.end(), name) - head.begin());
+  };
+  const std::string excluded = rows[1][col("excluded_pixels")];
+  const long observed = std::stol(rows[1][col("pixels")]) + std::stol(excluded);
+  ASSERT_GT(std::stol(excluded), 0);
+  // Run 1's row of the table: run, scan, polariser, samples, pixels, excluded (share), ….
+  std::istringstream lines(c.output);
+  std::vector<std::string> cells;
+  for (std::string line; std::getline(lines, line) && cells.empty();)
+    if (line.rfind("1 ", 0) == 0) {
+      std::istringstream row(line);
+      for (std::string cell; row >> cell;) cells.push_back(cell);
+    }
+  ASSERT_GE(cells.size(), 6u) << c.output;
+  EXPECT_EQ(cells[4], std::to_string(observed)) << c.output;
+  EXPECT_EQ(cells[5], excluded) << c.output;
+  EXPECT_NE(c.output.find("warning run 1: excluded " + excluded + " of " + std::to_string(observed)), std::string::npos)
+      << c.output;
+}
+
 TEST_F(Cli, ALongSolveLogsItsProgressWhenStderrIsNotATerminal) {
   // The period is 30 s; the test hook makes it 0, a line per iteration.
   ::setenv("MAPMAKER_PROGRESS_PERIOD_S", "0", 1);
@@ -397,10 +431,11 @@ TEST_F(Cli, AResumedSweepSkipsFinishedRunsAndMatchesAnUninterruptedOne) {
   ASSERT_EQ(got.size(), 3u);
   ASSERT_EQ(got[0], want[0]);
   EXPECT_EQ(got[0].back(), "spec_hash");
-  EXPECT_EQ(got[0].size(), 49u);  // 48 columns, then spec_hash
+  EXPECT_EQ(got[0].size(), 51u);  // 50 columns, then spec_hash
+  // Measurements of the machine, not of the run: timings and the peak memory.
   const std::set<std::string> timing{"sim_s", "setup_s", "coarse_setup_s", "setup_amortised_s", "solve_s", "iter_s",
                                      "depoint_ms", "noise_ms", "point_ms", "reduce_ms", "precond_ms", "prior_s",
-                                     "ritz_s", "az_s", "factor_s", "correction_s"};
+                                     "ritz_s", "az_s", "factor_s", "correction_s", "peak_rss_mib"};
   for (std::size_t r = 1; r < got.size(); ++r)
     for (std::size_t c = 0; c < got[0].size(); ++c)
       if (!timing.count(got[0][c])) {

@@ -1,0 +1,58 @@
+#include "experiments/folder_lock.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <ctime>
+#include <filesystem>
+#include <stdexcept>
+
+#include "experiments/memory_guard.hpp"  // ResourceError
+
+namespace mm::exp {
+
+namespace {
+std::string read_holder(int fd) {
+  char buf[256] = {};
+  const ssize_t n = ::pread(fd, buf, sizeof buf - 1, 0);
+  std::string s(buf, n > 0 ? static_cast<std::size_t>(n) : 0);
+  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+  return s.empty() ? "another process" : s;
+}
+}  // namespace
+
+FolderLock FolderLock::acquire(const std::string& dir, const std::string& command) {
+  std::filesystem::create_directories(dir);
+  const std::string path = (std::filesystem::path(dir) / ".lock").string();
+  const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error("cannot open the folder lock " + path + ": " + std::strerror(errno));
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    const int err = errno;
+    const std::string holder = read_holder(fd);
+    ::close(fd);
+    if (err == EWOULDBLOCK)
+      throw ResourceError(dir + " is in use by " + holder +
+                          ": one writer per folder; wait for it to end, or write elsewhere (--out)");
+    throw std::runtime_error("cannot lock " + path + ": " + std::strerror(err));
+  }
+  // The holder's line, for a second writer's message.
+  const std::time_t now = std::time(nullptr);
+  char when[32];
+  std::strftime(when, sizeof when, "%Y-%m-%d %H:%M:%S", std::localtime(&now));
+  const std::string line = "process " + std::to_string(::getpid()) + " (mapmaker " + command + " since " + when + ")\n";
+  if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, line.data(), line.size(), 0) != static_cast<ssize_t>(line.size())) {
+    const int err = errno;
+    ::close(fd);
+    throw std::runtime_error("cannot write the folder lock " + path + ": " + std::strerror(err));
+  }
+  return FolderLock(fd);
+}
+
+FolderLock::~FolderLock() {
+  if (fd_ >= 0) ::close(fd_);  // closing releases the flock
+}
+
+}  // namespace mm::exp

@@ -1,0 +1,117 @@
+// Crash safety (docs/experiments.md, "Crash safety"): one writer per folder,
+// journal maps verified on --resume, an export that reads as incomplete until
+// its manifest is written last.
+#include <gtest/gtest.h>
+#include <healpix_cxx/healpix_map.h>
+#include <healpix_cxx/healpix_map_fitsio.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <string>
+
+#include "experiments/folder_lock.hpp"
+#include "experiments/memory_guard.hpp"
+#include "run_mapmaker.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using mm::exp::FolderLock;
+using mm::exp::ResourceError;
+using mm::test::mapmaker;
+using mm::test::read_tsv;
+
+class CrashSafety : public mm::test::ScratchDirTest {
+ protected:
+  CrashSafety() : ScratchDirTest("crash") {}
+  void SetUp() override {
+    ScratchDirTest::SetUp();
+    std::ofstream(dir_ / "tiny.yaml") << "name: tiny\nseed: 5\n"
+                                         "scan: {nside: 32, polariser: fast, grid: {lines: 24, passes: 2}}\n"
+                                         "sky: {nside: 32, cl_file: " MAPMAKER_SOURCE_ROOT "/data/FFP10_wdipole_lensedCls.dat}\n"
+                                         "solver: {lambda_t: 128}\noutput: {maps: true, plots: false}\n"
+                                         "sweep:\n  noise.fknee_hz: [0.5, 1.0]\n";
+  }
+};
+
+TEST_F(CrashSafety, AFolderLockRefusesASecondHolderNamingTheFirstAndIsFreedWithIt) {
+  const std::string dir = (dir_ / "locked").string();
+  std::optional<FolderLock> first(FolderLock::acquire(dir, "run"));
+  try {
+    FolderLock::acquire(dir, "export");
+    FAIL() << "a second lock was granted";
+  } catch (const ResourceError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(dir + " is in use by process " + std::to_string(::getpid()) + " (mapmaker run since "),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("one writer per folder"), std::string::npos) << what;
+  }
+  first.reset();
+  EXPECT_NO_THROW(FolderLock::acquire(dir, "export"));
+}
+
+TEST_F(CrashSafety, ASecondRunIntoTheSameFolderIsRefusedAtOnceAndLeavesItAlone) {
+  ASSERT_EQ(mapmaker({"run", "tiny.yaml", "--out", "out"}, dir_).status, 0);
+  const auto before = read_tsv(dir_ / "out" / "runs.tsv");
+  const FolderLock held = FolderLock::acquire((dir_ / "out").string(), "run");  // the first writer, still running
+  const auto r = mapmaker({"run", "tiny.yaml", "--out", "out", "--set", "noise.sigma2_k2=1e-9"}, dir_);
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("mapmaker: error: out is in use by process " + std::to_string(::getpid())), std::string::npos)
+      << r.output;
+  EXPECT_EQ(read_tsv(dir_ / "out" / "runs.tsv"), before);
+  const auto e = mapmaker({"export", "tiny.yaml", "--out", "out"}, dir_);
+  EXPECT_EQ(e.status, 1) << e.output;
+  EXPECT_NE(e.output.find("is in use by process"), std::string::npos) << e.output;
+}
+
+TEST_F(CrashSafety, AJournalMapCutShortIsSolvedAgainOnResumeAndTheResultMatchesAnUninterruptedRun) {
+  ASSERT_EQ(mapmaker({"run", "tiny.yaml", "--out", "full"}, dir_).status, 0);
+  ASSERT_EQ(mapmaker({"run", "tiny.yaml", "--out", "res"}, dir_).status, 0);
+  // A kill while a map was rewritten in place: the entry stays, its map is cut short.
+  fs::path victim;
+  for (const auto& f : fs::directory_iterator(dir_ / "res" / "journal"))
+    if (f.path().extension() == ".fits") victim = f.path();
+  ASSERT_FALSE(victim.empty());
+  fs::resize_file(victim, fs::file_size(victim) / 2);
+  const auto r = mapmaker({"run", "tiny.yaml", "--out", "res", "--resume"}, dir_);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("does not match the entry's digest (cut short or rewritten)"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("resume: 1 of 2 runs taken from the journal, 1 solved"), std::string::npos) << r.output;
+  // The maps' values (their FITS headers carry the write date).
+  for (const char* map : {"run1_map.fits", "run2_map.fits"})
+    for (int column : {1, 2, 3}) {
+      Healpix_Map<double> a, b;
+      read_Healpix_map_from_fits((dir_ / "full" / map).string(), a, column);
+      read_Healpix_map_from_fits((dir_ / "res" / map).string(), b, column);
+      ASSERT_EQ(a.Npix(), b.Npix());
+      for (int p = 0; p < a.Npix(); ++p) ASSERT_EQ(a[p], b[p]) << map << " column " << column << " pixel " << p;
+    }
+}
+
+TEST_F(CrashSafety, AReExportThatFailsHalfWayLeavesNoManifestSoNothingReadsAMixedProblem) {
+  const std::vector<std::string> one{"--set", "sweep.noise.fknee_hz=[1.0]"};
+  std::vector<std::string> exp{"export", "tiny.yaml", "--out", "exp"};
+  exp.insert(exp.end(), one.begin(), one.end());
+  ASSERT_EQ(mapmaker(exp, dir_).status, 0);
+  ASSERT_TRUE(fs::exists(dir_ / "exp" / "manifest.yaml"));
+  // The TOD's file cannot be replaced (a folder in its place): the re-export fails after the pixels.
+  fs::remove(dir_ / "exp" / "tod.npy");
+  fs::create_directory(dir_ / "exp" / "tod.npy");
+  std::ofstream(dir_ / "exp" / "tod.npy" / "keep") << "x";
+  std::vector<std::string> again = exp;
+  again.insert(again.end(), {"--set", "seed=6"});
+  const auto r = mapmaker(again, dir_);
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "exp" / "manifest.yaml"));
+  std::ofstream(dir_ / "imp.yaml") << "name: imp\ninput: {dir: exp}\n";
+  const auto c = mapmaker({"check", "imp.yaml"}, dir_);
+  EXPECT_NE(c.status, 0) << c.output;
+  EXPECT_NE(c.output.find("manifest.yaml"), std::string::npos) << c.output;
+}
+
+}  // namespace
