@@ -75,12 +75,43 @@ std::string ending(const Run& r, const std::vector<double>& h) {
   return "stopped at " + std::to_string(r.iterations) + ", residual " + sci(h.empty() ? kNaN : h.back());
 }
 
-// The Ritz values below ε_tol as the table keeps them: how many, the smallest eight.
+// Up to eight numbers of a comma-separated cell ("…" dropped).
+std::vector<double> leading_values(const std::string& cell) {
+  std::vector<double> v;
+  std::size_t i = 0;
+  while (i < cell.size()) {
+    const std::size_t j = std::min(cell.find(',', i), cell.size());
+    try {
+      v.push_back(std::stod(cell.substr(i, j - i)));
+    } catch (const std::exception&) {  // "...", "-"
+    }
+    i = j + 1;
+  }
+  return v;
+}
+
+// The Ritz values below ε_tol as the table keeps them: how many, the smallest
+// ones with their residuals, and how many of those are converged (residual
+// below the value itself: only then is the vector close to an eigenvector).
 std::string ritz_text(const Run& r) {
-  if (r.ritz_values == "-" || r.ritz_values.empty()) return "no Ritz value below ε_tol";
-  std::string smallest = r.ritz_values;
-  std::replace(smallest.begin(), smallest.end(), ',', ' ');
-  return std::to_string(r.dim_z) + " Ritz values below ε_tol, the smallest " + smallest;
+  const auto values = leading_values(r.ritz_values), residuals = leading_values(r.ritz_residuals);
+  if (values.empty()) return "no Ritz value below ε_tol";
+  std::string smallest, res;
+  int converged = 0;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    smallest += (i ? " " : "") + sci(values[i]);
+    if (i < residuals.size()) {
+      res += (i ? " " : "") + sci(residuals[i]);
+      converged += residuals[i] < values[i] ? 1 : 0;
+    }
+  }
+  std::string out = std::to_string(r.dim_z) + " Ritz values below ε_tol";
+  if (!std::isnan(r.setup_a_products)) out += " from " + fixed(r.setup_a_products, 0) + " A-products";
+  out += ", the smallest " + smallest;
+  if (!res.empty())
+    out += " with residuals " + res + " (" + std::to_string(converged) + " of the " +
+           std::to_string(std::min(values.size(), residuals.size())) + " below their value)";
+  return out;
 }
 
 // Peak resident memory against check's estimate, as a sentence.
@@ -191,8 +222,9 @@ void add_fig3_paper_size(Section& s, const std::string& results) {
         const LevelGain g = gain_at_common_level(hb, st->history(post));
         post_text.push_back(where + ": " + gain_text(g));
         upd(post_best, g.factor);
-        evidence.push_back(where + ": Z_D from an Arnoldi run holds " + ritz_text(post) + "; a two-level iteration "
-                           "costs " + ratio(post.iter_s / bd.iter_s) + " an M_BD one");
+        evidence.push_back(where + ": Z_D from an Arnoldi run on a noise-only right-hand side, stopped at its "
+                           "tolerance, holds " + ritz_text(post) + "; a two-level iteration costs " +
+                           ratio(post.iter_s / bd.iter_s) + " an M_BD one");
       }
     }
     const std::string name = std::filesystem::path(st->dir).filename().string() + "_panels.png";

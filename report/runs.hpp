@@ -14,7 +14,9 @@ struct Run {
   double fknee_hz = 0, samples = 0, map_err_i_uk = 0, map_err_qu_uk = 0;
   double setup_s = 0, coarse_setup_s = 0, solve_s = 0, iter_s = 0;
   double depoint_ms = 0, noise_ms = 0, point_ms = 0, reduce_ms = 0, precond_ms = 0;
-  std::string ritz_values;  // as written: the smallest eight, comma-separated, "-" for none
+  std::string ritz_values;     // as written: the smallest eight, comma-separated, "-" for none
+  std::string ritz_residuals;  // their residuals ‖M A z − θ z‖, as written
+  double setup_a_products = 0; // A-products of the coarse set-up (the Arnoldi steps, for a posteriori)
   double peak_rss_mib = 0, estimate_mib = 0;  // NaN in tables written before these columns
 
   // "bd", "none", "a_priori" or "a_posteriori" (either Ritz source).

@@ -6,15 +6,16 @@
 # solved with M_BD and its Lanczos vectors give Z_D (a_posteriori_cg); the
 # second is solved with the two-level preconditioner. Beside it M_BD and the a
 # priori two-level on both. K = 8 circles of 16 × 62,500 samples (8e6),
-# nside 512, medium polariser, λ_T = 8192, tolerance 1e-6, at most 2500
-# iterations. About 12 minutes on 2 cores.
+# nside 512, medium polariser, λ_T = 8192, tolerance 1e-6, at most 1500
+# iterations (1e-4 is reached by then: the gains are counted there). About
+# 7 minutes on 2 cores.
 name: fig3_reuse_paper_size
 description: Z_D from the first solve's Lanczos vectors, applied to the second right-hand side, K = 8, paper circle length
 seed: 1
 scan: {type: big_circles, polariser: medium, nside: 512, circles: {count: 8, revolutions: 16, samples_per_revolution: 62500}}
 sky: {nside: 512}
 noise: {fknee_hz: [0.5, 1.0], realisations: 2}
-solver: {lambda_t: 8192, tolerance: 1.0e-6, max_iterations: 2500}
+solver: {lambda_t: 8192, tolerance: 1.0e-6, max_iterations: 1500}
 output: {plots: true}
 sweep:
   solver:

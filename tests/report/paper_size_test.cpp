@@ -72,7 +72,8 @@ TEST(PaperSizeFig3, GainsAreTakenAtTheDeepestLevelBothReachedAndDecideTheVerdict
   std::ofstream runs(r.root / "fig3_paper_size" / "runs.tsv");
   runs << "run\tscan\tpolariser\tpreconditioner\tcoarse_space\tlabel\tdim_z\tintervals\tlambda_t\titerations\t"
           "converged\tfknee_hz\tsamples\tmap_err_i_uk\tmap_err_qu_uk\tsetup_s\tcoarse_setup_s\tsolve_s\titer_s\t"
-          "depoint_ms\tnoise_ms\tpoint_ms\treduce_ms\tprecond_ms\tritz_values\tpeak_rss_mib\testimate_mib\n";
+          "depoint_ms\tnoise_ms\tpoint_ms\treduce_ms\tprecond_ms\tritz_values\tpeak_rss_mib\testimate_mib\t"
+          "ritz_residuals\tsetup_a_products\n";
   std::ofstream hist(r.root / "fig3_paper_size" / "history.tsv");
   hist << "run\titer\trel_residual\n";
   for (int k = 0; k < 3; ++k) {
@@ -80,7 +81,7 @@ TEST(PaperSizeFig3, GainsAreTakenAtTheDeepestLevelBothReachedAndDecideTheVerdict
     runs << k + 1 << "\tbig_circles\tmedium\t" << kinds[k][0] << "\t" << kinds[k][1] << "\tx\t" << kinds[k][2]
          << "\t32\t8192\t" << hs[k].size() - 1 << "\t" << (conv ? "true" : "false")
          << "\t0.5,1\t3.2e7\t1\t1\t10\t3\t400\t0.18\t1\t1\t1\t0\t0\t" << (k == 2 ? "4.5e-05,1.4e-04" : "-")
-         << "\t2000\t2100\n";
+         << "\t2000\t2100\t" << (k == 2 ? "1e-05,2e-04" : "-") << "\t" << (k == 2 ? "180" : "4") << "\n";
     for (std::size_t i = 0; i < hs[k].size(); ++i) hist << k + 1 << "\t" << i << "\t" << hs[k][i] << "\n";
   }
   runs.close();
@@ -96,7 +97,11 @@ TEST(PaperSizeFig3, GainsAreTakenAtTheDeepestLevelBothReachedAndDecideTheVerdict
   EXPECT_EQ(s.claims[0].verdict, Verdict::reproduced);
   EXPECT_NE(s.claims[1].paper_size.find("1.25× at 1e-5"), std::string::npos) << s.claims[1].paper_size;
   EXPECT_EQ(s.claims[1].verdict, Verdict::partly);
-  EXPECT_NE(s.claims[1].reason.find("90 Ritz values below ε_tol, the smallest 4.5e-05 1.4e-04"), std::string::npos) << s.claims[1].reason;
+  // The smallest is converged (residual below its value), the second is not.
+  EXPECT_NE(s.claims[1].reason.find("90 Ritz values below ε_tol from 180 A-products, the smallest 4.5e-05 0.00014 with "
+                                    "residuals 1e-05 0.0002 (1 of the 2 below their value)"),
+            std::string::npos)
+      << s.claims[1].reason;
   EXPECT_EQ(s.claims[0].measured, "up to 1.1×");  // the scaled measurement stays beside it
   ASSERT_FALSE(s.tables.empty());
   EXPECT_NE(s.tables.back().find("Peak resident memory 2000 MiB against check's estimate of 2100 MiB"),
