@@ -1,5 +1,7 @@
 #include "experiments/problem.hpp"
 
+#include <spdlog/fmt/fmt.h>
+
 #include <algorithm>
 #include <array>
 
@@ -68,6 +70,15 @@ Problem assemble_problem(TimeDomain td, const SolverSpec& spec, const Communicat
   }
   pb.excluded_pixels = pb.observed_pixels - domain->n_global_pixels();
   validate_pixels_left(pb.observed_pixels, domain->n_global_pixels(), spec.rcond_threshold, td.origin);
+  // With rcond_threshold 0 a singular block can stay: name it by its HEALPix
+  // index, and the key that would have excluded it.
+  for (std::size_t p = 0; p < blocks.n_pixels(); ++p)
+    if (!(blocks.rcond(p) > 1e-14))
+      throw DataError(fmt::format("{}: HEALPix pixel {} (RING, nside {}, {} samples) has a singular I, Q, U block "
+                                  "(rcond {:.2g}): it is seen at too few polariser angles; solver.rcond_threshold = "
+                                  "{} keeps it (the default 1e-3 excludes such pixels)",
+                                  td.origin.source, domain->sky_pixels()[p], td.nside, blocks.hits[p],
+                                  blocks.rcond(p), spec.rcond_threshold));
   pb.bd = std::make_unique<BlockDiagonal>(BlockDiagonal::from(blocks));
   pb.domain = std::move(domain);
   pb.a = std::make_unique<SystemMatrix>(*pb.pointing, *pb.noise, *pb.domain, spec.threads);

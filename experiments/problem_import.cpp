@@ -1,9 +1,11 @@
 #include "experiments/problem_import.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <optional>
 
 #include "experiments/npy_file.hpp"
+#include "experiments/validate_problem.hpp"
 #include "experiments/tsv_table.hpp"
 #include "experiments/yaml_section.hpp"
 #include "sim/scan.hpp"
@@ -229,6 +231,13 @@ sim::SkyMaps read_input_sky(const InputSpec& in) {
   sim::SkyMaps sky{in.nside, std::vector<double>(n_pix), std::vector<double>(n_pix), std::vector<double>(n_pix)};
   if (in.sky.empty()) return sky;
   const auto v = read_npy_f8(in.sky, read_npy_header(in.sky), 0, n_pix);  // (n_pix × n_stokes)
+  // The input sky is the reference of every map error: a NaN would make them all NaN.
+  const char* stokes[] = {"I", "Q", "U"};
+  for (std::size_t k = 0; k < v.size(); ++k)
+    if (!std::isfinite(v[k]))
+      throw DataError(in.sky + ": the input sky's " + stokes[in.n_stokes == 3 ? k % 3 : 0] + " is " +
+                      std::to_string(v[k]) + " at HEALPix pixel " + std::to_string(k / static_cast<std::size_t>(in.n_stokes)) +
+                      " (RING, nside " + std::to_string(in.nside) + ")");
   const auto ns = static_cast<std::size_t>(in.n_stokes);
   for (std::size_t p = 0; p < n_pix; ++p) {
     sky.i[p] = v[p * ns];

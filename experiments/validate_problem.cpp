@@ -65,6 +65,17 @@ void validate_samples(std::span<const double> tod, std::span<const double> qu_we
     if (!std::isfinite(qu_weights[i]))
       throw DataError(where.source + ": pointing weight " + (i % 2 == 0 ? "Q (cos 2ψ)" : "U (sin 2ψ)") + " is " +
                       number(qu_weights[i]) + " at " + describe_sample(i / 2, interval_begin, where));
+  // A polariser's weights are ε (cos 2ψ, sin 2ψ) with an efficiency ε ≤ 1:
+  // anything longer is a unit or layout mistake (degrees for radians, IQU
+  // columns shifted), which would solve to a wrong map without complaint.
+  constexpr double kSlack = 1e-9;  // the rounding of cos and sin
+  for (std::size_t t = 0; 2 * t + 1 < qu_weights.size(); ++t) {
+    const double q = qu_weights[2 * t], u = qu_weights[2 * t + 1], len2 = q * q + u * u;
+    if (len2 > 1 + kSlack)
+      throw DataError(where.source + ": pointing weights Q, U = " + number(q) + ", " + number(u) + " at " +
+                      describe_sample(t, interval_begin, where) + " have Q² + U² = " + number(len2) +
+                      " > 1 (a polariser gives ε (cos 2ψ, sin 2ψ) with ε ≤ 1)");
+  }
 }
 
 void validate_not_empty(std::size_t total_samples, const SampleOrigin& where) {

@@ -1,5 +1,6 @@
 #include "solver/fft_plans.hpp"
 
+#include <filesystem>
 #include <mutex>
 #include <new>
 #include <stdexcept>
@@ -65,10 +66,20 @@ unsigned fftw_planner_flag(FftPlanning p) {
 
 FftPlanCache::FftPlanCache(FftPlanning planning, std::string wisdom_file)
     : planning_(planning), wisdom_file_(std::move(wisdom_file)) {
-  if (!wisdom_file_.empty()) {
+  if (wisdom_file_.empty()) return;
+  // The file is rewritten when the cache ends: refuse what is not wisdom
+  // (or not a file) now, before anything of the user's could be overwritten.
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const auto st = fs::status(wisdom_file_, ec);
+  if (fs::exists(st)) {
+    if (!fs::is_regular_file(st))
+      throw std::runtime_error("solver.fft_wisdom: " + wisdom_file_ + " is not a regular file (a wisdom file is written there)");
     std::lock_guard lock(planner_mutex());
-    fftw_import_wisdom_from_filename(wisdom_file_.c_str());  // a missing file is fine
-  }
+    if (fs::file_size(wisdom_file_, ec) > 0 && fftw_import_wisdom_from_filename(wisdom_file_.c_str()) == 0)
+      throw std::runtime_error("solver.fft_wisdom: " + wisdom_file_ +
+                               " is not FFTW wisdom: refusing to overwrite it (choose a new file, or remove this one)");
+  }  // a missing file is fine: it is created
 }
 
 FftPlanCache::~FftPlanCache() {

@@ -197,3 +197,50 @@ TEST_F(BadData, AnUnsupportedArrayFileIsNamedWithTheReason) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(BadData, QUWeightsLongerThanAPolariserCanGiveAreRefused) {
+  Arrays a;
+  a.weights[3 * 10 + 1] = 2.0;  // a Q weight of 2 (sample 10 has ψ = 90°: U is sin 180°)
+  write(a);
+  expect_failure(4, "at sample 10 (interval 0, its sample 10) have Q² + U² = 4 > 1");
+}
+
+TEST_F(BadData, ANanInTheInputSkyNamesItsStokesAndHealpixPixel) {
+  Arrays a;
+  write(a);
+  std::vector<double> sky(12 * kNside * kNside * 3, 0.0);
+  sky[3 * 17 + 2] = std::nan("");
+  write_npy((dir_ / "in" / "sky.npy").string(), std::span<const double>(sky), {sky.size() / 3, 3});
+  std::ofstream(dir_ / "in" / "manifest.yaml", std::ios::app)
+      << "  sky: {file: sky.npy, dtype: <f8, shape: [" << sky.size() / 3 << ", 3]}\n";
+  expect_failure(4, "the input sky's U is nan at HEALPix pixel 17 (RING, nside 4)");
+}
+
+TEST_F(BadData, AnFftWisdomPathThatIsNotWisdomIsNeverOverwritten) {
+  write(Arrays());
+  std::ofstream(dir_ / "notes.txt") << "my notes\n";
+  fs::create_directory(dir_ / "wdir");
+  for (const auto& [path, message] :
+       {std::pair{std::string("notes.txt"), std::string("notes.txt is not FFTW wisdom: refusing to overwrite it")},
+        std::pair{std::string("wdir"), std::string("wdir is not a regular file")}}) {
+    const auto r = mapmaker({"run", "imp.yaml", "--out", "out_" + path, "--set", "solver.fft_planning=measure",
+                             "--set", "solver.fft_wisdom=" + path},
+                            dir_);
+    EXPECT_NE(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("solver.fft_wisdom: " + message), std::string::npos) << r.output;
+  }
+  EXPECT_EQ(mm::test::slurp(dir_ / "notes.txt"), "my notes\n");
+  // A real wisdom file is read and rewritten.
+  const auto ok = mapmaker({"run", "imp.yaml", "--out", "w1", "--set", "solver.fft_planning=measure", "--set",
+                            "solver.fft_wisdom=w.dat"},
+                           dir_);
+  ASSERT_EQ(ok.status, 0) << ok.output;
+  const auto again = mapmaker({"run", "imp.yaml", "--out", "w2", "--set", "solver.fft_planning=measure", "--set",
+                               "solver.fft_wisdom=w.dat"},
+                              dir_);
+  EXPECT_EQ(again.status, 0) << again.output;
+}
+
+}  // namespace

@@ -301,6 +301,18 @@ TEST_F(Cli, ManyExcludedPixelsAreWarnedWithTheirShareAndTheLikelyCause) {
       << r.output;
 }
 
+TEST_F(Cli, ASingularBlockKeptByRcondThresholdZeroIsNamedByItsHealpixIndexAndTheKey) {
+  const auto r = mapmaker({"run", "tiny.yaml", "--out", "out", "--set", "scan.polariser=medium", "--set",
+                           "solver.rcond_threshold=0", "--set", "sweep.noise.fknee_hz=[1.0]", "--set",
+                           "output.plots=false"},
+                          dir_);
+  EXPECT_EQ(r.status, 4) << r.output;
+  EXPECT_NE(r.output.find("simulated data: HEALPix pixel "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("(RING, nside 32, "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("has a singular I, Q, U block"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("solver.rcond_threshold = 0 keeps it"), std::string::npos) << r.output;
+}
+
 TEST_F(Cli, CheckCountsTheExcludedPixelsAsTheRunDoes) {
   const std::vector<std::string> sets{"--set", "scan.polariser=medium", "--set", "sweep.noise.fknee_hz=[1.0]",
                                       "--set", "output.plots=false"};
