@@ -222,8 +222,8 @@ void add_fig3_paper_size(Section& s, const std::string& results) {
         const LevelGain g = gain_at_common_level(hb, st->history(post));
         post_text.push_back(where + ": " + gain_text(g));
         upd(post_best, g.factor);
-        evidence.push_back(where + ": Z_D from an Arnoldi run on a noise-only right-hand side, stopped at its "
-                           "tolerance, holds " + ritz_text(post) + "; a two-level iteration costs " +
+        evidence.push_back(where + ": Z_D from an Arnoldi run on a noise-only right-hand side holds " +
+                           ritz_text(post) + "; a two-level iteration costs " +
                            ratio(post.iter_s / bd.iter_s) + " an M_BD one");
       }
     }

@@ -1,8 +1,8 @@
 # Evidence for figure 3's paper-size verdict: what an a posteriori coarse space
 # buys when it comes from a solve of the real right-hand side, as the paper's
 # does ("Ritz vectors of an earlier solve"), instead of fig3.yaml's Arnoldi
-# run on a noise-only right-hand side, which stops at its tolerance after a
-# couple of hundred steps. Two noise realisations on the same A: the first is
+# run of 500 steps (solver.krylov_steps) on a noise-only right-hand side.
+# Two noise realisations on the same A: the first is
 # solved with M_BD and its Lanczos vectors give Z_D (a_posteriori_cg); the
 # second is solved with the two-level preconditioner. Beside it M_BD and the a
 # priori two-level on both. K = 8 circles of 16 × 62,500 samples (8e6),
