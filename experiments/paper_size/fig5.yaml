@@ -1,9 +1,10 @@
 # The paper's figure 5 at its circle length: the a priori two-level
 # preconditioner with a decreasing rank of Z_S, polarised (medium) and
 # intensity only. K = 8 circles of 16 × 62,500 samples (8e6 samples),
-# nside 512, λ_T = 8192, tolerance 1e-6, at most 2500 iterations: the largest K
-# whose five runs per panel fit this profile's 2-hour budget on 2 cores
-# (about 15 minutes). The paper's K = 1024 needs a cluster
+# nside 512, λ_T = 8192, tolerance 1e-6, at most 1500 iterations (M_BD reaches
+# 1e-4 by then; the report compares the ranks at the deepest level all
+# reached): the largest K whose eight runs fit this profile's 2-hour budget on
+# 2 cores (about 10 minutes). The paper's K = 1024 needs a cluster
 # (--set scan.circles.count=1024 with ranks [1024, 256, 64, 1]).
 name: fig5_paper_size
 description: a priori with rank K ... 1 at the paper's circle length, K = 8, polarised and I only
@@ -11,7 +12,7 @@ seed: 1
 scan: {type: big_circles, nside: 512, circles: {count: 8, revolutions: 16, samples_per_revolution: 62500}}
 sky: {nside: 512}
 noise: {fknee_hz: [0.5, 1.0]}
-solver: {lambda_t: 8192, tolerance: 1.0e-6, max_iterations: 2500}
+solver: {lambda_t: 8192, tolerance: 1.0e-6, max_iterations: 1500}
 output: {plots: true}
 sweep:
   scan.polariser: [medium, none]
