@@ -7,6 +7,7 @@ add_library(mapmaker_report
   markdown.cpp
   paper_size_sections.cpp
   residual_levels.cpp
+  run_times.cpp
   runs.cpp
   scaling_sections.cpp
   section.cpp

@@ -61,6 +61,7 @@ std::string render_report(const std::vector<Section>& sections, const ReportCont
       "also have a paper-size profile (10⁶-sample circles at nside 512, `scripts/reproduce.sh --paper-size`): "
       "where it was run, their claims show both measurements and the verdict is the paper-size one.\n\n";
   head += md_table({"study", "claims", "verdicts"}, overview) + "\n";
+  if (!ctx.run_times.empty()) head += ctx.run_times + "\n";
   head += "Totals: " + std::to_string(count[Verdict::reproduced]) + " reproduced, " +
           std::to_string(count[Verdict::partly]) + " partly, " + std::to_string(count[Verdict::not_reproduced]) +
           " not reproduced; " + std::to_string(count[Verdict::not_run]) + " studies not run.\n\n";

@@ -12,6 +12,7 @@ struct ReportContext {
   std::string commit;       // the build's commit
   std::string machine;      // cores, memory
   std::string figures_rel;  // the figures folder, relative to the markdown file
+  std::string run_times = {};  // markdown: how long each study took (run_times.hpp), "" if unknown
 };
 
 std::string render_report(const std::vector<Section>& sections, const ReportContext& ctx);

@@ -12,6 +12,7 @@
 #include "mapmaker_commit.hpp"
 #include "report/markdown.hpp"
 #include "report/paper_size_sections.hpp"
+#include "report/run_times.hpp"
 #include "report/study_sections.hpp"
 
 namespace {
@@ -95,10 +96,11 @@ int main(int argc, char** argv) {
         p = name;
       }
     ReportContext ctx;
-    ctx.command = "scripts/reproduce.sh";
+    ctx.command = "scripts/reproduce.sh                # the scaled profile, then the report\n    scripts/reproduce.sh --paper-size   # figures 3, 5 and 8–10 at the paper's size";
     ctx.commit = MAPMAKER_COMMIT;
     ctx.machine = machine();
     ctx.figures_rel = fs::relative(fs::absolute(figures), fs::absolute(out).parent_path()).string();
+    ctx.run_times = run_times_markdown(results + "/reproduce/times.tsv");
     std::ofstream f(out);
     f << render_report(sections, ctx);
     if (!f) throw std::runtime_error(out + ": cannot write");

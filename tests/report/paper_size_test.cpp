@@ -12,6 +12,7 @@
 #include "report/markdown.hpp"
 #include "report/paper_size_sections.hpp"
 #include "report/residual_levels.hpp"
+#include "report/run_times.hpp"
 
 namespace mm::report {
 namespace {
@@ -123,6 +124,26 @@ TEST(PaperSizeFig3, WithoutTheProfileTheScaledVerdictsStayAndTheSectionSaysHowTo
   EXPECT_EQ(s.claims[0].reason, "scaled");
   ASSERT_FALSE(s.tables.empty());
   EXPECT_NE(s.tables.back().find("scripts/reproduce.sh --paper-size"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace mm::report
+
+namespace mm::report {
+namespace {
+
+TEST(RunTimes, TheLatestRunOfEachStudyCountsAndTheProfilesAreTotalledApart) {
+  const fs::path f = fs::temp_directory_path() / ("mapmaker_times_" + std::to_string(::getpid()) + ".tsv");
+  std::ofstream(f) << "2026-12-15T03:56:49+00:00\tfig3\t100\n"
+                      "2026-12-15T05:00:00+00:00\tfig3_paper_size\t3000\n"
+                      "2026-12-15T06:00:00+00:00\tfig3\t120\n"
+                      "2026-12-15T06:10:00+00:00\tfig8_paper_size\t600\n"
+                      "2026-12-15T06:11:00+00:00\tfig5_paper\n";  // cut short by a kill
+  const std::string md = run_times_markdown(f.string());
+  fs::remove(f);
+  EXPECT_NE(md.find("scaled profile 2.0 min, paper-size profile 60.0 min"), std::string::npos) << md;
+  EXPECT_NE(md.find("| fig3 | scaled | 120 | 2026-12-15T06:00 |"), std::string::npos) << md;
+  EXPECT_EQ(run_times_markdown("/nonexistent/times.tsv"), "");
 }
 
 }  // namespace
