@@ -114,17 +114,34 @@ std::string ritz_text(const Run& r) {
   return out;
 }
 
-// Peak resident memory against check's estimate, as a sentence.
+// Peak resident memory against check's estimate, as a sentence: the runs
+// whose estimate is a model of their peak (M_BD, a priori) apart from the a
+// posteriori ones, whose estimate bounds Z_D by the whole Krylov basis.
 std::string memory_text(const std::vector<Run>& runs) {
-  double worst = 0, peak_hi = 0, est = kNaN;
+  struct Range {
+    double peak_lo = 1e300, peak_hi = 0, est_lo = 1e300, est_hi = 0, worst = 0;
+    int n = 0;
+  } model, bound;
   for (const Run& r : runs) {
     if (std::isnan(r.peak_rss_mib) || std::isnan(r.estimate_mib) || r.estimate_mib <= 0) continue;
-    worst = std::max(worst, std::abs(r.peak_rss_mib / r.estimate_mib - 1));
-    if (r.peak_rss_mib > peak_hi) peak_hi = r.peak_rss_mib, est = r.estimate_mib;
+    Range& g = r.kind() == "a_posteriori" ? bound : model;
+    g.peak_lo = std::min(g.peak_lo, r.peak_rss_mib), g.peak_hi = std::max(g.peak_hi, r.peak_rss_mib);
+    g.est_lo = std::min(g.est_lo, r.estimate_mib), g.est_hi = std::max(g.est_hi, r.estimate_mib);
+    g.worst = std::max(g.worst, std::abs(r.peak_rss_mib / r.estimate_mib - 1));
+    ++g.n;
   }
-  if (std::isnan(est)) return "";
-  return "Peak resident memory " + fixed(peak_hi, 0) + " MiB against check's estimate of " + fixed(est, 0) +
-         " MiB (largest run); the estimates are within " + fixed(100 * worst, 0) + " % of every run's peak.";
+  auto span = [](double lo, double hi) { return lo == hi ? fixed(lo, 0) : fixed(lo, 0) + "–" + fixed(hi, 0); };
+  std::string out;
+  if (model.n > 0)
+    out += "Peak resident memory of the M_BD and a priori runs " + span(model.peak_lo, model.peak_hi) +
+           " MiB against check's estimate of " + span(model.est_lo, model.est_hi) + " MiB (within " +
+           fixed(100 * model.worst, 0) + " %).";
+  if (bound.n > 0)
+    out += std::string(out.empty() ? "" : " ") + "The a posteriori runs peak at " + span(bound.peak_lo, bound.peak_hi) +
+           " MiB against " + span(bound.est_lo, bound.est_hi) +
+           " MiB: their estimate bounds dim Z_D by the whole Krylov basis (solver.krylov_steps), since the number of "
+           "Ritz values below ε_tol is known only after the Arnoldi run.";
+  return out;
 }
 
 // One row of a convergence table: the run, its ending, when it crossed each

@@ -105,7 +105,11 @@ TEST(PaperSizeFig3, GainsAreTakenAtTheDeepestLevelBothReachedAndDecideTheVerdict
       << s.claims[1].reason;
   EXPECT_EQ(s.claims[0].measured, "up to 1.1×");  // the scaled measurement stays beside it
   ASSERT_FALSE(s.tables.empty());
-  EXPECT_NE(s.tables.back().find("Peak resident memory 2000 MiB against check's estimate of 2100 MiB"),
+  EXPECT_NE(s.tables.back().find("Peak resident memory of the M_BD and a priori runs 2000 MiB against check's "
+                                 "estimate of 2100 MiB (within 5 %)."),
+            std::string::npos)
+      << s.tables.back();
+  EXPECT_NE(s.tables.back().find("The a posteriori runs peak at 2000 MiB against 2100 MiB: their estimate bounds"),
             std::string::npos)
       << s.tables.back();
   const std::string md = render_report({s}, ReportContext{});
