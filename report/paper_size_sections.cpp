@@ -106,7 +106,7 @@ std::string ritz_text(const Run& r) {
     }
   }
   std::string out = std::to_string(r.dim_z) + " Ritz values below ε_tol";
-  if (!std::isnan(r.setup_a_products)) out += " from " + fixed(r.setup_a_products, 0) + " A-products";
+  if (r.setup_a_products > 0) out += " from " + fixed(r.setup_a_products, 0) + " A-products";
   out += ", the smallest " + smallest;
   if (!res.empty())
     out += " with residuals " + res + " (" + std::to_string(converged) + " of the " +
@@ -197,6 +197,9 @@ std::string reuse_evidence(const std::string& results) {
                     "): dim Z = " + std::to_string(reused->dim_z) + ", " +
                     gain_text(gain_at_common_level(st->history(*bd), st->history(*reused))) + " over M_BD";
   if (priori) out += " (a priori " + gain_text(gain_at_common_level(st->history(*bd), st->history(*priori))) + ")";
+  auto last = [&](const Run& r) { return sci(st->history(r).empty() ? kNaN : st->history(r).back()); };
+  out += "; residual after " + std::to_string(bd->iterations) + " iterations: M_BD " + last(*bd) + ", reused Z_D " +
+         last(*reused) + (priori ? ", a priori " + last(*priori) : std::string()) + "; " + ritz_text(*reused);
   return out;
 }
 
