@@ -307,7 +307,11 @@ void add_fig5_paper_size(Section& s, const std::string& results) {
     measured[pol] = "at " + level_text(level) + ": M_BD " + std::to_string(b) + ", rank 1 " + std::to_string(o) +
                     ", rank " + std::to_string(full->dim_z) + " " + std::to_string(f) +
                     (total > 0 ? ": rank 1 holds " + fixed(100 * share, 0) + " % of the gain" : ": no gain at any rank");
-    verdicts[pol] = total <= 0 ? Verdict::not_reproduced : share >= 0.6 ? Verdict::reproduced : Verdict::partly;
+    // "Most of the gain at rank 1": reproduced from 60 % of the full rank's
+    // gain, partly from 30 %, else not (a gain that needs the full rank).
+    verdicts[pol] = total <= 0 || share < 0.3 ? Verdict::not_reproduced
+                    : share >= 0.6            ? Verdict::reproduced
+                                              : Verdict::partly;
   }
   const std::string png = draw_convergence_panels(st->dir, "fig5_paper_size_panels.png", panels, 2);
   if (!png.empty()) s.plots.push_back(png);
@@ -321,7 +325,8 @@ void add_fig5_paper_size(Section& s, const std::string& results) {
     s.claims[i].reason = verdicts[keys[i]] == Verdict::reproduced ? ""
                          : verdicts[keys[i]] == Verdict::partly
                              ? "the gain grows with the rank at the paper's circle length (table)"
-                             : "no rank of Z_S cuts M_BD's iterations at the deepest level all reached (table)";
+                             : "the gain needs the full rank at the paper's circle length: rank 1 holds less than 30 % "
+                               "of it, or no rank cuts M_BD's iterations at the deepest level all reached (table)";
   }
 }
 

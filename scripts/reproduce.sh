@@ -2,7 +2,7 @@
 # Runs every study of the paper (experiments/paper/*.yaml, docs/method.md)
 # and writes docs/reproduction.md: for table 1 and figures 1–11, the plots and
 # the paper's claims beside the values measured here, with verdicts.
-# About 11 minutes on this 2-core machine (643 s when last run; results/reproduce/times.tsv has each study's).
+# About 11 minutes on this 2-core machine (666 s when last run; results/reproduce/times.tsv has each study's).
 #
 # usage: scripts/reproduce.sh [--paper-size] [--only "fig3 fig7 …"] [--report-only] [--processes "1 2"]
 #   --paper-size   the paper-size profile instead (experiments/paper_size/*.yaml):

@@ -3,7 +3,7 @@
 # circles × 4 repetitions = K = 32 intervals of 10⁶ samples (3.2e7 samples,
 # the size of fig3.yaml's K = 32), nside 512, λ_T = 8192, f_knee alternating
 # 0.5 / 1 Hz over the intervals, tolerance 1e-6, at most 2500 iterations.
-# About 2.4 GiB; 20–30 minutes on 2 cores. A larger machine adds the paper's
+# About 1.5 GiB; 26 minutes on 2 cores (1534 s when last run). A larger machine adds the paper's
 # 32 circles (128 intervals, 1.28e8 samples: --set scan.circles.count=32).
 name: fig3_slow_paper_size
 description: case 3 at the paper's circle length, slow polariser, 8 circles = K 32 intervals, BD / a priori / a posteriori
