@@ -44,7 +44,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-
 // RMS over the solved pixels (all processes, each pixel once) of the
 // difference d = a − b, μK: I after removing its mean, and sqrt((Q² + U²)/2).
 // The I mean is removed because 1/f noise leaves the map's monopole almost
@@ -444,7 +443,8 @@ std::optional<RunRecord> resumable(const RunSpec& run, const RunContext& cx, con
           why = "its map " + map + " is missing";
           rec.reset();
         } else if (const std::string& want = rec->solves[k].map_digest; want.empty() || file_digest(map) != want) {
-          why = "its map " + map + (want.empty() ? " has no digest in the entry" : " does not match the entry's digest (cut short or rewritten)");
+          why = "its map " + map +
+                (want.empty() ? " has no digest in the entry" : " does not match the entry's digest (cut short or rewritten)");
           rec.reset();
         }
       }
