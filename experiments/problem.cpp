@@ -71,9 +71,11 @@ Problem assemble_problem(TimeDomain td, const SolverSpec& spec, const Communicat
   pb.excluded_pixels = pb.observed_pixels - domain->n_global_pixels();
   validate_pixels_left(pb.observed_pixels, domain->n_global_pixels(), spec.rcond_threshold, td.origin);
   // With rcond_threshold 0 a singular block can stay: name it by its HEALPix
-  // index, and the key that would have excluded it.
-  for (std::size_t p = 0; p < blocks.n_pixels(); ++p)
-    if (!(blocks.rcond(p) > 1e-14))
+  // index, and the key that would have excluded it. Above the cut the
+  // exclusion has already dropped such pixels, so only then is it looked for.
+  constexpr double kSingularRcond = 1e-14;
+  for (std::size_t p = 0; spec.rcond_threshold <= kSingularRcond && p < blocks.n_pixels(); ++p)
+    if (!(blocks.rcond(p) > kSingularRcond))
       throw DataError(fmt::format("{}: HEALPix pixel {} (RING, nside {}, {} samples) has a singular I, Q, U block "
                                   "(rcond {:.2g}): it is seen at too few polariser angles; solver.rcond_threshold = "
                                   "{} keeps it (the default 1e-3 excludes such pixels)",

@@ -375,10 +375,7 @@ void add_fig8_9_paper_size(Section& s, const std::string& results) {
   double best_post = kNaN, best_pri = kNaN, best_post_setup = kNaN, best_pri_setup = kNaN;
   auto upd = [](double& b, double v) { b = std::isnan(b) ? v : std::max(b, v); };
   for (const auto& [name, runs] : {std::pair{std::string("strong"), strong}, std::pair{std::string("weak"), weak}}) {
-    std::map<int, std::map<std::string, Run>> by_np;
-    for (const Run& r : runs)
-      if (!by_np[r.processes].count(r.kind())) by_np[r.processes][r.kind()] = r;
-    for (auto& [np, by] : by_np) {
+    for (auto& [np, by] : by_processes(runs)) {
       if (!by.count("bd")) continue;
       std::vector<std::string> row{name, std::to_string(np), std::to_string(by["bd"].intervals)};
       for (const std::string k : {"bd", "a_priori", "a_posteriori"})
@@ -433,10 +430,7 @@ void add_fig10_paper_size(Section& s, const std::string& results) {
   std::vector<std::vector<std::string>> rows;
   double worst = 0;
   for (const auto& [name, runs] : {std::pair{std::string("strong"), strong}, std::pair{std::string("weak"), weak}}) {
-    std::map<int, std::map<std::string, Run>> by_np;
-    for (const Run& r : runs)
-      if (!by_np[r.processes].count(r.kind())) by_np[r.processes][r.kind()] = r;
-    for (auto& [np, by] : by_np)
+    for (auto& [np, by] : by_processes(runs))
       for (const std::string k : {"bd", "a_priori", "a_posteriori"}) {
         if (!by.count(k)) continue;
         const Run& r = by[k];

@@ -63,6 +63,13 @@ std::vector<Run> read_runs(const std::string& path) {
   return out;
 }
 
+std::map<int, std::map<std::string, Run>> by_processes(const std::vector<Run>& runs) {
+  std::map<int, std::map<std::string, Run>> out;
+  for (const Run& r : runs)
+    if (!out[r.processes].count(r.kind())) out[r.processes][r.kind()] = r;
+  return out;
+}
+
 double gain(const Run& bd, const Run& other) {
   return static_cast<double>(bd.iterations) / std::max(1, other.iterations);
 }

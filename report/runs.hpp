@@ -1,5 +1,6 @@
 #pragma once
 // The rows of a study's runs.tsv, typed: the columns the report reads.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,9 @@ struct Run {
 
 // path: a runs.tsv (or scaling.tsv, whose first column is the process count).
 std::vector<Run> read_runs(const std::string& path);
+
+// The first run of each kind (Run::kind) at each process count.
+std::map<int, std::map<std::string, Run>> by_processes(const std::vector<Run>& runs);
 
 // Iterations of bd over those of other (the paper's "× fewer iterations").
 double gain(const Run& bd, const Run& other);

@@ -24,13 +24,6 @@ std::vector<Scaling> read_scaling(const std::string& results) {
   return out;
 }
 
-// The first run of each kind at each process count.
-std::map<int, std::map<std::string, Run>> by_processes(const std::vector<Run>& runs) {
-  std::map<int, std::map<std::string, Run>> out;
-  for (const Run& r : runs)
-    if (!out[r.processes].count(r.kind())) out[r.processes][r.kind()] = r;
-  return out;
-}
 
 const char* kScalingConfig =
     "Big circles scaled as in figure 3 (nside 128, 4 × 2048 samples a circle, fast polariser, λ_T = 512, f_knee "
