@@ -1,4 +1,5 @@
-# mapmaker-report: docs/reproduction.md from the paper studies' results.
+# mapmaker-report: docs/reproduction.md from the paper studies' results, and
+# docs/regime.md from the regime map's (--regime).
 add_library(mapmaker_report
   bandwidth_section.cpp
   convergence_plot.cpp
@@ -6,6 +7,11 @@ add_library(mapmaker_report
   inputs_sections.cpp
   markdown.cpp
   paper_size_sections.cpp
+  regime_analysis.cpp
+  regime_citation.cpp
+  regime_plots.cpp
+  regime_points.cpp
+  regime_report.cpp
   residual_levels.cpp
   run_times.cpp
   runs.cpp
@@ -13,7 +19,7 @@ add_library(mapmaker_report
   section.cpp
   tsv_reader.cpp)
 target_include_directories(mapmaker_report PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mapmaker_report PUBLIC mapmaker_plots PkgConfig::HEALPIX PRIVATE mapmaker_warnings)
+target_link_libraries(mapmaker_report PUBLIC mapmaker_plots PkgConfig::HEALPIX PRIVATE ${MAPMAKER_YAML_TARGET} mapmaker_warnings)
 
 add_executable(mapmaker-report report_main.cpp)
 add_dependencies(mapmaker-report mapmaker_commit_header)

@@ -6,6 +6,8 @@
 #include <set>
 
 #include "report/convergence_plot.hpp"
+#include "report/regime_citation.hpp"
+#include "report/residual_levels.hpp"
 #include "report/runs.hpp"
 #include "report/study_sections.hpp"
 
@@ -20,6 +22,26 @@ struct Best {
 };
 void keep_best(Best& b, double f, const std::string& where) {
   if (std::isnan(b.factor) || f > b.factor) b = {f, where};
+}
+
+// The gain of other over bd: in iterations when both converged, else at the
+// deepest residual level both reached (two runs stopped by max_iterations
+// are not 1× apart). note: " at 1e-4" in the second case.
+double gain_or_at_level(const Run& bd, const Run& other, const std::map<int, std::vector<double>>& histories,
+                        std::string& note) {
+  note.clear();
+  if (bd.converged && other.converged) return gain(bd, other);
+  const auto hb = histories.find(bd.run), ho = histories.find(other.run);
+  if (hb == histories.end() || ho == histories.end()) return gain(bd, other);
+  const LevelGain g = gain_at_common_level(hb->second, ho->second);
+  if (!std::isnan(g.factor)) note = " at " + level_text(g.level);
+  return g.factor;
+}
+
+// Case 2's samples per pixel crossing: 3906 samples per revolution of a 7.5°
+// circle at nside 256 (the small-circle defaults the studies run).
+double case2_samples_per_crossing() {
+  return samples_per_crossing(256, 50, 360 * std::sin(7.5 * M_PI / 180) * 50 / 3906);
 }
 
 }  // namespace
@@ -142,6 +164,7 @@ Section fig4_section(const std::string& results) {
   const std::string dir = results + "/fig4";
   try {
     const auto runs = read_runs(dir + "/runs.tsv");
+    const auto histories = read_histories(dir + "/history.tsv");
     std::vector<Panel> panels;
     std::vector<std::vector<std::string>> rows;
     bool grows = true;
@@ -167,10 +190,11 @@ Section fig4_section(const std::string& results) {
         if (!by.count("bd") || !by.count("a_posteriori")) continue;
         if (by["bd"].iterations < last_bd) grows = false;
         last_bd = by["bd"].iterations;
-        const double g = gain(by["bd"], by["a_posteriori"]);
+        std::string at;
+        const double g = gain_or_at_level(by["bd"], by["a_posteriori"], histories, at);
         keep_best(best, g, std::string(scan == "grid" ? "case 1" : "case 2") + ", f_knee = " + fixed(fk[i], 2));
         rows.push_back({scan == "grid" ? "1" : "2", fixed(fk[i], 2), its(by["bd"]),
-                        its(by["a_posteriori"]) + " (" + ratio(g) + ")", std::to_string(by["a_posteriori"].dim_z)});
+                        its(by["a_posteriori"]) + " (" + ratio(g) + at + ")", std::to_string(by["a_posteriori"].dim_z)});
         dims += (dims.empty() ? "" : ", ") + std::to_string(by["a_posteriori"].dim_z);
       }
       panels.push_back(p);
@@ -190,6 +214,16 @@ Section fig4_section(const std::string& results) {
                  "a continuum, not a few outliers, so deflating the Ritz vectors below ε_tol removes only part of "
                  "the plateau; the paper gives neither sampling rate nor scan speed, and ours (50 Hz, 1°/s) are "
                  "a choice (docs/method.md)";
+    // Where this regime sits on the map: case 2 at its highest knee (the
+    // claim's point), and case 1 at 50 Hz, 1°/s.
+    const double fmax = runs.empty() ? 4.0 : std::max_element(runs.begin(), runs.end(), [](const Run& a, const Run& b) {
+                                                return a.fknee_hz < b.fknee_hz;
+                                              })->fknee_hz;
+    for (const RegimeQuery& q : {RegimeQuery{"regime_small_circles", "fast", case2_samples_per_crossing(), fmax},
+                                 RegimeQuery{"regime_grid", "fast", samples_per_crossing(256, 50, 1), fmax}}) {
+      const std::string cite = regime_citation(results, q, 5.0);
+      if (!cite.empty()) c.reason += (c.reason.empty() ? "" : " ") + cite;
+    }
     s.claims.push_back(c);
   } catch (const std::exception& e) {
     s.missing = e.what();
@@ -303,6 +337,11 @@ Section fig6_section(const std::string& results) {
                    "isolated small eigenvalues to deflate (figure 4, case 2)";
       else if (half) c.verdict = Verdict::partly, c.reason = "the gain keeps growing up to the largest rank";
       else c.reason = "no rank gives a gain here";
+      const std::string cite =
+          regime_citation(results, RegimeQuery{"regime_small_circles", bd->polariser, case2_samples_per_crossing(),
+                                               bd->fknee_hz},
+                          3.5);
+      if (!cite.empty()) c.reason += (c.reason.empty() ? "" : " ") + cite;
       s.claims.push_back(c);
     }
   } catch (const std::exception& e) {

@@ -36,37 +36,10 @@ std::optional<Study> read_study(const std::string& dir) {
   return Study{dir, read_runs(dir + "/runs.tsv"), read_histories(dir + "/history.tsv")};
 }
 
-std::string level_text(double level) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "1e%d", static_cast<int>(std::lround(std::log10(level))));
-  return buf;
-}
-
 // "1354", or "–" when the run never reached the level.
 std::string at_level(const std::vector<double>& h, double level) {
   const int i = first_below(h, level);
   return i < 0 ? "–" : std::to_string(i);
-}
-
-// The iteration gain of other over bd at the deepest level both reached, with that level.
-struct LevelGain {
-  double level = 0, factor = kNaN;
-  int bd_its = 0, other_its = 0;
-};
-LevelGain gain_at_common_level(const std::vector<double>& bd, const std::vector<double>& other) {
-  LevelGain g;
-  g.level = deepest_common_level({&bd, &other});
-  if (g.level <= 0) return g;
-  g.bd_its = first_below(bd, g.level);
-  g.other_its = first_below(other, g.level);
-  g.factor = static_cast<double>(g.bd_its) / std::max(1, g.other_its);
-  return g;
-}
-
-std::string gain_text(const LevelGain& g) {
-  if (std::isnan(g.factor)) return "no common level reached";
-  return ratio(g.factor) + " at " + level_text(g.level) + " (" + std::to_string(g.bd_its) + " / " +
-         std::to_string(g.other_its) + ")";
 }
 
 // How a run ended: "converged at 812", or "stopped at 2500, residual 6.8e-06".

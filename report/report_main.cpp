@@ -1,5 +1,6 @@
 // mapmaker-report: reads the paper studies' results and writes
-// docs/reproduction.md, one section per study with its plots and claims.
+// docs/reproduction.md, one section per study with its plots and claims; with
+// --regime, the regime map's results and docs/regime.md.
 #include <unistd.h>
 
 #include <cstdio>
@@ -12,13 +13,14 @@
 #include "mapmaker_commit.hpp"
 #include "report/markdown.hpp"
 #include "report/paper_size_sections.hpp"
+#include "report/regime_report.hpp"
 #include "report/run_times.hpp"
 #include "report/study_sections.hpp"
 
 namespace {
 
 const char* kUsage =
-    "usage: mapmaker-report [--results DIR] [--out FILE] [--figures DIR]\n"
+    "usage: mapmaker-report [--regime] [--results DIR] [--out FILE] [--figures DIR]\n"
     "\n"
     "Reads the results of the paper studies (experiments/paper/*.yaml, run by\n"
     "scripts/reproduce.sh, and the paper-size profile experiments/paper_size/*.yaml,\n"
@@ -27,6 +29,11 @@ const char* kUsage =
     "measured here, with a verdict and its reason. A study not yet run is\n"
     "listed as such.\n"
     "\n"
+    "  --regime       the regime map instead (experiments/regime/*.yaml, run by\n"
+    "                 scripts/reproduce.sh --regime): the gain of each two-level\n"
+    "                 preconditioner over M_BD against samples per pixel crossing,\n"
+    "                 the knee and the polariser, per scan (default out\n"
+    "                 docs/regime.md, figures docs/figures/regime)\n"
     "  --results DIR  where the studies wrote (default results)\n"
     "  --out FILE     the report (default docs/reproduction.md)\n"
     "  --figures DIR  where its plots are copied (default docs/figures/reproduction)\n";
@@ -45,7 +52,8 @@ std::string machine() {
 int main(int argc, char** argv) {
   namespace fs = std::filesystem;
   using namespace mm::report;
-  std::string results = "results", out = "docs/reproduction.md", figures = "docs/figures/reproduction";
+  std::string results = "results", out, figures;
+  bool regime = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {
@@ -59,7 +67,8 @@ int main(int argc, char** argv) {
       std::fputs(kUsage, stdout);
       return 0;
     }
-    if (a == "--results") results = value();
+    if (a == "--regime") regime = true;
+    else if (a == "--results") results = value();
     else if (a == "--out") out = value();
     else if (a == "--figures") figures = value();
     else {
@@ -67,7 +76,26 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  if (out.empty()) out = regime ? "docs/regime.md" : "docs/reproduction.md";
+  if (figures.empty()) figures = regime ? "docs/figures/regime" : "docs/figures/reproduction";
   try {
+    if (regime) {
+      if (fs::path(out).has_parent_path()) fs::create_directories(fs::path(out).parent_path());
+      RegimeReportContext ctx;
+      ctx.command = "scripts/reproduce.sh --regime   # the three studies of experiments/regime/, then this report";
+      ctx.commit = MAPMAKER_COMMIT;
+      ctx.machine = machine();
+      ctx.figures_dir = figures;
+      fs::create_directories(figures);
+      ctx.figures_rel = fs::relative(fs::absolute(figures), fs::absolute(out).parent_path()).string();
+      ctx.run_times = run_times_markdown(results + "/reproduce/times.tsv", true);
+      const std::string md = render_regime_report(results, ctx);
+      std::ofstream f(out);
+      f << md;
+      if (!f) throw std::runtime_error(out + ": cannot write");
+      std::printf("report: %s\n", out.c_str());
+      return 0;
+    }
     // Figures 3, 5 and 8–10 with the paper-size profile beside the scaled studies.
     Section fig3 = fig3_section(results), fig5 = fig5_section(results), fig8_9 = fig8_9_section(results),
             fig10 = fig10_section(results);

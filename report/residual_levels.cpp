@@ -1,7 +1,10 @@
 #include "report/residual_levels.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
+#include "report/section.hpp"
 #include "report/tsv_reader.hpp"
 
 namespace mm::report {
@@ -51,6 +54,28 @@ double deepest_common_level(const std::vector<const std::vector<double>*>& histo
     if (all) deepest = level;
   }
   return deepest;
+}
+
+std::string level_text(double level) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "1e%d", static_cast<int>(std::lround(std::log10(level))));
+  return buf;
+}
+
+LevelGain gain_at_common_level(const std::vector<double>& bd, const std::vector<double>& other) {
+  LevelGain g;
+  g.level = deepest_common_level({&bd, &other});
+  if (g.level <= 0) return g;
+  g.bd_its = first_below(bd, g.level);
+  g.other_its = first_below(other, g.level);
+  g.factor = static_cast<double>(g.bd_its) / std::max(1, g.other_its);
+  return g;
+}
+
+std::string gain_text(const LevelGain& g) {
+  if (std::isnan(g.factor)) return "no common level reached";
+  return ratio(g.factor) + " at " + level_text(g.level) + " (" + std::to_string(g.bd_its) + " / " +
+         std::to_string(g.other_its) + ")";
 }
 
 }  // namespace mm::report

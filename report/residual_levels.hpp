@@ -2,6 +2,7 @@
 // What a convergence history says beyond its iteration count, for runs that
 // stop before the tolerance (the paper-size profile): when each residual level
 // was first reached, and the longest plateau (docs/reproduction.md).
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -30,5 +31,19 @@ std::string describe(const Plateau& p);
 inline const std::vector<double> kLevels = {1e-3, 1e-4, 1e-5, 1e-6};
 // The deepest level of kLevels that every one of the histories reached; 0 if none.
 double deepest_common_level(const std::vector<const std::vector<double>*>& histories);
+
+// "1e-5".
+std::string level_text(double level);
+
+// The iteration gain of other over bd at the deepest level both reached, with
+// that level: what a gain means when a run stops before the tolerance.
+struct LevelGain {
+  double level = 0;                                    // 0: no common level
+  double factor = std::numeric_limits<double>::quiet_NaN();
+  int bd_its = 0, other_its = 0;
+};
+LevelGain gain_at_common_level(const std::vector<double>& bd, const std::vector<double>& other);
+// "2.50× at 1e-5 (2500 / 1000)", or "no common level reached".
+std::string gain_text(const LevelGain& g);
 
 }  // namespace mm::report

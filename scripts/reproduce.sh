@@ -4,33 +4,42 @@
 # the paper's claims beside the values measured here, with verdicts.
 # About 11 minutes on this 2-core machine (666 s when last run; results/reproduce/times.tsv has each study's).
 #
-# usage: scripts/reproduce.sh [--paper-size] [--only "fig3 fig7 …"] [--report-only] [--processes "1 2"]
+# usage: scripts/reproduce.sh [--paper-size | --regime] [--only "fig3 fig7 …"] [--report-only] [--processes "1 2"]
 #   --paper-size   the paper-size profile instead (experiments/paper_size/*.yaml):
 #                  figures 3, 5 and 8–10 at the paper's circle length (10⁶ samples,
 #                  nside 512, K = 32); at most 2 hours on 2 cores, resumed from the
 #                  runs already done after a kill (every run goes through --resume)
+#   --regime       the regime map instead (experiments/regime/*.yaml: grid, small
+#                  circles, big circles), written to docs/regime.md; about 1 hour
+#                  on 2 cores, resumed like the paper-size profile
 #   --only         run just these studies (names of the profile's YAML files,
 #                  fig8 for both scaling studies), then rewrite the report
 #   --report-only  rewrite the report from the results already there
 #   --processes    process counts of the scaling studies (default "1 2")
 # Each study writes results/<name>/ (results/<name>_paper_size/ for the
-# paper-size profile); the log of each run is results/reproduce/<name>.log, and
-# the time of each study is appended to results/reproduce/times.tsv.
+# paper-size profile, results/regime_<name>/ for the regime map); the log of
+# each run is results/reproduce/<name>.log, and the time of each study is
+# appended to results/reproduce/times.tsv.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-only="" report_only=0 processes="1 2" paper_size=0
+only="" report_only=0 processes="1 2" paper_size=0 regime=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --only) only=$2; shift 2 ;;
     --report-only) report_only=1; shift ;;
     --processes) processes=$2; shift 2 ;;
     --paper-size) paper_size=1; shift ;;
-    -h|--help) sed -n 2,18p "$0"; exit 0 ;;
-    *) echo "reproduce: unknown argument '$1'" >&2; sed -n 2,18p "$0" >&2; exit 2 ;;
+    --regime) regime=1; shift ;;
+    -h|--help) sed -n 2,22p "$0"; exit 0 ;;
+    *) echo "reproduce: unknown argument '$1'" >&2; sed -n 2,22p "$0" >&2; exit 2 ;;
   esac
 done
 [ -x build/bin/mapmaker ] && [ -x build/bin/mapmaker-report ] || bash scripts/setup.sh
-if [ $paper_size = 1 ]; then
+[ $paper_size = 1 ] && [ $regime = 1 ] && { echo "reproduce: --paper-size and --regime are two profiles: give one" >&2; exit 2; }
+prefix=""
+if [ $regime = 1 ]; then
+  studies=(grid small_circles big_circles) dir=experiments/regime suffix="" resume=(--resume) prefix=regime_
+elif [ $paper_size = 1 ]; then
   # Most telling first: a kill late in the budget loses the least.
   studies=(fig3 fig8 fig3_slow fig5 fig3_reuse) dir=experiments/paper_size suffix=_paper_size resume=(--resume) weak=16
 else
@@ -43,17 +52,22 @@ if [ $report_only = 0 ]; then
   for s in "${studies[@]}"; do
     wanted "$s" || continue
     start=$(date +%s)
-    echo "reproduce: $s$suffix ($(date +%H:%M:%S))" >&2
+    echo "reproduce: $prefix$s$suffix ($(date +%H:%M:%S))" >&2
     if [ "$s" = fig8 ]; then
       bash scripts/scaling.sh "${resume[@]}" "$dir/fig8_strong.yaml" "$processes" "results/scaling_fig8_strong$suffix" \
         >"results/reproduce/fig8_strong$suffix.log" 2>&1
       bash scripts/scaling.sh "${resume[@]}" --weak $weak "$dir/fig8_weak.yaml" "$processes" \
         "results/scaling_fig8_weak$suffix" >"results/reproduce/fig8_weak$suffix.log" 2>&1
     else
-      build/bin/mapmaker run "$dir/$s.yaml" "${resume[@]}" --out "results/$s$suffix" >"results/reproduce/$s$suffix.log" 2>&1 ||
-        { echo "reproduce: $s$suffix failed, see results/reproduce/$s$suffix.log" >&2; exit 1; }
+      name=$prefix$s$suffix
+      build/bin/mapmaker run "$dir/$s.yaml" "${resume[@]}" --out "results/$name" >"results/reproduce/$name.log" 2>&1 ||
+        { echo "reproduce: $name failed, see results/reproduce/$name.log" >&2; exit 1; }
     fi
-    printf '%s\t%s\t%s\n' "$(date -Iseconds)" "$s$suffix" "$(($(date +%s) - start))" >>results/reproduce/times.tsv
+    printf '%s\t%s\t%s\n' "$(date -Iseconds)" "$prefix$s$suffix" "$(($(date +%s) - start))" >>results/reproduce/times.tsv
   done
 fi
-build/bin/mapmaker-report --results results --out docs/reproduction.md --figures docs/figures/reproduction
+if [ $regime = 1 ]; then
+  build/bin/mapmaker-report --regime --results results --out docs/regime.md --figures docs/figures/regime
+else
+  build/bin/mapmaker-report --results results --out docs/reproduction.md --figures docs/figures/reproduction
+fi

@@ -66,7 +66,7 @@ mapmaker_test(experiments_tests
   LIBS mapmaker_experiments)
 
 mapmaker_test(report_tests
-  SOURCES report/report_test.cpp report/paper_size_test.cpp
+  SOURCES report/report_test.cpp report/paper_size_test.cpp report/regime_test.cpp
   LIBS mapmaker_report)
 
 mapmaker_test(cli_tests

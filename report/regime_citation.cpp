@@ -1,0 +1,51 @@
+#include "report/regime_citation.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+#include "report/regime_analysis.hpp"
+#include "report/regime_points.hpp"
+#include "report/section.hpp"
+
+namespace mm::report {
+
+double samples_per_crossing(int nside, double rate_hz, double speed_deg_s) {
+  const double n = nside;
+  return std::sqrt(4 * M_PI / (12 * n * n)) * 180 / M_PI * rate_hz / speed_deg_s;
+}
+
+std::string regime_citation(const std::string& results, const RegimeQuery& q, double factor) {
+  const std::string dir = results + "/" + q.study;
+  if (!std::filesystem::exists(dir + "/runs.tsv")) return "";
+  RegimeStudy st;
+  try {
+    st = read_regime_study(dir);
+  } catch (const std::exception&) {
+    return "";
+  }
+  const RegimePoint* near = nullptr;
+  auto distance = [&](const RegimePoint& p) {
+    return std::abs(std::log(p.fknee_hz / q.fknee_hz)) * 10 +  // the knee first, then s
+           std::abs(std::log(p.samples_per_crossing / q.samples_per_crossing));
+  };
+  double best = HUGE_VAL, top = 0;
+  int on_scan = 0;
+  for (const auto& p : st.points) {
+    const double g = point_gain(p, q.coarse_space, false);
+    if (!(g > 0)) continue;
+    top = std::max(top, g), ++on_scan;
+    if (p.polariser == q.polariser && distance(p) < best) best = distance(p), near = &p;
+  }
+  if (!near) return "";
+  const auto reach = points_reaching(st.points, q.coarse_space, factor);
+  const double g = point_gain(*near, q.coarse_space, false);
+  const double g_time = point_gain(*near, q.coarse_space, true);
+  return "The regime map (docs/regime.md, " + st.name + ") at the nearest point, " + near->polariser +
+         " polariser, s = " + fixed(near->samples_per_crossing, 1) + " samples per crossing (here " +
+         fixed(q.samples_per_crossing, 1) + "), f_knee = " + fixed(near->fknee_hz, 2) + " Hz, gives " +
+         coarse_space_title(q.coarse_space) + " " + ratio(g) + " in iterations and " + ratio(g_time) +
+         " in time with its set-up; over the map's " + std::to_string(on_scan) + " points of this scan its largest gain is " +
+         ratio(top) + ", and " + std::to_string(reach.size()) + " reach " + ratio(factor) + ".";
+}
+
+}  // namespace mm::report
