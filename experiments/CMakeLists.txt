@@ -22,6 +22,7 @@ add_library(mapmaker_experiments
   sizes_table.cpp
   sky_cache.cpp
   thread_count.cpp
+  time_domain_arrays.cpp
   spec_hash.cpp
   tsv_table.cpp
   validate_problem.cpp

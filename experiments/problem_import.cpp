@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "experiments/npy_file.hpp"
+#include "experiments/time_domain_arrays.hpp"
 #include "experiments/validate_problem.hpp"
 #include "experiments/tsv_table.hpp"
 #include "experiments/yaml_section.hpp"
@@ -167,20 +168,8 @@ std::unique_ptr<ImportedShare> read_input_share(const InputSpec& in, int rank, i
   share->total_intervals = in.intervals;
   const std::string source = "input " + in.dir;
 
-  // The intervals must tile the samples: [0, e_0), [e_0, e_1), …, ending at n_samples.
   const auto bounds2 = read_npy_int(in.interval_file, read_npy_header(in.interval_file), 0, in.intervals);  // (K × 2)
-  std::vector<std::size_t> begin{0};
-  for (std::size_t j = 0; j < in.intervals; ++j) {
-    const int64_t b = bounds2[2 * j], e = bounds2[2 * j + 1];
-    if (b != static_cast<int64_t>(begin.back()) || e < b || e > static_cast<int64_t>(in.samples))
-      throw DataError(source + ": intervals row " + std::to_string(j) + " is [" + std::to_string(b) + ", " +
-                      std::to_string(e) + "): the intervals must tile [0, " + std::to_string(in.samples) +
-                      ") in order, this one starting at " + std::to_string(begin.back()));
-    begin.push_back(static_cast<std::size_t>(e));
-  }
-  if (begin.back() != in.samples)
-    throw DataError(source + ": the intervals end at sample " + std::to_string(begin.back()) + ", tod has " +
-                    std::to_string(in.samples) + " samples");
+  const std::vector<std::size_t> begin = interval_offsets(bounds2, in.samples, source);
 
   const auto parts = sim::split_intervals(begin, size);
   const std::size_t first = parts[static_cast<std::size_t>(rank)], last = parts[static_cast<std::size_t>(rank) + 1];
@@ -195,32 +184,9 @@ std::unique_ptr<ImportedShare> read_input_share(const InputSpec& in, int rank, i
   share->pixels = read_npy_int(in.pixels, read_npy_header(in.pixels), t0, t1);
   share->tod = read_npy_f8(in.tod, read_npy_header(in.tod), t0, t1);
   const auto w = read_npy_f8(in.weights, read_npy_header(in.weights), t0, t1);  // (n × n_stokes)
-  const auto ns = static_cast<std::size_t>(in.n_stokes);
-  // P's I entry is 1 by construction (pointing.hpp): a detector gain belongs in
-  // the TOD's calibration, not here.
-  for (std::size_t t = 0; t < t1 - t0; ++t)
-    if (w[t * ns] != 1.0)
-      throw DataError(source + ": pointing weight I is " + fmt_double(w[t * ns]) + " at " +
-                      describe_sample(t, td.interval_begin, td.origin) + ": this solver takes I weights of exactly 1");
-  if (ns == 3) {
-    td.qu_weights.resize(2 * (t1 - t0));
-    for (std::size_t t = 0; t < t1 - t0; ++t) {
-      td.qu_weights[2 * t] = w[3 * t + 1];
-      td.qu_weights[2 * t + 1] = w[3 * t + 2];
-    }
-  }
-  // Rows are stored λ_T + 1 wide; the band of a short interval is min(λ_T, n − 1)
-  // (inverse_noise.hpp), so lags at or beyond its length are padding and must
-  // be zero. They are dropped; a non-zero one is left for validate_intervals to report.
+  td.qu_weights = qu_weights_from_rows(w, in.n_stokes, td.interval_begin, td.origin);
   const auto rows = read_npy_f8(in.ninv_rows, read_npy_header(in.ninv_rows), first, last);  // (K_share × (λ + 1))
-  const std::size_t width = static_cast<std::size_t>(in.lambda_t) + 1;
-  for (std::size_t j = 0; j < last - first; ++j) {
-    const std::size_t n = td.interval_begin[j + 1] - td.interval_begin[j];
-    std::size_t keep = width;
-    while (keep > std::max<std::size_t>(n, 1) && rows[j * width + keep - 1] == 0.0) --keep;
-    td.ninv_rows.emplace_back(rows.begin() + static_cast<long>(j * width),
-                              rows.begin() + static_cast<long>(j * width + keep));
-  }
+  td.ninv_rows = band_rows(rows, static_cast<std::size_t>(in.lambda_t) + 1, td.interval_begin);
   td.pixels = share->pixels;
   td.tod = share->tod;
   return share;
