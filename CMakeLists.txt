@@ -18,6 +18,13 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(MAPMAKER_NATIVE "Compile for the build machine's instruction set (-march=native)" OFF)
 option(MAPMAKER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MAPMAKER_BUILD_TESTS "Build the GoogleTest suite" ON)
+# The Python module (python/, docs/python.md), where pybind11 and numpy are
+# found. Off under the sanitizers: the python3 that would load it is not instrumented.
+if(MAPMAKER_SANITIZE)
+  option(MAPMAKER_PYTHON "Build the Python module mapmaker (pybind11, numpy)" OFF)
+else()
+  option(MAPMAKER_PYTHON "Build the Python module mapmaker (pybind11, numpy)" ON)
+endif()
 
 include(cmake/Warnings.cmake)
 include(cmake/Dependencies.cmake)
@@ -36,4 +43,8 @@ add_subdirectory(report)
 if(MAPMAKER_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(MAPMAKER_PYTHON)
+  add_subdirectory(python)
 endif()

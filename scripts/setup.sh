@@ -7,7 +7,9 @@ cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake pkg-config libopenmpi-dev openmpi-bin libfftw3-dev libeigen3-dev
   libhealpix-cxx-dev libcfitsio-dev libyaml-cpp-dev libspdlog-dev libfmt-dev libgtest-dev libgmock-dev
-  gnuplot-nox)
+  gnuplot-nox
+  pybind11-dev python3-pybind11 python3-dev python3-numpy python3-yaml python3-mpi4py python3-pytest python3-healpy
+  python3-matplotlib)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,89 @@
+#include "python/array_solver.hpp"
+
+#include <chrono>
+
+#include "python/mpi_comm.hpp"
+#include "python/solve_checks.hpp"
+#include "python/solver_options.hpp"
+#include "solver/clock.hpp"
+
+namespace mm::py_api {
+
+namespace py = pybind11;
+
+ArraySolver::ArraySolver(const ArrayArguments& args, const py::handle& tod, const py::handle& prior_tod,
+                         py::object comm, py::dict options, const std::string& caller)
+    : comm_obj_(std::move(comm)), comm_(communicator_from(comm_obj_)), nside_(args.nside) {
+  // The rows fix λ: lambda_t is theirs, apodization already in them.
+  const long lambda = rows_lambda(args);
+  if (lambda >= 0) {
+    if (options.contains("lambda_t") && options["lambda_t"].cast<long>() != lambda)
+      throw py::value_error(caller + ": lambda_t = " + py::str(options["lambda_t"]).cast<std::string>() +
+                            ", but ninv_rows has " + std::to_string(lambda + 1) +
+                            " columns (lambda_t + 1): leave lambda_t out, the rows decide it");
+    if (options.contains("apodize") && options["apodize"].cast<bool>())
+      throw py::value_error(caller +
+                            ": apodize applies to rows built from a PSD (noise=); ninv_rows are used "
+                            "as given, apodized or not");
+    options["lambda_t"] = lambda;
+  }
+  const exp::RunSpec run = run_from_options(options, caller);
+  const exp::SolverSpec spec = solver_spec(run, *comm_);
+  auto share = array_share(args, spec, *comm_);
+  exp::TimeDomain& td = share->td;
+  std::vector<double> zeros;  // the operators need a TOD for their b; none given: zeros
+  RealArray first_tod;
+  if (!tod.is_none()) {
+    first_tod = checked_tod(tod, "tod", td.interval_begin, td.origin, *comm_);
+    td.tod = first_tod.values();
+  } else {
+    zeros.assign(td.interval_begin.back(), 0.0);
+    td.tod = zeros;
+  }
+  validate_collectively(td, *comm_);
+  RealArray prior;
+  if (!prior_tod.is_none()) prior = checked_tod(prior_tod, "prior_tod", td.interval_begin, td.origin, *comm_);
+  interval_begin_ = td.interval_begin;
+  origin_ = td.origin;
+  samples_ = share->total_samples;
+  intervals_ = share->total_intervals;
+  py::gil_scoped_release release;
+  const auto t0 = std::chrono::steady_clock::now();
+  exp::Problem pb = exp::assemble_problem(std::move(td), spec, *comm_);
+  pb.total_intervals = intervals_;
+  hits_ = hit_counts(share->pixels.values(), nside_, *comm_);
+  std::vector<double> prior_b;
+  if (!prior_tod.is_none()) {
+    prior_b.assign(pb.domain->size(), 0.0);
+    pb.a->rhs(prior.values(), prior_b);
+  }
+  session_ = std::make_unique<SolveSession>(std::move(pb), spec, std::move(prior_b));
+  assemble_s_ = seconds_since(t0);
+}
+
+Result ArraySolver::solve(const py::handle& tod) {
+  RealArray d = checked_tod(tod, "tod", interval_begin_, origin_, *comm_);
+  SolveOutcome out;
+  {
+    py::gil_scoped_release release;
+    out = session_->solve(session_->rhs(d.values()));
+  }
+  return result(out);
+}
+
+Result ArraySolver::solve_first() {
+  SolveOutcome out;
+  {
+    py::gil_scoped_release release;
+    out = session_->solve(session_->problem().b);
+  }
+  return result(out);
+}
+
+Result ArraySolver::result(const SolveOutcome& out) {
+  Result r = make_result(out, session_->problem(), nside_, hits_, samples_, intervals_, assemble_s_);
+  assemble_s_ = 0;  // the operators' set-up is reported with the first solve only
+  return r;
+}
+
+}  // namespace mm::py_api

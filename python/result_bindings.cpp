@@ -1,0 +1,123 @@
+#include "python/result_bindings.hpp"
+
+#include <cmath>
+
+#include "experiments/fits_maps.hpp"
+
+namespace mm::py_api {
+
+namespace py = pybind11;
+
+namespace {
+
+py::array_t<double> vector_array(const std::vector<double>& v) {
+  py::array_t<double> a(static_cast<py::ssize_t>(v.size()));
+  std::copy(v.begin(), v.end(), a.mutable_data());
+  return a;
+}
+
+}  // namespace
+
+std::vector<int64_t> hit_counts(std::span<const int64_t> pixels, int nside, const Communicator& comm) {
+  const std::size_t npix = 12 * static_cast<std::size_t>(nside) * static_cast<std::size_t>(nside);
+  std::vector<double> hits(npix, 0.0);  // doubles for the reduction: exact below 2⁵³ samples
+  for (const int64_t p : pixels) hits[static_cast<std::size_t>(p)] += 1;
+  comm.allreduce_sum(hits);
+  return {hits.begin(), hits.end()};
+}
+
+Result make_result(const SolveOutcome& o, const exp::Problem& pb, int nside, const std::vector<int64_t>& hits,
+                   std::size_t samples, std::size_t intervals, double assemble_s) {
+  Result r;
+  const SolveResult& res = o.result;
+  const int ns = pb.domain->n_stokes();
+  std::vector<std::vector<double>> maps;
+  {
+    py::gil_scoped_release release;
+    maps = exp::full_sky_maps(*pb.domain, res.x, nside);  // collective
+  }
+  const auto npix = static_cast<py::ssize_t>(12) * nside * nside;
+  py::array_t<double> map = ns == 3 ? py::array_t<double>({py::ssize_t{3}, npix}) : py::array_t<double>(npix);
+  double* out = map.mutable_data();
+  for (std::size_t k = 0; k < maps.size(); ++k)
+    for (std::size_t s = 0; s < maps[k].size(); ++s)
+      out[k * maps[k].size() + s] = std::isfinite(maps[k][s]) ? maps[k][s] : kUnseen;
+  r.map = map;
+  py::array_t<int64_t> h(npix);
+  std::copy(hits.begin(), hits.end(), h.mutable_data());
+  r.hits = h;
+  r.nside = nside;
+  r.stokes = ns == 3 ? "IQU" : "I";
+  r.iterations = res.iterations;
+  r.converged = res.converged();
+  r.reason = to_string(res.reason);
+  r.detail = res.detail;
+  r.residuals = vector_array(res.rel_residual);
+  r.true_residual = res.true_rel_residual;
+  r.preconditioner = o.preconditioner;
+  r.coarse_space = o.coarse_space;
+  r.variant = o.variant;
+  r.fallback = o.fallback;
+  r.dim_z = o.dim_z;
+  r.ritz_values = vector_array(o.ritz_values);
+  r.ritz_residuals = vector_array(o.ritz_residuals);
+  r.solved_pixels = pb.domain->n_global_pixels();
+  r.observed_pixels = pb.observed_pixels;
+  r.excluded_pixels = pb.excluded_pixels;
+  r.samples = samples;
+  r.intervals = intervals;
+  py::dict t;
+  t["assemble_s"] = assemble_s;
+  t["coarse_setup_s"] = o.coarse_setup_s;
+  t["prior_s"] = o.prior_s;
+  t["ritz_s"] = o.ritz_s;
+  t["az_s"] = o.az_s;
+  t["factor_s"] = o.factor_s;
+  t["correction_s"] = o.correction_s;
+  t["setup_a_products"] = o.setup_a_products;
+  t["solve_s"] = o.solve_s;
+  t["iter_s"] = o.iter_s;
+  t["depoint_ms"] = o.depoint_ms;
+  t["noise_ms"] = o.noise_ms;
+  t["point_ms"] = o.point_ms;
+  t["reduce_ms"] = o.reduce_ms;
+  t["precond_ms"] = o.precond_ms;
+  r.timings = t;
+  return r;
+}
+
+void bind_result(py::module_& m) {
+  py::class_<Result>(m, "Result", "The outcome of one solve (docs/python.md, \"The result\").")
+      .def_readonly("map", &Result::map,
+                    "(3, 12 nside²) I, Q, U or (12 nside²) I, K_CMB; UNSEEN outside the solved pixels")
+      .def_readonly("hits", &Result::hits, "(12 nside²) int64 samples per pixel")
+      .def_readonly("nside", &Result::nside)
+      .def_readonly("stokes", &Result::stokes, "IQU or I")
+      .def_readonly("iterations", &Result::iterations)
+      .def_readonly("converged", &Result::converged)
+      .def_readonly("reason", &Result::reason, "converged | max_iterations | breakdown | stagnation")
+      .def_readonly("detail", &Result::detail)
+      .def_readonly("residuals", &Result::residuals, "(iterations + 1) ‖r_i‖/‖b‖, as history.tsv")
+      .def_readonly("true_residual", &Result::true_residual, "‖b − A x‖/‖b‖ recomputed at the end")
+      .def_readonly("preconditioner", &Result::preconditioner)
+      .def_readonly("coarse_space", &Result::coarse_space)
+      .def_readonly("variant", &Result::variant)
+      .def_readonly("fallback", &Result::fallback)
+      .def_readonly("dim_z", &Result::dim_z)
+      .def_readonly("ritz_values", &Result::ritz_values)
+      .def_readonly("ritz_residuals", &Result::ritz_residuals)
+      .def_readonly("solved_pixels", &Result::solved_pixels)
+      .def_readonly("observed_pixels", &Result::observed_pixels)
+      .def_readonly("excluded_pixels", &Result::excluded_pixels)
+      .def_readonly("samples", &Result::samples)
+      .def_readonly("intervals", &Result::intervals)
+      .def_readonly("timings", &Result::timings)
+      .def("__repr__", [](const Result& r) {
+        return "<mapmaker.Result " + r.stokes + " nside " + std::to_string(r.nside) + ", " + r.preconditioner +
+               (r.dim_z > 0 ? " (" + r.coarse_space + ", dim Z " + std::to_string(r.dim_z) + ")" : "") + ": " +
+               r.reason + " after " + std::to_string(r.iterations) + " iterations, " + std::to_string(r.solved_pixels) +
+               " pixels>";
+      });
+}
+
+}  // namespace mm::py_api

@@ -1,0 +1,48 @@
+#pragma once
+// What solve(), Solver.solve() and solve_export() return: the full-sky map
+// (healpy's layout, UNSEEN outside the solved pixels), the hits, and the
+// solve's record (iterations, residual history, stop reason, timings, dim Z
+// and the Ritz values), as one read-only Python object, mapmaker.Result.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <string>
+#include <vector>
+
+#include "python/solve_session.hpp"
+
+namespace mm::py_api {
+
+// healpy.UNSEEN: the value HEALPix gives a pixel without data.
+inline constexpr double kUnseen = -1.6375e30;
+
+struct Result {
+  pybind11::array map;   // (3, 12 nside²) I, Q, U or (12 nside²) I, K_CMB; UNSEEN where not solved
+  pybind11::array hits;  // (12 nside²) int64 samples per pixel (excluded pixels included)
+  int nside = 0;
+  std::string stokes;  // IQU | I
+  int iterations = 0;
+  bool converged = false;
+  std::string reason;         // converged | max_iterations | breakdown | stagnation (runs.tsv's names)
+  std::string detail;         // why it stopped short, or why a converged solve is odd; "" otherwise
+  pybind11::array residuals;  // (iterations + 1) ‖rᵢ‖/‖b‖, the history.tsv column
+  double true_residual = 0;   // ‖b − A x‖/‖b‖ recomputed at the end
+  std::string preconditioner, coarse_space, variant, fallback;
+  std::size_t dim_z = 0;
+  pybind11::array ritz_values, ritz_residuals;  // (dim Z) a posteriori: the kept Ritz pairs
+  std::size_t solved_pixels = 0, observed_pixels = 0, excluded_pixels = 0;
+  std::size_t samples = 0, intervals = 0;  // over all processes
+  pybind11::dict timings;                  // seconds (…_s) and milliseconds per A-product part (…_ms)
+};
+
+// hits: (12 nside²) over all processes. assemble_s: the operators' set-up.
+// Collective (the map is summed over the processes); call with the GIL held.
+Result make_result(const SolveOutcome& outcome, const exp::Problem& pb, int nside, const std::vector<int64_t>& hits,
+                   std::size_t samples, std::size_t intervals, double assemble_s);
+
+// Samples per pixel over all processes, (12 nside²). pixels: this process's, checked in range. Collective.
+std::vector<int64_t> hit_counts(std::span<const int64_t> pixels, int nside, const Communicator& comm);
+
+void bind_result(pybind11::module_& m);
+
+}  // namespace mm::py_api

@@ -1,0 +1,86 @@
+// The pybind11 definitions of solve(), mapmaker.Solver and solve_export():
+// numpy arrays (or an export directory) in, mapmaker.Result out
+// (array_solver.hpp, export_solve.hpp).
+#include <pybind11/pybind11.h>
+
+#include "python/array_solver.hpp"
+#include "python/bindings.hpp"
+#include "python/export_solve.hpp"
+
+namespace mm::py_api {
+
+namespace py = pybind11;
+
+namespace {
+
+ArrayArguments arguments(py::object pixels, py::object intervals, int nside, py::object psi, py::object weights,
+                         py::object ninv_rows, py::object noise) {
+  return {std::move(pixels),    std::move(intervals), std::move(psi), std::move(weights),
+          std::move(ninv_rows), std::move(noise),     nside};
+}
+
+}  // namespace
+
+void bind_solve(py::module_& m) {
+  py::class_<ArraySolver>(m, "Solver", R"(A map-making problem's operators (P, N⁻¹, A, M_BD) and preconditioner,
+kept for one right-hand side after another: the coarse space is built once and
+carries over (the Monte-Carlo reuse). Arguments as for solve(), without tod.)")
+      .def(py::init([](py::object pixels, py::object intervals, int nside, py::object psi, py::object weights,
+                       py::object ninv_rows, py::object noise, py::object prior_tod, py::object comm,
+                       py::kwargs options) {
+             return std::make_unique<ArraySolver>(arguments(pixels, intervals, nside, psi, weights, ninv_rows, noise),
+                                                  py::none(), prior_tod, std::move(comm), py::dict(options),
+                                                  "Solver()");
+           }),
+           py::arg("pixels"), py::arg("intervals"), py::kw_only(), py::arg("nside"), py::arg("psi") = py::none(),
+           py::arg("weights") = py::none(), py::arg("ninv_rows") = py::none(), py::arg("noise") = py::none(),
+           py::arg("prior_tod") = py::none(), py::arg("comm") = py::none())
+      .def("solve", &ArraySolver::solve, py::arg("tod"),
+           "Solves for the TOD of this process's samples: a mapmaker.Result.")
+      .def_property_readonly("dim_z", &ArraySolver::dim_z, "dimension of the coarse space the next solve uses")
+      .def_property_readonly("solved_pixels", &ArraySolver::solved_pixels)
+      .def_property_readonly("excluded_pixels", &ArraySolver::excluded_pixels)
+      .def_property_readonly("nside", &ArraySolver::nside);
+
+  m.def(
+      "solve",
+      [](py::object pixels, py::object tod, py::object intervals, int nside, py::object psi, py::object weights,
+         py::object ninv_rows, py::object noise, py::object prior_tod, py::object comm, py::kwargs options) {
+        if (tod.is_none()) throw py::type_error("tod: expected an array, got None");
+        // One right-hand side: an a posteriori space needs its previous system given.
+        const std::string space = options.contains("coarse_space") ? py::str(options["coarse_space"]) : py::str("");
+        if ((space == "a_posteriori" || space == "a_posteriori_cg") && prior_tod.is_none())
+          throw py::value_error("solve(): coarse_space = \"" + space +
+                                "\" needs prior_tod, a noise-only TOD of the "
+                                "same samples (or use mapmaker.Solver, whose first solve yields Z_D for the next)");
+        ArraySolver s(arguments(pixels, intervals, nside, psi, weights, ninv_rows, noise), tod, prior_tod,
+                      std::move(comm), py::dict(options), "solve()");
+        return s.solve_first();
+      },
+      py::arg("pixels"), py::arg("tod"), py::arg("intervals"), py::kw_only(), py::arg("nside"),
+      py::arg("psi") = py::none(), py::arg("weights") = py::none(), py::arg("ninv_rows") = py::none(),
+      py::arg("noise") = py::none(), py::arg("prior_tod") = py::none(), py::arg("comm") = py::none(),
+      R"(Solves A x = b, A = Pᵀ N⁻¹ P, b = Pᵀ N⁻¹ tod, with PCG (docs/python.md).
+
+pixels (n) int64 HEALPix RING indices at nside; tod (n) float64, K_CMB;
+intervals (K, 2) [begin, end) stationary intervals tiling the n samples;
+psi (n) polariser angles in rad, or weights (n, 3) = 1, cos 2psi, sin 2psi
+(neither: intensity only); ninv_rows (K, lambda_t + 1) N⁻¹ first rows, or
+noise = {sigma2_k2, fknee_hz, sample_rate_hz} per interval (scalars or (K)),
+built with lambda_t and apodize; prior_tod: a noise-only TOD for the a
+posteriori coarse spaces; comm: an mpi4py communicator, each process passing
+its own intervals. Other keywords: the solver keys of docs/experiments.md
+(preconditioner, coarse_space, tolerance, max_iterations, ...).)");
+
+  m.def(
+      "solve_export",
+      [](const std::string& dir, py::object comm, py::kwargs options) {
+        return solve_export(dir, std::move(comm), py::dict(options));
+      },
+      py::arg("path"), py::kw_only(), py::arg("comm") = py::none(),
+      R"(Solves an export directory (docs/data_format.md) as `mapmaker run` does with input: {dir: path}.
+Keywords: the solver keys of docs/experiments.md; comm: an mpi4py communicator
+(each process reads its share of the intervals).)");
+}
+
+}  // namespace mm::py_api
