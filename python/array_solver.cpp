@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "python/collective_errors.hpp"
 #include "python/mpi_comm.hpp"
 #include "python/solve_checks.hpp"
 #include "python/solver_options.hpp"
@@ -14,20 +15,25 @@ namespace py = pybind11;
 ArraySolver::ArraySolver(const ArrayArguments& args, const py::handle& tod, const py::handle& prior_tod,
                          py::object comm, py::dict options, const std::string& caller)
     : comm_obj_(std::move(comm)), comm_(communicator_from(comm_obj_)), nside_(args.nside) {
-  // The rows fix λ: lambda_t is theirs, apodization already in them.
-  const long lambda = rows_lambda(args);
-  if (lambda >= 0) {
-    if (options.contains("lambda_t") && options["lambda_t"].cast<long>() != lambda)
-      throw py::value_error(caller + ": lambda_t = " + py::str(options["lambda_t"]).cast<std::string>() +
-                            ", but ninv_rows has " + std::to_string(lambda + 1) +
-                            " columns (lambda_t + 1): leave lambda_t out, the rows decide it");
-    if (options.contains("apodize") && options["apodize"].cast<bool>())
-      throw py::value_error(caller +
-                            ": apodize applies to rows built from a PSD (noise=); ninv_rows are used "
-                            "as given, apodized or not");
-    options["lambda_t"] = lambda;
-  }
-  const exp::RunSpec run = run_from_options(options, caller);
+  // The options, on every process before its first reduction (a process
+  // whose ninv_rows are malformed must not leave the others waiting).
+  exp::RunSpec run;
+  all_or_none(*comm_, [&] {
+    // The rows fix λ: lambda_t is theirs, apodization already in them.
+    const long lambda = rows_lambda(args);
+    if (lambda >= 0) {
+      if (options.contains("lambda_t") && options["lambda_t"].cast<long>() != lambda)
+        throw py::value_error(caller + ": lambda_t = " + py::str(options["lambda_t"]).cast<std::string>() +
+                              ", but ninv_rows has " + std::to_string(lambda + 1) +
+                              " columns (lambda_t + 1): leave lambda_t out, the rows decide it");
+      if (options.contains("apodize") && options["apodize"].cast<bool>())
+        throw py::value_error(caller +
+                              ": apodize applies to rows built from a PSD (noise=); ninv_rows are used "
+                              "as given, apodized or not");
+      options["lambda_t"] = lambda;
+    }
+    run = run_from_options(options, caller);
+  });
   const exp::SolverSpec spec = solver_spec(run, *comm_);
   auto share = array_share(args, spec, *comm_);
   exp::TimeDomain& td = share->td;

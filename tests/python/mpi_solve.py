@@ -2,6 +2,8 @@
 export's intervals (the CLI's split, mapmaker.interval_share) to
 mapmaker.solve with MPI.COMM_WORLD, and solves the export with solve_export
 too; process 0 saves the results as OUT/<preconditioner>_{arrays,export}.npz.
+Then the last process alone puts a NaN in its TOD: every process must raise
+(none left waiting in a reduction), each writing its message to OUT/error<rank>.txt.
 usage: mpirun -np N python3 mpi_solve.py EXPORT_DIR OUT_DIR"""
 import os
 import sys
@@ -31,6 +33,18 @@ def main(export_dir, out_dir):
             for how, r in (("arrays", by_arrays), ("export", by_export)):
                 np.savez(os.path.join(out_dir, f"{name}_{how}.npz"), map=r.map, residuals=r.residuals,
                          iterations=r.iterations, hits=r.hits)
+
+    tod = a["tod"][t0:t1].copy()
+    if comm.rank == comm.size - 1 and tod.size:
+        tod[tod.size // 2] = np.nan
+    try:
+        mapmaker.solve(a["pixels"][t0:t1], tod, iv, nside=a["nside"], weights=a["weights"][t0:t1],
+                       ninv_rows=a["ninv_rows"][first:last], comm=comm)
+        message = "no error"
+    except mapmaker.DataError as e:
+        message = str(e)
+    with open(os.path.join(out_dir, f"error{comm.rank}.txt"), "w") as f:
+        f.write(message)
 
 
 if __name__ == "__main__":

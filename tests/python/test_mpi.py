@@ -8,6 +8,8 @@ import sys
 import numpy as np
 import pytest
 
+import mapmaker
+
 from conftest import TOLERANCE, cli_solve, history_text, mpiexec
 
 pytest.importorskip("mpi4py")
@@ -33,3 +35,11 @@ def test_processes_give_the_cli_results(processes, export_dir, work, arrays):
             assert history_text(r["residuals"]) == history, (name, how)
             assert np.array_equal(r["map"], cli_map), (name, how, "the maps differ")
             assert np.array_equal(r["hits"], hits), (name, how)
+    # A NaN in the last process's share stops every process with an exception.
+    messages = [(out / f"error{r}.txt").read_text() for r in range(processes)]
+    first, last = mapmaker.interval_share(arrays["intervals"], processes, processes - 1)
+    t0, t1 = arrays["intervals"][first, 0], arrays["intervals"][last - 1, 1]
+    assert messages[-1].startswith(f"arrays: tod is nan at sample {t0 + (t1 - t0) // 2} (interval ")
+    for m in messages[:-1]:
+        assert m == f"process {processes - 1} of {processes} failed its checks (its own exception says why): " \
+                    "nothing was solved"
