@@ -10,10 +10,13 @@ add_library(mapmaker_experiments
   problem_import.cpp
   progress.cpp
   file_digest.cpp
+  fault_injection.cpp
   fits_maps.cpp
   folder_lock.cpp
   inputs_figure.cpp
   noise_filter_figure.cpp
+  output_files.cpp
+  output_staging.cpp
   peak_memory.cpp
   run_data.cpp
   run_journal.cpp

@@ -5,10 +5,16 @@
 #include <healpix_cxx/healpix_map.h>
 #include <healpix_cxx/healpix_map_fitsio.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <limits>
 #include <stdexcept>
+
+#include "experiments/fault_injection.hpp"
+#include "experiments/output_files.hpp"
 
 namespace mm::exp {
 
@@ -21,21 +27,49 @@ void write_healpix_fits(const std::string& path, const FitsColumns& columns) {
     for (std::size_t i = 0; i < c->size(); ++i) a[i] = std::isfinite((*c)[i]) ? (*c)[i] : Healpix_undef;
     maps.emplace_back(a, RING);
   }
-  std::filesystem::remove(path);  // CFITSIO does not overwrite
+  // Written beside path and renamed over it: a reader, or a kill, sees the
+  // previous map or the new one, never a part of it.
+  const std::string tmp = temporary_path(path);
+  std::error_code ignored;
+  std::filesystem::remove(tmp, ignored);  // CFITSIO does not overwrite
+  if (const int injected = fault_point("write", tmp); injected != 0) fail_output("write the FITS map", path, injected);
   // HEALPix reports CFITSIO's errors (a full disk, a folder without write
-  // permission) as PlanckError, which is no std::exception: name the file.
+  // permission) as PlanckError, which is no std::exception. A failed close
+  // has already freed CFITSIO's handle while fitshandle still holds it, and
+  // its destructor would close it again (a double free: SIGABRT): such a
+  // handle is abandoned, reachable, never destroyed.
+  static std::vector<fitshandle*> abandoned;
+  auto* out = new fitshandle;
+  bool closing = false;
+  errno = 0;
   try {
-    fitshandle out;
-    out.create(path);
-    if (maps.size() == 1) write_Healpix_map_to_fits(out, maps[0], PLANCK_FLOAT64);
-    else write_Healpix_map_to_fits(out, maps[0], maps[1], maps[2], PLANCK_FLOAT64);
-    out.set_key("COORDSYS", columns.coordinates, "pixelisation coordinate system");
+    out->create(tmp);
+    if (maps.size() == 1) write_Healpix_map_to_fits(*out, maps[0], PLANCK_FLOAT64);
+    else write_Healpix_map_to_fits(*out, maps[0], maps[1], maps[2], PLANCK_FLOAT64);
+    out->set_key("COORDSYS", columns.coordinates, "pixelisation coordinate system");
     for (std::size_t k = 0; k < maps.size(); ++k)
-      if (!columns.units.empty()) out.set_key("TUNIT" + std::to_string(k + 1), columns.units, "physical unit");
+      if (!columns.units.empty()) out->set_key("TUNIT" + std::to_string(k + 1), columns.units, "physical unit");
+    closing = true;
+    out->close();  // flushes: a full disk shows here, as an exception, not in a destructor
+    delete out;
   } catch (const PlanckError& e) {
-    std::error_code ignored;
-    std::filesystem::remove(path, ignored);  // no partial map left behind
-    throw std::runtime_error(path + ": cannot write the FITS map: " + e.what());
+    const int err = errno;
+    bool closed = false;  // a write failed before the close: close it once (its descriptor)
+    if (!closing) try {
+        out->close();
+        closed = true;
+      } catch (const PlanckError&) {
+      }
+    if (closed) delete out;
+    else abandoned.push_back(out);
+    std::filesystem::remove(tmp, ignored);  // no partial map left behind
+    throw OutputError(path + ": cannot write the FITS map: " + (err != 0 ? std::string(std::strerror(err)) + " (" : "") +
+                      "HEALPix: " + e.what() + (err != 0 ? ")" : ""));
+  }
+  if (const int injected = fault_point("rename", path); injected != 0 || ::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int err = injected != 0 ? injected : errno;
+    std::filesystem::remove(tmp, ignored);
+    fail_output("replace the FITS map", path, err);
   }
 }
 

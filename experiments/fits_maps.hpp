@@ -15,7 +15,8 @@ struct FitsColumns {
   std::string coordinates = "C";                 // COORDSYS: C (celestial), G, E
 };
 
-// Overwrites path.
+// Replaces path through a temporary beside it (output_files.hpp); throws
+// OutputError naming the path and the reason if it cannot be written.
 void write_healpix_fits(const std::string& path, const FitsColumns& columns);
 
 // The solution x (this process's pixels) as full-sky maps, NaN outside the

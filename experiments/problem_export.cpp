@@ -3,12 +3,16 @@
 #include <spdlog/spdlog.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cerrno>
 #include <chrono>
 #include <filesystem>
 
+#include "experiments/fault_injection.hpp"
 #include "experiments/folder_lock.hpp"
 #include "experiments/memory_estimate.hpp"
 #include "experiments/npy_file.hpp"
+#include "experiments/output_files.hpp"
+#include "experiments/output_staging.hpp"
 #include "experiments/problem.hpp"
 #include "experiments/run_data.hpp"
 #include "experiments/sky_cache.hpp"
@@ -31,7 +35,15 @@ template <class T>
 Written write_array(const fs::path& dir, const std::string& name, std::span<const T> values,
                     std::vector<std::size_t> shape, double& bytes) {
   const std::string file = name + ".npy";
-  write_npy((dir / file).string(), values, shape);
+  const std::string path = (dir / file).string();
+  if (const int injected = fault_point("write", path); injected != 0) fail_output("write", path, injected);
+  errno = 0;
+  try {
+    write_npy(path, values, shape);
+  } catch (const NpyError& e) {  // a full disk, no permission: the OS reason with the path
+    if (errno != 0) fail_output("write", path, errno);
+    throw OutputError(e.what());
+  }
   bytes += static_cast<double>(fs::file_size(dir / file));
   std::string dtype = std::is_same_v<T, double> ? "<f8" : std::is_same_v<T, int64_t> ? "<i8" : "<i4";
   return {name, file, dtype, std::move(shape)};
@@ -73,10 +85,9 @@ std::string manifest_text(const RunSpec& run, const ExperimentSpec& spec, int n_
 
 ExportedProblem export_run(const RunSpec& run, const ExperimentSpec& spec, SkyCache& skies, const fs::path& dir) {
   const auto t0 = std::chrono::steady_clock::now();
+  if (const int injected = fault_point("mkdir", dir.string()); injected != 0)
+    fail_output("create the folder", dir.string(), injected);
   fs::create_directories(dir);
-  // An old manifest goes first: until the new one is written last, the folder
-  // reads as incomplete, never as the old problem with some new arrays.
-  fs::remove(dir / "manifest.yaml");
   const SerialCommunicator serial;
   const sim::SkyMaps& sky = skies.get(run.sky, run.scan.nside);
   const sim::Observation obs = simulate_observation(run, sky, serial);
@@ -136,6 +147,18 @@ ExportedProblem export_run(const RunSpec& run, const ExperimentSpec& spec, SkyCa
   return out;
 }
 
+// Whether an entry of an export folder belongs to the export, replaced with
+// it: the manifest, the arrays, a sweep's run<k> folders. Anything else (the
+// .lock, files put there by hand) is carried over.
+bool is_export_file(const std::string& name) {
+  if (name == "manifest.yaml") return true;
+  if (name.size() > 4 && name.compare(name.size() - 4, 4, ".npy") == 0) return true;
+  std::size_t i = 3;
+  if (name.compare(0, 3, "run") != 0) return false;
+  while (i < name.size() && name[i] >= '0' && name[i] <= '9') ++i;
+  return i > 3 && i == name.size();
+}
+
 }  // namespace
 
 std::vector<ExportedProblem> export_problems(const ExperimentSpec& spec, const std::string& out_dir) {
@@ -149,15 +172,21 @@ std::vector<ExportedProblem> export_problems(const ExperimentSpec& spec, const s
                           std::to_string(run.noise.realisations));
   }
   const FolderLock lock = FolderLock::acquire(out_dir, "export");  // one writer per folder
+  // The whole export is staged beside the folder and swapped in at the end
+  // (output_staging.hpp): until then the folder holds the previous export.
+  StagedFolder staged = StagedFolder::begin(out_dir);
   SkyCache skies;
   std::vector<ExportedProblem> out;
   const bool one = spec.runs.size() == 1;
   for (const auto& run : spec.runs) {
     spdlog::info("run {}/{}: exporting {}", run.index, spec.runs.size(), run.label);
-    const fs::path dir = one ? fs::path(out_dir) : fs::path(out_dir) / ("run" + std::to_string(run.index));
-    out.push_back(export_run(run, spec, skies, dir));
+    const std::string sub = one ? "" : "run" + std::to_string(run.index);
+    out.push_back(export_run(run, spec, skies, sub.empty() ? fs::path(staged.path()) : fs::path(staged.path()) / sub));
+    out.back().dir = (sub.empty() ? fs::path(out_dir) : fs::path(out_dir) / sub).string();
     spdlog::info("run {}: {} of arrays in {:.2f} s", run.index, human_bytes(out.back().bytes), out.back().seconds);
   }
+  staged.carry_over([](const std::string& name) { return !is_export_file(name); });
+  staged.publish();
   return out;
 }
 

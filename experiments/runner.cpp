@@ -11,11 +11,14 @@
 #include <limits>
 #include <optional>
 
+#include "experiments/fault_injection.hpp"
 #include "experiments/file_digest.hpp"
 #include "experiments/fits_maps.hpp"
 #include "experiments/folder_lock.hpp"
 #include "experiments/memory_estimate.hpp"
 #include "experiments/memory_guard.hpp"
+#include "experiments/output_files.hpp"
+#include "experiments/output_staging.hpp"
 #include "experiments/parse_spec.hpp"
 #include "experiments/peak_memory.hpp"
 #include "experiments/preconditioner_setup.hpp"
@@ -166,11 +169,25 @@ std::vector<std::string> draw_map_pngs(const fs::path& dir, const std::string& t
       {"_map_i.png", "solved map I, mean offset removed (" + label + ")"},
       {"_residual_i.png", "solved − input I, mean removed (" + label + ")"}};
   const std::vector<const std::vector<double>*> maps{&in, &sol, &diff};  // 600 px wide: three per solve
+  // Drawn in a temporary folder and renamed into dir, so dir never holds a
+  // PNG cut short (a killed writer's folder is removed by the next one).
+  const fs::path drawing = temporary_path((dir / "drawing").string());
+  remove_output(drawing.string());
+  if (const int injected = fault_point("mkdir", drawing.string()); injected != 0)
+    fail_output("create the folder", drawing.string(), injected);
+  std::error_code ec;
+  fs::create_directory(drawing, ec);
+  if (ec) fail_output("create the folder", drawing.string(), ec.value());
   std::vector<std::string> written;
   for (std::size_t v = 0; v < views.size(); ++v) {
-    plots::render_healpix_map(*maps[v], (dir / (tag + views[v].first)).string(), {views[v].second, "μK", false, 600});
-    written.push_back(tag + views[v].first);
+    const std::string png = tag + views[v].first;
+    if (const int injected = fault_point("plot", (drawing / png).string()); injected != 0)
+      fail_output("draw", (drawing / png).string(), injected);
+    plots::render_healpix_map(*maps[v], (drawing / png).string(), {views[v].second, "μK", false, 600});
+    rename_output((drawing / png).string(), (dir / png).string());
+    written.push_back(png);
   }
+  remove_output(drawing.string());
   return written;
 }
 
@@ -456,6 +473,22 @@ std::optional<RunRecord> resumable(const RunSpec& run, const RunContext& cx, con
   return rec;
 }
 
+// Whether a file of the output folder belongs to a result, replaced with it:
+// the tables, plots and maps, and the partial tables of a sweep in progress.
+// Everything else (journal/, .lock, files put there by hand) is carried over.
+bool is_result_file(const std::string& name) {
+  static const std::array<const char*, 8> whole{"spec.yaml",   "runs.tsv",       "history.tsv", "spectrum.tsv",
+                                                "convergence.png", "convergence.gp", "spectrum.png", "spectrum.gp"};
+  for (const char* w : whole)
+    if (name == w) return true;
+  if (name.size() > 8 && name.compare(name.size() - 8, 8, ".partial") == 0) return true;
+  // run<k>_map.fits and run<k>_{input,map,residual}_i.png
+  std::size_t i = 3;
+  if (name.compare(0, 3, "run") != 0) return false;
+  while (i < name.size() && name[i] >= '0' && name[i] <= '9') ++i;
+  return i > 3 && i < name.size() && name[i] == '_';
+}
+
 }  // namespace
 
 const std::vector<std::string>& run_table_columns() {
@@ -488,7 +521,16 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
   }
   comm.allreduce_sum(std::span<double>(&refused, 1));
   if (refused > 0) throw ResourceError(writer ? lock_refused : out.dir + " is in use by another writer");
-  if (writer) fs::create_directories(fs::path(out.dir) / "journal");
+  if (writer) {
+    // Holding the lock: what a killed writer left (staging folders, temporaries) is removed.
+    StagedFolder::remove_stale_staging(out.dir);
+    fs::create_directories(fs::path(out.dir) / "journal");
+    try {
+      remove_stale_temporaries((fs::path(out.dir) / "journal").string());
+    } catch (const OutputError& e) {
+      spdlog::warn("{} (left for the next writer to remove)", e.what());
+    }
+  }
   const fs::path dir(out.dir);
   out.runs_tsv = (dir / "runs.tsv").string();
   out.history_tsv = (dir / "history.tsv").string();
@@ -512,6 +554,8 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
   const RunContext cx{spec, options, comm, out.dir, skies, imported_sky, draw_maps};
   const std::size_t converged_col = column_of("converged"), reason_col = column_of("reason"),
                     label_col = column_of("label"), detail_col = column_of("detail");
+  // (journal file, its name in the result): the maps and map plots the result copies.
+  std::vector<std::pair<std::string, std::string>> from_journal;
 
   for (const RunSpec& run : spec.runs) {
     const std::string text = canonical_run_text(run, spec.output);
@@ -532,6 +576,8 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
       const bool peak_known = reset_peak_rss();
       try {
         rec = solve_run(run, cx, hash);
+      } catch (const OutputError&) {
+        throw;  // the output folder cannot be written: no run could be recorded, stop
       } catch (const std::exception& e) {
         if (comm.size() > 1) throw;  // see runner.hpp: every process stops
         spdlog::error("run {}/{} ({}) failed: {}", run.index, n_runs, run.label, e.what());
@@ -568,17 +614,17 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
       if (failed) continue;
       legend.emplace_back(solve_id, label);
       if (spec.output.maps) {
-        const fs::path fits = dir / ("run" + std::to_string(solve_id) + "_map.fits");
-        fs::copy_file(journal_map_path(out.dir, hash, k), fits, fs::copy_options::overwrite_existing);
-        out.map_fits.push_back(fits.string());
+        const std::string fits = "run" + std::to_string(solve_id) + "_map.fits";
+        from_journal.emplace_back(journal_map_path(out.dir, hash, k), fits);
+        out.map_fits.push_back((dir / fits).string());
       }
       if (draw_maps)
         for (const char* view : {"_input_i.png", "_map_i.png", "_residual_i.png"}) {
           const fs::path from = dir / "journal" / (map_png_tag(hash, k) + view);
-          const fs::path to = dir / ("run" + std::to_string(solve_id) + view);
+          const std::string to = "run" + std::to_string(solve_id) + view;
           if (!fs::exists(from)) continue;  // a resumed run solved before its maps were drawn
-          fs::copy_file(from, to, fs::copy_options::overwrite_existing);
-          out.map_pngs.push_back(to.string());
+          from_journal.emplace_back(from.string(), to);
+          out.map_pngs.push_back((dir / to).string());
         }
     }
     runs.write(out.runs_tsv + ".partial");
@@ -590,26 +636,36 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
   if (!writer) return out;
   for (const auto& what : out.not_converged) spdlog::warn("not converged: {}", what);
   for (const auto& what : out.failed) spdlog::error("failed: {}", what);
-  // The sweep is complete: publish the description and the tables together.
-  write_file_atomically(out.spec_yaml, spec.resolved_yaml + "\n");
-  fs::rename(out.runs_tsv + ".partial", out.runs_tsv);
-  fs::rename(out.history_tsv + ".partial", out.history_tsv);
-  if (spectrum.size() > 0) spectrum.write((dir / "spectrum.tsv").string());
+  // The sweep is complete: its outputs are staged beside the folder and
+  // swapped in together (output_staging.hpp), so the folder holds the previous
+  // complete result until the new one is, whole.
+  StagedFolder staged = StagedFolder::begin(out.dir);
+  const fs::path stage(staged.path());
+  write_file_atomically((stage / "spec.yaml").string(), spec.resolved_yaml + "\n");
+  runs.write((stage / "runs.tsv").string());
+  history.write((stage / "history.tsv").string());
+  if (spectrum.size() > 0) spectrum.write((stage / "spectrum.tsv").string());
+  for (const auto& [from, name] : from_journal) copy_file_atomically(from, (stage / name).string());
 
   if (spec.output.plots) {
     if (!plots::gnuplot_available()) {
       spdlog::warn("gnuplot not found: no plots drawn");
     } else {
       const std::string title = spec.name + (spec.description.empty() ? "" : ": " + spec.description);
-      plots::run_gnuplot((dir / "convergence.gp").string(),
-                         plots::convergence_script("convergence.png", title, "history.tsv", legend));
+      auto plot = [&](const std::string& gp, const std::string& script) {
+        if (const int injected = fault_point("plot", (stage / gp).string()); injected != 0)
+          fail_output("draw", (stage / gp).string(), injected);
+        plots::run_gnuplot((stage / gp).string(), script);
+      };
+      plot("convergence.gp", plots::convergence_script("convergence.png", title, "history.tsv", legend));
       out.convergence_png = (dir / "convergence.png").string();
       if (spectrum.size() > 0)
-        plots::run_gnuplot((dir / "spectrum.gp").string(),
-                           plots::spectrum_script("spectrum.png", title + " — 20 smallest and largest eigenvalues",
-                                                  "spectrum.tsv", spectrum_legend));
+        plot("spectrum.gp", plots::spectrum_script("spectrum.png", title + " — 20 smallest and largest eigenvalues",
+                                                   "spectrum.tsv", spectrum_legend));
     }
   }
+  staged.carry_over([](const std::string& name) { return !is_result_file(name); });
+  staged.publish();
   return out;
 }
 

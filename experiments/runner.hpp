@@ -7,12 +7,15 @@
 //   convergence.png (+ convergence.gp) when plots are on
 //   run<k>_map.fits with output.maps, and with plots its I maps as PNGs
 //   journal/     one entry per completed run (run_journal.hpp), for --resume
-// Tables are rewritten atomically after each run as *.partial and renamed over
-// the final names (spec.yaml written beside them) only when the whole sweep has
-// finished, so an interrupted experiment never damages the tables and spec of
-// an earlier complete one. (Plots are redrawn after the tables.) Each run's
-// journal entry is written as soon as it completes: with resume, a run whose
-// spec_hash has a complete entry is taken from it instead of being solved.
+// After each run its journal entry is written and the tables so far are
+// rewritten as *.partial. Only when the whole sweep has finished is the result
+// (spec.yaml, the tables, maps, plots) written, into a staging folder beside
+// the output folder, and swapped in with one rename (output_staging.hpp), so
+// an interrupted or failed experiment leaves the previous complete result
+// byte for byte and a reader never sees parts of two. With resume, a run
+// whose spec_hash has a complete entry is taken from it instead of being
+// solved. Process 0 holds the folder's lock (folder_lock.hpp) throughout.
+// An output that cannot be written (OutputError) stops the sweep.
 // A run that fails (on one process: with several, an error raised by only
 // some of them cannot be told apart from one raised by all, so it still stops
 // every process) is recorded as its outcome, journal entry included, and the

@@ -1,29 +1,11 @@
 #include "experiments/tsv_table.hpp"
 
-#include <unistd.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
 namespace mm::exp {
-
-void write_file_atomically(const std::string& path, const std::string& contents) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << contents;
-    out.flush();
-    if (!out) throw std::runtime_error(path + ": cannot write (" + tmp + ")");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp);
-    throw std::runtime_error(path + ": cannot replace: " + ec.message());
-  }
-}
 
 void TsvTable::add(std::vector<std::string> cells) {
   if (cells.size() != columns_.size())

@@ -5,10 +5,9 @@
 #include <string>
 #include <vector>
 
-namespace mm::exp {
+#include "experiments/output_files.hpp"  // write_file_atomically
 
-// Writes contents to path via path.tmp + rename.
-void write_file_atomically(const std::string& path, const std::string& contents);
+namespace mm::exp {
 
 class TsvTable {
  public:

@@ -74,6 +74,7 @@ mapmaker_test(cli_tests
     experiments/bad_data_test.cpp
     experiments/cli_test.cpp
     experiments/crash_safety_test.cpp
+    experiments/fault_injection_test.cpp
     experiments/problem_export_test.cpp
   LIBS mapmaker_experiments
   LABELS cli)
@@ -97,6 +98,12 @@ add_test(NAME MpiResultsDoNotDependOnTheProcessCount
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/mpi_equivalence.sh ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:mapmaker>
           ${PROJECT_SOURCE_DIR})
 set_tests_properties(MpiResultsDoNotDependOnTheProcessCount PROPERTIES LABELS mpi TIMEOUT 900)
+
+# Every subcommand, help text and error path ends under mpirun -np 1, 2 and 3,
+# saying what it says once (issue 16); each case has its own 60 s timeout.
+add_test(NAME EveryCommandIsCollectiveSafeUnderMpirun
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/collective_safety.sh ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:mapmaker>)
+set_tests_properties(EveryCommandIsCollectiveSafeUnderMpirun PROPERTIES LABELS mpi TIMEOUT 600)
 
 # The Slurm batch script, with a stand-in srun over mpirun. scripts/scaling.sh
 # runs build/bin/mapmaker of the source tree, so the test needs that build.

@@ -1,6 +1,6 @@
 // Crash safety (docs/experiments.md, "Crash safety"): one writer per folder,
-// journal maps verified on --resume, an export that reads as incomplete until
-// its manifest is written last.
+// journal maps verified on --resume, an export replaced as a whole (the
+// fault-injection tests fail each step: fault_injection_test.cpp).
 #include <gtest/gtest.h>
 #include <healpix_cxx/healpix_map.h>
 #include <healpix_cxx/healpix_map_fitsio.h>
@@ -93,25 +93,30 @@ TEST_F(CrashSafety, AJournalMapCutShortIsSolvedAgainOnResumeAndTheResultMatchesA
     }
 }
 
-TEST_F(CrashSafety, AReExportThatFailsHalfWayLeavesNoManifestSoNothingReadsAMixedProblem) {
+TEST_F(CrashSafety, AReExportReplacesTheWholeFolderSoNothingReadsAMixedProblem) {
   const std::vector<std::string> one{"--set", "sweep.noise.fknee_hz=[1.0]"};
   std::vector<std::string> exp{"export", "tiny.yaml", "--out", "exp"};
   exp.insert(exp.end(), one.begin(), one.end());
   ASSERT_EQ(mapmaker(exp, dir_).status, 0);
   ASSERT_TRUE(fs::exists(dir_ / "exp" / "manifest.yaml"));
-  // The TOD's file cannot be replaced (a folder in its place): the re-export fails after the pixels.
+  // A damaged export (a folder in place of the TOD) and a note of the user's:
+  // the re-export is staged beside it and swapped in whole, the note carried over.
   fs::remove(dir_ / "exp" / "tod.npy");
   fs::create_directory(dir_ / "exp" / "tod.npy");
   std::ofstream(dir_ / "exp" / "tod.npy" / "keep") << "x";
+  std::ofstream(dir_ / "exp" / "notes.txt") << "mine";
   std::vector<std::string> again = exp;
   again.insert(again.end(), {"--set", "seed=6"});
   const auto r = mapmaker(again, dir_);
-  EXPECT_EQ(r.status, 1) << r.output;
-  EXPECT_FALSE(fs::exists(dir_ / "exp" / "manifest.yaml"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::is_regular_file(dir_ / "exp" / "tod.npy"));
+  EXPECT_EQ(mm::test::slurp(dir_ / "exp" / "notes.txt"), "mine");
+  EXPECT_NE(mm::test::slurp(dir_ / "exp" / "manifest.yaml").find("seed: 6"), std::string::npos);
+  for (const auto& e : fs::directory_iterator(dir_))
+    EXPECT_EQ(e.path().filename().string().find(".exp.staging."), std::string::npos) << e.path();
   std::ofstream(dir_ / "imp.yaml") << "name: imp\ninput: {dir: exp}\n";
   const auto c = mapmaker({"check", "imp.yaml"}, dir_);
-  EXPECT_NE(c.status, 0) << c.output;
-  EXPECT_NE(c.output.find("manifest.yaml"), std::string::npos) << c.output;
+  EXPECT_EQ(c.status, 0) << c.output;
 }
 
 }  // namespace
