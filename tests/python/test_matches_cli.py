@@ -1,6 +1,7 @@
 """The module solves what the CLI solves, bit for bit: solve_export on an
 export directory, solve on its arrays, and solve on simulate()'s arrays, for
-M_BD and the two-level preconditioners the import offers."""
+M_BD and the two-level preconditioners the import offers (a posteriori:
+test_a_posteriori.py)."""
 import numpy as np
 import pytest
 
@@ -10,6 +11,8 @@ from conftest import SCAN, SCAN_OVERRIDES, TOLERANCE, cli_solve, history_text
 SOLVERS = {
     "bd": {"preconditioner": "bd"},
     "a_priori": {"preconditioner": "two_level", "coarse_space": "a_priori"},
+    "a_priori_adef1_float64_zero_start": {"preconditioner": "two_level", "coarse_space": "a_priori",
+                                          "variant": "adef1", "coarse_storage": "float64", "start": "zero"},
     "restart": {"preconditioner": "two_level", "coarse_space": "a_posteriori_restart", "harvest_iterations": 20,
                 "eps_tol": 0.5},
 }
