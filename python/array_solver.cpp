@@ -4,6 +4,7 @@
 
 #include "python/collective_errors.hpp"
 #include "python/mpi_comm.hpp"
+#include "python/progress_observer.hpp"
 #include "python/solve_checks.hpp"
 #include "python/solver_options.hpp"
 #include "solver/clock.hpp"
@@ -67,21 +68,23 @@ ArraySolver::ArraySolver(const ArrayArguments& args, const py::handle& tod, cons
   assemble_s_ = seconds_since(t0);
 }
 
-Result ArraySolver::solve(const py::handle& tod) {
+Result ArraySolver::solve(const py::handle& tod, const py::object& progress) {
   RealArray d = checked_tod(tod, "tod", interval_begin_, origin_, *comm_);
+  PythonProgress observer(progress, comm_->size() == 1);
   SolveOutcome out;
   {
     py::gil_scoped_release release;
-    out = session_->solve(session_->rhs(d.values()));
+    out = session_->solve(session_->rhs(d.values()), &observer);
   }
   return result(out);
 }
 
-Result ArraySolver::solve_first() {
+Result ArraySolver::solve_first(const py::object& progress) {
+  PythonProgress observer(progress, comm_->size() == 1);
   SolveOutcome out;
   {
     py::gil_scoped_release release;
-    out = session_->solve(session_->problem().b);
+    out = session_->solve(session_->problem().b, &observer);
   }
   return result(out);
 }

@@ -28,9 +28,10 @@ class ArraySolver {
               pybind11::object comm, pybind11::dict options, const std::string& caller);
 
   // The right-hand side of tod (this process's n_samples), solved. Collective.
-  Result solve(const pybind11::handle& tod);
+  // progress: None or a callable(iteration, rel_residual) (progress_observer.hpp).
+  Result solve(const pybind11::handle& tod, const pybind11::object& progress);
   // The right-hand side built with the operators (the constructor's tod). Collective.
-  Result solve_first();
+  Result solve_first(const pybind11::object& progress);
 
   std::size_t dim_z() const { return session_->dim_z(); }
   std::size_t solved_pixels() const { return session_->problem().domain->n_global_pixels(); }

@@ -7,6 +7,7 @@
 #include "experiments/validate_problem.hpp"
 #include "python/collective_errors.hpp"
 #include "python/mpi_comm.hpp"
+#include "python/progress_observer.hpp"
 #include "python/solve_checks.hpp"
 #include "python/solve_session.hpp"
 #include "python/solver_options.hpp"
@@ -16,7 +17,8 @@ namespace mm::py_api {
 
 namespace py = pybind11;
 
-Result solve_export(const std::string& dir, py::object comm_obj, const py::dict& options) {
+Result solve_export(const std::string& dir, py::object comm_obj, const py::dict& options,
+                    const py::object& progress) {
   const auto comm = communicator_from(comm_obj);
   const exp::RunSpec run = run_from_options(options, "solve_export()", dir);
   const exp::SolverSpec spec = solver_spec(run, *comm);
@@ -26,6 +28,7 @@ Result solve_export(const std::string& dir, py::object comm_obj, const py::dict&
     share = exp::read_input_share(run.input, comm->rank(), comm->size());
   });
   validate_collectively(share->td, *comm);
+  PythonProgress observer(progress, comm->size() == 1);
   SolveOutcome out;
   std::unique_ptr<SolveSession> session;
   std::vector<int64_t> hits;
@@ -38,7 +41,7 @@ Result solve_export(const std::string& dir, py::object comm_obj, const py::dict&
     hits = hit_counts(share->pixels, run.scan.nside, *comm);
     session = std::make_unique<SolveSession>(std::move(pb), spec, std::vector<double>{});
     assemble_s = seconds_since(t0);
-    out = session->solve(session->problem().b);
+    out = session->solve(session->problem().b, &observer);
   }
   return make_result(out, session->problem(), run.scan.nside, hits, share->total_samples, share->total_intervals,
                      assemble_s);

@@ -11,7 +11,9 @@
 
 namespace mm::py_api {
 
-// options: the solver keys. comm: None or an mpi4py communicator. Collective.
-Result solve_export(const std::string& dir, pybind11::object comm, const pybind11::dict& options);
+// options: the solver keys. comm: None or an mpi4py communicator. progress:
+// None or a callable(iteration, rel_residual) (progress_observer.hpp). Collective.
+Result solve_export(const std::string& dir, pybind11::object comm, const pybind11::dict& options,
+                    const pybind11::object& progress);
 
 }  // namespace mm::py_api

@@ -35,7 +35,7 @@ carries over (the Monte-Carlo reuse). Arguments as for solve(), without tod.)")
            py::arg("pixels"), py::arg("intervals"), py::kw_only(), py::arg("nside"), py::arg("psi") = py::none(),
            py::arg("weights") = py::none(), py::arg("ninv_rows") = py::none(), py::arg("noise") = py::none(),
            py::arg("prior_tod") = py::none(), py::arg("comm") = py::none())
-      .def("solve", &ArraySolver::solve, py::arg("tod"),
+      .def("solve", &ArraySolver::solve, py::arg("tod"), py::kw_only(), py::arg("progress") = py::none(),
            "Solves for the TOD of this process's samples: a mapmaker.Result.")
       .def_property_readonly("dim_z", &ArraySolver::dim_z, "dimension of the coarse space the next solve uses")
       .def_property_readonly("solved_pixels", &ArraySolver::solved_pixels)
@@ -45,7 +45,8 @@ carries over (the Monte-Carlo reuse). Arguments as for solve(), without tod.)")
   m.def(
       "solve",
       [](py::object pixels, py::object tod, py::object intervals, int nside, py::object psi, py::object weights,
-         py::object ninv_rows, py::object noise, py::object prior_tod, py::object comm, py::kwargs options) {
+         py::object ninv_rows, py::object noise, py::object prior_tod, py::object comm, py::object progress,
+         py::kwargs options) {
         if (tod.is_none()) throw py::type_error("tod: expected an array, got None");
         // One right-hand side: an a posteriori space needs its previous system given.
         const std::string space = options.contains("coarse_space") ? py::str(options["coarse_space"]) : py::str("");
@@ -55,11 +56,12 @@ carries over (the Monte-Carlo reuse). Arguments as for solve(), without tod.)")
                                 "same samples (or use mapmaker.Solver, whose first solve yields Z_D for the next)");
         ArraySolver s(arguments(pixels, intervals, nside, psi, weights, ninv_rows, noise), tod, prior_tod,
                       std::move(comm), py::dict(options), "solve()");
-        return s.solve_first();
+        return s.solve_first(progress);
       },
       py::arg("pixels"), py::arg("tod"), py::arg("intervals"), py::kw_only(), py::arg("nside"),
       py::arg("psi") = py::none(), py::arg("weights") = py::none(), py::arg("ninv_rows") = py::none(),
       py::arg("noise") = py::none(), py::arg("prior_tod") = py::none(), py::arg("comm") = py::none(),
+      py::arg("progress") = py::none(),
       R"(Solves A x = b, A = Pᵀ N⁻¹ P, b = Pᵀ N⁻¹ tod, with PCG (docs/python.md).
 
 pixels (n) int64 HEALPix RING indices at nside; tod (n) float64, K_CMB;
@@ -69,18 +71,19 @@ psi (n) polariser angles in rad, or weights (n, 3) = 1, cos 2psi, sin 2psi
 noise = {sigma2_k2, fknee_hz, sample_rate_hz} per interval (scalars or (K)),
 built with lambda_t and apodize; prior_tod: a noise-only TOD for the a
 posteriori coarse spaces; comm: an mpi4py communicator, each process passing
-its own intervals. Other keywords: the solver keys of docs/experiments.md
+its own intervals; progress: a callable(iteration, rel_residual) called after
+each iteration (Ctrl-C stops a solve on one process). Other keywords: the solver keys of docs/experiments.md
 (preconditioner, coarse_space, tolerance, max_iterations, ...).)");
 
   m.def(
       "solve_export",
-      [](const std::string& dir, py::object comm, py::kwargs options) {
-        return solve_export(dir, std::move(comm), py::dict(options));
+      [](const std::string& dir, py::object comm, py::object progress, py::kwargs options) {
+        return solve_export(dir, std::move(comm), py::dict(options), progress);
       },
-      py::arg("path"), py::kw_only(), py::arg("comm") = py::none(),
+      py::arg("path"), py::kw_only(), py::arg("comm") = py::none(), py::arg("progress") = py::none(),
       R"(Solves an export directory (docs/data_format.md) as `mapmaker run` does with input: {dir: path}.
 Keywords: the solver keys of docs/experiments.md; comm: an mpi4py communicator
-(each process reads its share of the intervals).)");
+(each process reads its share of the intervals); progress: as for solve().)");
 }
 
 }  // namespace mm::py_api

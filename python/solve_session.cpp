@@ -28,7 +28,7 @@ std::vector<double> SolveSession::rhs(std::span<const double> tod) const {
   return b;
 }
 
-SolveOutcome SolveSession::solve(std::span<const double> b) {
+SolveOutcome SolveSession::solve(std::span<const double> b, IterationObserver* observer) {
   if (b.size() != pb_.domain->size()) throw std::invalid_argument("solve: b has the wrong length");
   const bool bd_first = coarse_from_first_;
   const StoppingCriterion stop{spec_.tolerance, spec_.max_iterations, spec_.stagnation_window};
@@ -45,6 +45,10 @@ SolveOutcome SolveSession::solve(std::span<const double> b) {
   const exp::TimedPreconditioner timed(m);
   const auto t_solve = std::chrono::steady_clock::now();
   pb_.a->set_timing(true);
+  struct TimingOff {  // also when the observer ends the solve with an exception
+    const SystemMatrix& a;
+    ~TimingOff() { a.set_timing(false); }
+  } timing_off{*pb_.a};
   const ProductTimings before = pb_.a->timings();
   exp::PreconditionerSetup restart_pre;  // what a restarted solve harvested
   if (restart_) {
@@ -52,7 +56,7 @@ SolveOutcome SolveSession::solve(std::span<const double> b) {
                             {spec_.eps_tol, static_cast<std::size_t>(spec_.rank)},
                             spec_.variant == "adef1" ? DeflationVariant::adef1 : DeflationVariant::adef2,
                             coarse_storage_from_string(spec_.coarse_storage)};
-    RestartResult rr = deflated_restart_pcg(*pb_.a, *pb_.bd, b, stop, ro);
+    RestartResult rr = deflated_restart_pcg(*pb_.a, *pb_.bd, b, stop, ro, observer);
     out.result = std::move(rr.solve);
     restart_pre.dim_z = rr.dim_z;
     restart_pre.ritz_values = rr.ritz_values;
@@ -64,7 +68,7 @@ SolveOutcome SolveSession::solve(std::span<const double> b) {
     restart_pre.a_products = rr.restarted ? 2 : 0;  // r_m = b − A x_m, then the restarted PCG's r₀
     restart_pre.fallback = rr.fallback;
   } else {
-    out.result = pcg(*pb_.a, timed, b, *pb_.domain, stop, nullptr, popt);
+    out.result = pcg(*pb_.a, timed, b, *pb_.domain, stop, observer, popt);
   }
   out.solve_s = seconds_since(t_solve);
   pb_.a->set_timing(false);

@@ -48,8 +48,9 @@ class SolveSession {
 
   // b = Pᵀ N⁻¹ d of this process's TOD (n_samples). Collective.
   std::vector<double> rhs(std::span<const double> tod) const;
-  // Solves A x = b (b from rhs, or the problem's own). Collective.
-  SolveOutcome solve(std::span<const double> b);
+  // Solves A x = b (b from rhs, or the problem's own). observer: sees each
+  // iteration, may be null; an exception it throws ends the solve. Collective.
+  SolveOutcome solve(std::span<const double> b, IterationObserver* observer = nullptr);
 
   const exp::Problem& problem() const { return pb_; }
   const exp::SolverSpec& spec() const { return spec_; }

@@ -60,3 +60,28 @@ def test_a_posteriori_from_a_prior_tod():
                        ninv_rows=sim["ninv_rows"], prior_tod=noise_only["tod"], tolerance=TOLERANCE,
                        preconditioner="two_level", coarse_space="a_posteriori", eps_tol=0.5)
     assert r.converged and r.dim_z > 0 and r.timings["prior_s"] > 0
+
+
+def test_progress_sees_every_iteration_and_can_stop_the_solve():
+    sim = problem(0)
+    s = solver(sim)
+    seen = []
+    r = s.solve(sim["tod"], progress=lambda i, rel: seen.append((i, rel)))
+    assert [i for i, _ in seen] == list(range(1, r.iterations + 1))
+    assert np.array_equal([rel for _, rel in seen], r.residuals[1:])
+
+    class Enough(Exception):
+        pass
+
+    def stop_at_5(i, rel):
+        if i == 5:
+            raise Enough()
+
+    try:
+        s.solve(sim["tod"], progress=stop_at_5)
+        raise AssertionError("the solve went on")
+    except Enough:
+        pass
+    # The solver is whole after the interrupted solve.
+    again = s.solve(sim["tod"])
+    assert np.array_equal(again.map, r.map) and again.iterations == r.iterations
