@@ -1,6 +1,6 @@
-"""docs/python.md's examples run as written (the MPI one runs in test_mpi.py's
-form, mpi_solve.py): each ```python block but that one, in a fresh folder
-where experiments/ is the repository's."""
+"""docs/python.md's examples run as written: each ```python block in a fresh
+folder where experiments/ and tests/ are the repository's, the MPI one under
+mpirun on 2 processes."""
 import os
 import re
 import subprocess
@@ -8,19 +8,27 @@ import sys
 
 import pytest
 
-from conftest import REPO
+from conftest import REPO, mpiexec
+
+
+def all_blocks():
+    with open(os.path.join(REPO, "docs", "python.md")) as f:
+        return re.findall(r"```python\n(.*?)```", f.read(), re.S)
 
 
 def blocks():
-    with open(os.path.join(REPO, "docs", "python.md")) as f:
-        text = f.read()
-    return [b for b in re.findall(r"```python\n(.*?)```", text, re.S) if "mpi4py" not in b]
+    return [b for b in all_blocks() if "mpi4py" not in b]
+
+
+def fresh_folder(tmp_path):
+    for name in ("experiments", "tests"):
+        os.symlink(os.path.join(REPO, name), tmp_path / name)
 
 
 @pytest.mark.parametrize("index", range(len(blocks())))
 def test_the_example_runs_as_written(index, tmp_path):
     code = blocks()[index]
-    os.symlink(os.path.join(REPO, "experiments"), tmp_path / "experiments")
+    fresh_folder(tmp_path)
     done = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True, text=True, timeout=120)
     assert done.returncode == 0, done.stdout + done.stderr
     if index == 0:
@@ -31,3 +39,16 @@ def test_the_example_runs_as_written(index, tmp_path):
         lines = [l.split() for l in done.stdout.splitlines() if l[:1].isdigit()]
         assert [l[1] for l in lines] == ["bd", "two_level", "two_level"], done.stdout
         assert int(lines[1][-2]) < int(lines[0][-2]), done.stdout
+
+
+def test_the_mpi_example_runs_as_written(tmp_path):
+    pytest.importorskip("mpi4py")
+    (code,) = [b for b in all_blocks() if "mpi4py" in b]
+    fresh_folder(tmp_path)
+    (tmp_path / "example.py").write_text(code)
+    done = subprocess.run([mpiexec(), "--oversubscribe", "--mca", "pml", "ob1", "--mca", "btl", "self,vader", "-np",
+                           "2", sys.executable, "example.py"], cwd=tmp_path, capture_output=True, text=True,
+                          timeout=120)
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert "intervals per process [3, 3] of 6" in done.stdout, done.stdout
+    assert "<mapmaker.Result IQU nside 32, bd: converged" in done.stdout
