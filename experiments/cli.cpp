@@ -13,11 +13,13 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "experiments/folder_lock.hpp"
 #include "experiments/memory_estimate.hpp"
 #include "experiments/memory_guard.hpp"
 #include "experiments/parse_spec.hpp"
 #include "experiments/inputs_figure.hpp"
 #include "experiments/noise_filter_figure.hpp"
+#include "experiments/output_staging.hpp"
 #include "experiments/problem_export.hpp"
 #include "experiments/runner.hpp"
 #include "experiments/scan_coverage.hpp"
@@ -306,13 +308,21 @@ int cmd_run(const Parsed& p, const Communicator& comm) {
   if (spec.mode != "solve") {
     if (comm.rank() != 0) return 0;  // counting and drawing need no second process
     const std::string dir = p.out.empty() ? "results/" + spec.name : p.out;
-    std::filesystem::create_directories(dir);
+    // As a solve's result: one writer, the new files staged beside the folder
+    // and swapped in together; the folder's other files are kept.
+    const FolderLock lock = FolderLock::acquire(dir, "run");
+    StagedFolder staged = StagedFolder::begin(dir);
+    const std::string stage = staged.path();
+    std::vector<std::string> written;
     if (spec.mode == "sizes") {
-      std::printf("table: %s\n", write_sizes_table(spec, dir).c_str());
+      written.push_back(std::filesystem::path(write_sizes_table(spec, stage)).filename().string());
     } else {
-      const auto files = spec.mode == "inputs" ? write_inputs_figure(spec, dir) : write_noise_filter_figure(spec, dir);
-      for (const auto& f : files) std::printf("wrote: %s/%s\n", dir.c_str(), f.c_str());
+      written = spec.mode == "inputs" ? write_inputs_figure(spec, stage) : write_noise_filter_figure(spec, stage);
     }
+    staged.carry_over([&](const std::string& name) { return !std::filesystem::exists(std::filesystem::path(stage) / name); });
+    staged.publish();
+    for (const auto& f : written)
+      std::printf("%s: %s/%s\n", spec.mode == "sizes" ? "table" : "wrote", dir.c_str(), f.c_str());
     return 0;
   }
   const auto out = run_experiment(spec, opt);

@@ -376,6 +376,7 @@ ExperimentSpec parse_experiment(YAML::Node root, const std::string& file, const 
   if (top.has("sweep")) {
     const YAML::Node sw = root["sweep"];
     if (!sw.IsMap()) throw SpecError(file, "sweep", "expected a mapping of key path → list of values");
+    if (sw.size() == 0) throw SpecError(file, "sweep", "is empty: leave it out for a single run");
     for (const auto& kv : sw) {
       const std::string key = kv.first.as<std::string>();
       if (key == "zip") {
@@ -456,8 +457,12 @@ void refuse_duplicate_keys(const YAML::Node& node, const std::string& file, cons
   if (!node.IsMap()) return;
   std::vector<std::pair<std::string, int>> seen;  // key, line (1-based)
   for (const auto& kv : node) {
-    const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "";
     const int line = kv.first.Mark().line + 1;
+    // A list or mapping as a key (YAML's "? [a, b]"): no key path can name it.
+    if (!kv.first.IsScalar())
+      throw SpecError(file, path, "line " + std::to_string(line) + ": a key must be a plain name, got a " +
+                                      (kv.first.IsSequence() ? "list" : "mapping"));
+    const std::string key = kv.first.Scalar();
     const std::string where = path.empty() ? key : path + "." + key;
     for (const auto& [k, l] : seen)
       if (!key.empty() && k == key)
@@ -486,7 +491,11 @@ ExperimentSpec load_experiment(const std::string& file, const std::vector<std::s
   }
   refuse_duplicate_keys(root, file, "");
   for (const auto& o : overrides) apply_override(root, o, file);
-  return parse_experiment(root, file, data_root);
+  try {
+    return parse_experiment(root, file, data_root);
+  } catch (const YAML::Exception& e) {  // what the checks above did not foresee: still the file's fault, named
+    throw SpecError(file, "", "line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
 }
 
 }  // namespace mm::exp

@@ -1,6 +1,10 @@
 #include "experiments/parse_spec.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 
 #include "experiments/spec_error.hpp"
 
@@ -331,6 +335,28 @@ TEST(ParseSpec, AScanSectionNoRunUsesIsRefusedUnlessASweepUsesItsType) {
   EXPECT_EQ(parse("name: x\nscan: {circles: {count: 4}, grid: {lines: 24}}\nsweep:\n  scan.type: [grid, big_circles]\n")
                 .runs.size(),
             2u);
+}
+
+// Issue 16: a list as a key, an empty sweep and yaml-cpp's own errors are
+// spec errors (exit status 2) naming the file, never a library message alone.
+TEST(LoadExperiment, AListAsAKeyOrAnEmptySweepIsASpecErrorNamingTheFileAndLine) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("parse_spec_keys_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  auto message = [&](const std::string& text) -> std::string {
+    std::ofstream((dir / "k.yaml").string()) << text;
+    try {
+      load_experiment((dir / "k.yaml").string(), {}, kRoot);
+    } catch (const SpecError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::string file = (dir / "k.yaml").string();
+  EXPECT_EQ(message("name: a\n? [x, y]\n: 1\n"), file + ": line 2: a key must be a plain name, got a list");
+  EXPECT_EQ(message("name: a\nnoise:\n  ? {x: 1}\n  : 1\n"), file + ": noise: line 3: a key must be a plain name, got a mapping");
+  EXPECT_EQ(message("name: a\nsweep: {}\n"), file + ": sweep: is empty: leave it out for a single run");
+  fs::remove_all(dir);
 }
 
 }  // namespace
