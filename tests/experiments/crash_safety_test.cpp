@@ -119,4 +119,21 @@ TEST_F(CrashSafety, AReExportReplacesTheWholeFolderSoNothingReadsAMixedProblem) 
   EXPECT_EQ(c.status, 0) << c.output;
 }
 
+TEST_F(CrashSafety, AResultInTheCurrentFolderIsReplacedEntryByEntryWithAWarningKeepingOtherFiles) {
+  // The current folder cannot be swapped with one rename (the process, and
+  // the shell, would be left in the old contents): its entries are replaced.
+  ASSERT_EQ(mapmaker({"run", "tiny.yaml", "--out", "."}, dir_).status, 0);
+  ASSERT_TRUE(fs::exists(dir_ / "run2_map.fits"));
+  const auto r = mapmaker({"run", "tiny.yaml", "--out", ".", "--set", "sweep.noise.fknee_hz=[2.0]"}, dir_);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("cannot be replaced as a whole with one rename: its entries are replaced one at a time"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "run2_map.fits"));  // the old result's, gone with it
+  EXPECT_TRUE(fs::exists(dir_ / "tiny.yaml"));
+  EXPECT_EQ(read_tsv(dir_ / "runs.tsv").size(), 2u);
+  for (const auto& e : fs::directory_iterator(dir_))
+    EXPECT_EQ(e.path().filename().string().find(".staging."), std::string::npos) << e.path();
+}
+
 }  // namespace
