@@ -104,19 +104,25 @@ void write_any(const std::string& path, std::span<const T> values, const std::ve
 }
 
 // Raw bytes of rows [b, e).
-std::vector<char> read_rows(const std::string& path, const NpyHeader& h, std::size_t b, std::size_t e) {
+// Reads rows [b, e) of the array straight into dst, which has room for them:
+// no staging buffer, so an import holds each array once (docs/performance.md).
+// Returns the number of items read.
+std::size_t read_rows_into(const std::string& path, const NpyHeader& h, std::size_t b, std::size_t e, void* dst) {
   const std::size_t rows = h.shape.empty() ? 1 : h.shape[0];
   if (b > e || e > rows)
     throw NpyError(path + ": rows [" + std::to_string(b) + ", " + std::to_string(e) + ") outside the " +
                    std::to_string(rows) + " of shape " + h.shape_text());
   const std::size_t row_bytes = h.row_size() * item_size(h.type);
-  std::vector<char> bytes((e - b) * row_bytes);
+  const std::size_t bytes = (e - b) * row_bytes;
   std::ifstream in(path, std::ios::binary);
   in.seekg(static_cast<std::streamoff>(h.data_offset + b * row_bytes));
-  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (bytes > 0) in.read(static_cast<char*>(dst), static_cast<std::streamsize>(bytes));
   if (!in) throw NpyError(path + ": read failed");
-  return bytes;
+  return (e - b) * h.row_size();
 }
+
+// The number of items in rows [b, e) (checked again by read_rows_into).
+std::size_t items_in(const NpyHeader& h, std::size_t b, std::size_t e) { return e > b ? (e - b) * h.row_size() : 0; }
 
 }  // namespace
 
@@ -185,33 +191,23 @@ NpyHeader read_npy_header(const std::string& path) {
   return h;
 }
 
-namespace {
-// memcpy of n bytes; n = 0 is allowed with the null data() of empty vectors
-// (memcpy itself must not be given a null pointer even then: UBSan).
-void copy_bytes(void* dst, const void* src, std::size_t n) {
-  if (n > 0) std::memcpy(dst, src, n);
-}
-}  // namespace
-
 std::vector<double> read_npy_f8(const std::string& path, const NpyHeader& h, std::size_t row_begin,
                                 std::size_t row_end) {
   if (h.type != NpyType::f8) fail(path, "dtype '" + to_descr(h.type) + "', expected '<f8'");
-  const auto bytes = read_rows(path, h, row_begin, row_end);
-  std::vector<double> v(bytes.size() / 8);
-  copy_bytes(v.data(), bytes.data(), bytes.size());
+  std::vector<double> v(items_in(h, row_begin, row_end));
+  read_rows_into(path, h, row_begin, row_end, v.data());
   return v;
 }
 
 std::vector<int64_t> read_npy_int(const std::string& path, const NpyHeader& h, std::size_t row_begin,
                                   std::size_t row_end) {
   if (h.type == NpyType::f8) fail(path, "dtype '<f8', expected '<i8' or '<i4'");
-  const auto bytes = read_rows(path, h, row_begin, row_end);
-  std::vector<int64_t> v(bytes.size() / item_size(h.type));
+  std::vector<int64_t> v(items_in(h, row_begin, row_end));
   if (h.type == NpyType::i8) {
-    copy_bytes(v.data(), bytes.data(), bytes.size());
+    read_rows_into(path, h, row_begin, row_end, v.data());
   } else {
     std::vector<int32_t> narrow(v.size());
-    copy_bytes(narrow.data(), bytes.data(), bytes.size());
+    read_rows_into(path, h, row_begin, row_end, narrow.data());
     for (std::size_t i = 0; i < v.size(); ++i) v[i] = narrow[i];
   }
   return v;

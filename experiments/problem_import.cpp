@@ -1,5 +1,6 @@
 #include "experiments/problem_import.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <optional>
@@ -183,8 +184,16 @@ std::unique_ptr<ImportedShare> read_input_share(const InputSpec& in, int rank, i
 
   share->pixels = read_npy_int(in.pixels, read_npy_header(in.pixels), t0, t1);
   share->tod = read_npy_f8(in.tod, read_npy_header(in.tod), t0, t1);
-  const auto w = read_npy_f8(in.weights, read_npy_header(in.weights), t0, t1);  // (n × n_stokes)
-  td.qu_weights = qu_weights_from_rows(w, in.n_stokes, td.interval_begin, td.origin);
+  // (n × n_stokes), read in blocks: the whole array would be 24 B per sample
+  // at I Q U, more than the solve holds (docs/performance.md, "Memory").
+  const NpyHeader wh = read_npy_header(in.weights);
+  td.qu_weights.assign(in.n_stokes == 3 ? 2 * (t1 - t0) : 0, 0.0);
+  constexpr std::size_t kBlock = std::size_t{1} << 16;
+  for (std::size_t b = t0; b < t1; b += kBlock) {
+    const std::size_t e = std::min(t1, b + kBlock);
+    qu_weights_into(read_npy_f8(in.weights, wh, b, e), in.n_stokes, b - t0, td.qu_weights, td.interval_begin,
+                    td.origin);
+  }
   const auto rows = read_npy_f8(in.ninv_rows, read_npy_header(in.ninv_rows), first, last);  // (K_share × (λ + 1))
   td.ninv_rows = band_rows(rows, static_cast<std::size_t>(in.lambda_t) + 1, td.interval_begin);
   td.pixels = share->pixels;

@@ -71,14 +71,25 @@ SkyMaps simulate_cmb(const SkyParams& params) {
 
   // planck_rng takes 32-bit seeds: split the 64-bit seed.
   planck_rng rng(static_cast<unsigned>(params.seed & 0xffffffffu), static_cast<unsigned>(params.seed >> 32) + 1u);
-  Alm<xcomplex<double>> t(lmax, lmax), g(lmax, lmax), c(lmax, lmax);
-  create_alm_pol(ps, t, g, c, rng);
-  smoothWithGauss(t, g, c, params.fwhm_arcmin / 60.0 * std::numbers::pi / 180.0);
-
   Healpix_Map<double> mi(params.nside, RING, SET_NSIDE), mq(params.nside, RING, SET_NSIDE),
       mu(params.nside, RING, SET_NSIDE);
-  alm2map_pol(t, g, c, mi, mq, mu);
-  return SkyMaps{params.nside, to_vector(mi), to_vector(mq), to_vector(mu)};
+  {  // the a_lm are freed before the maps are copied out
+    Alm<xcomplex<double>> t(lmax, lmax), g(lmax, lmax), c(lmax, lmax);
+    create_alm_pol(ps, t, g, c, rng);
+    smoothWithGauss(t, g, c, params.fwhm_arcmin / 60.0 * std::numbers::pi / 180.0);
+    alm2map_pol(t, g, c, mi, mq, mu);
+  }
+  // Each HEALPix map is released as soon as it is copied (SetNside(1) drops
+  // its pixels), so the synthesis peaks at four maps, not six, plus the a_lm.
+  auto take = [&](Healpix_Map<double>& m) {
+    std::vector<double> v = to_vector(m);
+    m.SetNside(1, RING);
+    return v;
+  };
+  SkyMaps sky{params.nside, take(mi), {}, {}};
+  sky.q = take(mq);
+  sky.u = take(mu);
+  return sky;
 }
 
 SkyMaps degrade(const SkyMaps& sky, int nside) {
