@@ -182,7 +182,8 @@ std::string render_regime_report(const std::string& results, const RegimeReportC
         "paper's cases 1 and 2.\n\n"
         "Reproduce with\n\n    "
      << ctx.command << "\n\nMade at commit `" << ctx.commit << "` on " << ctx.machine
-     << ", one thread per run (`solver.threads: 1`).\n\n";
+     << ", one thread per run (`solver.threads: 1`). Iteration counts are deterministic; times are not, and "
+        "the time gains are only as steady as the machine was while the studies ran (the load column below).\n\n";
   if (!ctx.run_times.empty()) md << ctx.run_times << "\n";
 
   std::ostringstream summary, govern, pairs, sections;
@@ -205,18 +206,18 @@ std::string render_regime_report(const std::string& results, const RegimeReportC
       return false;
     }();
     if (s_varies) {
-      sections << copy_plot(draw_regime_curves(st, "samples_per_crossing", false, "regime_iterations_vs_s.png"),
+      sections << copy_plot(draw_regime_curves(st, "samples_per_crossing", false, "iterations_vs_s.png"),
                             e.folder, ctx);
-      sections << copy_plot(draw_regime_curves(st, "knee_pixels", false, "regime_iterations_vs_knee.png"), e.folder,
+      sections << copy_plot(draw_regime_curves(st, "knee_pixels", false, "iterations_vs_knee.png"), e.folder,
                             ctx);
-      sections << copy_plot(draw_regime_curves(st, "samples_per_crossing", true, "regime_time_vs_s.png"), e.folder,
+      sections << copy_plot(draw_regime_curves(st, "samples_per_crossing", true, "time_vs_s.png"), e.folder,
                             ctx);
     } else {
       sections << "Every point has s = " << fixed(st.points.front().samples_per_crossing, 1)
                << ": the circle length is the paper's, and the rate and the speed change together.\n\n";
-      sections << copy_plot(draw_regime_curves(st, "knee_pixels", false, "regime_iterations_vs_knee.png"), e.folder,
+      sections << copy_plot(draw_regime_curves(st, "knee_pixels", false, "iterations_vs_knee.png"), e.folder,
                             ctx);
-      sections << copy_plot(draw_regime_curves(st, "knee_pixels", true, "regime_time_vs_knee.png"), e.folder, ctx);
+      sections << copy_plot(draw_regime_curves(st, "knee_pixels", true, "time_vs_knee.png"), e.folder, ctx);
     }
     sections << "Each two-level cell: iteration gain / time gain over M_BD for one solve, set-up included / "
                 "the right-hand sides on the same A after which the set-up has paid for itself (dim Z; the "

@@ -11,38 +11,49 @@ namespace mm::report {
 
 std::string run_times_markdown(const std::string& times_tsv, bool regime) {
   std::ifstream in(times_tsv);
-  std::map<std::string, std::pair<std::string, double>> latest;  // study → (date, seconds)
+  struct Latest {
+    std::string date;
+    double seconds = 0;
+    std::string load;  // the 15-minute load average when it ended, "" in older files
+  };
+  std::map<std::string, Latest> latest;
   std::vector<std::string> order;
   for (std::string line; std::getline(in, line);) {
     std::istringstream cells(line);
-    std::string date, study, seconds;
-    if (!std::getline(cells, date, '\t') || !std::getline(cells, study, '\t') || !std::getline(cells, seconds)) continue;
+    std::string date, study, seconds, load;
+    if (!std::getline(cells, date, '\t') || !std::getline(cells, study, '\t') || !std::getline(cells, seconds, '\t'))
+      continue;
+    std::getline(cells, load);
     if ((study.rfind("regime_", 0) == 0) != regime) continue;
     try {
       if (!latest.count(study)) order.push_back(study);
-      latest[study] = {date, std::stod(seconds)};
+      latest[study] = {date, std::stod(seconds), load};
     } catch (const std::exception&) {  // a line cut short by a kill
     }
   }
   if (latest.empty()) return "";
   std::vector<std::vector<std::string>> rows;
-  double scaled = 0, paper = 0;
+  double scaled = 0, paper = 0, total = 0;
+  bool loads = false;
   for (const auto& study : order) {
-    const auto& [date, s] = latest[study];
+    const Latest& l = latest[study];
     const bool sized = study.find("_paper_size") != std::string::npos;
-    (sized ? paper : scaled) += s;
-    rows.push_back({study, sized ? "paper size" : "scaled", fixed(s, 0), date.substr(0, 16)});
+    (sized ? paper : scaled) += l.seconds;
+    total += l.seconds;
+    loads = loads || !l.load.empty();
+    rows.push_back({study, regime ? "regime map" : sized ? "paper size" : "scaled", fixed(l.seconds, 0),
+                    l.date.substr(0, 16), l.load.empty() ? "–" : l.load});
   }
-  if (regime) {
-    double total = 0;
-    for (const auto& study : order) total += latest[study].second;
-    for (auto& row : rows) row[1] = "regime map";
-    return "Run times on this machine (the latest run of each study, `results/reproduce/times.tsv`): " +
-           fixed(total / 60, 1) + " min in all.\n\n" + md_table({"study", "profile", "seconds", "run at"}, rows) + "\n";
+  std::vector<std::string> header = {"study", "profile", "seconds", "run at", "load (15 min)"};
+  if (!loads) {  // tables written before the load column
+    header.pop_back();
+    for (auto& row : rows) row.pop_back();
   }
-  return "Run times on this machine (the latest run of each study, `results/reproduce/times.tsv`): scaled profile " +
-         fixed(scaled / 60, 1) + " min, paper-size profile " + fixed(paper / 60, 1) + " min.\n\n" +
-         md_table({"study", "profile", "seconds", "run at"}, rows) + "\n";
+  const std::string intro = "Run times on this machine (the latest run of each study, `results/reproduce/times.tsv`";
+  const std::string load_note = loads ? "; the load is the 15-minute load average when the study ended" : "";
+  if (regime) return intro + load_note + "): " + fixed(total / 60, 1) + " min in all.\n\n" + md_table(header, rows) + "\n";
+  return intro + load_note + "): scaled profile " + fixed(scaled / 60, 1) + " min, paper-size profile " +
+         fixed(paper / 60, 1) + " min.\n\n" + md_table(header, rows) + "\n";
 }
 
 }  // namespace mm::report

@@ -1,7 +1,7 @@
 #pragma once
 // How long each profile took: results/reproduce/times.tsv, appended by
-// scripts/reproduce.sh (date, study, seconds; the last line of a study is its
-// latest run), as a markdown paragraph with the scaled and the paper-size
+// scripts/reproduce.sh (date, study, seconds and, since the regime map, the
+// 15-minute load average; the last line of a study is its latest run), as a markdown paragraph with the scaled and the paper-size
 // totals, or with the regime map's (its studies are named regime_*).
 #include <string>
 

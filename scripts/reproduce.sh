@@ -18,8 +18,8 @@
 #   --processes    process counts of the scaling studies (default "1 2")
 # Each study writes results/<name>/ (results/<name>_paper_size/ for the
 # paper-size profile, results/regime_<name>/ for the regime map); the log of
-# each run is results/reproduce/<name>.log, and the time of each study is
-# appended to results/reproduce/times.tsv.
+# each run is results/reproduce/<name>.log, and the time of each study (with
+# the 15-minute load average at its end) is appended to results/reproduce/times.tsv.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 only="" report_only=0 processes="1 2" paper_size=0 regime=0
@@ -63,7 +63,9 @@ if [ $report_only = 0 ]; then
       build/bin/mapmaker run "$dir/$s.yaml" "${resume[@]}" --out "results/$name" >"results/reproduce/$name.log" 2>&1 ||
         { echo "reproduce: $name failed, see results/reproduce/$name.log" >&2; exit 1; }
     fi
-    printf '%s\t%s\t%s\n' "$(date -Iseconds)" "$prefix$s$suffix" "$(($(date +%s) - start))" >>results/reproduce/times.tsv
+    # The load says how far the study's times can be trusted on a shared machine.
+    printf '%s\t%s\t%s\t%s\n' "$(date -Iseconds)" "$prefix$s$suffix" "$(($(date +%s) - start))" \
+      "$(cut -d' ' -f3 /proc/loadavg 2>/dev/null || echo -)" >>results/reproduce/times.tsv
   done
 fi
 if [ $regime = 1 ]; then

@@ -150,5 +150,20 @@ TEST(RunTimes, TheLatestRunOfEachStudyCountsAndTheProfilesAreTotalledApart) {
   EXPECT_EQ(run_times_markdown("/nonexistent/times.tsv"), "");
 }
 
+TEST(RunTimes, TheRegimeMapIsTotalledOnItsOwnWithTheLoadWhenRecorded) {
+  const fs::path f = fs::temp_directory_path() / ("mapmaker_times_regime_" + std::to_string(::getpid()) + ".tsv");
+  std::ofstream(f) << "2026-12-15T03:56:49+00:00\tfig3\t100\n"
+                      "2026-12-15T09:14:50+00:00\tregime_grid\t1991\t5.84\n"
+                      "2026-12-15T09:50:00+00:00\tregime_small_circles\t2109\t6.10\n";
+  const std::string regime = run_times_markdown(f.string(), true), others = run_times_markdown(f.string());
+  fs::remove(f);
+  EXPECT_NE(regime.find("68.3 min in all"), std::string::npos) << regime;
+  EXPECT_NE(regime.find("| regime_grid | regime map | 1991 | 2026-12-15T09:14 | 5.84 |"), std::string::npos) << regime;
+  EXPECT_EQ(regime.find("fig3"), std::string::npos);
+  // The other profiles leave the regime map out, and a file without loads has no load column.
+  EXPECT_EQ(others.find("regime_grid"), std::string::npos);
+  EXPECT_NE(others.find("| fig3 | scaled | 100 | 2026-12-15T03:56 |\n"), std::string::npos) << others;
+}
+
 }  // namespace
 }  // namespace mm::report
