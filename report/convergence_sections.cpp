@@ -38,11 +38,16 @@ double gain_or_at_level(const Run& bd, const Run& other, const std::map<int, std
   return g.factor;
 }
 
-// Case 2's samples per pixel crossing: 3906 samples per revolution of a 7.5°
-// circle at nside 256 (the small-circle defaults the studies run).
-double case2_samples_per_crossing() {
-  return samples_per_crossing(256, 50, 360 * std::sin(7.5 * M_PI / 180) * 50 / 3906);
+// Appends a sentence to a claim's reason.
+void append_sentence(std::string& reason, const std::string& sentence) {
+  if (sentence.empty()) return;
+  if (!reason.empty()) reason += reason.back() == '.' ? " " : ". ";
+  reason += sentence;
 }
+
+// Case 2's speed along its circles: 3906 samples per revolution of a 7.5°
+// circle at 50 Hz (the small-circle defaults the studies run).
+double case2_speed_deg_s() { return 360 * std::sin(7.5 * M_PI / 180) * 50 / 3906; }
 
 }  // namespace
 
@@ -194,7 +199,8 @@ Section fig4_section(const std::string& results) {
         const double g = gain_or_at_level(by["bd"], by["a_posteriori"], histories, at);
         keep_best(best, g, std::string(scan == "grid" ? "case 1" : "case 2") + ", f_knee = " + fixed(fk[i], 2));
         rows.push_back({scan == "grid" ? "1" : "2", fixed(fk[i], 2), its(by["bd"]),
-                        its(by["a_posteriori"]) + " (" + ratio(g) + at + ")", std::to_string(by["a_posteriori"].dim_z)});
+                        its(by["a_posteriori"]) + " (" + (std::isnan(g) ? "neither reached 1e-3" : ratio(g) + at) + ")",
+                        std::to_string(by["a_posteriori"].dim_z)});
         dims += (dims.empty() ? "" : ", ") + std::to_string(by["a_posteriori"].dim_z);
       }
       panels.push_back(p);
@@ -219,10 +225,9 @@ Section fig4_section(const std::string& results) {
     const double fmax = runs.empty() ? 4.0 : std::max_element(runs.begin(), runs.end(), [](const Run& a, const Run& b) {
                                                 return a.fknee_hz < b.fknee_hz;
                                               })->fknee_hz;
-    for (const RegimeQuery& q : {RegimeQuery{"regime_small_circles", "fast", case2_samples_per_crossing(), fmax},
-                                 RegimeQuery{"regime_grid", "fast", samples_per_crossing(256, 50, 1), fmax}}) {
-      const std::string cite = regime_citation(results, q, 5.0);
-      if (!cite.empty()) c.reason += (c.reason.empty() ? "" : " ") + cite;
+    for (const RegimeQuery& q : {RegimeQuery{"regime_small_circles", "fast", 50, case2_speed_deg_s(), fmax},
+                                 RegimeQuery{"regime_grid", "fast", 50, 1, fmax}}) {
+      append_sentence(c.reason, regime_citation(results, q, 5.0));
     }
     s.claims.push_back(c);
   } catch (const std::exception& e) {
@@ -337,11 +342,10 @@ Section fig6_section(const std::string& results) {
                    "isolated small eigenvalues to deflate (figure 4, case 2)";
       else if (half) c.verdict = Verdict::partly, c.reason = "the gain keeps growing up to the largest rank";
       else c.reason = "no rank gives a gain here";
-      const std::string cite =
-          regime_citation(results, RegimeQuery{"regime_small_circles", bd->polariser, case2_samples_per_crossing(),
-                                               bd->fknee_hz},
-                          3.5);
-      if (!cite.empty()) c.reason += (c.reason.empty() ? "" : " ") + cite;
+      append_sentence(c.reason, regime_citation(results,
+                                                RegimeQuery{"regime_small_circles", bd->polariser, 50,
+                                                            case2_speed_deg_s(), bd->fknee_hz},
+                                                3.5));
       s.claims.push_back(c);
     }
   } catch (const std::exception& e) {

@@ -10,16 +10,13 @@ namespace mm::report {
 struct RegimeQuery {
   std::string study;      // results folder of the map: regime_grid or regime_small_circles
   std::string polariser;  // the study's polariser
-  double samples_per_crossing = 0;
+  double rate_hz = 0, speed_deg_s = 0;
   double fknee_hz = 0;
   std::string coarse_space = "a_posteriori";  // the coarse space the claim is about
 };
 
-// θ_pix · rate / speed, θ_pix = √(4π / 12 nside²) in degrees.
-double samples_per_crossing(int nside, double rate_hz, double speed_deg_s);
-
 // A sentence citing the map's point with the same polariser, the nearest
-// f_knee and the nearest samples per crossing (in log), and the largest gain
+// f_knee, then the nearest rate and speed (in log), and the largest gain
 // and the share of points at factor over the map's whole scan. "" when the
 // map has not been run (results/<study>/ missing).
 std::string regime_citation(const std::string& results, const RegimeQuery& q, double factor);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "report/regime_analysis.hpp"
+#include "report/regime_citation.hpp"
 #include "report/regime_points.hpp"
 #include "report/regime_report.hpp"
 
@@ -121,6 +122,18 @@ TEST(RegimeAnalysis, TheVariableThatMadeTheGainExplainsItAndEqualCrossingsAgreeO
   // f_knee 4 Hz (0.55 … 2.2 pixels) and 0.5°/s at 1 Hz (2.2 pixels).
   const auto reach = points_reaching(st.points, "a_posteriori", 1.5);
   EXPECT_EQ(reach.size(), 6u);
+}
+
+TEST(RegimeCitation, TheNearestPointInKneeThenRateAndSpeedIsCited) {
+  FakeStudy f;
+  // 20 Hz at 0.55°/s, f_knee 1.2 Hz: nearest is f_knee 1 Hz, then (20 Hz, 0.5°/s).
+  const std::string cite = regime_citation(f.root.string(), RegimeQuery{"regime_grid", "fast", 20, 0.55, 1.2}, 1.5);
+  EXPECT_NE(cite.find("fast polariser, 20.0 Hz at 0.50°/s"), std::string::npos) << cite;
+  EXPECT_NE(cite.find("f_knee = 1.00 Hz"), std::string::npos) << cite;
+  EXPECT_NE(cite.find("over the map's 10 points of this scan"), std::string::npos) << cite;
+  EXPECT_NE(cite.find("and 6 reach 1.50×"), std::string::npos) << cite;
+  // A map not run cites nothing.
+  EXPECT_EQ(regime_citation(f.root.string(), RegimeQuery{"regime_small_circles", "fast", 20, 0.5, 1}, 1.5), "");
 }
 
 TEST(RegimeReport, AStudyNotRunIsSaidAndARunOneIsTabled) {
