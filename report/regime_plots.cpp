@@ -67,9 +67,10 @@ std::string draw_regime_curves(const RegimeStudy& study, const std::string& x_va
     << "set xlabel " << plots::quote(variable_title(x_variable)) << " noenhanced\n"
     << "set ylabel " << plots::quote(time ? "time gain over M_BD (set-up included)" : "iteration gain over M_BD")
     << "\nset multiplot layout " << rows << "," << columns << " title "
-    << plots::quote(study.name + ": " + (time ? "time" : "iteration") +
-                    " gain; solid: rate series at " + fixed(v0, 3) + "°/s, dashed: speed series at " +
-                    fixed(r0, 1) + " Hz")
+    << plots::quote(study.name + ": " + (time ? "time" : "iteration") + " gain" +
+                    (series ? "; solid: rate series at " + fixed(v0, 3) + "°/s, dashed: speed series at " +
+                                  fixed(r0, 1) + " Hz"
+                            : "; rate and speed change together"))
     << " noenhanced\n";
   for (const std::string& pol : polarisers)
     for (const std::string& coarse : kRegimeCoarseSpaces) {

@@ -133,9 +133,10 @@ std::string points_table(const RegimeStudy& st) {
       }
       const Outcome& o = it->second;
       std::string cell = std::isnan(o.iteration_gain)
-                             ? "no common level"
+                             ? "neither reached 1e-3"
                              : ratio(o.iteration_gain) + " / " + ratio(o.time_gain) + " / " + solves(o.break_even_solves);
-      cell += " (" + std::to_string(o.dim_z) + (o.level < 1e-6 * 0.99 || o.level > 1e-6 * 1.01 ? ", at " + sci(o.level) : "") + ")";
+      const bool at_tolerance = o.level > 1e-6 * 0.99 && o.level < 1e-6 * 1.01;
+      cell += " (" + std::to_string(o.dim_z) + (o.level > 0 && !at_tolerance ? ", at " + sci(o.level) : "") + ")";
       if (coarse != "a_priori" && o.dim_z == 0) cell += " fell back";
       row.push_back(cell);
     }
@@ -246,7 +247,8 @@ std::string render_regime_report(const std::string& results, const RegimeReportC
           row.push_back(fixed(r2, 2));
           if (r2 > best_r2) best_r2 = r2, best = v;
         }
-        row.push_back(best_r2 >= 0 ? variable_title(best) : "–");
+        // Below 0.3 no single variable says much: the table shows it rather than a name.
+        row.push_back(best_r2 >= 0.3 ? variable_title(best) : "none alone (R² < 0.3)");
         govern_rows.push_back(row);
         const EqualCrossingTest t = equal_crossing_test(st.points, coarse);
         pair_rows.push_back({st.name, coarse_space_title(coarse), std::to_string(t.pairs),
