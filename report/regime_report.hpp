@@ -3,15 +3,14 @@
 // studies of experiments/regime/ (run by scripts/reproduce.sh --regime).
 #include <string>
 
+#include "report/markdown.hpp"
+
 namespace mm::report {
 
-struct RegimeReportContext {
-  std::string command;      // the command that made the report
-  std::string commit;       // the build's commit
-  std::string machine;      // cores, memory
-  std::string figures_dir;  // where the plots are copied
-  std::string figures_rel;  // the same, relative to the markdown file
-  std::string run_times;    // markdown: each study's run time, "" if unknown
+// The reproduction report's context (command, commit, machine, figures
+// folder relative to the markdown, run times), and where the plots are copied.
+struct RegimeReportContext : ReportContext {
+  std::string figures_dir;
 };
 
 // results: the folder holding results/regime_<scan>/.
