@@ -3,10 +3,23 @@
 // solver that includes mpi.h; the caller owns MPI_Init / MPI_Finalize.
 #include <mpi.h>
 
+#include <stdexcept>
+#include <string>
+
 #include "solver/communicator.hpp"
 
 namespace mm {
 
+// A failed MPI call, named: "MPI_Allreduce: MPI_ERR_TRUNCATE: message truncated".
+struct MpiError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+// Throws MpiError for any rc but MPI_SUCCESS, with MPI's own text for it.
+void check_mpi(int rc, const char* call);
+
+// The constructor sets MPI_ERRORS_RETURN on comm, so that a failing call
+// becomes an MpiError the CLI reports (exit 1) instead of Open MPI's abort
+// without a word of ours.
 class MpiCommunicator final : public Communicator {
  public:
   explicit MpiCommunicator(MPI_Comm comm = MPI_COMM_WORLD);

@@ -35,6 +35,13 @@ mapmaker_test(solver_tests
     solver/ritz_test.cpp
   LIBS mapmaker_solver)
 
+# MPI_Init in a test process: labelled mpi, so that the sanitized run checks
+# it without leak detection (Open MPI's own allocations).
+mapmaker_test(mpi_error_tests
+  SOURCES solver/mpi_error_test.cpp
+  LIBS mapmaker_solver
+  LABELS mpi)
+
 mapmaker_test(sim_tests
   SOURCES
     sim/circle_scan_test.cpp
