@@ -201,27 +201,33 @@ std::unique_ptr<ImportedShare> read_input_share(const InputSpec& in, int rank, i
   return share;
 }
 
-sim::SkyMaps read_input_sky(const InputSpec& in) {
+InputSkyAtPixels read_input_sky(const InputSpec& in, std::span<const int64_t> sky_pixels, bool whole_i) {
   const std::size_t n_pix = 12 * static_cast<std::size_t>(in.nside) * static_cast<std::size_t>(in.nside);
-  sim::SkyMaps sky{in.nside, std::vector<double>(n_pix), std::vector<double>(n_pix), std::vector<double>(n_pix)};
-  if (in.sky.empty()) return sky;
-  const auto v = read_npy_f8(in.sky, read_npy_header(in.sky), 0, n_pix);  // (n_pix × n_stokes)
-  // The input sky is the reference of every map error: a NaN would make them all NaN.
-  const char* stokes[] = {"I", "Q", "U"};
-  for (std::size_t k = 0; k < v.size(); ++k)
-    if (!std::isfinite(v[k]))
-      throw DataError(in.sky + ": the input sky's " + stokes[in.n_stokes == 3 ? k % 3 : 0] + " is " +
-                      std::to_string(v[k]) + " at HEALPix pixel " + std::to_string(k / static_cast<std::size_t>(in.n_stokes)) +
-                      " (RING, nside " + std::to_string(in.nside) + ")");
   const auto ns = static_cast<std::size_t>(in.n_stokes);
-  for (std::size_t p = 0; p < n_pix; ++p) {
-    sky.i[p] = v[p * ns];
-    if (ns == 3) {
-      sky.q[p] = v[p * 3 + 1];
-      sky.u[p] = v[p * 3 + 2];
-    }
+  InputSkyAtPixels out;
+  out.at_pixels.assign(sky_pixels.size() * ns, 0.0);
+  if (whole_i) out.i.assign(n_pix, 0.0);
+  if (in.sky.empty()) return out;
+  const NpyHeader h = read_npy_header(in.sky);
+  const char* stokes[] = {"I", "Q", "U"};
+  constexpr std::size_t kBlock = std::size_t{1} << 16;  // rows: 1.5 MB at I Q U
+  std::size_t next = 0;                                 // the first solved pixel not yet filled
+  for (std::size_t b = 0; b < n_pix; b += kBlock) {
+    const std::size_t e = std::min(n_pix, b + kBlock);
+    const auto v = read_npy_f8(in.sky, h, b, e);  // ((e − b) × n_stokes)
+    // The input sky is the reference of every map error: a NaN would make them all NaN.
+    for (std::size_t k = 0; k < v.size(); ++k)
+      if (!std::isfinite(v[k]))
+        throw DataError(in.sky + ": the input sky's " + stokes[ns == 3 ? k % 3 : 0] + " is " + std::to_string(v[k]) +
+                        " at HEALPix pixel " + std::to_string(b + k / ns) + " (RING, nside " +
+                        std::to_string(in.nside) + ")");
+    for (; next < sky_pixels.size() && static_cast<std::size_t>(sky_pixels[next]) < e; ++next)
+      for (std::size_t k = 0; k < ns; ++k)
+        out.at_pixels[next * ns + k] = v[(static_cast<std::size_t>(sky_pixels[next]) - b) * ns + k];
+    if (whole_i)
+      for (std::size_t p = b; p < e; ++p) out.i[p] = v[(p - b) * ns];
   }
-  return sky;
+  return out;
 }
 
 }  // namespace mm::exp

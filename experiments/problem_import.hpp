@@ -8,6 +8,7 @@
 // the manifest and the key (arrays.tod.shape: …). read_input_share runs when
 // the run starts: each process reads only its intervals' sample ranges.
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -34,8 +35,15 @@ struct ImportedShare {
 // The result must not be moved (td points into it): hence the pointer.
 std::unique_ptr<ImportedShare> read_input_share(const InputSpec& in, int rank, int size);
 
-// The input sky at the manifest's nside (zeros when the export has none),
-// Q and U zero for stokes I.
-sim::SkyMaps read_input_sky(const InputSpec& in);
+// What the map error and the map plots need of the input sky (zeros when the
+// export has none), read in blocks: the whole (12 nside² × n_stokes) array is
+// never held (issue 17; docs/performance.md, "Memory").
+struct InputSkyAtPixels {
+  std::vector<double> at_pixels;  // (n_pixels × n_stokes) the sky at each solved pixel, the solution's layout
+  std::vector<double> i;          // (12 nside²) the whole I map when asked for, else empty
+};
+// sky_pixels: (n_pixels) HEALPix indices, ascending (PixelDomain::sky_pixels).
+// Throws DataError on a value that is not finite anywhere in the sky.
+InputSkyAtPixels read_input_sky(const InputSpec& in, std::span<const int64_t> sky_pixels, bool whole_i);
 
 }  // namespace mm::exp

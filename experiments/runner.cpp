@@ -227,9 +227,19 @@ struct RunContext {
   const Communicator& comm;
   const std::string& dir;
   SkyCache& skies;
-  std::optional<sim::SkyMaps>& imported_sky;  // an input directory's sky, read once
-  bool draw_maps;                             // output.maps with plots, and gnuplot found
+  bool draw_maps;  // output.maps with plots, and gnuplot found
 };
+
+// Whether the run after `run` in the sweep simulates from the same sky (the
+// cache's key), which is then kept for it: synthesising it again would cost
+// more than holding it. Imports read their sky per run, in blocks.
+bool next_run_shares_sky(const ExperimentSpec& spec, const RunSpec& run) {
+  const auto i = static_cast<std::size_t>(&run - spec.runs.data());
+  if (i + 1 >= spec.runs.size()) return false;
+  const RunSpec& next = spec.runs[i + 1];
+  return !run.input.enabled() && !next.input.enabled() &&
+         SkyCache::key(next.sky, next.scan.nside) == SkyCache::key(run.sky, run.scan.nside);
+}
 
 // Simulates and solves one run; returns what it adds to the outputs (maps
 // already written, beside its journal entry, by process 0).
@@ -247,11 +257,26 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
   // a_posteriori_restart: each solve harvests its own Z_D (deflated_restart.hpp).
   const bool restart = sv.preconditioner == "two_level" && sv.coarse_space == "a_posteriori_restart";
 
-  // Imported data bring their own input sky (zeros when the export has none).
-  if (run.input.enabled() && !cx.imported_sky) cx.imported_sky = read_input_sky(run.input);
-  const sim::SkyMaps& sky = run.input.enabled() ? *cx.imported_sky : cx.skies.get(run.sky, run.scan.nside);
-  RunData data = prepare_run(run, sky, comm, posterior && !cg_from_first);
+  // The map error needs the input sky only at this process's solved pixels,
+  // and the map plots (process 0) its I map: only these are kept (issue 17).
+  // An import brings its own sky, read in blocks once its arrays are assembled
+  // into the problem and freed; a simulated sky is freed once no coming run
+  // of the sweep needs it.
+  const bool imported = run.input.enabled();
+  RunData data = prepare_run(run, imported ? sim::SkyMaps{} : cx.skies.get(run.sky, run.scan.nside), comm,
+                             posterior && !cg_from_first);
   Problem& pb = data.pb;
+  std::vector<double> truth, input_i;  // (n_pixels × n_stokes) and (12 nside²), or empty
+  if (imported) {
+    InputSkyAtPixels sky = read_input_sky(run.input, pb.domain->sky_pixels(), cx.draw_maps);
+    truth = std::move(sky.at_pixels);
+    input_i = std::move(sky.i);
+  } else {
+    const sim::SkyMaps& sky = cx.skies.get(run.sky, run.scan.nside);
+    truth = input_map(*pb.domain, sky);
+    if (cx.draw_maps) input_i = sky.i;
+    if (!next_run_shares_sky(spec, run)) cx.skies.release();
+  }
   if (pb.excluded_pixels > 0) {
     const double percent = 100.0 * static_cast<double>(pb.excluded_pixels) / static_cast<double>(pb.observed_pixels);
     if (percent > kExcludedWarnPercent)
@@ -345,10 +370,10 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
         write_healpix_fits(journal_map_path(cx.dir, hash, ks), {cols, "K_CMB"});
         out.map_digest = file_digest(journal_map_path(cx.dir, hash, ks));
         // Drawn beside the journal's map, copied with it under the run's number.
-        if (cx.draw_maps) draw_map_pngs(fs::path(cx.dir) / "journal", map_png_tag(hash, ks), maps[0], sky.i, label);
+        if (cx.draw_maps) draw_map_pngs(fs::path(cx.dir) / "journal", map_png_tag(hash, ks), maps[0], input_i, label);
       }
     }
-    const auto [err_i, err_qu] = rms_difference_uk(*pb.domain, res.x, input_map(*pb.domain, sky));
+    const auto [err_i, err_qu] = rms_difference_uk(*pb.domain, res.x, truth);
     const double iter_s = res.iterations > 0 ? solve_s / (res.iterations + 1) : 0.0;  // +1: the final true residual
     spdlog::info("run {}: {} after {} iterations, residual {:.3e} (true {:.3e}), {:.2f} s, map error I {:.3f} uK",
                  run.index, to_string(res.reason), res.iterations, res.rel_residual.back(), res.true_rel_residual,
@@ -360,7 +385,6 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
     const bool two_level = !bd_first && pre.dim_z > 0;
     const double setup_s = data.operators_s + pre.setup_s;
     // An imported problem has no scan type, polariser or knee frequency: "-" (its scan column says input).
-    const bool imported = run.input.enabled();
     out.row = {"", imported ? "-" : case_of(run.scan.type), imported ? "input" : run.scan.type,
                imported ? "-" : sim::to_string(run.scan.polariser),
                restart && two_level ? std::string("two_level") : m.name(), two_level ? pre.coarse_space : "none", two_level ? sv.variant : "-",
@@ -544,14 +568,13 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
   const int n_runs = static_cast<int>(spec.runs.size());
   std::vector<std::pair<int, std::string>> legend;
   int solve_id = 0;
-  std::optional<sim::SkyMaps> imported_sky;
   // The map PNGs are drawn as each solve ends (its map is not kept): ask for gnuplot once.
   bool draw_maps = writer && spec.output.maps && spec.output.plots;
   if (draw_maps && !plots::gnuplot_available()) {
     spdlog::warn("gnuplot not found: no map plots drawn");
     draw_maps = false;
   }
-  const RunContext cx{spec, options, comm, out.dir, skies, imported_sky, draw_maps};
+  const RunContext cx{spec, options, comm, out.dir, skies, draw_maps};
   const std::size_t converged_col = column_of("converged"), reason_col = column_of("reason"),
                     label_col = column_of("label"), detail_col = column_of("detail");
   // (journal file, its name in the result): the maps and map plots the result copies.

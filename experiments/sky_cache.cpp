@@ -9,10 +9,18 @@
 
 namespace mm::exp {
 
+std::string SkyCache::key(const SkySpec& s, int map_nside) {
+  return s.cl_file + "|" + std::to_string(s.nside) + "|" + std::to_string(s.lmax) + "|" + fmt_double(s.fwhm_arcmin) +
+         "|" + std::to_string(s.seed) + "|" + std::to_string(map_nside) + "|" + (s.enabled ? "1" : "0");
+}
+
+void SkyCache::release() {
+  key_.clear();
+  maps_ = sim::SkyMaps{};  // assigning a fresh value returns the vectors' memory (clear() would not)
+}
+
 const sim::SkyMaps& SkyCache::get(const SkySpec& s, int map_nside) {
-  const std::string key = s.cl_file + "|" + std::to_string(s.nside) + "|" + std::to_string(s.lmax) + "|" +
-                          fmt_double(s.fwhm_arcmin) + "|" + std::to_string(s.seed) + "|" + std::to_string(map_nside) +
-                          "|" + (s.enabled ? "1" : "0");
+  const std::string key = SkyCache::key(s, map_nside);
   if (key == key_) return maps_;
   if (s.enabled) {
     const auto t0 = std::chrono::steady_clock::now();
