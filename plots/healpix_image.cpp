@@ -1,116 +1,77 @@
 #include "plots/healpix_image.hpp"
 
-#include <healpix_cxx/healpix_base.h>
-#include <healpix_cxx/pointing.h>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <numbers>
 #include <sstream>
 #include <stdexcept>
 
 #include "plots/gnuplot.hpp"
+#include "plots/graticule.hpp"
+#include "plots/map_projection.hpp"
+#include "plots/map_raster.hpp"
 
 namespace mm::plots {
 
-namespace {
-
-constexpr double pi = std::numbers::pi;
-
-bool observed(double v) { return std::isfinite(v) && v > -1e30; }
-
-// Longitude in (−π, π].
-double wrap(double phi) { return phi > pi ? phi - 2 * pi : phi; }
-
-}  // namespace
+std::string healpix_map_script(const MapRaster& r, const MapProjection& p, const MapImage& style,
+                               const std::string& png_name, const std::string& raster_name) {
+  const Palette palette = map_palette(style);
+  const int w = r.width, h = r.height;
+  std::ostringstream s;
+  s << "set encoding utf8\nset terminal pngcairo size " << w + 240 << "," << h + 150
+    << " font 'Sans,11' background '#ffffff'\n"
+    << "set output " << quote(png_name) << "\n"
+    << "set title " << quote(style.title) << " noenhanced\n"
+    << "set cblabel " << quote(style.units) << " noenhanced\n"
+    << palette_command(palette) << "unset key\n";
+  double lo = r.value_min, hi = r.value_max;
+  if (lo <= hi) {
+    // A diverging palette centres on zero when the values straddle it.
+    if (palette == Palette::diverging && lo < 0 && hi > 0) hi = std::max(-lo, hi), lo = -hi;
+    if (hi == lo) lo -= style.log_scale ? 0.5 * lo : 1, hi += style.log_scale ? hi : 1;
+    if (style.log_scale) s << "set logscale cb\n";
+    const auto max_ticks = static_cast<std::size_t>(std::min(8, h / 40));  // 40 px of bar per label
+    s << "set cbrange [" << lo << ":" << hi << "]\n" << cbtics_command(colourbar_ticks(lo, hi, style.log_scale, max_ticks));
+  } else {
+    s << "set cbrange [0:1]\nset label 'no observed pixels' at graph 0.5, graph 0.5 center front\n";
+  }
+  s << graticule_script(p);
+  if (p.full_sky()) {
+    s << "set size ratio -1\nunset xtics\nunset ytics\nunset border\nset lmargin 6\n"
+      << "set xrange [-2.02:2.02]\nset yrange [-1.02:1.02]\n";
+  } else {
+    // Reversed x range: longitude grows to the left, as on the sky.
+    s << "set size ratio " << static_cast<double>(h) / w << "\nset xlabel 'longitude'\nset ylabel 'latitude'\n"
+      << "set xrange [" << p.x_hi() << ":" << p.x_lo() << "]\nset yrange [" << p.y_lo() << ":" << p.y_hi() << "]\n";
+  }
+  std::ostringstream image;
+  image << quote(raster_name) << " binary array=(" << w << "," << h << ") format='%float%float' dx="
+        << (p.x_hi() - p.x_lo()) / w << " dy=" << (p.y_hi() - p.y_lo()) / h << " origin=(" << p.x_lo() << ","
+        << p.y_lo() << ")";
+  const int grey = unseen_grey_level;
+  s << "plot " << image.str() << " using (" << grey << "):(" << grey << "):(" << grey
+    << "):($2 == 1 ? 255 : 0) with rgbalpha, \\\n     " << image.str()
+    << " using ($2 == 2 ? $1 : NaN) with image, \\\n     " << graticule_plot_clause << "\n";
+  return s.str();
+}
 
 void render_healpix_map(const std::vector<double>& map, const std::string& png_path, const MapImage& style) {
-  const auto npix = static_cast<int64_t>(map.size());
-  const int64_t nside = static_cast<int64_t>(std::llround(std::sqrt(static_cast<double>(npix) / 12.0)));
-  if (12 * nside * nside != npix) throw std::invalid_argument("render_healpix_map: not a HEALPix map size");
-  const Healpix_Base2 hp(nside, RING, SET_NSIDE);
-
-  // Bounding box of the observed pixels.
-  double lon_lo = pi, lon_hi = -pi, lat_lo = pi, lat_hi = -pi;
-  double vmin = INFINITY, vmax = -INFINITY;
-  double mean_x = 0, mean_y = 0;  // circular mean of the observed longitudes: the Mollweide centre
-  for (int64_t p = 0; p < npix; ++p) {
-    const double v = map[static_cast<std::size_t>(p)];
-    if (!observed(v)) continue;
-    const pointing a = hp.pix2ang(p);
-    const double lon = wrap(a.phi), lat = pi / 2 - a.theta;
-    lon_lo = std::min(lon_lo, lon), lon_hi = std::max(lon_hi, lon);
-    lat_lo = std::min(lat_lo, lat), lat_hi = std::max(lat_hi, lat);
-    mean_x += std::cos(a.phi), mean_y += std::sin(a.phi);
-    if (!style.log_scale || v > 0) vmin = std::min(vmin, v), vmax = std::max(vmax, v);
-  }
-  const double lon0 = (mean_x == 0 && mean_y == 0) ? 0.0 : std::atan2(mean_y, mean_x);
-  const bool patch = lon_hi - lon_lo < 2 * pi / 3 && lat_hi - lat_lo < 2 * pi / 3 && lon_lo <= lon_hi;
-  const int w = style.width;
-  int h = w / 2;
-  double x0 = -2, x1 = 2, y0 = -1, y1 = 1;  // Mollweide plane
-  if (patch) {
-    const double pad = 2 * std::sqrt(4 * pi / static_cast<double>(npix));
-    lon_lo -= pad, lon_hi += pad, lat_lo -= pad, lat_hi += pad;
-    x0 = lon_lo, x1 = lon_hi, y0 = lat_lo, y1 = lat_hi;
-    h = std::max(1, static_cast<int>(w * (lat_hi - lat_lo) / ((lon_hi - lon_lo) * std::cos(0.5 * (lat_lo + lat_hi)))));
-  }
-
-  // The raster, row by row from the bottom; NaN where nothing is observed.
+  const MapProjection projection = choose_projection(map, style.width, style.log_scale);
+  const MapRaster raster = rasterize(map, projection, style.log_scale);
   const std::filesystem::path png(png_path);
   const std::filesystem::path stem = png.parent_path() / png.stem();
   const std::string bin = stem.string() + ".bin";
   {
     std::ofstream out(bin, std::ios::binary);
-    for (int j = 0; j < h; ++j)
-      for (int i = 0; i < w; ++i) {
-        const double x = x0 + (x1 - x0) * (i + 0.5) / w, y = y0 + (y1 - y0) * (j + 0.5) / h;
-        double lon, lat, v = NAN;
-        bool inside = true;
-        if (patch) {
-          lon = x, lat = y;
-        } else {  // inverse Mollweide
-          const double t = std::asin(std::clamp(y, -1.0, 1.0));
-          lat = std::asin((2 * t + std::sin(2 * t)) / pi);
-          lon = pi * x / (2 * std::cos(t));
-          inside = std::abs(lon) <= pi;
-        }
-        if (inside) {
-          // Mollweide: centred on the data, longitude growing to the left.
-          double phi = patch ? lon : lon0 - lon;
-          phi = std::fmod(phi + 4 * pi, 2 * pi);
-          const double value = map[static_cast<std::size_t>(hp.ang2pix(pointing(pi / 2 - lat, phi)))];
-          if (observed(value) && (!style.log_scale || value > 0)) v = value;
-        }
-        const float f = static_cast<float>(v);
-        out.write(reinterpret_cast<const char*>(&f), sizeof f);
-      }
+    for (std::size_t c = 0; c < raster.value.size(); ++c) {
+      const float cell[2] = {raster.value[c], static_cast<float>(static_cast<int>(raster.kind[c]))};
+      out.write(reinterpret_cast<const char*>(cell), sizeof cell);
+    }
+    if (!out) throw std::runtime_error(bin + ": cannot write the map raster");
   }
-  const double deg = 180 / pi;
-  std::ostringstream s;
-  s << "set encoding utf8\nset terminal pngcairo size " << w + 200 << "," << h + 140 << " font 'Sans,11'\n"
-    << "set output " << quote(png.filename().string()) << "\n"
-    << "set title " << quote(style.title) << " noenhanced\n"
-    << "set cblabel " << quote(style.units) << " noenhanced\n"
-    << "set palette rgbformulae 33,13,10\nset size ratio -1\nunset key\n"
-    << "set datafile missing NaN\n";
-  if (style.log_scale) s << "set logscale cb\n";
-  if (std::isfinite(vmin) && vmax > vmin) s << "set cbrange [" << vmin << ":" << vmax << "]\n";
-  if (patch) {
-    s << "set xlabel 'longitude (deg)'\nset ylabel 'latitude (deg)'\n"
-      // Reversed x range: longitude grows to the left, as on the sky.
-      << "set xrange [" << x1 * deg << ":" << x0 * deg << "]\nset yrange [" << y0 * deg << ":" << y1 * deg << "]\n"
-      << "plot " << quote(stem.filename().string() + ".bin") << " binary array=(" << w << "," << h
-      << ") format='%float' dx=" << (x1 - x0) * deg / w << " dy=" << (y1 - y0) * deg / h << " origin=(" << x0 * deg
-      << "," << y0 * deg << ") with image\n";
-  } else {
-    s << "unset xtics\nunset ytics\nunset border\nset xrange [-2:2]\nset yrange [-1:1]\n"
-      << "plot " << quote(stem.filename().string() + ".bin") << " binary array=(" << w << "," << h
-      << ") format='%float' dx=" << 4.0 / w << " dy=" << 2.0 / h << " origin=(-2,-1) with image\n";
-  }
-  run_gnuplot(stem.string() + ".gp", s.str());
+  run_gnuplot(stem.string() + ".gp",
+              healpix_map_script(raster, projection, style, png.filename().string(), stem.filename().string() + ".bin"));
   std::filesystem::remove(bin);
 }
 

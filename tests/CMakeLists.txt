@@ -72,6 +72,16 @@ mapmaker_test(experiments_tests
     experiments/tsv_table_test.cpp
   LIBS mapmaker_experiments)
 
+mapmaker_test(plots_tests
+  SOURCES
+    plots/healpix_image_test.cpp
+    plots/map_colours_test.cpp
+    plots/map_projection_test.cpp
+    plots/map_raster_test.cpp
+  LIBS mapmaker_plots)
+# The raster tests build maps with HEALPix directly (mapmaker_plots links it privately).
+target_link_libraries(plots_tests PRIVATE PkgConfig::HEALPIX)
+
 mapmaker_test(report_tests
   SOURCES report/report_test.cpp report/paper_size_test.cpp report/regime_test.cpp
   LIBS mapmaker_report)
