@@ -7,7 +7,8 @@
 # f_knee 0.25 and 4 Hz: with the three speeds, pixels per knee period from
 # 0.08 to 20. K = 4 circles × 4 revolutions (1e6 samples), one stationary
 # interval per circle, fast and medium polariser (slow would be 4e6). 48
-# runs, at most 1500 iterations, one thread.
+# runs, at most 1500 iterations, one thread; 38 minutes on this 2-core
+# machine under a load of about 6.
 name: regime_big_circles
 description: big circles at the paper's circle length, gain over M_BD vs sampling rate (speed / f_knee), f_knee, polariser
 seed: 1

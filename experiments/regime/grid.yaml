@@ -7,7 +7,7 @@
 # so equal s is reached twice, with different speed / f_knee and rate / f_knee,
 # and the map tells which of the three governs the gain. θ_pix = 0.229° at
 # nside 256. 9 × 3 × 3 × 4 = 324 runs, 51k … 4M samples, one thread.
-# About 20 minutes on this 2-core machine.
+# 33 minutes on this 2-core machine under a load of about 5 (1991 s).
 name: regime_grid
 description: grid, gain of a priori and a posteriori over M_BD vs samples per crossing, f_knee, polariser
 seed: 1

@@ -4,7 +4,8 @@
 # pair of points (s = 46: 200 Hz at 1°/s and 50 Hz at 0.25°/s), so that equal
 # s is reached twice at s = 2.3, 5.7 and 23. The circle speed sets the samples
 # per revolution, 360° · sin 7.5° · rate / speed (470 … 4,699). θ_pix = 0.229°
-# at nside 256. 7 × 3 × 3 × 4 = 252 runs, 30k … 1.2M samples, one thread.
+# at nside 256. 7 × 3 × 3 × 4 = 252 runs, 30k … 1.2M samples, one thread;
+# 63 minutes on this 2-core machine under a load of 5–11.
 name: regime_small_circles
 description: small circles, gain of a priori and a posteriori over M_BD vs samples per crossing, f_knee, polariser
 seed: 1
