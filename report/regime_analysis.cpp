@@ -8,6 +8,10 @@
 namespace mm::report {
 namespace {
 
+double spread(double a, double b) { return std::max(a, b) / std::min(a, b); }
+
+}  // namespace
+
 double median(std::vector<double> v) {
   if (v.empty()) return std::nan("");
   std::sort(v.begin(), v.end());
@@ -15,20 +19,14 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-double spread(double a, double b) { return std::max(a, b) / std::min(a, b); }
-
-// The speed most points share: the fixed speed of the rate series.
-double modal_speed(const std::vector<RegimePoint>& points) {
+std::pair<double, int> modal(const std::vector<RegimePoint>& points, double RegimePoint::*field) {
   std::map<double, int> count;
-  for (const auto& p : points) ++count[p.speed_deg_s];
-  double best = 0;
-  int most = 0;
+  for (const auto& p : points) ++count[p.*field];
+  std::pair<double, int> best{0, 0};
   for (const auto& [v, n] : count)
-    if (n > most) best = v, most = n;
+    if (n > best.second) best = {v, n};
   return best;
 }
-
-}  // namespace
 
 double variable_value(const RegimePoint& p, const std::string& variable) {
   if (variable == "samples_per_crossing") return p.samples_per_crossing;
@@ -118,7 +116,7 @@ EqualCrossingTest equal_crossing_test(const std::vector<RegimePoint>& points, co
   out.pairs = static_cast<int>(pair_ratios.size());
   out.median_pair_ratio = median(pair_ratios);
   // Along s at the fixed speed: the spread of each (polariser, f_knee) curve.
-  const double v0 = modal_speed(points);
+  const double v0 = modal(points, &RegimePoint::speed_deg_s).first;
   std::map<std::pair<std::string, double>, std::vector<double>> curves;
   for (const auto& p : points) {
     const double g = point_gain(p, coarse_space, false);

@@ -2,6 +2,7 @@
 // What the regime map says (docs/regime.md): which physical variable governs
 // the gain of a two-level preconditioner, and where the paper's factors hold.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "report/regime_points.hpp"
@@ -38,6 +39,13 @@ EqualCrossingTest equal_crossing_test(const std::vector<RegimePoint>& points, co
 // The points where coarse_space reaches at least factor (iterations).
 std::vector<const RegimePoint*> points_reaching(const std::vector<RegimePoint>& points,
                                                 const std::string& coarse_space, double factor);
+
+// The median, the mean of the middle two for an even count; NaN when empty.
+double median(std::vector<double> v);
+
+// The value of field most points share, and how many share it: the fixed
+// speed of the rate series, the fixed rate of the speed series.
+std::pair<double, int> modal(const std::vector<RegimePoint>& points, double RegimePoint::*field);
 
 // Least-squares quadratic y ≈ a + b x + c x², R² of the fit (exposed for its test).
 double quadratic_r2(const std::vector<double>& x, const std::vector<double>& y);

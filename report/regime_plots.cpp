@@ -15,17 +15,6 @@
 namespace mm::report {
 namespace {
 
-// The value most points share (the fixed speed of the rate series, or the
-// fixed rate of the speed series), and how many share it.
-std::pair<double, int> modal(const std::vector<RegimePoint>& pts, double RegimePoint::*field) {
-  std::map<double, int> count;
-  for (const auto& p : pts) ++count[p.*field];
-  std::pair<double, int> best{0, 0};
-  for (const auto& [v, n] : count)
-    if (n > best.second) best = {v, n};
-  return best;
-}
-
 const char* kFkneeColours[] = {"#1f77b4", "#2ca02c", "#d62728", "#9467bd", "#ff7f0e", "#8c564b"};
 
 struct Curve {

@@ -59,9 +59,7 @@ double median_explained(const RegimeStudy& st, const std::string& coarse, const 
     const double v = explained_fraction(st.points, pol, coarse, variable, false);
     if (!std::isnan(v)) r2.push_back(v);
   }
-  if (r2.empty()) return kNaN;
-  std::sort(r2.begin(), r2.end());
-  return r2.size() % 2 ? r2[r2.size() / 2] : 0.5 * (r2[r2.size() / 2 - 1] + r2[r2.size() / 2]);
+  return median(r2);
 }
 
 std::string best_point(const RegimeStudy& st, const std::string& coarse, bool time) {
