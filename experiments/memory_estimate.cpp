@@ -20,15 +20,19 @@ MemoryEstimate estimate_memory(const RunSpec& run, const OutputSpec& output) {
   // interval is drawn on 2n real samples plus n complex bins.
   // Imported: the pixel indices, the TOD, the weights as read and their Q, U copy.
   m.simulation_bytes = imported ? (16 + 8 * n_stokes + (n_stokes == 3 ? 16 : 0)) * n : 24 * n + 32 * longest;
-  // Dense Q, U weights (16 B): an upper bound, since the weights are tabled at
-  // 1 B per sample only once the data are seen to take few distinct pairs.
+  // While P is built its Q, U weights are held dense (16 B a sample). Then they
+  // are tabled at 1 B a sample where the data take few distinct pairs: every
+  // simulated schedule does (45° steps); an import's weights are counted dense,
+  // an upper bound, since they are only known once read.
   const double pointing = (4 + (n_stokes == 3 ? 16 : 0)) * n;
+  const double pointing_solving = (4 + (n_stokes == 3 ? (imported ? 16 : 1) : 0)) * n;
   const double pixels = static_cast<double>(m.size.pixels_estimate) * 1.1;  // edge pixels
   // PCG's x, r, z, p, q, b and M_BD's blocks and inverse, per pixel.
   const double pixel_domain = pixels * (6 * n_stokes + 2 * (n_stokes == 3 ? 6 : 1) + 1) * 8;
   const double fft = 2.0 * 24 * (1 << 20) * std::max(1, run.solver.threads);  // auto (0): before it is resolved
   const double dense_index = 4.0 * 12 * run.scan.nside * run.scan.nside;
   m.solver_bytes = pointing + pixel_domain + fft + dense_index;
+  const double solving_bytes = m.solver_bytes - pointing + pointing_solving;
 
   // One pixel vector (x, r, b, a basis vector, a column of Z).
   const double vec = pixels * n_stokes * 8;
@@ -71,7 +75,8 @@ MemoryEstimate estimate_memory(const RunSpec& run, const OutputSpec& output) {
     }
   }
   // A reference solve holds a second set of PCG vectors.
-  if (sv.reference_tolerance > 0) m.solver_bytes += 5 * vec;
+  const double reference = sv.reference_tolerance > 0 ? 5 * vec : 0;
+  m.solver_bytes += reference;
   if (run.sky.enabled && !imported) {
     const double nside = run.sky.nside;
     const double lmax = run.sky.lmax > 0 ? run.sky.lmax : 2 * nside;
@@ -79,9 +84,9 @@ MemoryEstimate estimate_memory(const RunSpec& run, const OutputSpec& output) {
   }
   // Phases: sky, then simulation (the sky maps at the map's nside stay), then
   // the operators and every b while the observation is still held, then (the
-  // observation freed) the coarse space and the solves.
+  // observation freed, the weights tabled) the coarse space and the solves.
   m.peak_bytes = std::max({m.sky_bytes, m.simulation_bytes, 24 * n + m.solver_bytes + m.rhs_bytes,
-                           m.solver_bytes + m.rhs_bytes + m.krylov_bytes + m.coarse_bytes});
+                           solving_bytes + reference + m.rhs_bytes + m.krylov_bytes + m.coarse_bytes});
   return m;
 }
 

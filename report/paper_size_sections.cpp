@@ -89,7 +89,8 @@ std::string ritz_text(const Run& r) {
 
 // Peak resident memory against check's estimate, as a sentence: the runs
 // whose estimate is a model of their peak (M_BD, a priori) apart from the a
-// posteriori ones, whose estimate bounds Z_D by the whole Krylov basis.
+// posteriori ones, whose estimate bounds dim Z_D (by solver.rank, else by the
+// whole Krylov basis).
 std::string memory_text(const std::vector<Run>& runs) {
   struct Range {
     double peak_lo = 1e300, peak_hi = 0, est_lo = 1e300, est_hi = 0, worst = 0;
@@ -111,9 +112,9 @@ std::string memory_text(const std::vector<Run>& runs) {
            fixed(100 * model.worst, 0) + " %).";
   if (bound.n > 0)
     out += std::string(out.empty() ? "" : " ") + "The a posteriori runs peak at " + span(bound.peak_lo, bound.peak_hi) +
-           " MiB against " + span(bound.est_lo, bound.est_hi) +
-           " MiB: their estimate bounds dim Z_D by the whole Krylov basis (solver.krylov_steps), since the number of "
-           "Ritz values below ε_tol is known only after the Arnoldi run.";
+           " MiB against " + span(bound.est_lo, bound.est_hi) + " MiB (within " + fixed(100 * bound.worst, 0) +
+           " %): their estimate bounds dim Z_D by solver.rank where it is given, else by the whole Krylov basis, "
+           "since the number of Ritz values below ε_tol is known only after the Arnoldi run.";
   return out;
 }
 
@@ -176,6 +177,29 @@ std::string reuse_evidence(const std::string& results) {
   return out;
 }
 
+// fig3_krylov.yaml: Z_D from noise-only Arnoldi runs of several lengths and
+// ε_tol against M_BD on the same problem, as a sentence; "" without it.
+std::string krylov_evidence(const std::string& results) {
+  const auto st = read_study(results + "/fig3_krylov_paper_size");
+  if (!st) return "";
+  const Run* bd = nullptr;
+  for (const Run& r : st->runs)
+    if (r.kind() == "bd") bd = &r;
+  if (!bd) return "";
+  std::string parts;
+  for (const Run& r : st->runs) {
+    if (r.kind() != "a_posteriori") continue;
+    parts += std::string(parts.empty() ? "" : "; ") + fixed(r.setup_a_products, 0) + " steps at ε_tol " +
+             fixed(r.eps_tol, 2) + ": dim Z " + std::to_string(r.dim_z) + ", " +
+             gain_text(gain_at_common_level(st->history(*bd), st->history(r))) + ", set-up " +
+             fixed(r.coarse_setup_s, 0) + " s, smallest Ritz value " +
+             (r.ritz_values.empty() ? std::string("–") : r.ritz_values.substr(0, r.ritz_values.find(',')));
+  }
+  if (parts.empty()) return "";
+  return "Longer Arnoldi runs and a tighter ε_tol (`experiments/paper_size/fig3_krylov.yaml`, K = " +
+         std::to_string(bd->intervals) + ", gains over M_BD): " + parts;
+}
+
 }  // namespace
 
 void add_fig3_paper_size(Section& s, const std::string& results) {
@@ -186,7 +210,7 @@ void add_fig3_paper_size(Section& s, const std::string& results) {
     return;
   }
   s.experiment += "; paper size: `experiments/paper_size/fig3.yaml`, `experiments/paper_size/fig3_slow.yaml`, "
-                  "`experiments/paper_size/fig3_reuse.yaml`";
+                  "`experiments/paper_size/fig3_reuse.yaml`, `experiments/paper_size/fig3_krylov.yaml`";
   std::vector<std::vector<std::string>> rows;
   std::vector<std::string> pri_text, post_text, evidence;
   double pri_best = kNaN, post_best = kNaN;
@@ -225,8 +249,16 @@ void add_fig3_paper_size(Section& s, const std::string& results) {
     if (!png.empty()) s.plots.push_back(png);
     all.insert(all.end(), st->runs.begin(), st->runs.end());
   }
+  // Each study's cap, as the most iterations any of its runs took.
+  std::string caps;
+  for (const auto& [st, file] : {std::pair{&main, "fig3.yaml"}, std::pair{&slow, "fig3_slow.yaml"}}) {
+    if (!*st || (*st)->runs.empty()) continue;
+    int most = 0;
+    for (const Run& r : (*st)->runs) most = std::max(most, r.iterations);
+    caps += (caps.empty() ? "" : ", ") + std::to_string(most) + " (" + file + ")";
+  }
   s.tables.push_back("At the paper's size (16 revolutions × 62,500 samples a circle, nside 512, λ_T = 8192, at "
-                     "most 2500 iterations; the iteration at which each residual level was first reached):\n\n" +
+                     "most " + caps + " iterations; the iteration at which each residual level was first reached):\n\n" +
                      md_table(kLevelHeader, rows) + "\n" + memory_text(all) + "\n");
   auto join = [](const std::vector<std::string>& v) {
     std::string out;
@@ -234,6 +266,7 @@ void add_fig3_paper_size(Section& s, const std::string& results) {
     return out;
   };
   if (const std::string reuse = reuse_evidence(results); !reuse.empty()) evidence.push_back(reuse);
+  if (const std::string krylov = krylov_evidence(results); !krylov.empty()) evidence.push_back(krylov);
   std::string reason = join(evidence) +
                        ". The gains are counted at the deepest residual level that both runs reached, since M_BD "
                        "does not reach 1e-6 within the profile's iterations.";
@@ -288,7 +321,10 @@ void add_fig5_paper_size(Section& s, const std::string& results) {
   }
   const std::string png = draw_convergence_panels(st->dir, "fig5_paper_size_panels.png", panels, 2);
   if (!png.empty()) s.plots.push_back(png);
-  s.tables.push_back("At the paper's circle length (K = 8 circles of 16 × 62,500 samples, nside 512, λ_T = 8192):\n\n" +
+  // K from the runs themselves (the medium polariser's intervals are its circles).
+  const std::string circles = st->runs.empty() ? "?" : std::to_string(st->runs.front().intervals);
+  s.tables.push_back("At the paper's circle length (K = " + circles +
+                     " circles of 16 × 62,500 samples, nside 512, λ_T = 8192):\n\n" +
                      md_table(kLevelHeader, rows) + "\n" + memory_text(st->runs) + "\n");
   const std::string keys[] = {"medium", "none"};
   for (std::size_t i = 0; i < s.claims.size() && i < 2; ++i) {

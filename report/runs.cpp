@@ -56,6 +56,7 @@ std::vector<Run> read_runs(const std::string& path) {
     x.ritz_values = t.has("ritz_values") ? t.text(r, "ritz_values") : "-";
     x.ritz_residuals = t.has("ritz_residuals") ? t.text(r, "ritz_residuals") : "-";
     x.setup_a_products = t.has("setup_a_products") ? t.number(r, "setup_a_products") : kNaN;
+    x.eps_tol = t.has("eps_tol") ? t.number(r, "eps_tol") : kNaN;
     x.peak_rss_mib = t.has("peak_rss_mib") ? t.number(r, "peak_rss_mib") : kNaN;
     x.estimate_mib = t.has("estimate_mib") ? t.number(r, "estimate_mib") : kNaN;
     out.push_back(x);

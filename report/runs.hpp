@@ -18,6 +18,7 @@ struct Run {
   std::string ritz_values;     // as written: the smallest eight, comma-separated, "-" for none
   std::string ritz_residuals;  // their residuals ‖M A z − θ z‖, as written
   double setup_a_products = 0; // A-products of the coarse set-up (the Arnoldi steps, for a posteriori)
+  double eps_tol = 0;          // a posteriori: the Ritz values kept are below it (NaN where not recorded)
   double peak_rss_mib = 0, estimate_mib = 0;  // NaN in tables written before these columns
 
   // "bd", "none", "a_priori" or "a_posteriori" (either Ritz source).

@@ -41,7 +41,7 @@ if [ $regime = 1 ]; then
   studies=(grid small_circles big_circles) dir=experiments/regime suffix="" resume=(--resume) prefix=regime_
 elif [ $paper_size = 1 ]; then
   # Most telling first: a kill late in the budget loses the least.
-  studies=(fig3 fig8 fig3_slow fig5 fig3_reuse) dir=experiments/paper_size suffix=_paper_size resume=(--resume) weak=16
+  studies=(fig3 fig8 fig3_slow fig5 fig3_reuse fig3_krylov) dir=experiments/paper_size suffix=_paper_size resume=(--resume) weak=16
 else
   studies=(table1 fig1 fig2 fig11 fig4 fig6 fig7 fig3 fig3_length fig5 fig8)
   dir=experiments/paper suffix="" resume=() weak=64

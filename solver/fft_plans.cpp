@@ -1,5 +1,8 @@
 #include "solver/fft_plans.hpp"
 
+#include <unistd.h>
+
+#include <cstdio>
 #include <filesystem>
 #include <mutex>
 #include <new>
@@ -14,6 +17,16 @@ namespace {
 std::mutex& planner_mutex() {
   static std::mutex m;
   return m;
+}
+
+// Writes the process's wisdom to a file of its own beside `file`, then renames
+// it over `file`. Under MPI every process of a run ends its plan cache at
+// about the same time: written in place, their exports would interleave and
+// leave a file the next run refuses; renamed, the last one wins whole.
+void export_wisdom_atomically(const std::string& file) {
+  const std::string tmp = file + ".tmp." + std::to_string(::getpid());
+  if (fftw_export_wisdom_to_filename(tmp.c_str()) == 0 || std::rename(tmp.c_str(), file.c_str()) != 0)
+    std::remove(tmp.c_str());  // a wisdom file that cannot be written costs planning time, not results
 }
 }  // namespace
 
@@ -84,8 +97,7 @@ FftPlanCache::FftPlanCache(FftPlanning planning, std::string wisdom_file)
 
 FftPlanCache::~FftPlanCache() {
   std::lock_guard lock(planner_mutex());
-  if (!wisdom_file_.empty() && planning_ != FftPlanning::estimate)
-    fftw_export_wisdom_to_filename(wisdom_file_.c_str());
+  if (!wisdom_file_.empty() && planning_ != FftPlanning::estimate) export_wisdom_atomically(wisdom_file_);
   for (auto& [n, p] : plans_) {
     fftw_destroy_plan(p.forward);
     fftw_destroy_plan(p.backward);

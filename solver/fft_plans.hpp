@@ -52,7 +52,9 @@ class FftPlanCache {
   };
 
   // wisdom_file: read before planning and written back on destruction when
-  // planning is `measure`, so MEASURE plans are made once per machine. Empty: none.
+  // planning is `measure` or `patient` (replaced whole, so that the processes
+  // of an MPI run may share one file), so those plans are made once per
+  // machine. Empty: none.
   explicit FftPlanCache(FftPlanning planning = FftPlanning::estimate, std::string wisdom_file = {});
   FftPlanCache(const FftPlanCache&) = delete;
   FftPlanCache& operator=(const FftPlanCache&) = delete;

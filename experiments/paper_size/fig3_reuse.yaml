@@ -15,10 +15,10 @@ seed: 1
 scan: {type: big_circles, polariser: medium, nside: 512, circles: {count: 8, revolutions: 16, samples_per_revolution: 62500}}
 sky: {nside: 512}
 noise: {fknee_hz: [0.5, 1.0], realisations: 2}
-solver: {lambda_t: 8192, tolerance: 1.0e-6, max_iterations: 1500}
+solver: {lambda_t: 8192, tolerance: 1.0e-6, max_iterations: 1500, fft_planning: patient, fft_wisdom: results/fftw_patient.wisdom}
 output: {plots: true}
 sweep:
   solver:
     - {preconditioner: bd}
     - {preconditioner: two_level, coarse_space: a_priori}
-    - {preconditioner: two_level, coarse_space: a_posteriori_cg, eps_tol: 0.2}
+    - {preconditioner: two_level, coarse_space: a_posteriori_cg, eps_tol: 0.2, rank: 480}

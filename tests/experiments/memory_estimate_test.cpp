@@ -43,6 +43,21 @@ TEST(MemoryEstimate, CountsKrylovBasesAndTheCoarseSpace) {
   EXPECT_GT(spectrum.peak_bytes, bd.peak_bytes);
 }
 
+// P is built from dense Q, U weights (16 B a sample); a simulated schedule's
+// weights are then tabled at 1 B a sample, so a phase after assembly (here an
+// a posteriori set-up, the largest) counts 15 B a sample less than the
+// assembly's. An import's weights are only known once read: counted dense.
+TEST(MemoryEstimate, CountsTabledWeightsAfterAssemblyForSimulatedSchedulesOnly) {
+  const std::string post = "solver: {preconditioner: two_level, coarse_space: a_posteriori, krylov_steps: 4000}\n";
+  const auto sim = estimate(post);
+  const double n = static_cast<double>(sim.size.samples);
+  const double solving = sim.solver_bytes - 15 * n + sim.rhs_bytes + sim.krylov_bytes + sim.coarse_bytes;
+  ASSERT_GT(solving, 24 * n + sim.solver_bytes + sim.rhs_bytes) << "the set-up is not the largest phase";
+  EXPECT_NEAR(sim.peak_bytes, solving, 1.0);
+  const auto none = estimate(post + "scan: {polariser: none}\n");
+  EXPECT_NEAR(none.peak_bytes, none.solver_bytes + none.rhs_bytes + none.krylov_bytes + none.coarse_bytes, 1.0);
+}
+
 TEST(MemoryGuard, RefusesARunAboveTheLimitNamingItAndTheWayOut) {
   const auto s = parse("name: x\nsky: {enabled: false}\nsweep:\n  solver.lambda_t: [64, 128]\n");
   const double need = estimate_memory(s.runs[0], s.output).peak_bytes;

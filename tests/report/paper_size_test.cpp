@@ -64,6 +64,58 @@ std::vector<double> geometric(int n, double per_decade) {
   return h;
 }
 
+// Writes a study of big-circle runs (medium polariser, 32 intervals): each
+// run's preconditioner, coarse space, dim Z, ε_tol, Arnoldi steps and history.
+struct FakeRun {
+  const char* preconditioner;
+  const char* coarse_space;
+  int dim_z;
+  double eps_tol, steps;
+  std::vector<double> history;
+};
+void write_study(const fs::path& dir, const std::vector<FakeRun>& runs) {
+  fs::create_directories(dir);
+  std::ofstream t(dir / "runs.tsv");
+  t << "run\tscan\tpolariser\tpreconditioner\tcoarse_space\tlabel\tdim_z\teps_tol\tintervals\tlambda_t\t"
+       "iterations\tconverged\tfknee_hz\tsamples\tmap_err_i_uk\tmap_err_qu_uk\tsetup_s\tcoarse_setup_s\tsolve_s\t"
+       "iter_s\tdepoint_ms\tnoise_ms\tpoint_ms\treduce_ms\tprecond_ms\tritz_values\tpeak_rss_mib\testimate_mib\t"
+       "ritz_residuals\tsetup_a_products\n";
+  std::ofstream h(dir / "history.tsv");
+  h << "run\titer\trel_residual\n";
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const FakeRun& r = runs[k];
+    t << k + 1 << "\tbig_circles\tmedium\t" << r.preconditioner << "\t" << r.coarse_space << "\tx\t" << r.dim_z
+      << "\t" << r.eps_tol << "\t32\t8192\t" << r.history.size() - 1 << "\tfalse\t0.5,1\t8e6\t1\t1\t14\t12\t80\t"
+      << "0.05\t1\t1\t1\t0\t0\t3e-06,1e-05\t400\t420\t1e-06,2e-06\t" << r.steps << "\n";
+    for (std::size_t i = 0; i < r.history.size(); ++i) h << k + 1 << "\t" << i << "\t" << r.history[i] << "\n";
+  }
+}
+
+// fig3_krylov.yaml's runs become one sentence of the a posteriori claim's
+// reason: per Arnoldi length and ε_tol, dim Z and the gain over M_BD at the
+// deepest level both reached.
+TEST(PaperSizeFig3, LongerArnoldiRunsAreReportedAsEvidencePerLengthAndTolerance) {
+  Results r;
+  write_study(r.root / "fig3_paper_size", {{"bd", "none", 0, 0, 0, geometric(2500, 500)},
+                                           {"two_level", "a_posteriori", 90, 0.2, 500, geometric(2000, 400)}});
+  write_study(r.root / "fig3_krylov_paper_size",
+              {{"bd", "none", 0, 0, 0, geometric(1500, 500)},
+               {"two_level", "a_posteriori", 40, 0.2, 250, geometric(1500, 450)},
+               {"two_level", "a_posteriori", 300, 0.05, 1000, geometric(1000, 250)}});
+  Section s;
+  s.claims = {{"a priori: up to 2×", "", Verdict::not_reproduced, ""}, {"a posteriori: up to 3.5×", "", Verdict::not_reproduced, ""}};
+  add_fig3_paper_size(s, r.root.string());
+  const std::string& why = s.claims[1].reason;
+  EXPECT_NE(why.find("Longer Arnoldi runs and a tighter ε_tol (`experiments/paper_size/fig3_krylov.yaml`, K = 32"),
+            std::string::npos)
+      << why;
+  // 1e-3 is the deepest level all three reach: M_BD at 1500, 250 steps at 1350, 1000 steps at 750.
+  EXPECT_NE(why.find("250 steps at ε_tol 0.20: dim Z 40, 1.11× at 1e-3 (1500 / 1350), set-up 12 s, smallest Ritz value 3e-06"),
+            std::string::npos)
+      << why;
+  EXPECT_NE(why.find("1000 steps at ε_tol 0.05: dim Z 300, 2.00× at 1e-3 (1500 / 750)"), std::string::npos) << why;
+}
+
 TEST(PaperSizeFig3, GainsAreTakenAtTheDeepestLevelBothReachedAndDecideTheVerdict) {
   Results r;
   // M_BD: a decade per 500 iterations, stops at 2500 (1e-5); a priori 2.5× as
@@ -109,7 +161,8 @@ TEST(PaperSizeFig3, GainsAreTakenAtTheDeepestLevelBothReachedAndDecideTheVerdict
                                  "estimate of 2100 MiB (within 5 %)."),
             std::string::npos)
       << s.tables.back();
-  EXPECT_NE(s.tables.back().find("The a posteriori runs peak at 2000 MiB against 2100 MiB: their estimate bounds"),
+  EXPECT_NE(s.tables.back().find("The a posteriori runs peak at 2000 MiB against 2100 MiB (within 5 %): their "
+                                 "estimate bounds dim Z_D by solver.rank where it is given"),
             std::string::npos)
       << s.tables.back();
   const std::string md = render_report({s}, ReportContext{});

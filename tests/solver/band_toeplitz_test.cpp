@@ -2,8 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <random>
+#include <string>
 
 #include "tiny_problem.hpp"
 
@@ -108,6 +115,64 @@ TEST(BandToeplitz, PlansAreSharedPerLength) {
   const BandToeplitz a(decaying_row(8), 500, plans, 64), b(decaying_row(8), 900, plans, 64);
   EXPECT_EQ(&plans.get(64), &plans.get(64));
   EXPECT_EQ(a.block_length(), b.block_length());
+}
+
+std::string file_text(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// The wisdom file is replaced whole (a new file renamed over it), never
+// rewritten in place: a reader that opened it before still reads what it
+// opened, and no temporary is left beside it.
+TEST(FftPlanCache, WisdomIsReplacedWholeNotRewrittenInPlace) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("wisdom_replace_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path file = dir / "w.wisdom";
+  { FftPlanCache(FftPlanning::measure, file.string()).get(64); }
+  const std::string first = file_text(file);
+  ASSERT_FALSE(first.empty());
+  std::ifstream opened_before(file);
+  { FftPlanCache(FftPlanning::measure, file.string()).get(96); }  // more wisdom: a longer file
+  EXPECT_NE(file_text(file), first);
+  const std::string seen = {std::istreambuf_iterator<char>(opened_before), std::istreambuf_iterator<char>()};
+  EXPECT_EQ(seen, first) << "the file was rewritten under an open reader";
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 1) << "a temporary was left";
+  fs::remove_all(dir);
+}
+
+// Several processes ending their plan caches at once (the processes of an MPI
+// run) leave one valid wisdom file, whatever order their writes take.
+TEST(FftPlanCache, WisdomWrittenByManyProcessesAtOnceStaysReadable) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("wisdom_race_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string file = (dir / "w.wisdom").string();
+  for (int round = 0; round < 3; ++round) {
+    std::vector<pid_t> children;
+    for (int c = 0; c < 4; ++c) {
+      const pid_t pid = ::fork();
+      ASSERT_GE(pid, 0);
+      if (pid == 0) {
+        {  // each process plans a different number of lengths: wisdom of different sizes
+          FftPlanCache plans(FftPlanning::measure, file);
+          for (int k = 0; k <= c + round; ++k) plans.get(std::size_t{32} << k);
+        }
+        ::_exit(0);
+      }
+      children.push_back(pid);
+    }
+    for (const pid_t pid : children) {
+      int status = 0;
+      ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+      EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+    }
+    EXPECT_NE(fftw_import_wisdom_from_filename(file.c_str()), 0) << "round " << round << ": unreadable wisdom";
+    EXPECT_NO_THROW(FftPlanCache(FftPlanning::measure, file));
+  }
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 1) << "a temporary was left";
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -1,0 +1,25 @@
+# Evidence for figure 3's paper-size verdict: does a longer Arnoldi run, or a
+# tighter ε_tol, give the a posteriori coarse space Z_D what 500 steps at
+# ε_tol = 0.2 do not (fig3.yaml: 1.03–1.07× over M_BD at K = 32)? The same
+# noise-only Arnoldi run of 250, 500 and 1000 steps, its Ritz vectors below
+# ε_tol = 0.2, and 1000 steps at ε_tol = 0.05 (only the smallest Ritz
+# values). K = 8 circles of 16 × 62,500 samples (8e6), nside 512, medium
+# polariser, λ_T = 8192, tolerance 1e-6, at most 1500 iterations (the gains are
+# counted at the deepest level both runs reached, as in fig3_reuse.yaml).
+# At most 1.7 GiB (the 1000-step basis and its products); about 8 minutes on
+# 2 cores. A larger machine adds 2000 steps (3.1 GiB).
+name: fig3_krylov_paper_size
+description: a posteriori Z_D from Arnoldi runs of 250 … 1000 steps, ε_tol 0.2 and 0.05, K = 8, paper circle length
+seed: 1
+scan: {type: big_circles, polariser: medium, nside: 512, circles: {count: 8, revolutions: 16, samples_per_revolution: 62500}}
+sky: {nside: 512}
+noise: {fknee_hz: [0.5, 1.0]}
+solver: {lambda_t: 8192, tolerance: 1.0e-6, max_iterations: 1500, fft_planning: patient, fft_wisdom: results/fftw_patient.wisdom}
+output: {plots: true}
+sweep:
+  solver:
+    - {preconditioner: bd}
+    - {preconditioner: two_level, coarse_space: a_posteriori, eps_tol: 0.2, krylov_steps: 250}
+    - {preconditioner: two_level, coarse_space: a_posteriori, eps_tol: 0.2, krylov_steps: 500}
+    - {preconditioner: two_level, coarse_space: a_posteriori, eps_tol: 0.2, krylov_steps: 1000}
+    - {preconditioner: two_level, coarse_space: a_posteriori, eps_tol: 0.05, krylov_steps: 1000}
