@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/problem.hpp"
+#include "experiments/run/problem.hpp"
 #include "solver/fft_plans.hpp"
 
 namespace mm::bench {

@@ -13,20 +13,20 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "experiments/folder_lock.hpp"
-#include "experiments/memory_estimate.hpp"
-#include "experiments/memory_guard.hpp"
-#include "experiments/parse_spec.hpp"
-#include "experiments/inputs_figure.hpp"
-#include "experiments/noise_filter_figure.hpp"
-#include "experiments/output_staging.hpp"
-#include "experiments/problem_export.hpp"
-#include "experiments/runner.hpp"
-#include "experiments/scan_coverage.hpp"
-#include "experiments/sizes_table.hpp"
-#include "experiments/spec_hash.hpp"
-#include "experiments/spec_error.hpp"
-#include "experiments/thread_count.hpp"
+#include "experiments/io/folder_lock.hpp"
+#include "experiments/io/output_staging.hpp"
+#include "experiments/io/problem_export.hpp"
+#include "experiments/modes/inputs_figure.hpp"
+#include "experiments/modes/noise_filter_figure.hpp"
+#include "experiments/modes/sizes_table.hpp"
+#include "experiments/run/memory_estimate.hpp"
+#include "experiments/run/memory_guard.hpp"
+#include "experiments/run/runner.hpp"
+#include "experiments/run/scan_coverage.hpp"
+#include "experiments/spec/parse_spec.hpp"
+#include "experiments/spec/spec_error.hpp"
+#include "experiments/spec/spec_hash.hpp"
+#include "experiments/spec/thread_count.hpp"
 
 #ifndef MAPMAKER_VERSION
 #define MAPMAKER_VERSION "unknown"
@@ -80,15 +80,18 @@ options:
   --strict                exit 3, after writing the tables, if any solve did not converge
                           (reason max_iterations, breakdown or stagnation)
 
-A run that fails (serially: an error while simulating or solving it) is recorded
-as its outcome, a row with reason "error" and the message in its detail column,
+A run that fails (an error while simulating or solving it; under mpirun, bad
+data in any process's share, which every process meets alike) is recorded as
+its outcome, a row with reason "error" and the message in its detail column,
 and the sweep goes on; the exit status is then 4, after the tables are written.
   --memory-limit GiB      refuse a run estimated to need more than this (default: the
                           machine's MemAvailable)
   --force                 run even if a run's memory estimate exceeds the limit
   --help, -h              this text
 
-Progress (run k of n, iteration, residual) is shown when stderr is a terminal.
+Progress (run k of n, iteration, residual, elapsed and estimated time left) is
+shown on one line when stderr is a terminal, and logged at most every 30 s
+otherwise (a redirected log, a batch job).
 Under `mpirun -np N` the stationary intervals are shared out over the N
 processes (results do not depend on N); process 0 writes the outputs.
 With `input: {dir: DIR}` in the experiment, the problem is read from an

@@ -39,7 +39,6 @@ pybind11_add_module(mapmaker_python MODULE
   array_problem.cpp
   array_solver.cpp
   array_views.cpp
-  collective_errors.cpp
   experiment_bindings.cpp
   export_solve.cpp
   module.cpp

@@ -3,8 +3,8 @@
 #include <array>
 #include <optional>
 
-#include "experiments/time_domain_arrays.hpp"
-#include "python/collective_errors.hpp"
+#include "experiments/run/all_or_none.hpp"
+#include "experiments/run/time_domain_arrays.hpp"
 #include "sim/noise.hpp"
 #include "solver/inverse_noise.hpp"
 #include "solver/pointing.hpp"
@@ -28,7 +28,7 @@ std::vector<double> per_interval(const py::dict& noise, const char* key, std::si
 }
 
 // The N⁻¹ rows of 1/f + white noise, P(f) = σ² t_samp (1 + (f_knee / f)²),
-// built as a simulation's are (experiments/problem.cpp, inverse_noise_rows).
+// built as a simulation's are (experiments/run/problem.cpp, inverse_noise_rows).
 std::vector<std::vector<double>> psd_rows(const py::handle& noise_obj, std::span<const std::size_t> begin,
                                           const exp::SolverSpec& spec) {
   if (!py::isinstance<py::dict>(noise_obj))
@@ -75,7 +75,7 @@ std::unique_ptr<ArrayShare> array_share(const ArrayArguments& args, const exp::S
   std::optional<RealArray> weights, psi, rows;
   std::size_t n = 0, k = 0;
   // This process's arrays alone: dtypes and shapes.
-  all_or_none(comm, [&] {
+  exp::all_or_none(comm, [&] {
     const int nside = args.nside;
     if (nside < 1 || (nside & (nside - 1)) != 0 || nside > 8192)
       throw py::value_error("nside = " + std::to_string(nside) + ": must be a power of two up to 8192");
@@ -126,7 +126,7 @@ std::unique_ptr<ArrayShare> array_share(const ArrayArguments& args, const exp::S
     share->total_samples += s;
     share->total_intervals += i;
   }
-  all_or_none(comm, [&] {
+  exp::all_or_none(comm, [&] {
     td.origin = {kArraySource, first_interval, first_sample};
     exp::validate_not_empty(share->total_samples, td.origin);
     td.nside = args.nside;

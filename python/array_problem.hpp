@@ -1,14 +1,14 @@
 #pragma once
 // A map-making problem given as numpy arrays, in the export's layout
 // (docs/data_format.md), turned into this process's TimeDomain
-// (experiments/problem.hpp). Under MPI each process passes its own
+// (experiments/run/problem.hpp). Under MPI each process passes its own
 // intervals: their samples, pointing, TOD and noise rows.
 #include <pybind11/pybind11.h>
 
 #include <memory>
 
-#include "experiments/problem.hpp"
-#include "experiments/spec.hpp"
+#include "experiments/run/problem.hpp"
+#include "experiments/spec/spec.hpp"
 #include "python/array_views.hpp"
 #include "solver/communicator.hpp"
 

@@ -2,7 +2,7 @@
 
 #include <chrono>
 
-#include "python/collective_errors.hpp"
+#include "experiments/run/all_or_none.hpp"
 #include "python/mpi_comm.hpp"
 #include "python/progress_observer.hpp"
 #include "python/solve_checks.hpp"
@@ -19,7 +19,7 @@ ArraySolver::ArraySolver(const ArrayArguments& args, const py::handle& tod, cons
   // The options, on every process before its first reduction (a process
   // whose ninv_rows are malformed must not leave the others waiting).
   exp::RunSpec run;
-  all_or_none(*comm_, [&] {
+  exp::all_or_none(*comm_, [&] {
     // The rows fix λ: lambda_t is theirs, apodization already in them.
     const long lambda = rows_lambda(args);
     if (lambda >= 0) {

@@ -8,20 +8,20 @@
 #include <filesystem>
 #include <optional>
 
-#include "experiments/inputs_figure.hpp"
-#include "experiments/make_scan.hpp"
-#include "experiments/memory_guard.hpp"
-#include "experiments/noise_filter_figure.hpp"
-#include "experiments/parse_spec.hpp"
-#include "experiments/problem.hpp"
-#include "experiments/run_data.hpp"
-#include "experiments/runner.hpp"
-#include "experiments/sizes_table.hpp"
-#include "experiments/sky_cache.hpp"
-#include "experiments/spec_error.hpp"
-#include "experiments/thread_count.hpp"
+#include "experiments/modes/inputs_figure.hpp"
+#include "experiments/modes/noise_filter_figure.hpp"
+#include "experiments/modes/sizes_table.hpp"
+#include "experiments/run/all_or_none.hpp"
+#include "experiments/run/make_scan.hpp"
+#include "experiments/run/memory_guard.hpp"
+#include "experiments/run/problem.hpp"
+#include "experiments/run/run_data.hpp"
+#include "experiments/run/runner.hpp"
+#include "experiments/run/sky_cache.hpp"
+#include "experiments/spec/parse_spec.hpp"
+#include "experiments/spec/spec_error.hpp"
+#include "experiments/spec/thread_count.hpp"
 #include "python/bindings.hpp"
-#include "python/collective_errors.hpp"
 #include "python/mpi_comm.hpp"
 #include "python/yaml_from_python.hpp"
 #include "sim/scan.hpp"
@@ -155,7 +155,7 @@ py::dict run(const py::handle& spec_obj, const std::string& out, const std::vect
   const auto comm = communicator_from(comm_obj);
   const exp::ExperimentSpec spec = load_spec(spec_obj, overrides, *comm);
   if (!force && spec.mode == "solve")  // as the CLI's guard: every process checks, all agree
-    all_or_none(*comm, [&] {
+    exp::all_or_none(*comm, [&] {
       if (const auto limit = exp::memory_limit(memory_limit_gib)) exp::check_memory(spec, *limit);
     });
   py::dict d;

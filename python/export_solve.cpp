@@ -3,9 +3,9 @@
 #include <chrono>
 #include <memory>
 
-#include "experiments/problem_import.hpp"
-#include "experiments/validate_problem.hpp"
-#include "python/collective_errors.hpp"
+#include "experiments/io/problem_import.hpp"
+#include "experiments/run/all_or_none.hpp"
+#include "experiments/run/validate_problem.hpp"
 #include "python/mpi_comm.hpp"
 #include "python/progress_observer.hpp"
 #include "python/solve_checks.hpp"
@@ -23,7 +23,7 @@ Result solve_export(const std::string& dir, py::object comm_obj, const py::dict&
   const exp::RunSpec run = run_from_options(options, "solve_export()", dir);
   const exp::SolverSpec spec = solver_spec(run, *comm);
   std::unique_ptr<exp::ImportedShare> share;
-  all_or_none(*comm, [&] {
+  exp::all_or_none(*comm, [&] {
     exp::validate_not_empty(run.input.samples, {"input " + run.input.dir});
     share = exp::read_input_share(run.input, comm->rank(), comm->size());
   });

@@ -1,7 +1,7 @@
 #pragma once
 // solve_export(): an export directory (docs/data_format.md) solved as
 // `mapmaker run` solves an experiment with input: {dir: DIR}: the manifest
-// read and checked by the import (experiments/problem_import.hpp), each
+// read and checked by the import (experiments/io/problem_import.hpp), each
 // process reading its share of the intervals.
 #include <pybind11/pybind11.h>
 

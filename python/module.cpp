@@ -6,10 +6,10 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
-#include "experiments/memory_guard.hpp"
-#include "experiments/npy_file.hpp"
-#include "experiments/spec_error.hpp"
-#include "experiments/validate_problem.hpp"
+#include "experiments/io/npy_file.hpp"
+#include "experiments/run/memory_guard.hpp"
+#include "experiments/run/validate_problem.hpp"
+#include "experiments/spec/spec_error.hpp"
 #include "python/bindings.hpp"
 #include "python/result_bindings.hpp"
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "experiments/fits_maps.hpp"
+#include "experiments/io/fits_maps.hpp"
 
 namespace mm::py_api {
 

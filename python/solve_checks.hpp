@@ -2,13 +2,13 @@
 // The steps every Python solve shares: the solver options resolved as the CLI
 // resolves them, and the data checks made collective (under MPI a check that
 // fails on one process only must stop every process, not leave the others
-// waiting in a reduction: collective_errors.hpp).
+// waiting in a reduction: experiments/run/all_or_none.hpp).
 #include <pybind11/pybind11.h>
 
 #include <vector>
 
-#include "experiments/problem.hpp"
-#include "experiments/spec.hpp"
+#include "experiments/run/problem.hpp"
+#include "experiments/spec/spec.hpp"
 #include "python/array_views.hpp"
 #include "solver/communicator.hpp"
 

@@ -4,7 +4,7 @@
 #include <chrono>
 #include <stdexcept>
 
-#include "experiments/timed_preconditioner.hpp"
+#include "experiments/run/timed_preconditioner.hpp"
 #include "solver/clock.hpp"
 #include "solver/deflated_restart.hpp"
 

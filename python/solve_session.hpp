@@ -1,7 +1,7 @@
 #pragma once
 // One assembled problem (A, M_BD) and its preconditioner, solved for one
 // right-hand side after another: the steps of the runner's solve of a run
-// (experiments/runner.cpp, solve_run), so that a solve from Python gives the
+// (experiments/run/runner.cpp, solve_run), so that a solve from Python gives the
 // CLI's iterates bit for bit. The coarse space is built once and carries over
 // from one right-hand side to the next (the Monte-Carlo reuse):
 //   a_priori, a_posteriori (Arnoldi from prior_b), a_posteriori_cg with a
@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "experiments/preconditioner_setup.hpp"
-#include "experiments/problem.hpp"
-#include "experiments/spec.hpp"
+#include "experiments/run/preconditioner_setup.hpp"
+#include "experiments/run/problem.hpp"
+#include "experiments/spec/spec.hpp"
 #include "solver/pcg.hpp"
 
 namespace mm::py_api {

@@ -1,6 +1,6 @@
 #include "python/solver_options.hpp"
 
-#include "experiments/parse_spec.hpp"
+#include "experiments/spec/parse_spec.hpp"
 #include "python/yaml_from_python.hpp"
 
 #ifndef MAPMAKER_SOURCE_ROOT

@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "experiments/spec.hpp"
+#include "experiments/spec/spec.hpp"
 
 namespace mm::py_api {
 

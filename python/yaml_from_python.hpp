@@ -1,7 +1,7 @@
 #pragma once
 // A Python value as a YAML node, so that a dict given to simulate() or run(),
 // and the keyword options of solve(), go through the parser the experiment
-// files go through (experiments/parse_spec.hpp): the same keys, defaults,
+// files go through (experiments/spec/parse_spec.hpp): the same keys, defaults,
 // checks and messages.
 #include <pybind11/pybind11.h>
 #include <yaml-cpp/yaml.h>

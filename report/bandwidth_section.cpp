@@ -31,7 +31,7 @@ std::pair<double, double> map_distance_uk(const std::string& a_path, const std::
       break;  // an I-only map has one column
     }
   }
-  // Unsolved pixels hold HEALPix's undefined value (experiments/fits_maps.hpp).
+  // Unsolved pixels hold HEALPix's undefined value (experiments/io/fits_maps.hpp).
   auto seen = [](double v) { return v > 0.5 * Healpix_undef; };
   const int npix = a[0].Npix();
   double mean = 0;

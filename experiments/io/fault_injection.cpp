@@ -1,4 +1,4 @@
-#include "experiments/fault_injection.hpp"
+#include "experiments/io/fault_injection.hpp"
 
 #include <signal.h>
 #include <unistd.h>

@@ -1,4 +1,4 @@
-#include "experiments/file_digest.hpp"
+#include "experiments/io/file_digest.hpp"
 
 #include <cerrno>
 #include <cstdint>

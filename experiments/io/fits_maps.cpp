@@ -1,4 +1,4 @@
-#include "experiments/fits_maps.hpp"
+#include "experiments/io/fits_maps.hpp"
 
 #include <healpix_cxx/error_handling.h>
 #include <healpix_cxx/fitshandle.h>
@@ -13,8 +13,8 @@
 #include <limits>
 #include <stdexcept>
 
-#include "experiments/fault_injection.hpp"
-#include "experiments/output_files.hpp"
+#include "experiments/io/fault_injection.hpp"
+#include "experiments/io/output_files.hpp"
 
 namespace mm::exp {
 

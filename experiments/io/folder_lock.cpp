@@ -1,4 +1,4 @@
-#include "experiments/folder_lock.hpp"
+#include "experiments/io/folder_lock.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "experiments/memory_guard.hpp"  // ResourceError
+#include "experiments/run/memory_guard.hpp"  // ResourceError
 
 namespace mm::exp {
 

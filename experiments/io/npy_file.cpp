@@ -1,4 +1,4 @@
-#include "experiments/npy_file.hpp"
+#include "experiments/io/npy_file.hpp"
 
 #include <bit>
 #include <cctype>

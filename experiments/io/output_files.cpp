@@ -1,4 +1,4 @@
-#include "experiments/output_files.hpp"
+#include "experiments/io/output_files.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <system_error>
 
-#include "experiments/fault_injection.hpp"
+#include "experiments/io/fault_injection.hpp"
 
 namespace mm::exp {
 

@@ -1,4 +1,4 @@
-#include "experiments/output_staging.hpp"
+#include "experiments/io/output_staging.hpp"
 
 #include <fcntl.h>
 #include <spdlog/spdlog.h>
@@ -12,8 +12,8 @@
 #include <system_error>
 #include <vector>
 
-#include "experiments/fault_injection.hpp"
-#include "experiments/output_files.hpp"
+#include "experiments/io/fault_injection.hpp"
+#include "experiments/io/output_files.hpp"
 
 namespace mm::exp {
 

@@ -1,4 +1,4 @@
-#include "experiments/problem_export.hpp"
+#include "experiments/io/problem_export.hpp"
 
 #include <spdlog/spdlog.h>
 #include <yaml-cpp/yaml.h>
@@ -7,17 +7,17 @@
 #include <chrono>
 #include <filesystem>
 
-#include "experiments/fault_injection.hpp"
-#include "experiments/folder_lock.hpp"
-#include "experiments/memory_estimate.hpp"
-#include "experiments/npy_file.hpp"
-#include "experiments/output_files.hpp"
-#include "experiments/output_staging.hpp"
-#include "experiments/problem.hpp"
-#include "experiments/run_data.hpp"
-#include "experiments/sky_cache.hpp"
-#include "experiments/spec_error.hpp"
-#include "experiments/tsv_table.hpp"
+#include "experiments/io/fault_injection.hpp"
+#include "experiments/io/folder_lock.hpp"
+#include "experiments/io/npy_file.hpp"
+#include "experiments/io/output_files.hpp"
+#include "experiments/io/output_staging.hpp"
+#include "experiments/io/tsv_table.hpp"
+#include "experiments/run/memory_estimate.hpp"
+#include "experiments/run/problem.hpp"
+#include "experiments/run/run_data.hpp"
+#include "experiments/run/sky_cache.hpp"
+#include "experiments/spec/spec_error.hpp"
 #include "solver/clock.hpp"
 
 namespace mm::exp {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/spec.hpp"
+#include "experiments/spec/spec.hpp"
 
 namespace mm::exp {
 

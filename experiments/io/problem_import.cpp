@@ -1,15 +1,15 @@
-#include "experiments/problem_import.hpp"
+#include "experiments/io/problem_import.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <optional>
 
-#include "experiments/npy_file.hpp"
-#include "experiments/time_domain_arrays.hpp"
-#include "experiments/validate_problem.hpp"
-#include "experiments/tsv_table.hpp"
-#include "experiments/yaml_section.hpp"
+#include "experiments/io/npy_file.hpp"
+#include "experiments/io/tsv_table.hpp"
+#include "experiments/run/time_domain_arrays.hpp"
+#include "experiments/run/validate_problem.hpp"
+#include "experiments/spec/yaml_section.hpp"
 #include "sim/scan.hpp"
 
 namespace mm::exp {

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "experiments/problem.hpp"
-#include "experiments/spec.hpp"
+#include "experiments/run/problem.hpp"
+#include "experiments/spec/spec.hpp"
 #include "sim/cmb_sky.hpp"
 
 namespace mm::exp {

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/output_files.hpp"  // write_file_atomically
+#include "experiments/io/output_files.hpp"  // write_file_atomically
 
 namespace mm::exp {
 

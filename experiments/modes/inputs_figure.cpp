@@ -1,4 +1,4 @@
-#include "experiments/inputs_figure.hpp"
+#include "experiments/modes/inputs_figure.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -7,9 +7,9 @@
 #include <limits>
 #include <sstream>
 
-#include "experiments/fits_maps.hpp"
-#include "experiments/make_scan.hpp"
-#include "experiments/tsv_table.hpp"
+#include "experiments/io/fits_maps.hpp"
+#include "experiments/io/tsv_table.hpp"
+#include "experiments/run/make_scan.hpp"
 #include "plots/gnuplot.hpp"
 #include "plots/healpix_image.hpp"
 #include "sim/cmb_sky.hpp"

@@ -5,7 +5,7 @@
 // (FITS with I, Q, U and a PNG of I). Nothing is solved.
 #include <string>
 
-#include "experiments/spec.hpp"
+#include "experiments/spec/spec.hpp"
 
 namespace mm::exp {
 

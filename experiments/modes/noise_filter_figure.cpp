@@ -1,4 +1,4 @@
-#include "experiments/noise_filter_figure.hpp"
+#include "experiments/modes/noise_filter_figure.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -8,8 +8,8 @@
 #include <numbers>
 #include <sstream>
 
-#include "experiments/make_scan.hpp"
-#include "experiments/tsv_table.hpp"
+#include "experiments/io/tsv_table.hpp"
+#include "experiments/run/make_scan.hpp"
 #include "plots/gnuplot.hpp"
 #include "sim/noise.hpp"
 #include "solver/inverse_noise.hpp"

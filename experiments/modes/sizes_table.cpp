@@ -1,13 +1,13 @@
-#include "experiments/sizes_table.hpp"
+#include "experiments/modes/sizes_table.hpp"
 
 #include <spdlog/spdlog.h>
 
 #include <filesystem>
 #include <unordered_set>
 
-#include "experiments/memory_estimate.hpp"
-#include "experiments/parse_spec.hpp"
-#include "experiments/tsv_table.hpp"
+#include "experiments/io/tsv_table.hpp"
+#include "experiments/run/memory_estimate.hpp"
+#include "experiments/spec/parse_spec.hpp"
 #include "sim/circle_scan.hpp"
 #include "sim/grid_scan.hpp"
 

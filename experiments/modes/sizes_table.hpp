@@ -4,7 +4,7 @@
 // bitmap, so case 3 at its full size (2e9 samples) needs no TOD in memory.
 #include <string>
 
-#include "experiments/spec.hpp"
+#include "experiments/spec/spec.hpp"
 
 namespace mm::exp {
 

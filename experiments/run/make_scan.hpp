@@ -1,6 +1,6 @@
 #pragma once
 // The scan a ScanSpec describes, and its size known before generating it.
-#include "experiments/spec.hpp"
+#include "experiments/spec/spec.hpp"
 #include "sim/circle_scan.hpp"
 #include "sim/grid_scan.hpp"
 

@@ -1,4 +1,4 @@
-#include "experiments/memory_estimate.hpp"
+#include "experiments/run/memory_estimate.hpp"
 
 #include <algorithm>
 #include <cstdio>

@@ -7,8 +7,8 @@
 #include <cstddef>
 #include <string>
 
-#include "experiments/make_scan.hpp"
-#include "experiments/spec.hpp"
+#include "experiments/run/make_scan.hpp"
+#include "experiments/spec/spec.hpp"
 #include "sim/scan.hpp"
 
 namespace mm::exp {

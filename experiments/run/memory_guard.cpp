@@ -1,11 +1,11 @@
-#include "experiments/memory_guard.hpp"
+#include "experiments/run/memory_guard.hpp"
 
 #include <unistd.h>
 
 #include <fstream>
 #include <sstream>
 
-#include "experiments/memory_estimate.hpp"
+#include "experiments/run/memory_estimate.hpp"
 
 namespace mm::exp {
 

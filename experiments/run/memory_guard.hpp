@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "experiments/spec.hpp"
+#include "experiments/spec/spec.hpp"
 
 namespace mm::exp {
 

@@ -1,4 +1,4 @@
-#include "experiments/peak_memory.hpp"
+#include "experiments/run/peak_memory.hpp"
 
 #include <fstream>
 #include <sstream>

@@ -1,10 +1,10 @@
-#include "experiments/preconditioner_setup.hpp"
+#include "experiments/run/preconditioner_setup.hpp"
 
 #include <spdlog/spdlog.h>
 
 #include <chrono>
 
-#include "experiments/tsv_table.hpp"
+#include "experiments/io/tsv_table.hpp"
 #include "solver/clock.hpp"
 #include "solver/ritz.hpp"
 #include "solver/two_level.hpp"

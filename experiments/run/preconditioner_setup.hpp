@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "experiments/problem.hpp"
-#include "experiments/spec.hpp"
+#include "experiments/run/problem.hpp"
+#include "experiments/spec/spec.hpp"
 #include "solver/pcg.hpp"
 #include "solver/preconditioner.hpp"
 #include "solver/two_level.hpp"

@@ -1,9 +1,11 @@
-#include "experiments/problem.hpp"
+#include "experiments/run/problem.hpp"
 
 #include <spdlog/fmt/fmt.h>
 
 #include <algorithm>
 #include <array>
+
+#include "experiments/run/all_or_none.hpp"
 
 namespace mm::exp {
 
@@ -34,9 +36,14 @@ TimeDomain simulated_time_domain(const sim::Observation& obs, const SolverSpec& 
 }
 
 Problem assemble_problem(TimeDomain td, const SolverSpec& spec, const Communicator& comm) {
-  validate_intervals(td.interval_begin, td.ninv_rows, td.lambda_t, td.origin);
-  validate_pixels(td.pixels, td.nside, td.interval_begin, td.origin);
-  validate_samples(td.tod, td.qu_weights, td.interval_begin, td.origin);
+  // Each process checks its own share; they agree before the first reduction
+  // below, so that a bad share fails every process alike instead of leaving
+  // the others waiting in it.
+  all_fail_alike(comm, [&] {
+    validate_intervals(td.interval_begin, td.ninv_rows, td.lambda_t, td.origin);
+    validate_pixels(td.pixels, td.nside, td.interval_begin, td.origin);
+    validate_samples(td.tod, td.qu_weights, td.interval_begin, td.origin);
+  });
   Problem pb;
   pb.first_interval = td.origin.first_interval;
   pb.total_intervals = td.origin.first_interval + td.ninv_rows.size();  // the caller sets the whole scan's count

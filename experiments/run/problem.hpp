@@ -7,8 +7,8 @@
 #include <span>
 #include <vector>
 
-#include "experiments/spec.hpp"
-#include "experiments/validate_problem.hpp"
+#include "experiments/run/validate_problem.hpp"
+#include "experiments/spec/spec.hpp"
 #include "sim/observation.hpp"
 #include "solver/block_diagonal.hpp"
 #include "solver/communicator.hpp"

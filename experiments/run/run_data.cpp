@@ -1,11 +1,12 @@
-#include "experiments/run_data.hpp"
+#include "experiments/run/run_data.hpp"
 
 #include <chrono>
 #include <optional>
 
-#include "experiments/make_scan.hpp"
-#include "experiments/memory_estimate.hpp"
-#include "experiments/problem_import.hpp"
+#include "experiments/io/problem_import.hpp"
+#include "experiments/run/all_or_none.hpp"
+#include "experiments/run/make_scan.hpp"
+#include "experiments/run/memory_estimate.hpp"
 #include "sim/observation.hpp"
 #include "solver/clock.hpp"
 
@@ -18,7 +19,9 @@ RunData prepare_imported_run(const RunSpec& run, const Communicator& comm) {
   RunData data;
   const auto t_read = std::chrono::steady_clock::now();
   validate_not_empty(run.input.samples, {"input " + run.input.dir});
-  auto share = read_input_share(run.input, comm.rank(), comm.size());
+  // A block of a file can fail on one process only: all of them stop alike.
+  decltype(read_input_share(run.input, 0, 1)) share;
+  all_fail_alike(comm, [&] { share = read_input_share(run.input, comm.rank(), comm.size()); });
   data.samples = share->total_samples;
   data.intervals = share->total_intervals;
   data.sim_s = seconds_since(t_read);

@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "experiments/problem.hpp"
-#include "experiments/spec.hpp"
+#include "experiments/run/problem.hpp"
+#include "experiments/spec/spec.hpp"
 #include "sim/cmb_sky.hpp"
 #include "solver/communicator.hpp"
 

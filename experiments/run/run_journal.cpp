@@ -1,10 +1,10 @@
-#include "experiments/run_journal.hpp"
+#include "experiments/run/run_journal.hpp"
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
-#include "experiments/tsv_table.hpp"
+#include "experiments/io/tsv_table.hpp"
 
 namespace mm::exp {
 

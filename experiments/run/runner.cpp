@@ -1,4 +1,4 @@
-#include "experiments/runner.hpp"
+#include "experiments/run/runner.hpp"
 
 #include <spdlog/spdlog.h>
 #include <unistd.h>
@@ -11,27 +11,28 @@
 #include <limits>
 #include <optional>
 
-#include "experiments/fault_injection.hpp"
-#include "experiments/file_digest.hpp"
-#include "experiments/fits_maps.hpp"
-#include "experiments/folder_lock.hpp"
-#include "experiments/memory_estimate.hpp"
-#include "experiments/memory_guard.hpp"
-#include "experiments/output_files.hpp"
-#include "experiments/output_staging.hpp"
-#include "experiments/parse_spec.hpp"
-#include "experiments/peak_memory.hpp"
-#include "experiments/preconditioner_setup.hpp"
-#include "experiments/problem_import.hpp"
-#include "experiments/problem.hpp"
-#include "experiments/progress.hpp"
-#include "experiments/run_data.hpp"
-#include "experiments/run_journal.hpp"
-#include "experiments/scan_coverage.hpp"
-#include "experiments/sky_cache.hpp"
-#include "experiments/spec_hash.hpp"
-#include "experiments/timed_preconditioner.hpp"
-#include "experiments/tsv_table.hpp"
+#include "experiments/io/fault_injection.hpp"
+#include "experiments/io/file_digest.hpp"
+#include "experiments/io/fits_maps.hpp"
+#include "experiments/io/folder_lock.hpp"
+#include "experiments/io/output_files.hpp"
+#include "experiments/io/output_staging.hpp"
+#include "experiments/io/problem_import.hpp"
+#include "experiments/io/tsv_table.hpp"
+#include "experiments/run/all_or_none.hpp"
+#include "experiments/run/memory_estimate.hpp"
+#include "experiments/run/memory_guard.hpp"
+#include "experiments/run/peak_memory.hpp"
+#include "experiments/run/preconditioner_setup.hpp"
+#include "experiments/run/problem.hpp"
+#include "experiments/run/progress.hpp"
+#include "experiments/run/run_data.hpp"
+#include "experiments/run/run_journal.hpp"
+#include "experiments/run/scan_coverage.hpp"
+#include "experiments/run/sky_cache.hpp"
+#include "experiments/run/timed_preconditioner.hpp"
+#include "experiments/spec/parse_spec.hpp"
+#include "experiments/spec/spec_hash.hpp"
 #include "plots/gnuplot.hpp"
 #include "plots/healpix_image.hpp"
 #include "sim/cmb_sky.hpp"
@@ -97,9 +98,12 @@ std::string join_values(const std::vector<double>& v, std::size_t most) {
 
 // What a restarted solve's row reports as its coarse set-up: the Ritz
 // vectors, E and C (no prior solve, no A-product for A Z); the harvest is in
-// the solve. The two-level preconditioner itself lived inside the solve.
-PreconditionerSetup restart_setup(const RestartResult& rr) {
+// the solve. The two-level preconditioner itself lived inside the solve, so
+// the one the next solve of a Monte-Carlo series starts from is M_BD (bd),
+// as the first one's was.
+PreconditionerSetup restart_setup(const RestartResult& rr, const Preconditioner& bd) {
   PreconditionerSetup pre;
+  pre.m = &bd;
   pre.coarse_space = "a_posteriori_restart";
   pre.dim_z = rr.dim_z;
   pre.ritz_values = rr.ritz_values;
@@ -323,7 +327,7 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
                               coarse_storage_from_string(sv.coarse_storage)};
       RestartResult rr = deflated_restart_pcg(*pb.a, *pb.bd, data.bs[ks], stop, ro, &progress);
       res = std::move(rr.solve);
-      pre = restart_setup(rr);
+      pre = restart_setup(rr, *pb.bd);
       if (rr.restarted)
         spdlog::info("run {}: restarted after {} M_BD iterations with a coarse space of dimension {} ({:.2f} s)",
                      run.index, rr.harvest_iterations, rr.dim_z, pre.setup_s);
@@ -601,6 +605,9 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
         rec = solve_run(run, cx, hash);
       } catch (const OutputError&) {
         throw;  // the output folder cannot be written: no run could be recorded, stop
+      } catch (const CollectiveFailure& e) {  // every process failed alike: recorded as alone
+        spdlog::error("run {}/{} ({}) failed: {}", run.index, n_runs, run.label, e.what());
+        rec = failure_record(run, e.what());
       } catch (const std::exception& e) {
         if (comm.size() > 1) throw;  // see runner.hpp: every process stops
         spdlog::error("run {}/{} ({}) failed: {}", run.index, n_runs, run.label, e.what());

@@ -16,16 +16,19 @@
 // whose spec_hash has a complete entry is taken from it instead of being
 // solved. Process 0 holds the folder's lock (folder_lock.hpp) throughout.
 // An output that cannot be written (OutputError) stops the sweep.
-// A run that fails (on one process: with several, an error raised by only
-// some of them cannot be told apart from one raised by all, so it still stops
-// every process) is recorded as its outcome, journal entry included, and the
-// sweep goes on; resume takes a recorded failure from the journal too unless
+// A run that fails is recorded as its outcome, journal entry included, and
+// the sweep goes on: on one process, any error while simulating or solving
+// it; with several, the failures they agree on (CollectiveFailure: bad data
+// in any process's share, all_or_none.hpp), recorded with the same message
+// as alone. Any other error raised under several processes still stops every
+// process, since one raised by some cannot be told apart from one raised by
+// all. Resume takes a recorded failure from the journal too unless
 // retry_failed.
 #include <string>
 #include <vector>
 
-#include "experiments/progress.hpp"
-#include "experiments/spec.hpp"
+#include "experiments/run/progress.hpp"
+#include "experiments/spec/spec.hpp"
 #include "solver/communicator.hpp"
 #include "solver/pcg.hpp"
 

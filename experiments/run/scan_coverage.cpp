@@ -1,4 +1,4 @@
-#include "experiments/scan_coverage.hpp"
+#include "experiments/run/scan_coverage.hpp"
 
 #include <spdlog/fmt/fmt.h>
 
@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "experiments/make_scan.hpp"
+#include "experiments/run/make_scan.hpp"
 #include "sim/noise.hpp"
 #include "solver/block_diagonal.hpp"
 #include "solver/inverse_noise.hpp"

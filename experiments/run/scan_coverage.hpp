@@ -8,7 +8,7 @@
 #include <cstddef>
 #include <string>
 
-#include "experiments/spec.hpp"
+#include "experiments/spec/spec.hpp"
 
 namespace mm::exp {
 

@@ -1,10 +1,10 @@
-#include "experiments/sky_cache.hpp"
+#include "experiments/run/sky_cache.hpp"
 
 #include <spdlog/spdlog.h>
 
 #include <chrono>
 
-#include "experiments/tsv_table.hpp"
+#include "experiments/io/tsv_table.hpp"
 #include "solver/clock.hpp"
 
 namespace mm::exp {

@@ -4,7 +4,7 @@
 // `export`.
 #include <string>
 
-#include "experiments/spec.hpp"
+#include "experiments/spec/spec.hpp"
 #include "sim/cmb_sky.hpp"
 
 namespace mm::exp {

@@ -1,8 +1,8 @@
-#include "experiments/time_domain_arrays.hpp"
+#include "experiments/run/time_domain_arrays.hpp"
 
 #include <algorithm>
 
-#include "experiments/tsv_table.hpp"
+#include "experiments/io/tsv_table.hpp"
 
 namespace mm::exp {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/validate_problem.hpp"
+#include "experiments/run/validate_problem.hpp"
 
 namespace mm::exp {
 

@@ -1,4 +1,4 @@
-#include "experiments/validate_problem.hpp"
+#include "experiments/run/validate_problem.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,12 +1,12 @@
-#include "experiments/parse_spec.hpp"
+#include "experiments/spec/parse_spec.hpp"
 
 #include <cmath>
 #include <filesystem>
 #include <numbers>
 #include <sstream>
 
-#include "experiments/problem_import.hpp"
-#include "experiments/yaml_section.hpp"
+#include "experiments/io/problem_import.hpp"
+#include "experiments/spec/yaml_section.hpp"
 
 namespace mm::exp {
 
@@ -207,7 +207,7 @@ SolverSpec parse_solver(YamlSection s) {
                             ", got " + std::to_string(v.fft_block));
   v.fft_planning = s.one_of("fft_planning", v.fft_planning, {"estimate", "measure", "patient"});
   v.fft_wisdom = s.get<std::string>("fft_wisdom", v.fft_wisdom);
-  // auto (0): chosen per process at start-up (experiments/thread_count.hpp).
+  // auto (0): chosen per process at start-up (experiments/spec/thread_count.hpp).
   if (s.has("threads") && s.raw("threads").IsScalar() && s.raw("threads").Scalar() == "auto") {
     v.threads = 0;
   } else if (s.has("threads")) {

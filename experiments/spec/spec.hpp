@@ -64,7 +64,7 @@ struct SolverSpec {
   int fft_block = 0;                  // overlap-save FFT length, 0 = automatic
   std::string fft_planning = "estimate";  // estimate | measure | patient
   std::string fft_wisdom;             // FFTW wisdom file ("" = none)
-  int threads = 0;                    // OpenMP threads per process; 0 = auto (experiments/thread_count.hpp)
+  int threads = 0;                    // OpenMP threads per process; 0 = auto (experiments/spec/thread_count.hpp)
 };
 
 struct OutputSpec {

@@ -1,4 +1,4 @@
-#include "experiments/spec_hash.hpp"
+#include "experiments/spec/spec_hash.hpp"
 
 #include <concepts>
 #include <cstdint>

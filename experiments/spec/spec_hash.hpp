@@ -10,7 +10,7 @@
 // depend on it) and the binary's version.
 #include <string>
 
-#include "experiments/spec.hpp"
+#include "experiments/spec/spec.hpp"
 
 namespace mm::exp {
 

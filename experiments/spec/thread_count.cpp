@@ -1,4 +1,4 @@
-#include "experiments/thread_count.hpp"
+#include "experiments/spec/thread_count.hpp"
 
 #include <sched.h>
 

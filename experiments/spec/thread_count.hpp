@@ -2,7 +2,7 @@
 // How many OpenMP threads each process runs when solver.threads is auto: all
 // the cores this process may use, shared out among the processes on its machine,
 // so that neither a lone run leaves cores idle nor an mpirun oversubscribes them.
-#include "experiments/spec.hpp"
+#include "experiments/spec/spec.hpp"
 #include "solver/communicator.hpp"
 
 namespace mm::exp {

@@ -1,4 +1,4 @@
-#include "experiments/yaml_section.hpp"
+#include "experiments/spec/yaml_section.hpp"
 
 #include <cmath>
 #include <limits>

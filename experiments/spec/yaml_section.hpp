@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/spec_error.hpp"
+#include "experiments/spec/spec_error.hpp"
 
 namespace mm::exp {
 

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <limits>
 
-#include "experiments/npy_file.hpp"
+#include "experiments/io/npy_file.hpp"
 #include "run_mapmaker.hpp"
 
 namespace {

@@ -88,6 +88,32 @@ TEST_F(Cli, TwoLevelRunsReportTheirCoarseSpaceAndBeatBd) {
   EXPECT_EQ(at(2, "converged"), "true");
 }
 
+// A Monte-Carlo series restarted per solve: every solve harvests its own Z_D
+// from M_BD (the second used to start from the first one's spent
+// preconditioner, a null one: undefined behaviour, caught by the sanitized run).
+TEST_F(Cli, EverySolveOfARestartedMonteCarloSeriesHarvestsItsOwnCoarseSpace) {
+  std::ofstream(dir_ / "rs.yaml") << "name: rs\nseed: 5\n"
+                                     "scan: {nside: 32, grid: {lines: 24, passes: 2}}\n"
+                                     "sky: {nside: 32, cl_file: " MAPMAKER_SOURCE_ROOT "/data/FFP10_wdipole_lensedCls.dat}\n"
+                                     "noise: {realisations: 3}\n"
+                                     "solver: {lambda_t: 128, preconditioner: two_level, coarse_space: a_posteriori_restart,"
+                                     " harvest_iterations: 20, eps_tol: 0.5}\n";
+  const auto t = mapmaker({"run", "rs.yaml", "--out", "rs"}, dir_);
+  ASSERT_EQ(t.status, 0) << t.output;
+  const auto rows = read_tsv(dir_ / "rs" / "runs.tsv");
+  ASSERT_EQ(rows.size(), 4u);  // three realisations
+  const auto& h = rows[0];
+  auto at = [&](std::size_t row, const std::string& c) {
+    return rows[row][static_cast<std::size_t>(std::find(h.begin(), h.end(), c) - h.begin())];
+  };
+  for (std::size_t k = 1; k <= 3; ++k) {
+    EXPECT_EQ(at(k, "coarse_space"), "a_posteriori_restart") << k;
+    EXPECT_EQ(at(k, "realisation"), std::to_string(k - 1));
+    EXPECT_GT(std::stoi(at(k, "dim_z")), 0) << k;
+    EXPECT_EQ(at(k, "converged"), "true") << k;
+  }
+}
+
 TEST_F(Cli, SpectrumStudyWritesExtremeEigenvaluesAndTheirPlot) {
   const auto r = mapmaker({"run", "tiny.yaml", "--out", "sp", "--set", "output.spectrum_steps=60", "--set",
                            "sweep.noise.fknee_hz=[1.0]", "--set", "sweep.solver.preconditioner=[none, bd]"},

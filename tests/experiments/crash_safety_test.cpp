@@ -11,8 +11,8 @@
 #include <optional>
 #include <string>
 
-#include "experiments/folder_lock.hpp"
-#include "experiments/memory_guard.hpp"
+#include "experiments/io/folder_lock.hpp"
+#include "experiments/run/memory_guard.hpp"
 #include "run_mapmaker.hpp"
 
 namespace {

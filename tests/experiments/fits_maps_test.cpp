@@ -1,4 +1,4 @@
-#include "experiments/fits_maps.hpp"
+#include "experiments/io/fits_maps.hpp"
 
 #include <gtest/gtest.h>
 

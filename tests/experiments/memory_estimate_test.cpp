@@ -1,9 +1,9 @@
-#include "experiments/memory_estimate.hpp"
+#include "experiments/run/memory_estimate.hpp"
 
 #include <gtest/gtest.h>
 
-#include "experiments/memory_guard.hpp"
-#include "experiments/parse_spec.hpp"
+#include "experiments/run/memory_guard.hpp"
+#include "experiments/spec/parse_spec.hpp"
 
 namespace mm::exp {
 namespace {

@@ -1,5 +1,5 @@
 // The .npy reader and writer: round trips and the headers it must refuse.
-#include "experiments/npy_file.hpp"
+#include "experiments/io/npy_file.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

@@ -1,4 +1,4 @@
-#include "experiments/parse_spec.hpp"
+#include "experiments/spec/parse_spec.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "experiments/spec_error.hpp"
+#include "experiments/spec/spec_error.hpp"
 
 namespace mm::exp {
 namespace {
@@ -78,7 +78,7 @@ TEST(ParseSpec, FillsDefaultsForAMinimalDescription) {
   EXPECT_DOUBLE_EQ(r.solver.tolerance, 1e-6);
   EXPECT_EQ(r.sky.seed, r.seed);  // sky seed 0 means the experiment's seed
   EXPECT_NE(r.sky.cl_file.find("FFP10"), std::string::npos);
-  EXPECT_EQ(r.solver.threads, 0);  // auto: every core (experiments/thread_count.hpp)
+  EXPECT_EQ(r.solver.threads, 0);  // auto: every core (experiments/spec/thread_count.hpp)
 }
 
 TEST(ParseSpec, ThreadsAreAutoOrAPositiveInteger) {

@@ -11,7 +11,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "experiments/npy_file.hpp"
+#include "experiments/io/npy_file.hpp"
 #include "run_mapmaker.hpp"
 
 namespace {

@@ -1,4 +1,4 @@
-#include "experiments/run_journal.hpp"
+#include "experiments/run/run_journal.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

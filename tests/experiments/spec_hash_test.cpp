@@ -1,10 +1,10 @@
-#include "experiments/spec_hash.hpp"
+#include "experiments/spec/spec_hash.hpp"
 
 #include <gtest/gtest.h>
 
 #include <set>
 
-#include "experiments/parse_spec.hpp"
+#include "experiments/spec/parse_spec.hpp"
 
 namespace mm::exp {
 namespace {

@@ -1,5 +1,5 @@
 // solver.threads: auto, the rule that shares a machine's cores among its processes.
-#include "experiments/thread_count.hpp"
+#include "experiments/spec/thread_count.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "experiments/tsv_table.hpp"
+#include "experiments/io/tsv_table.hpp"
 
 #include <gtest/gtest.h>
 

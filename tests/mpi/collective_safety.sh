@@ -7,8 +7,9 @@
 #   check and run of a valid file, run --resume;
 #   export (one process; refused with exit 2 under several);
 #   a spec error, a missing experiment file, an unknown option (exit 2);
-#   bad data, a NaN in an imported TOD (exit 4 alone: the run is recorded as
-#     failed; exit 1 under several: only some processes meet it);
+#   bad data, a NaN in an imported TOD met by one process only (exit 4 on
+#     every process count: the processes agree before their first reduction,
+#     so the run is recorded as failed with the same message as alone);
 #   a folder locked by another writer (exit 1);
 #   a write error on process 0 only, ENOSPC injected at its first write
 #     (MAPMAKER_FAULT_AT, test-only; exit 1).
@@ -76,7 +77,12 @@ for np in 1 2 3; do
   expect "$np" 2 "noise.fknee: unknown key" "$mapmaker" run bad.yaml --out "bad$np"
   expect "$np" 2 "missing.yaml: no such file" "$mapmaker" run missing.yaml
   expect "$np" 2 "unknown option --bogus" "$mapmaker" run tiny.yaml --bogus
-  expect "$np" "$([ "$np" -eq 1 ] && echo 4 || echo 1)" "tod is nan at sample 100" "$mapmaker" --log-level off run nan.yaml --out "nan$np"
+  expect "$np" 4 "tod is nan at sample 100" "$mapmaker" --log-level off run nan.yaml --out "nan$np"
+  # The same failure recorded alike: runs.tsv equal to the one process's.
+  if [ "$np" -gt 1 ] && ! cmp -s <(cut -f1-13,15-20,21,43 nan1/runs.tsv) <(cut -f1-13,15-20,21,43 "nan$np/runs.tsv"); then
+    echo "FAIL: -np $np: the failed run's record differs from one process's"
+    failures=$((failures + 1))
+  fi
   # Another writer's lock: this shell's own, on fd 9 (mapmaker opens the file anew, so it conflicts).
   exec 9>locked/.lock
   flock -n 9

@@ -1,6 +1,6 @@
 """The a posteriori coarse spaces from Python equal the CLI's: `mapmaker run`
 extracts them from a noise-only previous system, realisation 2⁴⁰ + r of the
-run's noise (experiments/run_data.hpp, kPriorRealisation); simulate() gives
+run's noise (experiments/run/run_data.hpp, kPriorRealisation); simulate() gives
 that TOD with the sky off, and solve(prior_tod=...) then solves as the CLI."""
 import os
 

@@ -1,5 +1,5 @@
 """Bad data and bad options raise Python exceptions, never a crash, with the
-messages of the CLI's checks (experiments/validate_problem.hpp): the same text
+messages of the CLI's checks (experiments/run/validate_problem.hpp): the same text
 for an export, the same text naming "arrays" for arrays."""
 import os
 import re

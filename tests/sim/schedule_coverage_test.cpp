@@ -9,12 +9,12 @@
 #include <string>
 #include <vector>
 
+#include "sim/circle_scan.hpp"
+#include "sim/grid_scan.hpp"
 #include "solver/block_diagonal.hpp"
 #include "solver/fft_plans.hpp"
 #include "solver/inverse_noise.hpp"
 #include "solver/pointing.hpp"
-#include "sim/circle_scan.hpp"
-#include "sim/grid_scan.hpp"
 
 namespace mm::sim {
 namespace {
