@@ -82,10 +82,19 @@ MemoryEstimate estimate_memory(const RunSpec& run, const OutputSpec& output) {
     const double lmax = run.sky.lmax > 0 ? run.sky.lmax : 2 * nside;
     m.sky_bytes = 3 * (lmax + 1) * (lmax + 2) / 2 * 16 + 2 * 3 * 12 * nside * nside * 8;
   }
+  // The sky degraded to the scan's nside stays until the problem is assembled
+  // (the map errors are taken from it at the solved pixels, then it is freed).
+  if (run.sky.enabled && !imported) m.map_sky_bytes = 3.0 * 12 * run.scan.nside * run.scan.nside * 8;
+  // Open MPI's initialisation, the binary and its libraries: 22–31 MiB
+  // measured on this project's 2-core machines (`mapmaker --version` alone
+  // peaks at 22 MiB).
+  m.process_bytes = 28.0 * 1024 * 1024;
   // Phases: sky, then simulation (the sky maps at the map's nside stay), then
-  // the operators and every b while the observation is still held, then (the
-  // observation freed, the weights tabled) the coarse space and the solves.
-  m.peak_bytes = std::max({m.sky_bytes, m.simulation_bytes, 24 * n + m.solver_bytes + m.rhs_bytes,
+  // the operators and every b while the observation and those maps are still
+  // held, then (both freed, the weights tabled) the coarse space and the solves.
+  m.peak_bytes = m.process_bytes +
+                 std::max({m.sky_bytes, m.simulation_bytes + m.map_sky_bytes,
+                           24 * n + m.solver_bytes + m.rhs_bytes + m.map_sky_bytes,
                            solving_bytes + reference + m.rhs_bytes + m.krylov_bytes + m.coarse_bytes});
   return m;
 }

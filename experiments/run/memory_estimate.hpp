@@ -21,6 +21,8 @@ struct MemoryEstimate {
   double krylov_bytes = 0;      // Arnoldi/Lanczos bases (a posteriori set-up, spectrum study), at their bound
   double coarse_bytes = 0;      // two-level: Z (when dense) and A Z, at most dim Z columns each
   double sky_bytes = 0;         // a_lm and maps at the sky's nside
+  double map_sky_bytes = 0;     // the I, Q, U maps at the scan's nside, held until the problem is assembled
+  double process_bytes = 0;     // the process itself (binary, libraries, MPI), in every phase
   double peak_bytes = 0;        // the largest of the phases, which do not all coexist
 };
 

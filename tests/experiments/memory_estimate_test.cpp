@@ -52,10 +52,24 @@ TEST(MemoryEstimate, CountsTabledWeightsAfterAssemblyForSimulatedSchedulesOnly) 
   const auto sim = estimate(post);
   const double n = static_cast<double>(sim.size.samples);
   const double solving = sim.solver_bytes - 15 * n + sim.rhs_bytes + sim.krylov_bytes + sim.coarse_bytes;
-  ASSERT_GT(solving, 24 * n + sim.solver_bytes + sim.rhs_bytes) << "the set-up is not the largest phase";
-  EXPECT_NEAR(sim.peak_bytes, solving, 1.0);
+  ASSERT_GT(solving, 24 * n + sim.solver_bytes + sim.rhs_bytes + sim.map_sky_bytes) << "the set-up is not the largest";
+  EXPECT_NEAR(sim.peak_bytes, sim.process_bytes + solving, 1.0);
   const auto none = estimate(post + "scan: {polariser: none}\n");
-  EXPECT_NEAR(none.peak_bytes, none.solver_bytes + none.rhs_bytes + none.krylov_bytes + none.coarse_bytes, 1.0);
+  EXPECT_NEAR(none.peak_bytes,
+              none.process_bytes + none.solver_bytes + none.rhs_bytes + none.krylov_bytes + none.coarse_bytes, 1.0);
+}
+
+// Until the problem is assembled the observation and the sky at the scan's
+// nside are both held (I, Q, U maps), and the process's own part is in every
+// phase: an M_BD run with a sky peaks there.
+TEST(MemoryEstimate, CountsTheSkyMapsHeldThroughAssemblyAndTheProcessItself) {
+  const auto s = parse("name: x\nscan: {nside: 128}\nsky: {nside: 128}\n");
+  const auto m = estimate_memory(s.runs[0], s.output);
+  const double n = static_cast<double>(m.size.samples);
+  EXPECT_DOUBLE_EQ(m.map_sky_bytes, 3.0 * 12 * 128 * 128 * 8);
+  EXPECT_GT(m.process_bytes, 20.0 * 1024 * 1024);
+  EXPECT_NEAR(m.peak_bytes, m.process_bytes + 24 * n + m.solver_bytes + m.rhs_bytes + m.map_sky_bytes, 1.0);
+  EXPECT_EQ(estimate("").map_sky_bytes, 0.0);  // sky disabled
 }
 
 TEST(MemoryGuard, RefusesARunAboveTheLimitNamingItAndTheWayOut) {
