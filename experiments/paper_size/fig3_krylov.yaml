@@ -6,8 +6,9 @@
 # values). K = 8 circles of 16 × 62,500 samples (8e6), nside 512, medium
 # polariser, λ_T = 8192, tolerance 1e-6, at most 1500 iterations (the gains are
 # counted at the deepest level both runs reached, as in fig3_reuse.yaml).
-# At most 1.7 GiB (the 1000-step basis and its products); about 8 minutes on
-# 2 cores. A larger machine adds 2000 steps (3.1 GiB).
+# At most 1.2 GiB measured (check bounds it at 1.6 GiB: dim Z by the whole
+# basis); 12 minutes on 2 cores (701 s when last run). A larger machine adds
+# 2000 steps (about 3 GiB).
 name: fig3_krylov_paper_size
 description: a posteriori Z_D from Arnoldi runs of 250 … 1000 steps, ε_tol 0.2 and 0.05, K = 8, paper circle length
 seed: 1

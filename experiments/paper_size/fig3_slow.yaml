@@ -5,7 +5,8 @@
 # 0.5 / 1 Hz over the intervals, tolerance 1e-6, at most 2000 iterations (every
 # run reaches 1e-4 by ~1450, none 1e-5 by 2500 when last capped there, so the gains
 # are counted at 1e-4 either way).
-# About 1.5 GiB; 26 minutes on 2 cores (1534 s when last run). A larger machine adds the paper's
+# About 1.5 GiB; 26 minutes on 2 cores (1534 s when last run, at most 2500
+# iterations with FFTW_ESTIMATE plans: less now). A larger machine adds the paper's
 # 32 circles (128 intervals, 1.28e8 samples: --set scan.circles.count=32).
 name: fig3_slow_paper_size
 description: case 3 at the paper's circle length, slow polariser, 8 circles = K 32 intervals, BD / a priori / a posteriori
