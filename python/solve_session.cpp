@@ -58,15 +58,7 @@ SolveOutcome SolveSession::solve(std::span<const double> b, IterationObserver* o
                             coarse_storage_from_string(spec_.coarse_storage)};
     RestartResult rr = deflated_restart_pcg(*pb_.a, *pb_.bd, b, stop, ro, observer);
     out.result = std::move(rr.solve);
-    restart_pre.dim_z = rr.dim_z;
-    restart_pre.ritz_values = rr.ritz_values;
-    restart_pre.ritz_residuals = rr.ritz_residuals;
-    restart_pre.ritz_s = rr.ritz_s;
-    restart_pre.factor_s = rr.factor_s;
-    restart_pre.correction_s = rr.correction_s;
-    restart_pre.setup_s = rr.ritz_s + rr.factor_s + rr.correction_s;
-    restart_pre.a_products = rr.restarted ? 2 : 0;  // r_m = b − A x_m, then the restarted PCG's r₀
-    restart_pre.fallback = rr.fallback;
+    restart_pre = exp::restart_setup(rr);
   } else {
     out.result = pcg(*pb_.a, timed, b, *pb_.domain, stop, observer, popt);
   }

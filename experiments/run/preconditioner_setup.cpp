@@ -95,4 +95,20 @@ PreconditionerSetup setup_preconditioner(const Problem& pb, const SolverSpec& sp
   return out;
 }
 
+PreconditionerSetup restart_setup(const RestartResult& rr) {
+  PreconditionerSetup pre;
+  pre.coarse_space = "a_posteriori_restart";
+  pre.dim_z = rr.dim_z;
+  pre.ritz_values = rr.ritz_values;
+  pre.ritz_residuals = rr.ritz_residuals;
+  pre.prior_iterations = rr.harvest_iterations;
+  pre.ritz_s = rr.ritz_s;
+  pre.factor_s = rr.factor_s;
+  pre.correction_s = rr.correction_s;
+  pre.setup_s = rr.ritz_s + rr.factor_s + rr.correction_s;
+  pre.a_products = rr.restarted ? 2 : 0;  // r_m = b − A x_m, then the restarted PCG's r₀ = b − A x₀
+  pre.fallback = rr.fallback;
+  return pre;
+}
+
 }  // namespace mm::exp

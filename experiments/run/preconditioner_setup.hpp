@@ -8,6 +8,7 @@
 
 #include "experiments/run/problem.hpp"
 #include "experiments/spec/spec.hpp"
+#include "solver/deflated_restart.hpp"
 #include "solver/pcg.hpp"
 #include "solver/preconditioner.hpp"
 #include "solver/two_level.hpp"
@@ -39,5 +40,12 @@ struct PreconditionerSetup {
 // use instead of a prior solve (the Monte-Carlo case); may be null.
 PreconditionerSetup setup_preconditioner(const Problem& pb, const SolverSpec& spec, std::span<const double> prior_b,
                                          const SolveResult* lanczos = nullptr);
+
+// What a restarted solve (a_posteriori_restart) reports as its coarse set-up:
+// the Ritz vectors, E and C (no prior solve, no A-product for A Z; the
+// harvest is in the solve). It holds no preconditioner (m is null): the
+// two-level one lived inside the solve, and every restarted solve starts
+// from M_BD.
+PreconditionerSetup restart_setup(const RestartResult& rr);
 
 }  // namespace mm::exp

@@ -96,28 +96,6 @@ std::string join_values(const std::vector<double>& v, std::size_t most) {
   return s.empty() ? "-" : s;
 }
 
-// What a restarted solve's row reports as its coarse set-up: the Ritz
-// vectors, E and C (no prior solve, no A-product for A Z); the harvest is in
-// the solve. The two-level preconditioner itself lived inside the solve, so
-// the one the next solve of a Monte-Carlo series starts from is M_BD (bd),
-// as the first one's was.
-PreconditionerSetup restart_setup(const RestartResult& rr, const Preconditioner& bd) {
-  PreconditionerSetup pre;
-  pre.m = &bd;
-  pre.coarse_space = "a_posteriori_restart";
-  pre.dim_z = rr.dim_z;
-  pre.ritz_values = rr.ritz_values;
-  pre.ritz_residuals = rr.ritz_residuals;
-  pre.prior_iterations = rr.harvest_iterations;
-  pre.ritz_s = rr.ritz_s;
-  pre.factor_s = rr.factor_s;
-  pre.correction_s = rr.correction_s;
-  pre.setup_s = rr.ritz_s + rr.factor_s + rr.correction_s;
-  pre.a_products = rr.restarted ? 2 : 0;  // r_m = b − A x_m, then the restarted PCG's r₀ = b − A x₀
-  pre.fallback = rr.fallback;
-  return pre;
-}
-
 // The detail column: why a run fell back or stopped short, "-" when neither.
 // One TSV cell: tabs and line breaks become spaces.
 std::string detail_text(const std::string& fallback, const std::string& stop_detail) {
@@ -315,7 +293,9 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
       x0 = pre.two_level->deflated_start(data.bs[ks]);
       popt.x0 = x0;
     }
-    const Preconditioner& m = bd_first ? static_cast<const Preconditioner&>(*pb.bd) : *pre.m;
+    // A restarted solve starts from M_BD each time (pre then only reports
+    // the previous restart's harvest and holds no preconditioner).
+    const Preconditioner& m = bd_first || restart ? static_cast<const Preconditioner&>(*pb.bd) : *pre.m;
     // The per-iteration breakdown (paper figure 10): A·x's parts and M's application.
     const TimedPreconditioner timed(m);
     pb.a->set_timing(true);
@@ -327,7 +307,7 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
                               coarse_storage_from_string(sv.coarse_storage)};
       RestartResult rr = deflated_restart_pcg(*pb.a, *pb.bd, data.bs[ks], stop, ro, &progress);
       res = std::move(rr.solve);
-      pre = restart_setup(rr, *pb.bd);
+      pre = restart_setup(rr);
       if (rr.restarted)
         spdlog::info("run {}: restarted after {} M_BD iterations with a coarse space of dimension {} ({:.2f} s)",
                      run.index, rr.harvest_iterations, rr.dim_z, pre.setup_s);
