@@ -62,7 +62,7 @@ Experiment keys are documented in docs/experiments.md.
 )";
 
 const char* kRunHelp = R"(usage: mapmaker run FILE.yaml [--out DIR] [--set key.path=value]... [--resume]
-                    [--retry-failed] [--strict] [--memory-limit GiB] [--force]
+                    [--retry-failed] [--reuse DIR]... [--strict] [--memory-limit GiB] [--force]
 
 Simulates and solves every point of the experiment's sweep and writes, under
 results/NAME/ (or DIR): runs.tsv (one row per solve), history.tsv (residual per
@@ -77,6 +77,11 @@ options:
                           journal entry in the output folder: an interrupted sweep goes on
   --retry-failed          with --resume: solve again the runs whose entry records a failure
                           (without it a recorded failure is taken from the journal as is)
+  --reuse DIR             take the runs that DIR's journal holds completed with the very same
+                          spec (spec_hash and its text) instead of solving them, copying
+                          their entries into this folder's journal (repeatable; after the
+                          folder's own journal with --resume). E.g. a weak scaling study's
+                          N-process run that is the strong study's: --reuse results/strong/npN
   --strict                exit 3, after writing the tables, if any solve did not converge
                           (reason max_iterations, breakdown or stagnation)
 
@@ -139,6 +144,7 @@ struct Parsed {
   std::vector<std::string> sets;
   bool help = false;
   bool resume = false, strict = false, retry_failed = false;  // run only
+  std::vector<std::string> reuse;  // run only: --reuse folders, in order
   bool force = false;                   // no memory check
   double memory_limit_gib = 0;          // 0: the machine's available memory
 };
@@ -167,7 +173,14 @@ std::string non_empty_out(const std::string& dir) {
   return dir;
 }
 
-// allow_out: the options of `run` (--out, --resume, --strict) are accepted.
+// A --reuse folder: one that `mapmaker run` wrote, i.e. with a journal/.
+std::string result_folder(const std::string& opt, const std::string& dir) {
+  if (!std::filesystem::is_directory(std::filesystem::path(dir) / "journal"))
+    throw UsageError(opt + " " + dir + ": not a result folder of mapmaker run (it has no journal/)");
+  return dir;
+}
+
+// allow_out: the options of `run` (--out, --resume, --strict, --reuse) are accepted.
 Parsed parse_command_args(const std::vector<std::string>& a, std::size_t i, bool allow_out) {
   Parsed p;
   for (; i < a.size(); ++i) {
@@ -184,6 +197,7 @@ Parsed parse_command_args(const std::vector<std::string>& a, std::size_t i, bool
     else if (allow_out && s == "--resume") p.resume = true;
     else if (allow_out && s == "--strict") p.strict = true;
     else if (allow_out && s == "--retry-failed") p.retry_failed = true;
+    else if (allow_out && s == "--reuse") p.reuse.push_back(result_folder(s, value(s)));
     else if (s == "--force") p.force = true;
     else if (s == "--memory-limit") p.memory_limit_gib = parse_gib(s, value(s));
     else if (s.rfind("--memory-limit=", 0) == 0) p.memory_limit_gib = parse_gib("--memory-limit", s.substr(15));
@@ -306,6 +320,7 @@ int cmd_run(const Parsed& p, const Communicator& comm) {
   opt.out_dir = p.out;
   opt.resume = p.resume;
   opt.retry_failed = p.retry_failed;
+  opt.reuse_dirs = p.reuse;
   opt.progress = ::isatty(STDERR_FILENO) != 0 ? ProgressMode::terminal : ProgressMode::log;
   opt.comm = &comm;
   if (spec.mode != "solve") {

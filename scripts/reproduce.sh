@@ -56,8 +56,11 @@ if [ $report_only = 0 ]; then
     if [ "$s" = fig8 ]; then
       bash scripts/scaling.sh "${resume[@]}" "$dir/fig8_strong.yaml" "$processes" "results/scaling_fig8_strong$suffix" \
         >"results/reproduce/fig8_strong$suffix.log" 2>&1
-      bash scripts/scaling.sh "${resume[@]}" --weak $weak "$dir/fig8_weak.yaml" "$processes" \
-        "results/scaling_fig8_weak$suffix" >"results/reproduce/fig8_weak$suffix.log" 2>&1
+      # The weak study's runs that are the strong study's (the same problem on
+      # the same processes, e.g. K = 2 × 16 circles on 2) are taken from it.
+      bash scripts/scaling.sh "${resume[@]}" --reuse "results/scaling_fig8_strong$suffix" --weak $weak \
+        "$dir/fig8_weak.yaml" "$processes" "results/scaling_fig8_weak$suffix" \
+        >"results/reproduce/fig8_weak$suffix.log" 2>&1
     else
       name=$prefix$s$suffix
       build/bin/mapmaker run "$dir/$s.yaml" "${resume[@]}" --out "results/$name" >"results/reproduce/$name.log" 2>&1 ||

@@ -4,29 +4,33 @@
 # gathers the runs.tsv files into one table with the process count in front and
 # draws time per iteration (with its breakdown) and solve time against processes.
 #
-# usage: scripts/scaling.sh [--weak CIRCLES_PER_PROCESS] [--mpirun "CMD"] [--resume] FILE.yaml "1 2 4 ..." [OUT]
+# usage: scripts/scaling.sh [--weak CIRCLES_PER_PROCESS] [--mpirun "CMD"] [--resume] [--reuse DIR] FILE.yaml "1 2 4 ..." [OUT]
 #   --weak K   grow the problem with the processes: scan.circles.count = K × N
 #   --mpirun   the launcher; {n} in it stands for the process count, else "-np N" is
 #              appended (default: mpirun --oversubscribe; on Slurm: "srun -n {n}",
 #              as scripts/scaling_slurm.sh does)
 #   --resume   keep the runs each OUT/npN/ journal already holds (mapmaker run --resume)
+#   --reuse D  take the runs that another scaling study's D/npN/ journal holds with the
+#              very same spec (mapmaker run --reuse), e.g. the weak study's N-process
+#              problem that is the strong study's
 #   OUT        default results/scaling_<name of FILE>
 # Writes OUT/npN/ per count, OUT/scaling.tsv, OUT/speedup.tsv (two-level over BD
 # per process count), OUT/scaling_time.png, OUT/scaling_breakdown.png and
 # OUT/scaling_speedup.png.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-weak="" launcher="mpirun --oversubscribe" resume=()
+weak="" launcher="mpirun --oversubscribe" resume=() reuse=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --weak) weak=$2; shift 2 ;;
     --mpirun) launcher=$2; shift 2 ;;
     --resume) resume=(--resume); shift ;;
-    -h|--help) sed -n 2,17p "$0"; exit 0 ;;
+    --reuse) reuse=$2; shift 2 ;;
+    -h|--help) sed -n 2,20p "$0"; exit 0 ;;
     *) break ;;
   esac
 done
-[ $# -ge 2 ] || { sed -n 2,17p "$0"; exit 2; }
+[ $# -ge 2 ] || { sed -n 2,20p "$0"; exit 2; }
 file=$1 counts=$2
 out=${3:-results/scaling_$(basename "$file" .yaml)}
 mkdir -p "$out"
@@ -36,6 +40,7 @@ first=1
 for n in $counts; do
   extra=()
   [ -n "$weak" ] && extra=(--set "scan.circles.count=$((weak * n))")
+  [ -n "$reuse" ] && [ -d "$reuse/np$n/journal" ] && extra+=(--reuse "$reuse/np$n")
   echo "scaling: $n process(es)" >&2
   if [[ $launcher == *"{n}"* ]]; then launch=${launcher//\{n\}/$n}; else launch="$launcher -np $n"; fi
   # shellcheck disable=SC2086

@@ -10,6 +10,7 @@ add_library(mapmaker_solver
   pixel_domain.cpp
   pointing.cpp
   mpi_communicator.cpp
+  gram_schmidt.cpp
   ritz.cpp
   system_matrix.cpp
   tridiagonal_eigen.cpp

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "solver/clock.hpp"
+#include "solver/gram_schmidt.hpp"
 #include "solver/tridiagonal_eigen.hpp"
 
 namespace mm {
@@ -76,6 +77,7 @@ RitzSpace arnoldi_ritz(const LinearOperator& a, const Preconditioner& m, std::sp
   RitzSpace out;
   std::vector<std::vector<double>> w, aw;  // the basis, and A w_j when with_products
   std::vector<double> t(n), q(n);
+  const std::vector<double> weights = element_weights(domain);
   m.apply(b, t);
   const double beta0 = std::sqrt(domain.dot(t, t));
   if (beta0 == 0) throw std::invalid_argument("arnoldi_ritz: M b = 0");
@@ -92,17 +94,9 @@ RitzSpace arnoldi_ritz(const LinearOperator& a, const Preconditioner& m, std::sp
     a.apply(w[static_cast<std::size_t>(j)], q);
     if (with_products) aw.push_back(q);
     m.apply(q, t);
-    const double t_norm = std::sqrt(domain.dot(t, t));
-    // Modified Gram–Schmidt, twice: one pass loses orthogonality once Ritz
-    // vectors converge, and spurious copies of them would enter Z.
-    for (int pass = 0; pass < 2; ++pass)
-      for (int i = 0; i <= j; ++i) {
-        const double hij = domain.dot(t, w[static_cast<std::size_t>(i)]);
-        h(i, j) += hij;
-        const auto& wi = w[static_cast<std::size_t>(i)];
-        for (std::size_t k = 0; k < n; ++k) t[k] -= hij * wi[k];
-      }
-    const double hn = std::sqrt(domain.dot(t, t));
+    const GramSchmidtResult gs = orthogonalise_twice(
+        w, w.size(), t, std::span<double>(h.col(j).data(), static_cast<std::size_t>(j) + 1), domain, weights);
+    const double t_norm = gs.norm_before, hn = gs.norm_after;
     h(j + 1, j) = hn;
     steps = j + 1;
     // Residual estimate: apply the previous rotations to column j, then a new one.

@@ -33,6 +33,7 @@ mapmaker_test(solver_tests
     solver/deflated_restart_test.cpp
     solver/tridiagonal_eigen_test.cpp
     solver/ritz_test.cpp
+    solver/gram_schmidt_test.cpp
   LIBS mapmaker_solver)
 
 # MPI_Init in a test process: labelled mpi, so that the sanitized run checks

@@ -2,7 +2,9 @@
 # 16 × 62,500 samples per process (scripts/scaling.sh --weak 16 sets
 # scan.circles.count = 16 × processes), nside 512, λ_T = 8192, medium
 # polariser. Each run stops after 150 iterations (fig8_strong.yaml says why).
-# The same file serves a cluster (scripts/scaling_slurm.sh).
+# Its N-process problem that is the strong study's (2 × 16 = 32 circles on 2
+# processes) is taken from that study's journal (scripts/reproduce.sh passes
+# scaling.sh --reuse). The same file serves a cluster (scripts/scaling_slurm.sh).
 name: fig8_weak_paper_size
 description: weak scaling at the paper's circle length, 16 circles per process, BD / a priori / a posteriori, 150 iterations
 seed: 1

@@ -447,33 +447,67 @@ RunRecord failure_record(const RunSpec& run, const std::string& message) {
   return rec;
 }
 
-// Whether every process can skip this run: process 0 reads the journal (the
+// The entry of this run in dir's journal with its maps intact, or nothing
+// (why says why).
+std::optional<RunRecord> usable_entry(const std::string& dir, const RunContext& cx, const std::string& hash,
+                                      const std::string& text, std::string& why) {
+  std::optional<RunRecord> rec = read_journal_entry(dir, hash, text, run_columns().size(), why);
+  if (!rec || !cx.spec.output.maps || records_failure(*rec)) return rec;
+  for (std::size_t k = 0; k < rec->solves.size(); ++k) {
+    const std::string map = journal_map_path(dir, hash, k);
+    if (!fs::exists(map)) {
+      why = "its map " + map + " is missing";
+      return std::nullopt;
+    }
+    if (const std::string& want = rec->solves[k].map_digest; want.empty() || file_digest(map) != want) {
+      why = "its map " + map +
+            (want.empty() ? " has no digest in the entry" : " does not match the entry's digest (cut short or rewritten)");
+      return std::nullopt;
+    }
+  }
+  return rec;
+}
+
+// Copies the entry of run `hash` (its maps and map plots first, the entry
+// last, each atomically) from one result folder's journal into another's:
+// a kill part-way leaves no entry, so the run is looked up again next time.
+void adopt_entry(const std::string& from_dir, const std::string& to_dir, const std::string& hash) {
+  const fs::path from = fs::path(from_dir) / "journal", to = fs::path(to_dir) / "journal";
+  const std::string entry = hash + ".tsv";
+  for (const auto& f : fs::directory_iterator(from)) {
+    const std::string name = f.path().filename().string();
+    if (name != entry && name.rfind(hash + ".", 0) == 0) copy_file_atomically(f.path().string(), (to / name).string());
+  }
+  copy_file_atomically((from / entry).string(), (to / entry).string());
+}
+
+// Whether every process can skip this run: process 0 reads the journals (the
 // output folder is its), the others learn its answer through one reduction.
+// From this folder's own journal with --resume, else from a --reuse folder's,
+// whose entry is then copied here.
 std::optional<RunRecord> resumable(const RunSpec& run, const RunContext& cx, const std::string& hash,
                                    const std::string& text) {
   std::optional<RunRecord> rec;
   double found = 0;
   if (cx.comm.rank() == 0) {
-    std::string why;
-    rec = read_journal_entry(cx.dir, hash, text, run_columns().size(), why);
-    const bool recorded_failure = rec && records_failure(*rec);
-    if (recorded_failure && cx.options.retry_failed) {
-      why = "it records a failure, and --retry-failed";
-      rec.reset();
-    }
-    if (rec && cx.spec.output.maps && !recorded_failure)
-      for (std::size_t k = 0; k < rec->solves.size() && rec; ++k) {
-        const std::string map = journal_map_path(cx.dir, hash, k);
-        if (!fs::exists(map)) {
-          why = "its map " + map + " is missing";
-          rec.reset();
-        } else if (const std::string& want = rec->solves[k].map_digest; want.empty() || file_digest(map) != want) {
-          why = "its map " + map +
-                (want.empty() ? " has no digest in the entry" : " does not match the entry's digest (cut short or rewritten)");
-          rec.reset();
-        }
+    if (cx.options.resume) {
+      std::string why;
+      rec = usable_entry(cx.dir, cx, hash, text, why);
+      if (rec && records_failure(*rec) && cx.options.retry_failed) {
+        why = "it records a failure, and --retry-failed";
+        rec.reset();
       }
-    if (!rec && why != "no entry") spdlog::warn("run {}: journal entry not used ({}): solving again", run.index, why);
+      if (!rec && why != "no entry") spdlog::warn("run {}: journal entry not used ({}): solving again", run.index, why);
+    }
+    for (const std::string& other : cx.options.reuse_dirs) {
+      if (rec) break;
+      std::string why;
+      rec = usable_entry(other, cx, hash, text, why);
+      if (rec && records_failure(*rec)) rec.reset();  // a failure elsewhere is not this run's outcome
+      if (!rec) continue;
+      adopt_entry(other, cx.dir, hash);
+      spdlog::info("run {}: the same run is in {}: its journal entry is taken (--reuse)", run.index, other);
+    }
     found = rec ? 1 : 0;
   }
   cx.comm.allreduce_sum(std::span<double>(&found, 1));
@@ -568,7 +602,7 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
     const std::string text = canonical_run_text(run, spec.output);
     const std::string hash = spec_hash(run, spec.output);
     std::optional<RunRecord> rec;
-    if (options.resume) rec = resumable(run, cx, hash, text);
+    if (options.resume || !options.reuse_dirs.empty()) rec = resumable(run, cx, hash, text);
     if (rec) {
       if (writer && records_failure(*rec))
         spdlog::warn("run {}/{}: {}: its recorded failure is taken from journal/{}.tsv (--retry-failed solves it "
@@ -640,7 +674,7 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
     runs.write(out.runs_tsv + ".partial");
     history.write(out.history_tsv + ".partial");
   }
-  if (options.resume && writer)
+  if ((options.resume || !options.reuse_dirs.empty()) && writer)
     spdlog::info("resume: {} of {} runs taken from the journal, {} solved", out.resumed_runs, n_runs,
                  n_runs - out.resumed_runs);
   if (!writer) return out;

@@ -44,6 +44,12 @@ struct RunnerOptions {
   const Communicator* comm = nullptr;
   bool resume = false;  // skip the runs with a complete journal entry
   bool retry_failed = false;  // with resume: solve again the runs whose entry records a failure
+  // Other result folders whose journal entries stand for identical runs
+  // (same spec_hash and spec text): a run found there with a success is
+  // copied into this folder's journal instead of solved (e.g. the weak
+  // scaling study's N-process run that is the strong study's). Searched in
+  // order, after this folder's own journal when resuming.
+  std::vector<std::string> reuse_dirs;
 };
 
 struct ExperimentOutputs {

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -497,6 +498,54 @@ TEST_F(Cli, AResumedSweepSkipsFinishedRunsAndMatchesAnUninterruptedOne) {
   EXPECT_EQ(fresh.output.find("resumed from journal"), std::string::npos) << fresh.output;
 }
 
+// --reuse takes the runs another folder's journal holds with the very same
+// spec, and only successes: here the other folder's second run failed (its
+// C_ell table cut short, then mended), so it is solved; the result matches an
+// uninterrupted run, and the adopted entry is this folder's own from then on.
+TEST_F(Cli, ReuseTakesIdenticalSuccessfulRunsFromAnotherFoldersJournal) {
+  fs::copy_file(MAPMAKER_SOURCE_ROOT "/data/FFP10_wdipole_lensedCls.dat", dir_ / "a.dat");
+  fs::copy_file(MAPMAKER_SOURCE_ROOT "/data/FFP10_wdipole_lensedCls.dat", dir_ / "b.good");
+  std::ofstream(dir_ / "two.yaml") << "name: two\nseed: 5\n"
+                                      "scan: {nside: 32, grid: {lines: 24, passes: 2}}\n"
+                                      "sky: {nside: 32}\nsolver: {lambda_t: 128}\n"
+                                      "output: {maps: true, plots: false}\n"
+                                      "sweep:\n  sky.cl_file: [a.dat, b.dat]\n";
+  std::ofstream(dir_ / "b.dat") << "# L TT EE BB TE\n2 1 1 1 1\n";
+  ASSERT_EQ(mapmaker({"run", "two.yaml", "--out", "other"}, dir_).status, 4);
+  fs::copy_file(dir_ / "b.good", dir_ / "b.dat", fs::copy_options::overwrite_existing);
+  const auto full = mapmaker({"run", "two.yaml", "--out", "full"}, dir_);
+  ASSERT_EQ(full.status, 0) << full.output;
+
+  const auto r = mapmaker({"run", "two.yaml", "--out", "res", "--reuse", "other"}, dir_);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("run 1: the same run is in other: its journal entry is taken (--reuse)"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("resume: 1 of 2 runs taken from the journal, 1 solved"), std::string::npos) << r.output;
+  const auto want = read_tsv(dir_ / "full" / "runs.tsv"), got = read_tsv(dir_ / "res" / "runs.tsv");
+  ASSERT_EQ(got.size(), 3u);
+  for (const char* col : {"iterations", "rel_residual", "map_err_i_uk", "spec_hash", "reason"}) {
+    const auto c = static_cast<std::size_t>(std::find(got[0].begin(), got[0].end(), col) - got[0].begin());
+    ASSERT_LT(c, got[0].size()) << col;
+    for (std::size_t row = 1; row < 3; ++row) EXPECT_EQ(got[row][c], want[row][c]) << col << " row " << row;
+  }
+  EXPECT_EQ(slurp(dir_ / "res" / "history.tsv"), slurp(dir_ / "full" / "history.tsv"));
+  Healpix_Map<double> a, b;
+  read_Healpix_map_from_fits((dir_ / "full" / "run1_map.fits").string(), a, 1);
+  read_Healpix_map_from_fits((dir_ / "res" / "run1_map.fits").string(), b, 1);
+  ASSERT_EQ(a.Npix(), b.Npix());
+  for (int p = 0; p < a.Npix(); ++p) ASSERT_EQ(a[p], b[p]) << "pixel " << p;
+  // Both entries are this folder's now.
+  const auto again = mapmaker({"run", "two.yaml", "--out", "res", "--resume"}, dir_);
+  EXPECT_NE(again.output.find("resume: 2 of 2 runs taken from the journal, 0 solved"), std::string::npos)
+      << again.output;
+
+  const auto bad = mapmaker({"run", "two.yaml", "--out", "x", "--reuse", "nowhere"}, dir_);
+  EXPECT_EQ(bad.status, 2) << bad.output;
+  EXPECT_NE(bad.output.find("--reuse nowhere: not a result folder of mapmaker run (it has no journal/)"),
+            std::string::npos)
+      << bad.output;
+}
+
 TEST_F(Cli, RunAndCheckRefuseARunAboveTheMemoryLimitUnlessForced) {
   const auto c = mapmaker({"check", "tiny.yaml", "--memory-limit", "0.001"}, dir_);
   EXPECT_EQ(c.status, 1) << c.output;
@@ -538,7 +587,7 @@ TEST_F(Cli, HelpAndVersionAnswerWithoutAFile) {
   const auto h = mapmaker({"run", "--help"}, dir_);
   EXPECT_EQ(h.status, 0);
   EXPECT_NE(h.output.find("--set key.path=value"), std::string::npos);
-  for (const char* opt : {"--resume", "--strict", "--memory-limit GiB", "--force"})
+  for (const char* opt : {"--resume", "--reuse DIR", "--strict", "--memory-limit GiB", "--force"})
     EXPECT_NE(h.output.find(opt), std::string::npos) << opt;
   const auto c = mapmaker({"check", "--help"}, dir_);
   EXPECT_NE(c.output.find("runs nothing"), std::string::npos) << c.output;

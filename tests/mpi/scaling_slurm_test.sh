@@ -43,4 +43,15 @@ timeout 300 bash "$src/scripts/scaling_slurm.sh" "$work/tiny.yaml" "" "$work/out
   { cat "$work/log2"; echo "FAIL: the second submission failed"; exit 1; }
 cmp -s "$work/first.tsv" "$work/out/scaling.tsv" ||
   { diff "$work/first.tsv" "$work/out/scaling.tsv"; echo "FAIL: the second submission solved again"; exit 1; }
-echo "ok: scaling_slurm.sh ran 1 and 2 processes and resumed both on resubmission"
+# Weak scaling with 2 circles per process: its 2-process problem (4 circles)
+# is the strong study's, so scaling.sh --reuse takes those runs from it (the
+# same timings to the microsecond) and solves only the 1-process ones.
+timeout 300 bash "$src/scripts/scaling.sh" --mpirun "srun --ntasks={n}" --weak 2 --reuse "$work/out" "$work/tiny.yaml" \
+  "1 2" "$work/weak" >"$work/log3" 2>&1 || { cat "$work/log3"; echo "FAIL: the weak study failed"; exit 1; }
+iter=$(head -1 "$work/out/scaling.tsv" | tr '\t' '\n' | grep -nx iter_s | cut -d: -f1)
+times() { awk -F'\t' -v n="$2" -v c="$iter" '$1 == n { printf "%s ", $c }' "$1"; }
+[ "$(times "$work/weak/scaling.tsv" 2)" = "$(times "$work/out/scaling.tsv" 2)" ] ||
+  { echo "FAIL: the weak 2-process runs were solved again, not taken from the strong study"; exit 1; }
+[ "$(times "$work/weak/scaling.tsv" 1)" != "$(times "$work/out/scaling.tsv" 1)" ] ||
+  { echo "FAIL: the weak 1-process runs (2 circles) match the strong ones (4 circles)"; exit 1; }
+echo "ok: scaling_slurm.sh ran 1 and 2 processes and resumed both on resubmission; scaling.sh --reuse took the weak study's runs that are the strong study's"
