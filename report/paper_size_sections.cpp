@@ -196,7 +196,7 @@ std::string krylov_evidence(const std::string& results) {
              (r.ritz_values.empty() ? std::string("–") : r.ritz_values.substr(0, r.ritz_values.find(',')));
   }
   if (parts.empty()) return "";
-  return "Longer Arnoldi runs and a tighter ε_tol (`experiments/paper_size/fig3_krylov.yaml`, K = " +
+  return "Arnoldi runs of other lengths or ε_tol (`experiments/paper_size/fig3_krylov.yaml`, K = " +
          std::to_string(bd->intervals) + ", gains over M_BD): " + parts;
 }
 
@@ -406,15 +406,34 @@ void add_fig8_9_paper_size(Section& s, const std::string& results) {
       rows.push_back(row);
     }
   }
+  // Weak scaling's N-process problem can be the strong study's (the same
+  // spec_hash): then it is one run, measured once and taken by both (--reuse).
+  std::vector<int> shared;
+  for (auto& [np, by] : by_processes(weak)) {
+    bool same = !by.empty();
+    for (auto& [k, r] : by)
+      same = same && !r.spec_hash.empty() &&
+             std::any_of(strong.begin(), strong.end(), [&](const Run& x) { return x.spec_hash == r.spec_hash; });
+    if (same) shared.push_back(np);
+  }
+  std::string shared_note;
+  for (int np : shared)
+    shared_note += (shared_note.empty() ? "" : ", ") + std::to_string(np);
+  if (!shared_note.empty())
+    shared_note = "The weak rows on " + shared_note +
+                  " processes are the strong study's runs (the same problem, the same spec_hash), measured once and "
+                  "taken from its journal (`scaling.sh --reuse`).";
+  // Each run stops after a fixed number of iterations (fig8_strong.yaml).
+  const int iterations = (strong.empty() ? weak : strong).front().iterations;
   s.tables.push_back(
-      "At the paper's circle length (nside 512, 16 × 62,500 samples a circle, λ_T = 8192, medium polariser), 150 "
-      "iterations a run; the speed-ups take figure 3's paper-size iteration counts to " +
+      "At the paper's circle length (nside 512, 16 × 62,500 samples a circle, λ_T = 8192, medium polariser), " +
+      std::to_string(iterations) + " iterations a run; the speed-ups take figure 3's paper-size iteration counts to " +
       (proj ? level_text(proj->level) : std::string("–")) +
       " (the deepest level every preconditioner reached) at each run's measured time per iteration:\n\n" +
       md_table({"scaling", "processes", "K", "M_BD ms / iteration", "a priori ms / it. + set-up",
                 "a posteriori ms / it. + set-up", "speed-up a priori", "with set-up", "speed-up a posteriori",
                 "with set-up"},
-               rows) + "\n");
+               rows) + "\n" + shared_note + (shared_note.empty() ? "" : "\n"));
   if (s.claims.size() < 3 || !proj) return;
   s.claims[0].paper_size = "up to " + ratio(best_post) + " (to " + level_text(proj->level) + ")";
   s.claims[0].verdict = factor_verdict(best_post, 2.5);

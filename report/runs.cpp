@@ -53,6 +53,7 @@ std::vector<Run> read_runs(const std::string& path) {
     x.point_ms = t.number(r, "point_ms");
     x.reduce_ms = t.number(r, "reduce_ms");
     x.precond_ms = t.number(r, "precond_ms");
+    x.spec_hash = t.has("spec_hash") ? t.text(r, "spec_hash") : "";
     x.ritz_values = t.has("ritz_values") ? t.text(r, "ritz_values") : "-";
     x.ritz_residuals = t.has("ritz_residuals") ? t.text(r, "ritz_residuals") : "-";
     x.setup_a_products = t.has("setup_a_products") ? t.number(r, "setup_a_products") : kNaN;

@@ -15,6 +15,7 @@ struct Run {
   double fknee_hz = 0, samples = 0, map_err_i_uk = 0, map_err_qu_uk = 0;
   double setup_s = 0, coarse_setup_s = 0, solve_s = 0, iter_s = 0;
   double depoint_ms = 0, noise_ms = 0, point_ms = 0, reduce_ms = 0, precond_ms = 0;
+  std::string spec_hash;       // the run's identity (journal key); empty in tables written before the column
   std::string ritz_values;     // as written: the smallest eight, comma-separated, "-" for none
   std::string ritz_residuals;  // their residuals ‖M A z − θ z‖, as written
   double setup_a_products = 0; // A-products of the coarse set-up (the Arnoldi steps, for a posteriori)

@@ -7,8 +7,8 @@
 # usage: scripts/reproduce.sh [--paper-size | --regime] [--only "fig3 fig7 …"] [--report-only] [--processes "1 2"]
 #   --paper-size   the paper-size profile instead (experiments/paper_size/*.yaml):
 #                  figures 3, 5 and 8–10 at the paper's circle length (10⁶ samples,
-#                  nside 512, K = 32); at most 2 hours on 2 cores, resumed from the
-#                  runs already done after a kill (every run goes through --resume)
+#                  nside 512, K = 32); 107 minutes on 2 cores when last run, resumed
+#                  from the runs already done after a kill (every run goes through --resume)
 #   --regime       the regime map instead (experiments/regime/*.yaml: grid, small
 #                  circles, big circles), written to docs/regime.md; about 1 hour
 #                  on 2 cores, resumed like the paper-size profile

@@ -6,8 +6,8 @@
 # (Z_S, one column per circle) and the a posteriori one (Z_D: Ritz values
 # below ε_tol = 0.2 of an Arnoldi run). At most 2500 iterations: a run that
 # stops there is reported as a plateau (its level and length). At most 2.2 GiB
-# (2225 MiB measured); 54 minutes on 2 cores beside builds and tests (3247 s
-# when last run, 15-minute load 2.75). A larger machine adds K = 64 and 128
+# (2226 MiB measured); 46 minutes on 2 cores (2755 s when last run, at commit
+# d65daed, 15-minute load 1.9). A larger machine adds K = 64 and 128
 # (--set sweep.scan.circles.count=[32,64,128]: 5.4 / 11.2 GiB at K = 128).
 name: fig3_paper_size
 description: case 3 at the paper's circle length, K = 32, medium and fast polariser, BD / a priori / a posteriori (eps 0.2)

@@ -7,7 +7,8 @@
 # shows 1024, 256, 64 and 1). FFTW_PATIENT plans, kept in
 # results/fftw_patient.wisdom, as every study of this profile: about 1.5×
 # faster per iteration than the default FFTW_ESTIMATE at this size. At most
-# 1.6 GiB; 42 minutes on 2 cores beside builds (2523 s when last run, load 3.6). The
+# 1.6 GiB; 27 minutes on 2 cores (1620 s when last run, at commit d65daed,
+# load 1.9). The
 # paper's K = 1024 needs a cluster (--set scan.circles.count=1024 with ranks
 # [1024, 256, 64, 1]).
 name: fig5_paper_size

@@ -106,7 +106,7 @@ TEST(PaperSizeFig3, LongerArnoldiRunsAreReportedAsEvidencePerLengthAndTolerance)
   s.claims = {{"a priori: up to 2×", "", Verdict::not_reproduced, ""}, {"a posteriori: up to 3.5×", "", Verdict::not_reproduced, ""}};
   add_fig3_paper_size(s, r.root.string());
   const std::string& why = s.claims[1].reason;
-  EXPECT_NE(why.find("Longer Arnoldi runs and a tighter ε_tol (`experiments/paper_size/fig3_krylov.yaml`, K = 32"),
+  EXPECT_NE(why.find("Arnoldi runs of other lengths or ε_tol (`experiments/paper_size/fig3_krylov.yaml`, K = 32"),
             std::string::npos)
       << why;
   // 1e-3 is the deepest level all three reach: M_BD at 1500, 250 steps at 1350, 1000 steps at 750.
@@ -167,6 +167,39 @@ TEST(PaperSizeFig3, GainsAreTakenAtTheDeepestLevelBothReachedAndDecideTheVerdict
       << s.tables.back();
   const std::string md = render_report({s}, ReportContext{});
   EXPECT_NE(md.find("measured here, paper size"), std::string::npos);
+}
+
+// Weak scaling's 2-process problem is the strong study's (the same
+// spec_hash): the table says those rows are one measurement, taken by both;
+// the 1-process rows (another K) are not.
+TEST(PaperSizeFig8, WeakRowsThatAreTheStrongStudysRunsAreSaidToBe) {
+  Results r;
+  auto write = [&](const std::string& name, const std::vector<std::pair<int, std::string>>& rows) {
+    const fs::path dir = r.root / ("scaling_fig8_" + name + "_paper_size");
+    fs::create_directories(dir);
+    std::ofstream t(dir / "scaling.tsv");
+    t << "processes\trun\tscan\tpolariser\tpreconditioner\tcoarse_space\tlabel\tdim_z\tintervals\tlambda_t\t"
+         "iterations\tconverged\tfknee_hz\tsamples\tmap_err_i_uk\tmap_err_qu_uk\tsetup_s\tcoarse_setup_s\tsolve_s\t"
+         "iter_s\tdepoint_ms\tnoise_ms\tpoint_ms\treduce_ms\tprecond_ms\tspec_hash\n";
+    for (const auto& [np, hash] : rows)
+      t << np << "\t1\tbig_circles\tmedium\tbd\tnone\tx\t0\t" << (name == "weak" ? 16 * np : 32)
+        << "\t8192\t150\tfalse\t0.5,1\t3.2e7\t1\t1\t5\t0\t30\t0.2\t1\t1\t1\t0\t0\t" << hash << "\n";
+  };
+  write("strong", {{1, "aaaa"}, {2, "bbbb"}});
+  write("weak", {{1, "cccc"}, {2, "bbbb"}});
+  Section s;
+  add_fig8_9_paper_size(s, r.root.string());
+  ASSERT_FALSE(s.tables.empty());
+  EXPECT_NE(s.tables.back().find("medium polariser), 150 iterations a run;"), std::string::npos) << s.tables.back();
+  EXPECT_NE(s.tables.back().find("The weak rows on 2 processes are the strong study's runs (the same problem, the "
+                                 "same spec_hash), measured once"),
+            std::string::npos)
+      << s.tables.back();
+  write("weak", {{1, "cccc"}, {2, "dddd"}});
+  Section other;
+  add_fig8_9_paper_size(other, r.root.string());
+  ASSERT_FALSE(other.tables.empty());
+  EXPECT_EQ(other.tables.back().find("strong study's runs"), std::string::npos) << other.tables.back();
 }
 
 TEST(PaperSizeFig3, WithoutTheProfileTheScaledVerdictsStayAndTheSectionSaysHowToRunIt) {
