@@ -136,7 +136,10 @@ std::unique_ptr<ArrayShare> array_share(const ArrayArguments& args, const exp::S
     td.interval_begin = exp::interval_offsets(b, n, kArraySource, k > 0 ? b[0] : 0, first_interval);
     if (weights)
       td.qu_weights = exp::qu_weights_from_rows(weights->values(), td.n_stokes, td.interval_begin, td.origin);
-    if (psi) td.qu_weights = Pointing::polariser_weights(psi->values());
+    if (psi) {
+      share->psi = std::move(*psi);
+      td.psi_rad = share->psi.values();
+    }
     td.ninv_rows = rows ? exp::band_rows(rows->values(), static_cast<std::size_t>(spec.lambda_t) + 1, td.interval_begin)
                         : psd_rows(args.noise, td.interval_begin, spec);
   });

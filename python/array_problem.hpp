@@ -30,10 +30,11 @@ struct ArrayArguments {
 // Returns the λ of ninv_rows (columns − 1), or −1 when the noise is given as a PSD.
 long rows_lambda(const ArrayArguments& args);
 
-// This process's share: td views pixels (keep the share alive, unmoved, while
-// td is used); td.tod is left empty for the caller.
+// This process's share: td views pixels and psi (keep the share alive,
+// unmoved, while td is used); td.tod is left empty for the caller.
 struct ArrayShare {
   IndexArray pixels;
+  RealArray psi;  // the polariser angles when given: P tables their weights (TimeDomain::psi_rad)
   exp::TimeDomain td;
   std::size_t total_samples = 0, total_intervals = 0;  // over all processes
 };

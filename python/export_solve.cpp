@@ -25,7 +25,7 @@ Result solve_export(const std::string& dir, py::object comm_obj, const py::dict&
   std::unique_ptr<exp::ImportedShare> share;
   exp::all_or_none(*comm, [&] {
     exp::validate_not_empty(run.input.samples, {"input " + run.input.dir});
-    share = exp::read_input_share(run.input, comm->rank(), comm->size());
+    share = exp::read_input_share(run.input, comm->rank(), comm->size(), /*count_hits=*/true);
   });
   validate_collectively(share->td, *comm);
   PythonProgress observer(progress, comm->size() == 1);
@@ -38,7 +38,7 @@ Result solve_export(const std::string& dir, py::object comm_obj, const py::dict&
     const auto t0 = std::chrono::steady_clock::now();
     exp::Problem pb = exp::assemble_problem(std::move(share->td), spec, *comm);
     pb.total_intervals = share->total_intervals;
-    hits = hit_counts(share->pixels, run.scan.nside, *comm);
+    hits = summed_hits(std::move(share->hits), *comm);
     session = std::make_unique<SolveSession>(std::move(pb), spec, std::vector<double>{});
     assemble_s = seconds_since(t0);
     out = session->solve(session->problem().b, &observer);

@@ -22,8 +22,12 @@ std::vector<int64_t> hit_counts(std::span<const int64_t> pixels, int nside, cons
   const std::size_t npix = 12 * static_cast<std::size_t>(nside) * static_cast<std::size_t>(nside);
   std::vector<double> hits(npix, 0.0);  // doubles for the reduction: exact below 2⁵³ samples
   for (const int64_t p : pixels) hits[static_cast<std::size_t>(p)] += 1;
-  comm.allreduce_sum(hits);
-  return {hits.begin(), hits.end()};
+  return summed_hits(std::move(hits), comm);
+}
+
+std::vector<int64_t> summed_hits(std::vector<double> local, const Communicator& comm) {
+  comm.allreduce_sum(local);
+  return {local.begin(), local.end()};
 }
 
 Result make_result(const SolveOutcome& o, const exp::Problem& pb, int nside, const std::vector<int64_t>& hits,

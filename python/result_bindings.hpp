@@ -42,6 +42,9 @@ Result make_result(const SolveOutcome& outcome, const exp::Problem& pb, int nsid
 
 // Samples per pixel over all processes, (12 nside²). pixels: this process's, checked in range. Collective.
 std::vector<int64_t> hit_counts(std::span<const int64_t> pixels, int nside, const Communicator& comm);
+// The same from this process's counts already made (12 nside², e.g. an
+// import's, counted as it read the pixels). Collective.
+std::vector<int64_t> summed_hits(std::vector<double> local, const Communicator& comm);
 
 void bind_result(pybind11::module_& m);
 

@@ -31,6 +31,7 @@ void validate_collectively(const exp::TimeDomain& td, const Communicator& comm) 
     exp::validate_intervals(td.interval_begin, td.ninv_rows, td.lambda_t, td.origin);
     exp::validate_pixels(td.pixels, td.nside, td.interval_begin, td.origin);
     exp::validate_samples(td.tod, td.qu_weights, td.interval_begin, td.origin);
+    exp::validate_angles(td.psi_rad, td.interval_begin, td.origin);
   });
 }
 

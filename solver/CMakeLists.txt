@@ -9,6 +9,7 @@ add_library(mapmaker_solver
   pcg.cpp
   pixel_domain.cpp
   pointing.cpp
+  pointing_builder.cpp
   mpi_communicator.cpp
   gram_schmidt.cpp
   ritz.cpp

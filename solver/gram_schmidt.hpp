@@ -10,10 +10,10 @@
 // time, so it needs 2 (j + 1) global reductions at step j and reads and writes
 // t once per basis vector. CGS2 takes all coefficients of a pass in one
 // reduction, and each sweep handles four basis vectors at once, so t moves a
-// quarter as often. At the paper's size (1.5e5 unknowns, 250 basis vectors) a
-// step takes 45 ms against MGS2's 76 ms on this machine (docs/performance.md);
-// the orthogonalisation is what the Arnoldi set-up spends most of its time on
-// besides the A-products.
+// quarter as often. Besides the A-products the orthogonalisation is what the
+// Arnoldi set-up spends its time on: at the paper's size (K = 32, 1.5e5
+// unknowns) a run of 250 steps, A-products included, took 53 s against 64 s
+// with MGS2 (docs/performance.md, "Arnoldi orthogonalisation").
 #include <span>
 #include <vector>
 

@@ -4,10 +4,13 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "solver/check.hpp"
+#include "solver/pointing_builder.hpp"
+#include "solver/weight_pairs.hpp"
 
 namespace mm {
 
@@ -69,6 +72,9 @@ void point_add_iqu(const int32_t* pix, const double* tod, Weights w, std::size_t
   }
 }
 
+// cos 2ψ, sin 2ψ: the one formula of the simulated pointing's weights.
+std::array<double, 2> polariser_weight(double psi) { return {std::cos(2.0 * psi), std::sin(2.0 * psi)}; }
+
 }  // namespace
 
 Pointing Pointing::build(std::span<const int64_t> sky_pixel, std::span<const double> psi_rad, int n_stokes,
@@ -76,6 +82,35 @@ Pointing Pointing::build(std::span<const int64_t> sky_pixel, std::span<const dou
   if (n_stokes == 3 && psi_rad.size() != sky_pixel.size())
     throw std::invalid_argument("Pointing: " + std::to_string(psi_rad.size()) + " angles for " +
                                 std::to_string(sky_pixel.size()) + " samples");
+  if (n_stokes == 3 && storage == WeightStorage::automatic) {
+    // Few distinct pairs (every simulated schedule): tabled from the angles
+    // directly, so the dense weights (16 B a sample, more than the whole
+    // solve's pointing) are never held. The same table and indices as
+    // from_weights makes of polariser_weights(psi_rad).
+    WeightPairs pairs(kMaxWeightPairs);
+    std::vector<uint8_t> index(psi_rad.size());
+    bool fits = !psi_rad.empty();
+    uint64_t last_angle = 0;
+    for (std::size_t t = 0; t < psi_rad.size() && fits; ++t) {
+      uint64_t angle;
+      std::memcpy(&angle, &psi_rad[t], sizeof angle);
+      if (t > 0 && angle == last_angle) {  // the weights of the same angle: the same pair
+        index[t] = index[t - 1];
+        continue;
+      }
+      last_angle = angle;
+      const std::optional<uint8_t> k = pairs.index_of(polariser_weight(psi_rad[t]));
+      fits = k.has_value();
+      if (fits) index[t] = *k;
+    }
+    if (fits) {
+      Pointing p = from_weights(sky_pixel, {}, 1, n_sky_pixels);  // the pixel indices
+      p.n_stokes_ = 3;
+      p.table_ = pairs.values();
+      p.pair_ = std::move(index);
+      return p;
+    }
+  }
   return from_weights(sky_pixel, n_stokes == 3 ? polariser_weights(psi_rad) : std::vector<double>{}, n_stokes,
                       n_sky_pixels, storage);
 }
@@ -83,8 +118,9 @@ Pointing Pointing::build(std::span<const int64_t> sky_pixel, std::span<const dou
 std::vector<double> Pointing::polariser_weights(std::span<const double> psi_rad) {
   std::vector<double> w(2 * psi_rad.size());
   for (std::size_t t = 0; t < psi_rad.size(); ++t) {
-    w[2 * t] = std::cos(2.0 * psi_rad[t]);
-    w[2 * t + 1] = std::sin(2.0 * psi_rad[t]);
+    const auto [c, s] = polariser_weight(psi_rad[t]);
+    w[2 * t] = c;
+    w[2 * t + 1] = s;
   }
   return w;
 }
@@ -95,59 +131,24 @@ Pointing Pointing::from_weights(std::span<const int64_t> sky_pixel, std::vector<
   if (n_stokes == 3 && qu_weights.size() != 2 * sky_pixel.size())
     throw std::invalid_argument("Pointing: " + std::to_string(qu_weights.size()) + " Q, U weights for " +
                                 std::to_string(sky_pixel.size()) + " samples");
-  Pointing p;
+  // Whether the pairs fit a table, found before anything is built: held dense,
+  // the weights are moved in as given, never copied.
+  bool tabled = n_stokes == 3 && storage == WeightStorage::automatic && !sky_pixel.empty();
+  WeightPairs pairs(kMaxWeightPairs);
+  for (std::size_t t = 0; tabled && t < sky_pixel.size(); ++t)
+    tabled = pairs.index_of({qu_weights[2 * t], qu_weights[2 * t + 1]}).has_value();
+  if (tabled) {
+    PointingBuilder b(3, n_sky_pixels, WeightStorage::automatic, sky_pixel.size());
+    b.add(sky_pixel, qu_weights);
+    std::vector<double>().swap(qu_weights);  // before the renumbering's map of the sky is made
+    return b.finish();
+  }
+  PointingBuilder b(1, n_sky_pixels, WeightStorage::automatic, sky_pixel.size());
+  b.add(sky_pixel, {});
+  Pointing p = b.finish();
   p.n_stokes_ = n_stokes;
-
-  // Dense map sky pixel → local index: O(n_samples + n_sky_pixels), no sort of the TOD.
-  std::vector<int32_t> local(static_cast<std::size_t>(n_sky_pixels), -1);
-  for (std::size_t t = 0; t < sky_pixel.size(); ++t) {
-    const int64_t s = sky_pixel[t];
-    if (s < 0 || s >= n_sky_pixels)
-      throw std::invalid_argument("Pointing: sample " + std::to_string(t) + " has pixel " + std::to_string(s) +
-                                  " outside [0, " + std::to_string(n_sky_pixels) + ")");
-    local[static_cast<std::size_t>(s)] = 0;
-  }
-  int32_t next = 0;
-  for (std::size_t s = 0; s < local.size(); ++s) {
-    if (local[s] < 0) continue;
-    MM_ASSERT(next < std::numeric_limits<int32_t>::max(), "more observed pixels than int32 holds");
-    local[s] = next++;
-    p.sky_pixels_.push_back(static_cast<int64_t>(s));
-  }
-  p.pixel_.resize(sky_pixel.size());
-  for (std::size_t t = 0; t < sky_pixel.size(); ++t) p.pixel_[t] = local[static_cast<std::size_t>(sky_pixel[t])];
-  if (n_stokes == 3) {
-    p.weights_ = std::move(qu_weights);
-    if (storage == WeightStorage::automatic) p.tabulate_weights();
-  }
+  if (n_stokes == 3) p.weights_ = std::move(qu_weights);
   return p;
-}
-
-void Pointing::tabulate_weights() {
-  // Pairs are told apart by their bits, not by ==, so that the table returns
-  // exactly the doubles it was given (−0.0 included). No samples (a process
-  // without data): nothing to tabulate, and an empty table means dense.
-  if (pixel_.empty()) return;
-  using Bits = std::array<uint64_t, 2>;
-  std::vector<Bits> seen;
-  std::vector<uint8_t> pair(pixel_.size());
-  std::size_t last = 0;
-  for (std::size_t t = 0; t < pixel_.size(); ++t) {
-    Bits b;
-    std::memcpy(b.data(), &weights_[2 * t], sizeof b);
-    if (last >= seen.size() || seen[last] != b) {
-      last = static_cast<std::size_t>(std::find(seen.begin(), seen.end(), b) - seen.begin());
-      if (last == seen.size()) {
-        if (seen.size() == kMaxWeightPairs) return;  // too many distinct pairs: stay dense
-        seen.push_back(b);
-      }
-    }
-    pair[t] = static_cast<uint8_t>(last);
-  }
-  table_.resize(2 * seen.size());
-  std::memcpy(table_.data(), seen.data(), 8 * table_.size());
-  pair_ = std::move(pair);
-  std::vector<double>().swap(weights_);
 }
 
 Pointing Pointing::with_dense_weights() const {

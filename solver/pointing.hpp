@@ -30,6 +30,8 @@ class Pointing final : public LinearOperator {
 
   // sky_pixel: (n_samples) HEALPix index of each sample, in [0, n_sky_pixels).
   // psi_rad:   (n_samples) polariser angle, read only when n_stokes == 3.
+  // Where the angles give few pairs the table is made from them directly,
+  // without the dense weights ever being held (5 B a sample at the peak, not 21).
   static Pointing build(std::span<const int64_t> sky_pixel, std::span<const double> psi_rad, int n_stokes,
                         int64_t n_sky_pixels, WeightStorage storage = WeightStorage::automatic);
   // The same from the Q and U weights themselves (imported data):
@@ -77,8 +79,7 @@ class Pointing final : public LinearOperator {
   void apply_impl(std::span<const double> map, std::span<double> tod) const override;
   void apply_transpose_impl(std::span<const double> tod, std::span<double> map) const override;
 
-  // Fills table_ and pair_ from weights_ when it has few enough distinct pairs.
-  void tabulate_weights();
+  friend class PointingBuilder;  // fills the members below (pointing_builder.hpp)
 
   int n_stokes_ = 1;
   std::vector<int32_t> pixel_;

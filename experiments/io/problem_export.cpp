@@ -96,6 +96,7 @@ ExportedProblem export_run(const RunSpec& run, const ExperimentSpec& spec, SkyCa
   validate_intervals(td.interval_begin, td.ninv_rows, td.lambda_t, td.origin);
   validate_pixels(td.pixels, td.nside, td.interval_begin, td.origin);
   validate_samples(td.tod, td.qu_weights, td.interval_begin, td.origin);
+  validate_angles(td.psi_rad, td.interval_begin, td.origin);
 
   const std::size_t n = obs.scan.n_samples(), k = obs.scan.n_intervals();
   const auto ns = static_cast<std::size_t>(obs.n_stokes);
@@ -103,12 +104,16 @@ ExportedProblem export_run(const RunSpec& run, const ExperimentSpec& spec, SkyCa
   std::vector<Written> arrays;
   arrays.push_back(write_array<int64_t>(dir, "pixels", obs.scan.pixels, {n}, out.bytes));
   {
-    std::vector<double> w(n * ns, 1.0);  // (n × n_stokes): 1, cos 2ψ, sin 2ψ
-    if (ns == 3)
+    // (n × n_stokes): 1, cos 2ψ, sin 2ψ, by the formula the solve's P uses,
+    // so that an import is bit for bit the simulated problem.
+    std::vector<double> w(n * ns, 1.0);
+    if (ns == 3) {
+      const std::vector<double> qu = Pointing::polariser_weights(td.psi_rad);
       for (std::size_t t = 0; t < n; ++t) {
-        w[3 * t + 1] = td.qu_weights[2 * t];
-        w[3 * t + 2] = td.qu_weights[2 * t + 1];
+        w[3 * t + 1] = qu[2 * t];
+        w[3 * t + 2] = qu[2 * t + 1];
       }
+    }
     arrays.push_back(write_array<double>(dir, "weights", w, {n, ns}, out.bytes));
   }
   arrays.push_back(write_array<double>(dir, "tod", obs.tod, {n}, out.bytes));

@@ -11,6 +11,7 @@
 #include "experiments/run/validate_problem.hpp"
 #include "experiments/spec/yaml_section.hpp"
 #include "sim/scan.hpp"
+#include "solver/pointing_builder.hpp"
 
 namespace mm::exp {
 
@@ -163,7 +164,7 @@ InputSpec read_manifest(const std::string& dir) {
   return in;
 }
 
-std::unique_ptr<ImportedShare> read_input_share(const InputSpec& in, int rank, int size) {
+std::unique_ptr<ImportedShare> read_input_share(const InputSpec& in, int rank, int size, bool count_hits) {
   auto share = std::make_unique<ImportedShare>();
   share->total_samples = in.samples;
   share->total_intervals = in.intervals;
@@ -182,21 +183,31 @@ std::unique_ptr<ImportedShare> read_input_share(const InputSpec& in, int rank, i
   td.lambda_t = static_cast<std::size_t>(in.lambda_t);
   for (std::size_t j = first; j <= last; ++j) td.interval_begin.push_back(begin[j] - t0);
 
-  share->pixels = read_npy_int(in.pixels, read_npy_header(in.pixels), t0, t1);
-  share->tod = read_npy_f8(in.tod, read_npy_header(in.tod), t0, t1);
-  // (n × n_stokes), read in blocks: the whole array would be 24 B per sample
-  // at I Q U, more than the solve holds (docs/performance.md, "Memory").
-  const NpyHeader wh = read_npy_header(in.weights);
-  td.qu_weights.assign(in.n_stokes == 3 ? 2 * (t1 - t0) : 0, 0.0);
+  // P is built as the pixels and weights are read, block by block, each
+  // block checked first: the share's int64 pixels (8 B a sample) and its
+  // weights (24 B as stored, 16 B as Q, U pairs) are never held whole, only P
+  // (5 B a sample where the weights take few pairs; docs/performance.md, "Memory").
+  const NpyHeader ph = read_npy_header(in.pixels), wh = read_npy_header(in.weights);
+  const int64_t n_sky = 12 * static_cast<int64_t>(in.nside) * in.nside;
+  PointingBuilder builder(in.n_stokes, n_sky, WeightStorage::automatic, t1 - t0);
+  if (count_hits) share->hits.assign(static_cast<std::size_t>(n_sky), 0.0);
   constexpr std::size_t kBlock = std::size_t{1} << 16;
   for (std::size_t b = t0; b < t1; b += kBlock) {
     const std::size_t e = std::min(t1, b + kBlock);
-    qu_weights_into(read_npy_f8(in.weights, wh, b, e), in.n_stokes, b - t0, td.qu_weights, td.interval_begin,
-                    td.origin);
+    const auto pixels = read_npy_int(in.pixels, ph, b, e);
+    validate_pixels(pixels, in.nside, td.interval_begin, td.origin, b - t0);
+    if (count_hits)
+      for (const int64_t p : pixels) share->hits[static_cast<std::size_t>(p)] += 1;
+    const auto qu = qu_weights_from_rows(read_npy_f8(in.weights, wh, b, e), in.n_stokes, td.interval_begin,
+                                         td.origin, b - t0);
+    validate_samples({}, qu, td.interval_begin, td.origin, b - t0);
+    builder.add(pixels, qu);
   }
+  td.pointing = std::make_unique<Pointing>(builder.finish());
+  // The TOD after P, once the blocks are gone: it is wanted for b alone.
+  share->tod = read_npy_f8(in.tod, read_npy_header(in.tod), t0, t1);
   const auto rows = read_npy_f8(in.ninv_rows, read_npy_header(in.ninv_rows), first, last);  // (K_share × (λ + 1))
   td.ninv_rows = band_rows(rows, static_cast<std::size_t>(in.lambda_t) + 1, td.interval_begin);
-  td.pixels = share->pixels;
   td.tod = share->tod;
   return share;
 }

@@ -23,17 +23,21 @@ InputSpec read_manifest(const std::string& dir);
 
 // The samples of intervals [first, last) of the whole, as read from the files.
 struct ImportedShare {
-  std::vector<int64_t> pixels;  // (n_samples)
-  std::vector<double> tod;      // (n_samples)
-  TimeDomain td;                // points into the two above: keep the share alive while td is used
+  std::vector<double> tod;   // (n_samples)
+  TimeDomain td;             // its pointing built as the files were read; points into tod: keep the share alive
+  std::vector<double> hits;  // (12 nside²) this share's samples per sky pixel, with count_hits; else empty
   std::size_t total_samples = 0, total_intervals = 0;
 };
 
 // This process's share (intervals balanced by samples, as for a simulation).
-// Throws DataError on intervals that do not tile [0, n_samples), an I weight
-// other than 1, or N⁻¹ lags beyond an interval's length that are not zero.
+// Throws DataError on intervals that do not tile [0, n_samples), a pixel
+// outside the map, a weight that is not finite, an I weight other than 1, a
+// Q, U pair longer than 1, or N⁻¹ lags beyond an interval's length that are
+// not zero.
 // The result must not be moved (td points into it): hence the pointer.
-std::unique_ptr<ImportedShare> read_input_share(const InputSpec& in, int rank, int size);
+// count_hits: also count the share's samples per sky pixel (a hit map) as the
+// pixels are read, which are not kept.
+std::unique_ptr<ImportedShare> read_input_share(const InputSpec& in, int rank, int size, bool count_hits = false);
 
 // What the map error and the map plots need of the input sky (zeros when the
 // export has none), read in blocks: the whole (12 nside² × n_stokes) array is

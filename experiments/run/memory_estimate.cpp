@@ -18,13 +18,21 @@ MemoryEstimate estimate_memory(const RunSpec& run, const OutputSpec& output) {
   const int n_stokes = imported ? run.input.n_stokes : run.scan.polariser == sim::Polariser::none ? 1 : 3;
   // Scan: int64 pixel + double angle; TOD: double. The noise of the longest
   // interval is drawn on 2n real samples plus n complex bins.
-  // Imported: the pixel indices, the TOD, the weights as read and their Q, U copy.
-  m.simulation_bytes = imported ? (16 + 8 * n_stokes + (n_stokes == 3 ? 16 : 0)) * n : 24 * n + 32 * longest;
-  // While P is built its Q, U weights are held dense (16 B a sample). Then they
-  // are tabled at 1 B a sample where the data take few distinct pairs: every
-  // simulated schedule does (45° steps); an import's weights are counted dense,
-  // an upper bound, since they are only known once read.
-  const double pointing = (4 + (n_stokes == 3 ? 16 : 0)) * n;
+  // Imported: P is built from blocks of 65,536 rows as they are read (the
+  // pixels, the weights as stored and their Q, U pairs: 48 B a row at I Q U),
+  // then the TOD is read whole.
+  const double import_block = 65536.0 * (8 + 8 * n_stokes + 16);
+  m.simulation_bytes = imported ? 8 * n + import_block : 24 * n + 32 * longest;
+  // What the assembly holds besides the operators: the whole observation
+  // (pixels, angles, TOD), or an import's TOD.
+  const double held_time_domain = imported ? 8 * n : 24 * n;
+  // P holds a 4 B pixel index a sample, and its Q, U weights at 1 B a sample
+  // where the data take few distinct pairs. Every simulated schedule does (45°
+  // steps), and P tables them from the angles as it is built (Pointing::build).
+  // An import's weights are held dense while P is built (16 B a sample), and
+  // counted dense in the solve too: an upper bound, since they are only known
+  // once read.
+  const double pointing = (4 + (n_stokes == 3 ? (imported ? 16 : 1) : 0)) * n;
   const double pointing_solving = (4 + (n_stokes == 3 ? (imported ? 16 : 1) : 0)) * n;
   const double pixels = static_cast<double>(m.size.pixels_estimate) * 1.1;  // edge pixels
   // PCG's x, r, z, p, q, b and M_BD's blocks and inverse, per pixel.
@@ -94,7 +102,7 @@ MemoryEstimate estimate_memory(const RunSpec& run, const OutputSpec& output) {
   // held, then (both freed, the weights tabled) the coarse space and the solves.
   m.peak_bytes = m.process_bytes +
                  std::max({m.sky_bytes, m.simulation_bytes + m.map_sky_bytes,
-                           24 * n + m.solver_bytes + m.rhs_bytes + m.map_sky_bytes,
+                           held_time_domain + m.solver_bytes + m.rhs_bytes + m.map_sky_bytes,
                            solving_bytes + reference + m.rhs_bytes + m.krylov_bytes + m.coarse_bytes});
   return m;
 }

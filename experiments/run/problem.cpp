@@ -27,7 +27,7 @@ TimeDomain simulated_time_domain(const sim::Observation& obs, const SolverSpec& 
   td.nside = obs.scan.nside;
   td.n_stokes = obs.n_stokes;
   td.pixels = obs.scan.pixels;
-  if (obs.n_stokes == 3) td.qu_weights = Pointing::polariser_weights(obs.scan.psi_rad);
+  if (obs.n_stokes == 3) td.psi_rad = obs.scan.psi_rad;
   td.tod = obs.tod;
   td.interval_begin = obs.scan.interval_begin;
   td.ninv_rows = inverse_noise_rows(obs, spec);
@@ -43,6 +43,7 @@ Problem assemble_problem(TimeDomain td, const SolverSpec& spec, const Communicat
     validate_intervals(td.interval_begin, td.ninv_rows, td.lambda_t, td.origin);
     validate_pixels(td.pixels, td.nside, td.interval_begin, td.origin);
     validate_samples(td.tod, td.qu_weights, td.interval_begin, td.origin);
+    validate_angles(td.psi_rad, td.interval_begin, td.origin);
   });
   Problem pb;
   pb.first_interval = td.origin.first_interval;
@@ -53,7 +54,13 @@ Problem assemble_problem(TimeDomain td, const SolverSpec& spec, const Communicat
   pb.noise = std::make_unique<InverseNoise>(td.interval_begin, std::move(td.ninv_rows), *pb.plans,
                                             static_cast<std::size_t>(spec.fft_block));
 
-  pb.pointing = std::make_unique<Pointing>(Pointing::from_weights(td.pixels, std::move(td.qu_weights), td.n_stokes, n_sky));
+  if (td.pointing)
+    pb.pointing = std::move(td.pointing);
+  else
+    pb.pointing = std::make_unique<Pointing>(
+        td.n_stokes == 3 && td.qu_weights.empty()
+            ? Pointing::build(td.pixels, td.psi_rad, 3, n_sky)
+            : Pointing::from_weights(td.pixels, std::move(td.qu_weights), td.n_stokes, n_sky));
   // The blocks Pᵀ diag(N⁻¹) P summed over every process that sees a pixel, so
   // that all holders of a pixel take the same exclusion decision.
   auto global_blocks = [&](const PixelDomain& d) {

@@ -42,6 +42,14 @@ struct TimeDomain {
   int n_stokes = 3;                          // 3: I, Q, U; 1: I
   std::span<const int64_t> pixels;           // (n_samples) HEALPix index of each sample
   std::vector<double> qu_weights;            // (n_samples × 2) cos 2ψ, sin 2ψ; empty for I (moved into P)
+  // (n_samples) polariser angle, instead of qu_weights (simulated data): P is
+  // built from it (Pointing::build), so a schedule's few pairs are tabled and
+  // the dense weights never held.
+  std::span<const double> psi_rad;
+  // P built already, block by block as the data were read and checked (an
+  // import: pointing_builder.hpp), instead of pixels and weights, so that
+  // neither is ever held whole.
+  std::unique_ptr<Pointing> pointing;
   std::span<const double> tod;               // (n_samples) d, read for b only
   std::vector<std::size_t> interval_begin;   // (n_intervals + 1) local offsets, from 0
   std::vector<std::vector<double>> ninv_rows;  // (n_intervals) N⁻¹ first rows

@@ -55,15 +55,25 @@ void ProgressLine::on_iteration(int iteration, double rel_residual) {
   if (std::chrono::duration<double>(now - last_).count() < period) return;
   last_ = now;
   const double elapsed = std::chrono::duration<double>(now - start_).count();
-  // Iterations left at the average rate of decrease of log(residual) so far,
-  // capped by max_iterations: a plateau makes it an upper bound, not a forecast.
+  // Iterations left at the rate of decrease of log(residual) since the last
+  // line (the average since the start before there is one: convergence slows
+  // as it goes, and the average would promise the early rate), at the time
+  // per iteration of the same window, capped by max_iterations: a plateau
+  // makes it an upper bound, not a forecast.
   std::string left = "unknown";
   if (iteration > 0 && rel_residual > 0 && rel_residual < 1 && tolerance_ > 0) {
-    const double rate = -std::log(rel_residual) / iteration;
+    // A window where the residual did not fall gives rate ≤ 0: the cap alone bounds it.
+    const bool window = logged_iteration_ > 0 && iteration > logged_iteration_ && logged_residual_ > 0;
+    const double iters = window ? iteration - logged_iteration_ : iteration;
+    const double rate = (window ? std::log(logged_residual_ / rel_residual) : -std::log(rel_residual)) / iters;
+    const double per_iteration = (window ? elapsed - logged_elapsed_ : elapsed) / iters;
     double more = rate > 0 ? std::log(rel_residual / tolerance_) / rate : 1e300;
     if (max_iterations_ > 0) more = std::min(more, static_cast<double>(max_iterations_ - iteration));
-    left = "about " + duration_text(std::max(0.0, more) * elapsed / iteration);
+    left = "about " + duration_text(std::max(0.0, more) * per_iteration);
   }
+  logged_iteration_ = iteration;
+  logged_residual_ = rel_residual;
+  logged_elapsed_ = elapsed;
   spdlog::info("run {}/{} ({}): iteration {}{}, residual {:.3e}, {} elapsed, {} left", run_, runs_, label_, iteration,
                max_iterations_ > 0 ? " of at most " + std::to_string(max_iterations_) : std::string(), rel_residual,
                duration_text(elapsed), left);

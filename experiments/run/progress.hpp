@@ -3,7 +3,7 @@
 // redrawn in place at most ten times a second. In a log (stderr redirected,
 // a batch job): one line at most every 30 s, the first after 30 s, with the
 // run k/n, the iteration, the residual, the time elapsed and an estimate of
-// the time left from the residual's average rate of decrease so far.
+// the time left from the residual's rate of decrease since the line before.
 #include <chrono>
 #include <string>
 
@@ -31,6 +31,9 @@ class ProgressLine final : public IterationObserver {
   double tolerance_;
   int max_iterations_;
   std::chrono::steady_clock::time_point start_, last_{};
+  // The previous log line's iteration, residual and elapsed seconds: the window of the estimate.
+  int logged_iteration_ = 0;
+  double logged_residual_ = 0, logged_elapsed_ = 0;
 };
 
 }  // namespace mm::exp

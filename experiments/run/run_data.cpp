@@ -67,6 +67,9 @@ RunData prepare_run(const RunSpec& run, const sim::SkyMaps& sky, const Communica
   data.pb = assemble_problem(simulated_time_domain(*obs, run.solver, first_sample), run.solver, comm);
   Problem& pb = data.pb;
   pb.total_intervals = data.intervals;
+  // P holds the weights now: the angles (8 B a sample) go before the further
+  // right-hand sides and the prior's TOD are made.
+  std::vector<double>().swap(obs->scan.psi_rad);
   // Every right-hand side from one TOD buffer: take a realisation out, put the next in.
   data.bs.push_back(pb.b);
   for (int k = 1; k < run.noise.realisations; ++k) {

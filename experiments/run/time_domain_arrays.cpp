@@ -29,8 +29,9 @@ std::vector<std::size_t> interval_offsets(std::span<const int64_t> bounds, std::
   return begin;
 }
 
-void qu_weights_into(std::span<const double> rows, int n_stokes, std::size_t first, std::span<double> qu,
-                     std::span<const std::size_t> interval_begin, const SampleOrigin& where) {
+std::vector<double> qu_weights_from_rows(std::span<const double> rows, int n_stokes,
+                                         std::span<const std::size_t> interval_begin, const SampleOrigin& where,
+                                         std::size_t first) {
   const auto ns = static_cast<std::size_t>(n_stokes);
   const std::size_t n = rows.size() / ns;
   // P's I entry is 1 by construction (pointing.hpp).
@@ -38,17 +39,11 @@ void qu_weights_into(std::span<const double> rows, int n_stokes, std::size_t fir
     if (rows[t * ns] != 1.0)
       throw DataError(where.source + ": pointing weight I is " + fmt_double(rows[t * ns]) + " at " +
                       describe_sample(first + t, interval_begin, where) + ": this solver takes I weights of exactly 1");
-  if (ns != 3) return;
-  for (std::size_t t = 0; t < n; ++t) {
-    qu[2 * (first + t)] = rows[3 * t + 1];
-    qu[2 * (first + t) + 1] = rows[3 * t + 2];
+  std::vector<double> qu(ns == 3 ? 2 * n : 0);
+  for (std::size_t t = 0; ns == 3 && t < n; ++t) {
+    qu[2 * t] = rows[3 * t + 1];
+    qu[2 * t + 1] = rows[3 * t + 2];
   }
-}
-
-std::vector<double> qu_weights_from_rows(std::span<const double> weights, int n_stokes,
-                                         std::span<const std::size_t> interval_begin, const SampleOrigin& where) {
-  std::vector<double> qu(n_stokes == 3 ? 2 * (weights.size() / 3) : 0);
-  qu_weights_into(weights, n_stokes, 0, qu, interval_begin, where);
   return qu;
 }
 

@@ -22,13 +22,11 @@ std::vector<std::size_t> interval_offsets(std::span<const int64_t> bounds, std::
 // weights: (n_samples × n_stokes) the rows of P, 1 (cos 2ψ, sin 2ψ). The I
 // weight must be exactly 1 (a gain belongs in the TOD's calibration). Returns
 // (n_samples × 2) cos 2ψ, sin 2ψ interleaved, or nothing for n_stokes 1.
+// first: the share's local index of row 0, for the messages (an import reads
+// the weights block by block and never holds the n_stokes-wide array whole).
 std::vector<double> qu_weights_from_rows(std::span<const double> weights, int n_stokes,
-                                         std::span<const std::size_t> interval_begin, const SampleOrigin& where);
-// The same for a block of rows, samples first … first + rows − 1 of the share,
-// written into qu (2 per sample of the share, already sized): an import reads
-// the weights block by block and never holds the n_stokes-wide array whole.
-void qu_weights_into(std::span<const double> rows, int n_stokes, std::size_t first, std::span<double> qu,
-                     std::span<const std::size_t> interval_begin, const SampleOrigin& where);
+                                         std::span<const std::size_t> interval_begin, const SampleOrigin& where,
+                                         std::size_t first = 0);
 
 // rows: (K × width) first rows of N⁻¹ as stored, padded with zeros beyond a
 // short interval's band (min(λ_T, n − 1), inverse_noise.hpp). Those zero lags

@@ -47,24 +47,24 @@ void validate_intervals(std::span<const std::size_t> interval_begin, const std::
 }
 
 void validate_pixels(std::span<const int64_t> pixels, int nside, std::span<const std::size_t> interval_begin,
-                     const SampleOrigin& where) {
+                     const SampleOrigin& where, std::size_t first) {
   const int64_t n_pix = 12 * static_cast<int64_t>(nside) * nside;
   for (std::size_t t = 0; t < pixels.size(); ++t)
     if (pixels[t] < 0 || pixels[t] >= n_pix)
-      throw DataError(where.source + ": " + describe_sample(t, interval_begin, where) + " has pixel " +
+      throw DataError(where.source + ": " + describe_sample(first + t, interval_begin, where) + " has pixel " +
                       std::to_string(pixels[t]) + ", outside the map: [0, " + std::to_string(n_pix) + ") at nside " +
                       std::to_string(nside));
 }
 
 void validate_samples(std::span<const double> tod, std::span<const double> qu_weights,
-                      std::span<const std::size_t> interval_begin, const SampleOrigin& where) {
+                      std::span<const std::size_t> interval_begin, const SampleOrigin& where, std::size_t first) {
   for (std::size_t t = 0; t < tod.size(); ++t)
     if (!std::isfinite(tod[t]))
-      throw DataError(where.source + ": tod is " + number(tod[t]) + " at " + describe_sample(t, interval_begin, where));
+      throw DataError(where.source + ": tod is " + number(tod[t]) + " at " + describe_sample(first + t, interval_begin, where));
   for (std::size_t i = 0; i < qu_weights.size(); ++i)
     if (!std::isfinite(qu_weights[i]))
       throw DataError(where.source + ": pointing weight " + (i % 2 == 0 ? "Q (cos 2ψ)" : "U (sin 2ψ)") + " is " +
-                      number(qu_weights[i]) + " at " + describe_sample(i / 2, interval_begin, where));
+                      number(qu_weights[i]) + " at " + describe_sample(first + i / 2, interval_begin, where));
   // A polariser's weights are ε (cos 2ψ, sin 2ψ) with an efficiency ε ≤ 1:
   // anything longer is a unit or layout mistake (degrees for radians, IQU
   // columns shifted), which would solve to a wrong map without complaint.
@@ -73,9 +73,17 @@ void validate_samples(std::span<const double> tod, std::span<const double> qu_we
     const double q = qu_weights[2 * t], u = qu_weights[2 * t + 1], len2 = q * q + u * u;
     if (len2 > 1 + kSlack)
       throw DataError(where.source + ": pointing weights Q, U = " + number(q) + ", " + number(u) + " at " +
-                      describe_sample(t, interval_begin, where) + " have Q² + U² = " + number(len2) +
+                      describe_sample(first + t, interval_begin, where) + " have Q² + U² = " + number(len2) +
                       " > 1 (a polariser gives ε (cos 2ψ, sin 2ψ) with ε ≤ 1)");
   }
+}
+
+void validate_angles(std::span<const double> psi_rad, std::span<const std::size_t> interval_begin,
+                     const SampleOrigin& where) {
+  for (std::size_t t = 0; t < psi_rad.size(); ++t)
+    if (!std::isfinite(psi_rad[t]))
+      throw DataError(where.source + ": polariser angle ψ is " + number(psi_rad[t]) + " at " +
+                      describe_sample(t, interval_begin, where));
 }
 
 void validate_not_empty(std::size_t total_samples, const SampleOrigin& where) {

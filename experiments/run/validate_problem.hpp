@@ -39,13 +39,17 @@ void validate_intervals(std::span<const std::size_t> interval_begin, const std::
                         std::size_t lambda_t, const SampleOrigin& where);
 
 // pixels: (n_samples) HEALPix RING indices, each in [0, 12 nside²).
+// first: the share's local index of pixels[0] (a block of an import's share).
 void validate_pixels(std::span<const int64_t> pixels, int nside, std::span<const std::size_t> interval_begin,
-                     const SampleOrigin& where);
+                     const SampleOrigin& where, std::size_t first = 0);
 
 // tod: (n_samples). qu_weights: (n_samples × 2) cos 2ψ, sin 2ψ interleaved, or
-// empty for total intensity. Every value must be finite.
+// empty for total intensity. Every value must be finite. first: as for validate_pixels.
 void validate_samples(std::span<const double> tod, std::span<const double> qu_weights,
-                      std::span<const std::size_t> interval_begin, const SampleOrigin& where);
+                      std::span<const std::size_t> interval_begin, const SampleOrigin& where, std::size_t first = 0);
+// psi_rad: (n_samples) polariser angles, or empty. Every value must be finite.
+void validate_angles(std::span<const double> psi_rad, std::span<const std::size_t> interval_begin,
+                     const SampleOrigin& where);
 
 // total_samples: over all processes.
 void validate_not_empty(std::size_t total_samples, const SampleOrigin& where);

@@ -10,6 +10,8 @@
 #include <limits>
 
 #include "experiments/io/npy_file.hpp"
+#include "experiments/run/time_domain_arrays.hpp"
+#include "experiments/run/validate_problem.hpp"
 #include "run_mapmaker.hpp"
 
 namespace {
@@ -241,6 +243,38 @@ TEST_F(BadData, AnFftWisdomPathThatIsNotWisdomIsNeverOverwritten) {
                                "solver.fft_wisdom=w.dat"},
                               dir_);
   EXPECT_EQ(again.status, 0) << again.output;
+}
+
+}  // namespace
+
+namespace {
+
+// An import checks its share block by block as it reads it: the sample a
+// message names is the share's (and the whole's), not the block's.
+TEST(BlockChecks, NameTheSampleOfTheShareNotOfTheBlock) {
+  const std::vector<std::size_t> begin{0, 70000, 140000};
+  const mm::exp::SampleOrigin where{"input in", 2, 1000};  // the share starts at interval 2, sample 1000
+  auto message = [](auto&& check) {
+    try {
+      check();
+    } catch (const mm::exp::DataError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no DataError");
+  };
+  EXPECT_NE(message([&] { mm::exp::validate_pixels(std::vector<int64_t>{0, 200}, 4, begin, where, 70000); })
+                .find("input in: sample 71001 (interval 3, its sample 1) has pixel 200"),
+            std::string::npos);
+  EXPECT_NE(message([&] {
+              mm::exp::qu_weights_from_rows(std::vector<double>{1, 0, 0, 0.5, 0, 0}, 3, begin, where, 69999);
+            }).find("pointing weight I is 0.5 at sample 71000 (interval 3, its sample 0)"),
+            std::string::npos);
+  EXPECT_NE(message([&] { mm::exp::validate_samples({}, std::vector<double>{0.6, 0.9}, begin, where, 5); })
+                .find("at sample 1005 (interval 2, its sample 5) have Q² + U² = 1.17 > 1"),
+            std::string::npos);
+  // The pairs of a block, in the block's order.
+  EXPECT_EQ(mm::exp::qu_weights_from_rows(std::vector<double>{1, 0.5, -0.5, 1, 0.25, 0}, 3, begin, where, 300),
+            (std::vector<double>{0.5, -0.5, 0.25, 0}));
 }
 
 }  // namespace

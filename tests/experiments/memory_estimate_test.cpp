@@ -43,20 +43,23 @@ TEST(MemoryEstimate, CountsKrylovBasesAndTheCoarseSpace) {
   EXPECT_GT(spectrum.peak_bytes, bd.peak_bytes);
 }
 
-// P is built from dense Q, U weights (16 B a sample); a simulated schedule's
-// weights are then tabled at 1 B a sample, so a phase after assembly (here an
-// a posteriori set-up, the largest) counts 15 B a sample less than the
-// assembly's. An import's weights are only known once read: counted dense.
-TEST(MemoryEstimate, CountsTabledWeightsAfterAssemblyForSimulatedSchedulesOnly) {
+// A simulated schedule's Q, U weights are tabled from the angles as P is
+// built (1 B a sample), so P counts the same 5 B a sample while it is built
+// and in the solve: with an a posteriori set-up the largest phase, the peak is
+// the solver's part and the set-up's, nothing more.
+TEST(MemoryEstimate, CountsTheSimulatedPointingTabledFromItsAngles) {
   const std::string post = "solver: {preconditioner: two_level, coarse_space: a_posteriori, krylov_steps: 4000}\n";
-  const auto sim = estimate(post);
-  const double n = static_cast<double>(sim.size.samples);
-  const double solving = sim.solver_bytes - 15 * n + sim.rhs_bytes + sim.krylov_bytes + sim.coarse_bytes;
-  ASSERT_GT(solving, 24 * n + sim.solver_bytes + sim.rhs_bytes + sim.map_sky_bytes) << "the set-up is not the largest";
-  EXPECT_NEAR(sim.peak_bytes, sim.process_bytes + solving, 1.0);
-  const auto none = estimate(post + "scan: {polariser: none}\n");
-  EXPECT_NEAR(none.peak_bytes,
-              none.process_bytes + none.solver_bytes + none.rhs_bytes + none.krylov_bytes + none.coarse_bytes, 1.0);
+  for (const std::string polariser : {"", "scan: {polariser: none}\n"}) {
+    const auto m = estimate(post + polariser);
+    const double n = static_cast<double>(m.size.samples);
+    const double solving = m.solver_bytes + m.rhs_bytes + m.krylov_bytes + m.coarse_bytes;
+    ASSERT_GT(solving, 24 * n + m.solver_bytes + m.rhs_bytes + m.map_sky_bytes) << "the set-up is not the largest";
+    EXPECT_NEAR(m.peak_bytes, m.process_bytes + solving, 1.0) << polariser;
+  }
+  // I Q U against I alone: the 1 B weight index a sample, and the pixel domain's wider vectors.
+  const auto iqu = estimate(""), i = estimate("scan: {polariser: none}\n");
+  const double n = static_cast<double>(iqu.size.samples), pixels = 1.1 * static_cast<double>(iqu.size.pixels_estimate);
+  EXPECT_NEAR(iqu.solver_bytes - i.solver_bytes, n + pixels * ((6 * 3 + 2 * 6) - (6 + 2)) * 8, 1.0);
 }
 
 // Until the problem is assembled the observation and the sky at the scan's

@@ -100,6 +100,26 @@ TEST(PointingWeights, FewDistinctPairsAreTabledAtOneBytePerSample) {
   }
 }
 
+// build() tables the pairs from the angles without the dense weights: the
+// result must be the pointing from_weights() makes of those weights, table,
+// indices and all, whether the angles come in runs or alternate.
+TEST(PointingWeights, TablingFromTheAnglesGivesTheTableOfTheDenseWeights) {
+  auto d = stepped_data(240, 30, 13);
+  for (std::size_t t = 200; t < 240; ++t) d.psi[t] = std::numbers::pi / 4 * static_cast<double>(t % 3);  // no runs
+  const Pointing from_angles = Pointing::build(d.sky_pixel, d.psi, 3, d.n_sky);
+  const Pointing from_weights = Pointing::from_weights(d.sky_pixel, Pointing::polariser_weights(d.psi), 3, d.n_sky);
+  ASSERT_TRUE(from_angles.weights_in_table());
+  ASSERT_TRUE(from_weights.weights_in_table());
+  EXPECT_EQ(from_angles.weight_pairs(), from_weights.weight_pairs());
+  EXPECT_DOUBLE_EQ(from_angles.bytes_per_sample(), 5.0);
+  EXPECT_EQ(from_angles.sky_pixels(), from_weights.sky_pixels());
+  for (std::size_t t = 0; t < d.psi.size(); ++t) {
+    ASSERT_EQ(from_angles.pixel_index()[t], from_weights.pixel_index()[t]) << "sample " << t;
+    ASSERT_EQ(from_angles.qu_weight(t), from_weights.qu_weight(t)) << "sample " << t;
+  }
+  EXPECT_TRUE(test::dense_pointing(from_angles).isApprox(test::dense_pointing(from_weights), 0.0));
+}
+
 TEST(PointingWeights, TabledAndDenseProductsAreBitForBitEqualOnEverySampleRange) {
   const auto d = stepped_data(300, 40, 8);
   const Pointing tabled = Pointing::build(d.sky_pixel, d.psi, 3, d.n_sky);
