@@ -5,7 +5,7 @@
 
 namespace mm::exp {
 
-MemoryEstimate estimate_memory(const RunSpec& run, const OutputSpec& output) {
+MemoryEstimate estimate_memory(const RunSpec& run, const OutputSpec& output, int processes) {
   MemoryEstimate m;
   const bool imported = run.input.enabled();
   // An import's pixel count is unknown until its indices are read: the samples bound it.
@@ -13,8 +13,14 @@ MemoryEstimate estimate_memory(const RunSpec& run, const OutputSpec& output) {
                                     std::min(run.input.samples, 12 * static_cast<std::size_t>(run.input.nside) *
                                                                     static_cast<std::size_t>(run.input.nside))}
                     : scan_size(run.scan);
-  const double n = static_cast<double>(m.size.samples);
-  const double longest = n / static_cast<double>(std::max<std::size_t>(1, m.size.intervals));
+  // Under MPI each process holds its share of the intervals, balanced by
+  // samples, and about as large a share of the pixels (those its intervals
+  // see): the per-sample and per-pixel parts divide by the process count;
+  // the sky maps, the FFT buffers, the longest interval's noise and the
+  // process itself do not.
+  const double share = 1.0 / std::max(1, processes);
+  const double n = static_cast<double>(m.size.samples) * share;
+  const double longest = static_cast<double>(m.size.samples) / static_cast<double>(std::max<std::size_t>(1, m.size.intervals));
   const int n_stokes = imported ? run.input.n_stokes : run.scan.polariser == sim::Polariser::none ? 1 : 3;
   // Scan: int64 pixel + double angle; TOD: double. The noise of the longest
   // interval is drawn on 2n real samples plus n complex bins.
@@ -34,7 +40,7 @@ MemoryEstimate estimate_memory(const RunSpec& run, const OutputSpec& output) {
   // once read.
   const double pointing = (4 + (n_stokes == 3 ? (imported ? 16 : 1) : 0)) * n;
   const double pointing_solving = (4 + (n_stokes == 3 ? (imported ? 16 : 1) : 0)) * n;
-  const double pixels = static_cast<double>(m.size.pixels_estimate) * 1.1;  // edge pixels
+  const double pixels = static_cast<double>(m.size.pixels_estimate) * 1.1 * share;  // edge pixels
   // PCG's x, r, z, p, q, b and M_BD's blocks and inverse, per pixel.
   const double pixel_domain = pixels * (6 * n_stokes + 2 * (n_stokes == 3 ? 6 : 1) + 1) * 8;
   const double fft = 2.0 * 24 * (1 << 20) * std::max(1, run.solver.threads);  // auto (0): before it is resolved

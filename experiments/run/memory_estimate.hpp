@@ -26,8 +26,10 @@ struct MemoryEstimate {
   double peak_bytes = 0;        // the largest of the phases, which do not all coexist
 };
 
-// output: its spectrum_steps adds an Arnoldi basis.
-MemoryEstimate estimate_memory(const RunSpec& run, const OutputSpec& output = {});
+// output: its spectrum_steps adds an Arnoldi basis. processes: the run's MPI
+// processes; the estimate is then each process's (`check` and the memory
+// guard estimate the whole run on one process, an upper bound for a machine).
+MemoryEstimate estimate_memory(const RunSpec& run, const OutputSpec& output = {}, int processes = 1);
 std::string human_bytes(double bytes);
 
 }  // namespace mm::exp

@@ -612,7 +612,7 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
       ++out.resumed_runs;
     } else {
       spdlog::info("run {}/{}: {}", run.index, n_runs, run.label);
-      const auto mem = estimate_memory(run, spec.output);
+      const auto mem = estimate_memory(run, spec.output, comm.size());  // this process's: runs.tsv compares it with the largest process's peak
       spdlog::debug("run {}: {} samples, about {} at peak", run.index, mem.size.samples, human_bytes(mem.peak_bytes));
       const bool peak_known = reset_peak_rss();
       try {

@@ -75,6 +75,20 @@ TEST(MemoryEstimate, CountsTheSkyMapsHeldThroughAssemblyAndTheProcessItself) {
   EXPECT_EQ(estimate("").map_sky_bytes, 0.0);  // sky disabled
 }
 
+// On N processes each holds about 1/N of the samples and pixels: those
+// parts divide, the process itself and the sky do not.
+TEST(MemoryEstimate, OnSeveralProcessesCountsEachProcesssShare) {
+  const auto s = parse("name: x\nscan: {nside: 128}\nsky: {nside: 128}\n");
+  const auto one = estimate_memory(s.runs[0], s.output), two = estimate_memory(s.runs[0], s.output, 2);
+  EXPECT_EQ(two.size.samples, one.size.samples);  // the run's size, reported whole
+  EXPECT_NEAR(two.simulation_bytes - 32.0 * static_cast<double>(one.size.samples) / static_cast<double>(one.size.intervals),
+              0.5 * (one.simulation_bytes - 32.0 * static_cast<double>(one.size.samples) / static_cast<double>(one.size.intervals)), 1.0);
+  EXPECT_EQ(two.process_bytes, one.process_bytes);
+  EXPECT_EQ(two.map_sky_bytes, one.map_sky_bytes);
+  EXPECT_LT(two.peak_bytes, one.peak_bytes);
+  EXPECT_GT(two.peak_bytes, 0.5 * one.peak_bytes);
+}
+
 TEST(MemoryGuard, RefusesARunAboveTheLimitNamingItAndTheWayOut) {
   const auto s = parse("name: x\nsky: {enabled: false}\nsweep:\n  solver.lambda_t: [64, 128]\n");
   const double need = estimate_memory(s.runs[0], s.output).peak_bytes;
