@@ -505,7 +505,16 @@ std::optional<RunRecord> resumable(const RunSpec& run, const RunContext& cx, con
       rec = usable_entry(other, cx, hash, text, why);
       if (rec && records_failure(*rec)) rec.reset();  // a failure elsewhere is not this run's outcome
       if (!rec) continue;
-      adopt_entry(other, cx.dir, hash);
+      // Process 0 alone copies: a failure must not leave it out of the
+      // reduction below, so the run is solved instead.
+      try {
+        adopt_entry(other, cx.dir, hash);
+      } catch (const std::exception& e) {
+        spdlog::warn("run {}: the same run is in {}, but its entry could not be copied ({}): solving it", run.index,
+                     other, e.what());
+        rec.reset();
+        continue;
+      }
       spdlog::info("run {}: the same run is in {}: its journal entry is taken (--reuse)", run.index, other);
     }
     found = rec ? 1 : 0;
