@@ -3,6 +3,7 @@ add_library(mapmaker_experiments
   run/all_or_none.cpp
   run/memory_estimate.cpp
   run/memory_guard.cpp
+  run/memory_phases.cpp
   io/npy_file.cpp
   spec/parse_spec.cpp
   run/preconditioner_setup.cpp
@@ -21,6 +22,7 @@ add_library(mapmaker_experiments
   run/peak_memory.cpp
   run/run_data.cpp
   run/run_journal.cpp
+  run/simulated_share.cpp
   run/runner.cpp
   run/scan_coverage.cpp
   modes/sizes_table.cpp

@@ -88,6 +88,19 @@ Scan circle_scan(const CircleScanParams& p, Polariser polariser) {
 }
 
 Scan circle_scan(const CircleScanParams& p, Polariser polariser, std::size_t first, std::size_t last) {
+  Scan scan;
+  scan.nside = p.nside;
+  scan.first_interval = first;
+  const std::size_t per_pass = static_cast<std::size_t>(p.revolutions) * p.samples_per_revolution;
+  const std::size_t n_pass = p.interval_per_circle ? last - first : (first < last ? passes(p, polariser) : 0);
+  scan.pixels.reserve(n_pass * per_pass);
+  scan.psi_rad.reserve(n_pass * per_pass);
+  scan.interval_begin = circle_scan_blocks(p, polariser, first, last, append_to(scan));
+  return scan;
+}
+
+std::vector<std::size_t> circle_scan_blocks(const CircleScanParams& p, Polariser polariser, std::size_t first,
+                                            std::size_t last, const SampleSink& sink) {
   const ScanSize size = circle_scan_size(p, polariser);
   if (first > last || last > size.intervals)
     throw std::invalid_argument("circle_scan: intervals [" + std::to_string(first) + ", " + std::to_string(last) +
@@ -98,21 +111,17 @@ Scan circle_scan(const CircleScanParams& p, Polariser polariser, std::size_t fir
   const std::size_t pass_hi = p.interval_per_circle ? last : (first < last ? passes(p, polariser) : 0);
   const Healpix_Base hp(p.nside, RING, SET_NSIDE);
   const std::size_t per_pass = static_cast<std::size_t>(p.revolutions) * p.samples_per_revolution;
-  Scan scan;
-  scan.nside = p.nside;
-  scan.first_interval = first;
-  scan.pixels.reserve((pass_hi - pass_lo) * per_pass);
-  scan.psi_rad.reserve((pass_hi - pass_lo) * per_pass);
+  SampleBlocks blocks(sink);
   for_each_sample(p, pass_lo, pass_hi, [&](const vec3& dir, const TrackPosition& at) {
-    scan.pixels.push_back(hp.vec2pix(dir));
-    scan.psi_rad.push_back(polariser_angle(polariser, at));
+    blocks.push(hp.vec2pix(dir), polariser_angle(polariser, at));
   });
-  scan.interval_begin = {0};
+  const std::size_t n = blocks.finish();
+  std::vector<std::size_t> begin{0};
   if (p.interval_per_circle)
-    for (std::size_t j = 1; j <= last - first; ++j) scan.interval_begin.push_back(j * per_pass);
+    for (std::size_t j = 1; j <= last - first; ++j) begin.push_back(j * per_pass);
   else if (last > first)
-    scan.interval_begin.push_back(scan.pixels.size());
-  return scan;
+    begin.push_back(n);
+  return begin;
 }
 
 std::size_t count_observed_pixels(const CircleScanParams& p) {

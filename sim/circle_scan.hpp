@@ -12,6 +12,7 @@
 //     one stationary interval per circle (per circle and repetition with the
 //     slow polariser). big_circles() scales the circles and samples down.
 #include <cstddef>
+#include <vector>
 
 #include "sim/polariser.hpp"
 #include "sim/scan.hpp"
@@ -38,6 +39,11 @@ Scan circle_scan(const CircleScanParams& p, Polariser polariser);
 // (one process's share): the same samples, angles and noise keys as in the
 // whole scan (Scan::first_interval = first).
 Scan circle_scan(const CircleScanParams& p, Polariser polariser, std::size_t first, std::size_t last);
+
+// The same samples streamed to a sink in blocks (scan.hpp) instead of held:
+// returns the intervals' (last − first + 1) offsets from 0.
+std::vector<std::size_t> circle_scan_blocks(const CircleScanParams& p, Polariser polariser, std::size_t first,
+                                            std::size_t last, const SampleSink& sink);
 
 // Distinct pixels the scan observes, computed by streaming the pointing into a
 // bitmap: no per-sample array is allocated (table 1 at case 3's full size).

@@ -8,6 +8,7 @@
 #include <healpix_cxx/powspec.h>
 
 #include <fstream>
+#include <memory>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
@@ -56,7 +57,12 @@ Healpix_Map<double> to_map(const std::vector<double>& v) {
 }
 }  // namespace
 
-SkyMaps simulate_cmb(const SkyParams& params) {
+SkyMaps simulate_cmb(const SkyParams& params) { return simulate_cmb(params, params.nside); }
+
+SkyMaps simulate_cmb(const SkyParams& params, int map_nside) {
+  if (map_nside > params.nside)
+    throw std::invalid_argument("simulate_cmb: map nside " + std::to_string(map_nside) + " finer than the sky's " +
+                                std::to_string(params.nside));
   const int lmax = params.lmax > 0 ? params.lmax : 2 * params.nside;
   PowerSpectra cl = read_camb_spectra(params.cl_file, lmax);
   arr<double> tt(cl.tt.size()), ee(cl.tt.size()), bb(cl.tt.size()), te(cl.tt.size());
@@ -71,22 +77,37 @@ SkyMaps simulate_cmb(const SkyParams& params) {
 
   // planck_rng takes 32-bit seeds: split the 64-bit seed.
   planck_rng rng(static_cast<unsigned>(params.seed & 0xffffffffu), static_cast<unsigned>(params.seed >> 32) + 1u);
-  Healpix_Map<double> mi(params.nside, RING, SET_NSIDE), mq(params.nside, RING, SET_NSIDE),
-      mu(params.nside, RING, SET_NSIDE);
-  {  // the a_lm are freed before the maps are copied out
-    Alm<xcomplex<double>> t(lmax, lmax), g(lmax, lmax), c(lmax, lmax);
-    create_alm_pol(ps, t, g, c, rng);
-    smoothWithGauss(t, g, c, params.fwhm_arcmin / 60.0 * std::numbers::pi / 180.0);
-    alm2map_pol(t, g, c, mi, mq, mu);
-  }
-  // Each HEALPix map is released as soon as it is copied (SetNside(1) drops
-  // its pixels), so the synthesis peaks at four maps, not six, plus the a_lm.
+  auto t = std::make_unique<Alm<xcomplex<double>>>(lmax, lmax);
+  auto g = std::make_unique<Alm<xcomplex<double>>>(lmax, lmax);
+  auto c = std::make_unique<Alm<xcomplex<double>>>(lmax, lmax);
+  create_alm_pol(ps, *t, *g, *c, rng);
+  smoothWithGauss(*t, *g, *c, params.fwhm_arcmin / 60.0 * std::numbers::pi / 180.0);
+  // A full-resolution map at map_nside, then dropped (SetNside(1) frees its pixels).
   auto take = [&](Healpix_Map<double>& m) {
-    std::vector<double> v = to_vector(m);
+    std::vector<double> v;
+    if (map_nside == params.nside) {
+      v = to_vector(m);
+    } else {
+      Healpix_Map<double> out(map_nside, RING, SET_NSIDE);
+      out.Import_degrade(m);
+      v = to_vector(out);
+    }
     m.SetNside(1, RING);
     return v;
   };
-  SkyMaps sky{params.nside, take(mi), {}, {}};
+  // alm2map_pol is alm2map of T and alm2map_spin (spin 2) of E, B, bit for
+  // bit: done apart, each a_lm and map goes as soon as it has been used.
+  SkyMaps sky{map_nside, {}, {}, {}};
+  {
+    Healpix_Map<double> mi(params.nside, RING, SET_NSIDE);
+    alm2map(*t, mi);
+    t.reset();
+    sky.i = take(mi);
+  }
+  Healpix_Map<double> mq(params.nside, RING, SET_NSIDE), mu(params.nside, RING, SET_NSIDE);
+  alm2map_spin(*g, *c, mq, mu, 2);
+  g.reset();
+  c.reset();
   sky.q = take(mq);
   sky.u = take(mu);
   return sky;

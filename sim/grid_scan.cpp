@@ -32,14 +32,20 @@ ScanSize grid_scan_size(const GridScanParams& p, Polariser polariser) {
 }
 
 Scan grid_scan(const GridScanParams& p, Polariser polariser) {
-  const Healpix_Base hp(p.nside, RING, SET_NSIDE);
-  const std::size_t per_line = samples_per_line(p);
-  const int reps = scan_repetitions(polariser);
   Scan scan;
   scan.nside = p.nside;
   const std::size_t total = grid_scan_size(p, polariser).samples;
   scan.pixels.reserve(total);
   scan.psi_rad.reserve(total);
+  scan.interval_begin = grid_scan_blocks(p, polariser, append_to(scan));
+  return scan;
+}
+
+std::vector<std::size_t> grid_scan_blocks(const GridScanParams& p, Polariser polariser, const SampleSink& sink) {
+  const Healpix_Base hp(p.nside, RING, SET_NSIDE);
+  const std::size_t per_line = samples_per_line(p);
+  const int reps = scan_repetitions(polariser);
+  SampleBlocks blocks(sink);
 
   const double half = 0.5 * p.patch_deg;
   const double spacing = p.patch_deg / p.lines;
@@ -63,12 +69,10 @@ Scan grid_scan(const GridScanParams& p, Polariser polariser) {
           const double lat = p.center_lat_deg + (rows ? across : along);
           double phi = lon * deg;
           if (phi < 0) phi += 2 * std::numbers::pi;
-          scan.pixels.push_back(hp.ang2pix(pointing(std::numbers::pi / 2 - lat * deg, phi)));
-          scan.psi_rad.push_back(polariser_angle(polariser, at));
+          blocks.push(hp.ang2pix(pointing(std::numbers::pi / 2 - lat * deg, phi)), polariser_angle(polariser, at));
         }
       }
-  scan.interval_begin = {0, scan.pixels.size()};
-  return scan;
+  return {0, blocks.finish()};
 }
 
 }  // namespace mm::sim

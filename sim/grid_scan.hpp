@@ -5,6 +5,8 @@
 // nside 256. At 50 Hz and 1°/s a line takes 20 s, slow against f_knee = 1 Hz:
 // the block-diagonal solver then needs a few hundred iterations with a plateau
 // near 1e-3, the paper's regime (docs/method.md, "Scan speed and sampling").
+#include <vector>
+
 #include "sim/polariser.hpp"
 #include "sim/scan.hpp"
 
@@ -26,5 +28,8 @@ std::size_t samples_per_line(const GridScanParams& p);
 ScanSize grid_scan_size(const GridScanParams& p, Polariser polariser);
 // One stationary interval covering the whole scan (paper case 1).
 Scan grid_scan(const GridScanParams& p, Polariser polariser);
+// The same samples streamed to a sink in blocks (scan.hpp) instead of held:
+// returns the interval's offsets {0, n_samples}.
+std::vector<std::size_t> grid_scan_blocks(const GridScanParams& p, Polariser polariser, const SampleSink& sink);
 
 }  // namespace mm::sim

@@ -17,7 +17,15 @@ double NoiseParams::psd(double f_hz) const {
 }
 
 std::vector<double> simulate_noise(const NoiseParams& params, std::size_t n, const RandomStream& stream) {
-  if (n == 0) return {};
+  std::vector<double> out(n, 0.0);
+  add_simulated_noise(params, out, stream);
+  return out;
+}
+
+void add_simulated_noise(const NoiseParams& params, std::span<double> out, const RandomStream& stream,
+                         double weight) {
+  const std::size_t n = out.size();
+  if (n == 0) return;
   std::size_t m = 2;
   while (m < 2 * n) m <<= 1;
   double* buf = fftw_alloc_real(m);
@@ -40,12 +48,11 @@ std::vector<double> simulate_noise(const NoiseParams& params, std::size_t n, con
     spec[k][1] *= g;
   }
   fftw_execute(bwd);
-  std::vector<double> out(buf, buf + n);
+  for (std::size_t i = 0; i < n; ++i) out[i] += weight * buf[i];
   fftw_destroy_plan(fwd);
   fftw_destroy_plan(bwd);
   fftw_free(buf);
   fftw_free(spec);
-  return out;
 }
 
 }  // namespace mm::sim

@@ -3,6 +3,7 @@
 // (paper eq. 13), and its Gaussian realisations.
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "sim/random_stream.hpp"
@@ -23,5 +24,9 @@ struct NoiseParams {
 // correlated through the wrap. The f = 0 bin is set to zero (the 1/f PSD has no
 // finite value there), so each M-sample draw has zero mean.
 std::vector<double> simulate_noise(const NoiseParams& params, std::size_t n, const RandomStream& stream);
+// out += weight · the same n = out.size() samples, added straight from the
+// FFT buffer: no n-sample vector of its own.
+void add_simulated_noise(const NoiseParams& params, std::span<double> out, const RandomStream& stream,
+                         double weight = 1.0);
 
 }  // namespace mm::sim

@@ -12,12 +12,29 @@ constexpr uint64_t kNoisePurpose = 0x6e6f697365;  // "noise"
 
 void add_noise(std::span<double> tod, const Scan& scan, const std::vector<NoiseParams>& noise, uint64_t seed,
                uint64_t realisation, double weight) {
-  if (tod.size() != scan.n_samples() || noise.size() != scan.n_intervals())
+  if (tod.size() != scan.n_samples())
     throw std::invalid_argument("add_noise: TOD or noise models do not match the scan");
-  for (std::size_t j = 0; j < scan.n_intervals(); ++j) {
-    const std::size_t b = scan.interval_begin[j], e = scan.interval_begin[j + 1];
-    const auto n = simulate_noise(noise[j], e - b, RandomStream(seed, realisation, scan.first_interval + j, kNoisePurpose));
-    for (std::size_t i = 0; i < n.size(); ++i) tod[b + i] += weight * n[i];
+  add_noise(tod, scan.interval_begin, scan.first_interval, noise, seed, realisation, weight);
+}
+
+void add_noise(std::span<double> tod, std::span<const std::size_t> interval_begin, std::size_t first_interval,
+               const std::vector<NoiseParams>& noise, uint64_t seed, uint64_t realisation, double weight) {
+  if (interval_begin.empty() || tod.size() != interval_begin.back() || noise.size() + 1 != interval_begin.size())
+    throw std::invalid_argument("add_noise: TOD or noise models do not match the scan");
+  for (std::size_t j = 0; j + 1 < interval_begin.size(); ++j) {
+    const std::size_t b = interval_begin[j], e = interval_begin[j + 1];
+    add_simulated_noise(noise[j], tod.subspan(b, e - b),
+                        RandomStream(seed, realisation, first_interval + j, kNoisePurpose), weight);
+  }
+}
+
+void signal_into(std::span<double> tod, std::span<const int64_t> pixels, std::span<const double> psi_rad,
+                 const SkyMaps& sky, int n_stokes) {
+  for (std::size_t t = 0; t < pixels.size(); ++t) {
+    const auto p = static_cast<std::size_t>(pixels[t]);
+    double d = sky.i[p];
+    if (n_stokes == 3) d += sky.q[p] * std::cos(2 * psi_rad[t]) + sky.u[p] * std::sin(2 * psi_rad[t]);
+    tod[t] = d;
   }
 }
 
@@ -32,14 +49,7 @@ Observation observe(Scan scan, const SkyMaps& sky, std::vector<NoiseParams> nois
   Observation obs;
   obs.n_stokes = n_stokes;
   obs.tod.assign(scan.n_samples(), 0.0);
-  if (options.signal) {
-    for (std::size_t t = 0; t < scan.n_samples(); ++t) {
-      const auto p = static_cast<std::size_t>(scan.pixels[t]);
-      double d = sky.i[p];
-      if (n_stokes == 3) d += sky.q[p] * std::cos(2 * scan.psi_rad[t]) + sky.u[p] * std::sin(2 * scan.psi_rad[t]);
-      obs.tod[t] = d;
-    }
-  }
+  if (options.signal) signal_into(obs.tod, scan.pixels, scan.psi_rad, sky, n_stokes);
   if (options.noise) add_noise(obs.tod, scan, noise, options.seed, options.realisation);
   obs.scan = std::move(scan);
   obs.noise = std::move(noise);

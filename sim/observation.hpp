@@ -32,6 +32,17 @@ struct TodOptions {
 void add_noise(std::span<double> tod, const Scan& scan, const std::vector<NoiseParams>& noise, uint64_t seed,
                uint64_t realisation, double weight = 1.0);
 
+// The same for a share known by its intervals alone (its samples consumed
+// into the pointing as they were simulated). interval_begin: (n_intervals + 1)
+// offsets from 0; first_interval: interval 0's index in the whole scan.
+void add_noise(std::span<double> tod, std::span<const std::size_t> interval_begin, std::size_t first_interval,
+               const std::vector<NoiseParams>& noise, uint64_t seed, uint64_t realisation, double weight = 1.0);
+
+// tod[t] = (P x)_t of the samples of one block: I_p, plus Q_p cos 2ψ_t + U_p sin 2ψ_t
+// for n_stokes 3. The one formula of the simulated signal. sky: at the pixels' nside.
+void signal_into(std::span<double> tod, std::span<const int64_t> pixels, std::span<const double> psi_rad,
+                 const SkyMaps& sky, int n_stokes);
+
 // sky: at the scan's nside (see degrade). noise: one entry per interval.
 // Interval j's noise comes from the stream keyed (seed, realisation, j).
 Observation observe(Scan scan, const SkyMaps& sky, std::vector<NoiseParams> noise, int n_stokes,

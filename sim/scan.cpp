@@ -5,6 +5,31 @@
 
 namespace mm::sim {
 
+SampleBlocks::SampleBlocks(const SampleSink& sink) : sink_(sink) {
+  pixels_.reserve(kSamples);
+  psi_.reserve(kSamples);
+}
+
+void SampleBlocks::flush() {
+  if (pixels_.empty()) return;
+  sink_(pixels_, psi_);
+  handed_ += pixels_.size();
+  pixels_.clear();
+  psi_.clear();
+}
+
+std::size_t SampleBlocks::finish() {
+  flush();
+  return handed_;
+}
+
+SampleSink append_to(Scan& scan) {
+  return [&scan](std::span<const int64_t> pixels, std::span<const double> psi) {
+    scan.pixels.insert(scan.pixels.end(), pixels.begin(), pixels.end());
+    scan.psi_rad.insert(scan.psi_rad.end(), psi.begin(), psi.end());
+  };
+}
+
 Scan slice_intervals(const Scan& scan, std::size_t first, std::size_t last) {
   if (first > last || last > scan.n_intervals())
     throw std::invalid_argument("slice_intervals: [" + std::to_string(first) + ", " + std::to_string(last) +

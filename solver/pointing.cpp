@@ -72,9 +72,6 @@ void point_add_iqu(const int32_t* pix, const double* tod, Weights w, std::size_t
   }
 }
 
-// cos 2ψ, sin 2ψ: the one formula of the simulated pointing's weights.
-std::array<double, 2> polariser_weight(double psi) { return {std::cos(2.0 * psi), std::sin(2.0 * psi)}; }
-
 }  // namespace
 
 Pointing Pointing::build(std::span<const int64_t> sky_pixel, std::span<const double> psi_rad, int n_stokes,
@@ -99,7 +96,7 @@ Pointing Pointing::build(std::span<const int64_t> sky_pixel, std::span<const dou
         continue;
       }
       last_angle = angle;
-      const std::optional<uint8_t> k = pairs.index_of(polariser_weight(psi_rad[t]));
+      const std::optional<uint8_t> k = pairs.index_of(Pointing::polariser_weight(psi_rad[t]));
       fits = k.has_value();
       if (fits) index[t] = *k;
     }
@@ -118,7 +115,7 @@ Pointing Pointing::build(std::span<const int64_t> sky_pixel, std::span<const dou
 std::vector<double> Pointing::polariser_weights(std::span<const double> psi_rad) {
   std::vector<double> w(2 * psi_rad.size());
   for (std::size_t t = 0; t < psi_rad.size(); ++t) {
-    const auto [c, s] = polariser_weight(psi_rad[t]);
+    const auto [c, s] = Pointing::polariser_weight(psi_rad[t]);
     w[2 * t] = c;
     w[2 * t + 1] = s;
   }

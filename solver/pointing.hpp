@@ -11,6 +11,7 @@
 // storages give bit-identical products; the table streams 5 B per sample
 // instead of 20.
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -41,6 +42,10 @@ class Pointing final : public LinearOperator {
   // (n_samples × 2) cos 2ψ_t, sin 2ψ_t: the one formula for the simulated
   // pointing and for what the export writes, so an import is bit for bit the same.
   static std::vector<double> polariser_weights(std::span<const double> psi_rad);
+  // cos 2ψ, sin 2ψ of one angle: the formula polariser_weights applies to each.
+  static std::array<double, 2> polariser_weight(double psi_rad) {
+    return {std::cos(2.0 * psi_rad), std::sin(2.0 * psi_rad)};
+  }
 
   std::size_t rows() const override { return pixel_.size(); }
   std::size_t cols() const override { return sky_pixels_.size() * static_cast<std::size_t>(n_stokes_); }

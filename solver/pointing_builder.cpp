@@ -1,5 +1,6 @@
 #include "solver/pointing_builder.hpp"
 
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -23,28 +24,47 @@ void PointingBuilder::add(std::span<const int64_t> sky_pixel, std::span<const do
   if (n_stokes_ == 3 && qu_weights.size() != 2 * sky_pixel.size())
     throw std::invalid_argument("Pointing: " + std::to_string(qu_weights.size()) + " Q, U weights for " +
                                 std::to_string(sky_pixel.size()) + " samples");
+  for (std::size_t t = 0; t < sky_pixel.size(); ++t)
+    add_row(sky_pixel[t], n_stokes_ == 3 ? std::array<double, 2>{qu_weights[2 * t], qu_weights[2 * t + 1]}
+                                         : std::array<double, 2>{});
+}
+
+void PointingBuilder::add_angles(std::span<const int64_t> sky_pixel, std::span<const double> psi_rad) {
+  if (n_stokes_ != 3) return add(sky_pixel, {});
+  if (psi_rad.size() != sky_pixel.size())
+    throw std::invalid_argument("Pointing: " + std::to_string(psi_rad.size()) + " angles for " +
+                                std::to_string(sky_pixel.size()) + " samples");
   for (std::size_t t = 0; t < sky_pixel.size(); ++t) {
-    const int64_t s = sky_pixel[t];
-    if (s < 0 || s >= n_sky_)
-      throw std::invalid_argument("Pointing: sample " + std::to_string(sky_.size()) + " has pixel " +
-                                  std::to_string(s) + " outside [0, " + std::to_string(n_sky_) + ")");
-    sky_.push_back(static_cast<int32_t>(s));
-    if (n_stokes_ != 3) continue;
-    const std::array<double, 2> w{qu_weights[2 * t], qu_weights[2 * t + 1]};
-    if (!dense_mode_) {
-      if (const std::optional<uint8_t> k = pairs_.index_of(w)) {
-        index_.push_back(*k);
-        continue;
-      }
-      // One pair too many for the table: every sample so far goes dense.
-      const std::vector<double> table = pairs_.values();
-      dense_.reserve(2 * index_.capacity());
-      for (const uint8_t k : index_) dense_.insert(dense_.end(), {table[2 * k], table[2 * k + 1]});
-      std::vector<uint8_t>().swap(index_);
-      dense_mode_ = true;
+    uint64_t angle;
+    std::memcpy(&angle, &psi_rad[t], sizeof angle);
+    if (!have_angle_ || angle != last_angle_) {
+      last_weight_ = Pointing::polariser_weight(psi_rad[t]);
+      last_angle_ = angle;
+      have_angle_ = true;
     }
-    dense_.insert(dense_.end(), {w[0], w[1]});
+    add_row(sky_pixel[t], last_weight_);
   }
+}
+
+void PointingBuilder::add_row(int64_t s, const std::array<double, 2>& w) {
+  if (s < 0 || s >= n_sky_)
+    throw std::invalid_argument("Pointing: sample " + std::to_string(sky_.size()) + " has pixel " +
+                                std::to_string(s) + " outside [0, " + std::to_string(n_sky_) + ")");
+  sky_.push_back(static_cast<int32_t>(s));
+  if (n_stokes_ != 3) return;
+  if (!dense_mode_) {
+    if (const std::optional<uint8_t> k = pairs_.index_of(w)) {
+      index_.push_back(*k);
+      return;
+    }
+    // One pair too many for the table: every sample so far goes dense.
+    const std::vector<double> table = pairs_.values();
+    dense_.reserve(2 * index_.capacity());
+    for (const uint8_t k : index_) dense_.insert(dense_.end(), {table[2 * k], table[2 * k + 1]});
+    std::vector<uint8_t>().swap(index_);
+    dense_mode_ = true;
+  }
+  dense_.insert(dense_.end(), {w[0], w[1]});
 }
 
 Pointing PointingBuilder::finish() {

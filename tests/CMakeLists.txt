@@ -66,9 +66,11 @@ mapmaker_test(experiments_tests
   SOURCES
     experiments/fits_maps_test.cpp
     experiments/memory_estimate_test.cpp
+    experiments/memory_phases_test.cpp
     experiments/npy_file_test.cpp
     experiments/parse_spec_test.cpp
     experiments/run_journal_test.cpp
+    experiments/simulated_share_test.cpp
     experiments/spec_hash_test.cpp
     experiments/thread_count_test.cpp
     experiments/tsv_table_test.cpp

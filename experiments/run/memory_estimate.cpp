@@ -22,31 +22,33 @@ MemoryEstimate estimate_memory(const RunSpec& run, const OutputSpec& output, int
   const double n = static_cast<double>(m.size.samples) * share;
   const double longest = static_cast<double>(m.size.samples) / static_cast<double>(std::max<std::size_t>(1, m.size.intervals));
   const int n_stokes = imported ? run.input.n_stokes : run.scan.polariser == sim::Polariser::none ? 1 : 3;
-  // Scan: int64 pixel + double angle; TOD: double. The noise of the longest
-  // interval is drawn on 2n real samples plus n complex bins.
+  // Simulated: the scan is streamed in blocks of 65,536 samples into P and
+  // the TOD (simulated_share.hpp), whose 8 B a sample stay; then the noise of
+  // each interval is drawn on a periodic grid of M = 2^⌈log2 2n⌉ samples: M
+  // reals, M/2 complex bins and FFTW's plans for them (about 16 B a point
+  // measured), 32 B a point at the longest interval.
   // Imported: P is built from blocks of 65,536 rows as they are read (the
   // pixels, the weights as stored and their Q, U pairs: 48 B a row at I Q U),
   // then the TOD is read whole.
+  double grid = 2;
+  while (grid < 2 * longest) grid *= 2;
   const double import_block = 65536.0 * (8 + 8 * n_stokes + 16);
-  m.simulation_bytes = imported ? 8 * n + import_block : 24 * n + 32 * longest;
-  // What the assembly holds besides the operators: the whole observation
-  // (pixels, angles, TOD), or an import's TOD.
-  const double held_time_domain = imported ? 8 * n : 24 * n;
+  const double scan_block = 65536.0 * 16;
+  // What the operators' assembly holds besides them: the TOD.
+  const double held_time_domain = 8 * n;
   // P holds a 4 B pixel index a sample, and its Q, U weights at 1 B a sample
   // where the data take few distinct pairs. Every simulated schedule does (45°
-  // steps), and P tables them from the angles as it is built (Pointing::build).
-  // An import's weights are held dense while P is built (16 B a sample), and
-  // counted dense in the solve too: an upper bound, since they are only known
-  // once read.
+  // steps), and P tables them from the angles as it is built. An import's
+  // weights are counted dense (16 B a sample): an upper bound, since they
+  // are only known once read.
   const double pointing = (4 + (n_stokes == 3 ? (imported ? 16 : 1) : 0)) * n;
-  const double pointing_solving = (4 + (n_stokes == 3 ? (imported ? 16 : 1) : 0)) * n;
+  m.simulation_bytes = imported ? 8 * n + import_block : 8 * n + pointing + scan_block + 32 * grid;
   const double pixels = static_cast<double>(m.size.pixels_estimate) * 1.1 * share;  // edge pixels
   // PCG's x, r, z, p, q, b and M_BD's blocks and inverse, per pixel.
   const double pixel_domain = pixels * (6 * n_stokes + 2 * (n_stokes == 3 ? 6 : 1) + 1) * 8;
   const double fft = 2.0 * 24 * (1 << 20) * std::max(1, run.solver.threads);  // auto (0): before it is resolved
   const double dense_index = 4.0 * 12 * run.scan.nside * run.scan.nside;
   m.solver_bytes = pointing + pixel_domain + fft + dense_index;
-  const double solving_bytes = m.solver_bytes - pointing + pointing_solving;
 
   // One pixel vector (x, r, b, a basis vector, a column of Z).
   const double vec = pixels * n_stokes * 8;
@@ -94,7 +96,8 @@ MemoryEstimate estimate_memory(const RunSpec& run, const OutputSpec& output, int
   if (run.sky.enabled && !imported) {
     const double nside = run.sky.nside;
     const double lmax = run.sky.lmax > 0 ? run.sky.lmax : 2 * nside;
-    m.sky_bytes = 3 * (lmax + 1) * (lmax + 2) / 2 * 16 + 2 * 3 * 12 * nside * nside * 8;
+    // Three a_lm sets and two maps at the sky's nside at once (cmb_sky.hpp).
+    m.sky_bytes = 3 * (lmax + 1) * (lmax + 2) / 2 * 16 + 2 * 12 * nside * nside * 8;
   }
   // The sky degraded to the scan's nside stays until the problem is assembled
   // (the map errors are taken from it at the solved pixels, then it is freed).
@@ -104,12 +107,12 @@ MemoryEstimate estimate_memory(const RunSpec& run, const OutputSpec& output, int
   // peaks at 22 MiB).
   m.process_bytes = 28.0 * 1024 * 1024;
   // Phases: sky, then simulation (the sky maps at the map's nside stay), then
-  // the operators and every b while the observation and those maps are still
-  // held, then (both freed, the weights tabled) the coarse space and the solves.
+  // the operators and every b while the TOD and those maps are still held,
+  // then (both freed) the coarse space and the solves.
   m.peak_bytes = m.process_bytes +
-                 std::max({m.sky_bytes, m.simulation_bytes + m.map_sky_bytes,
+                 std::max({m.sky_bytes + m.map_sky_bytes, m.simulation_bytes + m.map_sky_bytes,
                            held_time_domain + m.solver_bytes + m.rhs_bytes + m.map_sky_bytes,
-                           solving_bytes + reference + m.rhs_bytes + m.krylov_bytes + m.coarse_bytes});
+                           m.solver_bytes + m.rhs_bytes + m.krylov_bytes + m.coarse_bytes});
   return m;
 }
 

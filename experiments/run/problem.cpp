@@ -10,13 +10,17 @@
 namespace mm::exp {
 
 std::vector<std::vector<double>> inverse_noise_rows(const sim::Observation& obs, const SolverSpec& spec) {
-  const auto& scan = obs.scan;
+  return inverse_noise_rows(obs.scan.interval_begin, obs.noise, spec);
+}
+
+std::vector<std::vector<double>> inverse_noise_rows(std::span<const std::size_t> interval_begin,
+                                                    const std::vector<sim::NoiseParams>& noise, const SolverSpec& spec) {
   std::vector<std::vector<double>> rows;
   const InverseNoiseRowOptions row_opts{static_cast<std::size_t>(spec.lambda_t), spec.apodize};
-  for (std::size_t j = 0; j < scan.n_intervals(); ++j) {
-    const sim::NoiseParams np = obs.noise[j];
+  for (std::size_t j = 0; j + 1 < interval_begin.size(); ++j) {
+    const sim::NoiseParams np = noise[j];
     rows.push_back(inverse_noise_row([&np](double f) { return np.psd(f); }, np.sample_rate_hz,
-                                     scan.interval_begin[j + 1] - scan.interval_begin[j], row_opts));
+                                     interval_begin[j + 1] - interval_begin[j], row_opts));
   }
   return rows;
 }

@@ -1,12 +1,13 @@
 #include "experiments/run/run_data.hpp"
 
+#include <algorithm>
 #include <chrono>
-#include <optional>
 
 #include "experiments/io/problem_import.hpp"
 #include "experiments/run/all_or_none.hpp"
 #include "experiments/run/make_scan.hpp"
 #include "experiments/run/memory_estimate.hpp"
+#include "experiments/run/simulated_share.hpp"
 #include "sim/observation.hpp"
 #include "solver/clock.hpp"
 
@@ -15,7 +16,7 @@ namespace mm::exp {
 namespace {
 
 // A run on imported data: one TOD, one right-hand side.
-RunData prepare_imported_run(const RunSpec& run, const Communicator& comm) {
+RunData prepare_imported_run(const RunSpec& run, const Communicator& comm, MemoryPhases* phases) {
   RunData data;
   const auto t_read = std::chrono::steady_clock::now();
   validate_not_empty(run.input.samples, {"input " + run.input.dir});
@@ -25,11 +26,13 @@ RunData prepare_imported_run(const RunSpec& run, const Communicator& comm) {
   data.samples = share->total_samples;
   data.intervals = share->total_intervals;
   data.sim_s = seconds_since(t_read);
+  if (phases) phases->end_phase("read");
   const auto t_setup = std::chrono::steady_clock::now();
   data.pb = assemble_problem(std::move(share->td), run.solver, comm);
   data.pb.total_intervals = data.intervals;
   data.bs.push_back(data.pb.b);
   data.operators_s = seconds_since(t_setup);
+  if (phases) phases->end_phase("operators");
   return data;
 }
 
@@ -41,54 +44,64 @@ sim::Observation simulate_observation(const RunSpec& run, const sim::SkyMaps& sk
   // samples); the noise of an interval is keyed by its index in the whole
   // scan, so the data do not depend on the split.
   sim::Scan scan = make_scan_share(run.scan, comm.rank(), comm.size());
-  std::vector<sim::NoiseParams> noises;
-  for (std::size_t j = 0; j < scan.n_intervals(); ++j)
-    noises.push_back({run.noise.sigma2_k2,
-                      run.noise.fknee_list[(scan.first_interval + j) % run.noise.fknee_list.size()],
-                      run.scan.sample_rate_hz});
+  std::vector<sim::NoiseParams> noises = noise_models(run, scan.first_interval, scan.n_intervals());
   return sim::observe(std::move(scan), sky, std::move(noises), n_stokes,
                       sim::TodOptions{run.seed, run.noise.realisation, run.sky.enabled, run.noise.enabled});
 }
 
-RunData prepare_run(const RunSpec& run, const sim::SkyMaps& sky, const Communicator& comm, bool with_prior) {
-  if (run.input.enabled()) return prepare_imported_run(run, comm);
+RunData prepare_run(const RunSpec& run, const sim::SkyMaps& sky, const Communicator& comm, bool with_prior,
+                    MemoryPhases* phases) {
+  if (run.input.enabled()) return prepare_imported_run(run, comm, phases);
   RunData data;
   const auto t_sim = std::chrono::steady_clock::now();
   const sim::ScanSize whole = scan_size(run.scan);
   data.samples = whole.samples;
   data.intervals = whole.intervals;
   validate_not_empty(data.samples, {});
-  std::optional<sim::Observation> obs = simulate_observation(run, sky, comm);
+  // The scan streamed into P and the TOD: its pixels and angles are never held whole.
+  SimulatedShare share = simulate_share(run, sky, comm);
   data.sim_s = seconds_since(t_sim);
+  if (phases) phases->end_phase("simulate");
 
   const auto t_setup = std::chrono::steady_clock::now();
+  TimeDomain td;
   // The intervals of a simulated scan are of equal length (make_scan.hpp).
-  const std::size_t first_sample = obs->scan.first_interval * (whole.samples / std::max<std::size_t>(1, whole.intervals));
-  data.pb = assemble_problem(simulated_time_domain(*obs, run.solver, first_sample), run.solver, comm);
+  const std::size_t first_sample =
+      share.scan.first_interval * (whole.samples / std::max<std::size_t>(1, whole.intervals));
+  td.origin = {"simulated data", share.scan.first_interval, first_sample};
+  td.nside = share.scan.nside;
+  td.n_stokes = share.n_stokes;
+  td.pointing = std::move(share.pointing);
+  td.tod = share.tod;
+  td.interval_begin = share.scan.interval_begin;
+  td.ninv_rows = inverse_noise_rows(share.scan.interval_begin, share.noise, run.solver);
+  td.lambda_t = static_cast<std::size_t>(run.solver.lambda_t);
+  data.pb = assemble_problem(std::move(td), run.solver, comm);
   Problem& pb = data.pb;
   pb.total_intervals = data.intervals;
-  // P holds the weights now: the angles (8 B a sample) go before the further
-  // right-hand sides and the prior's TOD are made.
-  std::vector<double>().swap(obs->scan.psi_rad);
   // Every right-hand side from one TOD buffer: take a realisation out, put the next in.
   data.bs.push_back(pb.b);
+  const auto& begin = share.scan.interval_begin;
   for (int k = 1; k < run.noise.realisations; ++k) {
     const uint64_t r = run.noise.realisation + static_cast<uint64_t>(k);
     if (run.noise.enabled) {
-      sim::add_noise(obs->tod, obs->scan, obs->noise, run.seed, r - 1, -1.0);
-      sim::add_noise(obs->tod, obs->scan, obs->noise, run.seed, r, +1.0);
+      sim::add_noise(share.tod, begin, share.scan.first_interval, share.noise, run.seed, r - 1, -1.0);
+      sim::add_noise(share.tod, begin, share.scan.first_interval, share.noise, run.seed, r, +1.0);
     }
     data.bs.emplace_back(pb.domain->size());
-    pb.a->rhs(obs->tod, data.bs.back());
+    pb.a->rhs(share.tod, data.bs.back());
   }
   if (with_prior) {
-    std::vector<double> prior_tod(obs->scan.n_samples(), 0.0);
-    sim::add_noise(prior_tod, obs->scan, obs->noise, run.seed, kPriorRealisation + run.noise.realisation);
+    // The prior's noise-only TOD takes the signal's buffer: it is not needed again.
+    std::fill(share.tod.begin(), share.tod.end(), 0.0);
+    sim::add_noise(share.tod, begin, share.scan.first_interval, share.noise, run.seed,
+                   kPriorRealisation + run.noise.realisation);
     data.prior_b.resize(pb.domain->size());
-    pb.a->rhs(prior_tod, data.prior_b);
+    pb.a->rhs(share.tod, data.prior_b);
   }
-  obs.reset();
+  std::vector<double>().swap(share.tod);
   data.operators_s = seconds_since(t_setup);
+  if (phases) phases->end_phase("operators");
   return data;
 }
 

@@ -2,11 +2,12 @@
 // Everything one run solves: the simulated observation turned into the
 // operators of the problem, and every right-hand side it needs (one per noise
 // realisation, plus the "previous system" of an a posteriori coarse space).
-// The observation itself is freed before returning: the solves need only the
-// Problem's compressed pointing.
+// The scan is streamed into the Problem's compressed pointing as it is
+// simulated (simulated_share.hpp), and the TOD freed before returning.
 #include <cstdint>
 #include <vector>
 
+#include "experiments/run/memory_phases.hpp"
 #include "experiments/run/problem.hpp"
 #include "experiments/spec/spec.hpp"
 #include "sim/cmb_sky.hpp"
@@ -30,7 +31,10 @@ struct RunData {
 // sky: the run's sky at the scan's nside (unused with run.input). with_prior:
 // also build prior_b. comm: this process simulates (or reads, with run.input)
 // and holds only its share of the intervals.
-RunData prepare_run(const RunSpec& run, const sim::SkyMaps& sky, const Communicator& comm, bool with_prior);
+// phases: where given, the phases "simulate" (or "read") and "operators" are
+// ended on it as they end.
+RunData prepare_run(const RunSpec& run, const sim::SkyMaps& sky, const Communicator& comm, bool with_prior,
+                    MemoryPhases* phases = nullptr);
 
 // This process's share of the run's observation, realisation
 // run.noise.realisation: what `run` solves and `export` writes.

@@ -22,6 +22,7 @@
 #include "experiments/run/all_or_none.hpp"
 #include "experiments/run/memory_estimate.hpp"
 #include "experiments/run/memory_guard.hpp"
+#include "experiments/run/memory_phases.hpp"
 #include "experiments/run/peak_memory.hpp"
 #include "experiments/run/preconditioner_setup.hpp"
 #include "experiments/run/problem.hpp"
@@ -188,7 +189,9 @@ const std::vector<std::string>& run_columns() {
       // back or stopped short, and the coarse set-up split into its parts.
       "detail",       "prior_s",      "ritz_s",         "az_s",             "factor_s",        "correction_s",
       // The run's peak resident memory (largest over processes) and check's estimate of it, MiB.
-      "peak_rss_mib", "estimate_mib"};
+      "peak_rss_mib", "estimate_mib",
+      // The peak of each phase of the run, "sky=…;simulate=…;…" in MiB (memory_phases.hpp).
+      "peak_phases_mib"};
   return c;
 }
 
@@ -225,7 +228,7 @@ bool next_run_shares_sky(const ExperimentSpec& spec, const RunSpec& run) {
 
 // Simulates and solves one run; returns what it adds to the outputs (maps
 // already written, beside its journal entry, by process 0).
-RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string& hash) {
+RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string& hash, MemoryPhases& phases) {
   const ExperimentSpec& spec = cx.spec;
   const Communicator& comm = cx.comm;
   const bool writer = comm.rank() == 0;
@@ -245,8 +248,11 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
   // into the problem and freed; a simulated sky is freed once no coming run
   // of the sweep needs it.
   const bool imported = run.input.enabled();
-  RunData data = prepare_run(run, imported ? sim::SkyMaps{} : cx.skies.get(run.sky, run.scan.nside), comm,
-                             posterior && !cg_from_first);
+  // Both branches lvalues: a temporary in one would make the cached sky a copy.
+  static const sim::SkyMaps no_sky;
+  const sim::SkyMaps& run_sky = imported ? no_sky : cx.skies.get(run.sky, run.scan.nside);
+  if (!imported) phases.end_phase("sky");  // synthesised above unless the run before left it
+  RunData data = prepare_run(run, run_sky, comm, posterior && !cg_from_first, &phases);
   Problem& pb = data.pb;
   std::vector<double> truth, input_i;  // (n_pixels × n_stokes) and (12 nside²), or empty
   if (imported) {
@@ -276,6 +282,7 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
       spdlog::info("run {}: coarse space {} of dimension {} in {:.2f} s ({:.1f} A-products)", run.index,
                    pre.coarse_space, pre.dim_z, pre.setup_s, pre.a_products);
   }
+  phases.end_phase("coarse");
   const StoppingCriterion stop{sv.tolerance, sv.max_iterations, sv.stagnation_window};
 
   for (int k = 0; k < n_rhs; ++k) {
@@ -391,6 +398,7 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
     for (double r : res.rel_residual) out.history.push_back(fmt_double(r));
     rec.solves.push_back(std::move(out));
   }
+  phases.end_phase("solve");
   return rec;
 }
 
@@ -408,14 +416,16 @@ double largest_over_processes(double v, const Communicator& comm) {
 }
 
 // Fills the memory columns of every solve of a run: measured peak (0: not
-// known here, written "-") and check's estimate.
-void record_memory(RunRecord& rec, double peak_bytes, double estimate_bytes) {
+// known here, written "-"), check's estimate and the peak of each phase.
+void record_memory(RunRecord& rec, double peak_bytes, double estimate_bytes, const std::string& phases) {
   constexpr double mib = 1024.0 * 1024.0;
-  const std::size_t peak_col = column_of("peak_rss_mib"), estimate_col = column_of("estimate_mib");
+  const std::size_t peak_col = column_of("peak_rss_mib"), estimate_col = column_of("estimate_mib"),
+                    phases_col = column_of("peak_phases_mib");
   for (auto& s : rec.solves) {
     s.row.resize(run_columns().size(), "-");
     s.row[peak_col] = peak_bytes > 0 ? fmt_double(std::round(peak_bytes / mib)) : "-";
     s.row[estimate_col] = fmt_double(std::round(estimate_bytes / mib));
+    s.row[phases_col] = phases;
   }
 }
 
@@ -623,9 +633,9 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
       spdlog::info("run {}/{}: {}", run.index, n_runs, run.label);
       const auto mem = estimate_memory(run, spec.output, comm.size());  // this process's: runs.tsv compares it with the largest process's peak
       spdlog::debug("run {}: {} samples, about {} at peak", run.index, mem.size.samples, human_bytes(mem.peak_bytes));
-      const bool peak_known = reset_peak_rss();
+      MemoryPhases phases;  // resets the high-water mark: the run's peak is its own
       try {
-        rec = solve_run(run, cx, hash);
+        rec = solve_run(run, cx, hash, phases);
       } catch (const OutputError&) {
         throw;  // the output folder cannot be written: no run could be recorded, stop
       } catch (const CollectiveFailure& e) {  // every process failed alike: recorded as alone
@@ -636,7 +646,13 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
         spdlog::error("run {}/{} ({}) failed: {}", run.index, n_runs, run.label, e.what());
         rec = failure_record(run, e.what());
       }
-      record_memory(*rec, peak_known ? largest_over_processes(peak_rss_bytes(), comm) : 0.0, mem.peak_bytes);
+      // A failed run's last phase never ended: the mark since its start counts too.
+      const double peak = phases.known() ? std::max(phases.peak(), peak_rss_bytes()) : 0.0;
+      const bool failed = records_failure(*rec);  // alike on every process (see above), as the gather needs
+      const std::string by_phase = phases.known() && !failed ? phases.summary(comm) : "-";
+      record_memory(*rec, peak > 0 ? largest_over_processes(peak, comm) : 0.0, mem.peak_bytes, by_phase);
+      if (writer && by_phase != "-")
+        spdlog::info("run {}/{}: peak memory by phase (MiB, largest process): {}", run.index, n_runs, by_phase);
       rec->spec_hash = hash;
       rec->spec_text = text;
       if (writer) write_journal_entry(out.dir, *rec);  // the run is complete: --resume may skip it from now on

@@ -22,10 +22,11 @@ void SkyCache::release() {
 const sim::SkyMaps& SkyCache::get(const SkySpec& s, int map_nside) {
   const std::string key = SkyCache::key(s, map_nside);
   if (key == key_) return maps_;
+  release();  // the sky before is not held beside its successor's synthesis
   if (s.enabled) {
     const auto t0 = std::chrono::steady_clock::now();
     sim::SkyParams p{s.cl_file, s.nside, s.lmax, s.fwhm_arcmin, s.seed};
-    maps_ = sim::degrade(sim::simulate_cmb(p), map_nside);
+    maps_ = sim::simulate_cmb(p, map_nside);
     spdlog::debug("sky: nside {} → {} in {:.2f} s", s.nside, map_nside, seconds_since(t0));
   } else {
     const auto np = static_cast<std::size_t>(12) * map_nside * map_nside;

@@ -122,7 +122,7 @@ Files deterministic(Files f) {
         std::istringstream ls(line);
         for (std::string c; std::getline(ls, c, '\t');) cells.push_back(c);
         if (timing.empty())
-          for (const auto& c : cells) timing.push_back(c.ends_with("_s") || c.ends_with("_ms") || c == "peak_rss_mib");
+          for (const auto& c : cells) timing.push_back(c.ends_with("_s") || c.ends_with("_ms") || c.starts_with("peak_"));
         for (std::size_t i = 0; i < cells.size(); ++i) out += (i ? "\t" : "") + (timing[i] && !out.empty() ? "*" : cells[i]);
         out += '\n';
       }

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "experiments/run/memory_guard.hpp"
 #include "experiments/spec/parse_spec.hpp"
 
@@ -18,12 +20,14 @@ MemoryEstimate estimate(const std::string& extra) {
 }
 
 TEST(MemoryEstimate, CountsMonteCarloRightHandSides) {
-  const auto one = estimate(""), ten = estimate("noise: {realisations: 10}\n");
+  const auto one = estimate(""), ten = estimate("noise: {realisations: 10}\n"),
+             many = estimate("noise: {realisations: 1000}\n");
   EXPECT_EQ(one.rhs_bytes, 0.0);
   EXPECT_GT(ten.rhs_bytes, 0.0);
-  EXPECT_GT(ten.peak_bytes, one.peak_bytes);
   // Nine more pixel vectors of I Q U doubles.
   EXPECT_NEAR(ten.rhs_bytes, 9 * 3 * 8 * 1.1 * static_cast<double>(ten.size.pixels_estimate), 1.0);
+  // Ten fit beside the noise generation's peak; a thousand set the run's.
+  EXPECT_GT(many.peak_bytes, one.peak_bytes + 0.9 * many.rhs_bytes);
 }
 
 TEST(MemoryEstimate, CountsKrylovBasesAndTheCoarseSpace) {
@@ -53,7 +57,8 @@ TEST(MemoryEstimate, CountsTheSimulatedPointingTabledFromItsAngles) {
     const auto m = estimate(post + polariser);
     const double n = static_cast<double>(m.size.samples);
     const double solving = m.solver_bytes + m.rhs_bytes + m.krylov_bytes + m.coarse_bytes;
-    ASSERT_GT(solving, 24 * n + m.solver_bytes + m.rhs_bytes + m.map_sky_bytes) << "the set-up is not the largest";
+    ASSERT_GT(solving, std::max(m.simulation_bytes, 8 * n + m.solver_bytes + m.rhs_bytes) + m.map_sky_bytes)
+        << "the set-up is not the largest";
     EXPECT_NEAR(m.peak_bytes, m.process_bytes + solving, 1.0) << polariser;
   }
   // I Q U against I alone: the 1 B weight index a sample, and the pixel domain's wider vectors.
@@ -62,16 +67,18 @@ TEST(MemoryEstimate, CountsTheSimulatedPointingTabledFromItsAngles) {
   EXPECT_NEAR(iqu.solver_bytes - i.solver_bytes, n + pixels * ((6 * 3 + 2 * 6) - (6 + 2)) * 8, 1.0);
 }
 
-// Until the problem is assembled the observation and the sky at the scan's
-// nside are both held (I, Q, U maps), and the process's own part is in every
-// phase: an M_BD run with a sky peaks there.
+// Until the problem is assembled the TOD and the sky at the scan's nside are
+// both held (I, Q, U maps), and the process's own part is in every phase: an
+// M_BD run with a sky peaks in the simulation (its noise) or the assembly.
 TEST(MemoryEstimate, CountsTheSkyMapsHeldThroughAssemblyAndTheProcessItself) {
   const auto s = parse("name: x\nscan: {nside: 128}\nsky: {nside: 128}\n");
   const auto m = estimate_memory(s.runs[0], s.output);
   const double n = static_cast<double>(m.size.samples);
   EXPECT_DOUBLE_EQ(m.map_sky_bytes, 3.0 * 12 * 128 * 128 * 8);
   EXPECT_GT(m.process_bytes, 20.0 * 1024 * 1024);
-  EXPECT_NEAR(m.peak_bytes, m.process_bytes + 24 * n + m.solver_bytes + m.rhs_bytes + m.map_sky_bytes, 1.0);
+  EXPECT_NEAR(m.peak_bytes,
+              m.process_bytes + m.map_sky_bytes + std::max(m.simulation_bytes, 8 * n + m.solver_bytes + m.rhs_bytes),
+              1.0);
   EXPECT_EQ(estimate("").map_sky_bytes, 0.0);  // sky disabled
 }
 
@@ -81,8 +88,10 @@ TEST(MemoryEstimate, OnSeveralProcessesCountsEachProcesssShare) {
   const auto s = parse("name: x\nscan: {nside: 128}\nsky: {nside: 128}\n");
   const auto one = estimate_memory(s.runs[0], s.output), two = estimate_memory(s.runs[0], s.output, 2);
   EXPECT_EQ(two.size.samples, one.size.samples);  // the run's size, reported whole
-  EXPECT_NEAR(two.simulation_bytes - 32.0 * static_cast<double>(one.size.samples) / static_cast<double>(one.size.intervals),
-              0.5 * (one.simulation_bytes - 32.0 * static_cast<double>(one.size.samples) / static_cast<double>(one.size.intervals)), 1.0);
+  // The longest interval's noise grid (2^21 points for 1,024,000 samples) and
+  // the scan's block do not divide.
+  const double fixed = 32.0 * (1 << 21) + 65536.0 * 16;
+  EXPECT_NEAR(two.simulation_bytes - fixed, 0.5 * (one.simulation_bytes - fixed), 1.0);
   EXPECT_EQ(two.process_bytes, one.process_bytes);
   EXPECT_EQ(two.map_sky_bytes, one.map_sky_bytes);
   EXPECT_LT(two.peak_bytes, one.peak_bytes);

@@ -240,6 +240,22 @@ TEST(CmbSky, DegradeToTheSameNsideReturnsTheSameMapAndRefusesAFinerOne) {
   EXPECT_THROW(degrade(sky, 16), std::invalid_argument);
 }
 
+// Each map degraded as soon as it is synthesised (T, then E and B apart) is
+// the sky synthesised whole and then degraded, bit for bit; at the sky's own
+// nside it is the sky itself.
+TEST(CmbSky, SynthesisAtACoarserMapNsideIsTheDegradedSkyBitForBit) {
+  const SkyParams p{.cl_file = kClFile, .nside = 32, .lmax = 64, .fwhm_arcmin = 30.0, .seed = 11};
+  const SkyMaps whole = simulate_cmb(p);
+  for (const int nside : {32, 16, 4}) {
+    const SkyMaps want = degrade(whole, nside), got = simulate_cmb(p, nside);
+    EXPECT_EQ(got.nside, nside);
+    EXPECT_EQ(got.i, want.i) << "nside " << nside;
+    EXPECT_EQ(got.q, want.q) << "nside " << nside;
+    EXPECT_EQ(got.u, want.u) << "nside " << nside;
+  }
+  EXPECT_THROW(simulate_cmb(p, 64), std::invalid_argument);
+}
+
 TEST(CmbSky, DegradedCmbKeepsTheMeanRelativeToItsRms) {
   // A CMB sky has no monopole: compare the means on the scale of the map's rms.
   const SkyMaps sky = simulate_cmb({.cl_file = kClFile, .nside = 64, .lmax = 128, .fwhm_arcmin = 10.0, .seed = 3});

@@ -81,6 +81,34 @@ TEST(PointingBuilder, ATableThatOverflowsInALaterBlockGoesDenseWithTheSameDouble
   expect_same(got, Pointing::from_weights(sky, qu, 3, 7));
 }
 
+// From the angles (a simulated scan, streamed), in blocks of any size: what
+// Pointing::build makes of all the angles at once, tabled for 45° steps and
+// dense for angles of more than 256 pairs, and for I alone.
+TEST(PointingBuilder, BlocksOfAnglesGiveWhatBuildMakesOfAllTheAngles) {
+  auto stepped = test::tiny_data({700}, 50, 5, 3);
+  for (std::size_t t = 0; t < stepped.psi.size(); ++t)
+    stepped.psi[t] = std::numbers::pi / 4 * static_cast<double>((t / 3) % 4);
+  const auto random = test::tiny_data({700}, 50, 6, 3);
+  for (const test::TinyData* d : std::array<const test::TinyData*, 2>{&stepped, &random})
+    for (const int ns : {3, 1}) {
+      const Pointing want = Pointing::build(d->sky_pixel, d->psi, ns, d->n_sky);
+      for (const std::size_t block : {std::size_t{1}, std::size_t{64}, std::size_t{700}}) {
+        PointingBuilder builder(ns, d->n_sky);
+        for (std::size_t b = 0; b < d->sky_pixel.size(); b += block) {
+          const std::size_t e = std::min(d->sky_pixel.size(), b + block);
+          builder.add_angles(std::span<const int64_t>(d->sky_pixel).subspan(b, e - b),
+                             std::span<const double>(d->psi).subspan(b, e - b));
+        }
+        SCOPED_TRACE("block " + std::to_string(block) + ", stokes " + std::to_string(ns));
+        expect_same(builder.finish(), want);
+      }
+    }
+  EXPECT_TRUE(Pointing::build(stepped.sky_pixel, stepped.psi, 3, stepped.n_sky).weights_in_table());
+  EXPECT_FALSE(Pointing::build(random.sky_pixel, random.psi, 3, random.n_sky).weights_in_table());
+  PointingBuilder short_angles(3, 50);
+  EXPECT_THROW(short_angles.add_angles(std::vector<int64_t>{1, 2}, std::vector<double>{0.0}), std::invalid_argument);
+}
+
 TEST(PointingBuilder, RefusesAPixelOutsideTheSkyAndWeightsOfTheWrongLength) {
   PointingBuilder builder(3, 12);
   const std::vector<int64_t> ok{0, 11}, bad{3, 12};

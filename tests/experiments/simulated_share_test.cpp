@@ -1,0 +1,106 @@
+// The streamed simulation (simulated_share.hpp) against the held one: the
+// pointing P and the TOD it makes block by block are bit for bit those of
+// simulate_observation's observation turned into P by Pointing::build, for
+// every scan type and schedule, and for any process's share.
+#include "experiments/run/simulated_share.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <string>
+
+#include "experiments/run/run_data.hpp"
+#include "experiments/spec/parse_spec.hpp"
+
+namespace mm::exp {
+namespace {
+
+// Process `rank` of `size`: the share functions read only these two.
+class ShareOf final : public Communicator {
+ public:
+  ShareOf(int rank, int size) : rank_(rank), size_(size) {}
+  int rank() const override { return rank_; }
+  int size() const override { return size_; }
+  int ranks_on_this_node() const override { return size_; }
+  void allreduce_sum(std::span<double>) const override {}
+  std::vector<int64_t> allgather(std::span<const int64_t> local) const override {
+    return std::vector<int64_t>(local.begin(), local.end());
+  }
+  void abort(int) const override {}
+
+ private:
+  int rank_, size_;
+};
+
+RunSpec run_of(const std::string& scan) {
+  const auto spec = parse_experiment(YAML::Load("name: x\nseed: 7\nscan: " + scan +
+                                                "\nnoise: {fknee_hz: [0.5, 1.0, 2.0]}\nsky: {enabled: true}\n"),
+                                     "t.yaml", MAPMAKER_SOURCE_ROOT);
+  return spec.runs[0];
+}
+
+// A sky at the scan's nside with distinct values in every pixel (the CMB's
+// synthesis is tested elsewhere; here only the signal formula is).
+sim::SkyMaps sky_at(int nside) {
+  sim::SkyMaps s;
+  s.nside = nside;
+  for (int p = 0; p < 12 * nside * nside; ++p) {
+    s.i.push_back(1e-4 * std::sin(0.01 * p));
+    s.q.push_back(1e-5 * std::cos(0.03 * p));
+    s.u.push_back(1e-5 * std::sin(0.07 * p + 1));
+  }
+  return s;
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+void expect_share_is_the_observation(const std::string& scan, int rank, int size) {
+  SCOPED_TRACE(scan + ", process " + std::to_string(rank) + " of " + std::to_string(size));
+  const RunSpec run = run_of(scan);
+  const sim::SkyMaps sky = sky_at(run.scan.nside);
+  const ShareOf comm(rank, size);
+  const SimulatedShare got = simulate_share(run, sky, comm);
+  const sim::Observation want = simulate_observation(run, sky, comm);
+  const Pointing p = Pointing::build(want.scan.pixels, want.scan.psi_rad, want.n_stokes,
+                                     12ll * run.scan.nside * run.scan.nside);
+
+  EXPECT_EQ(got.scan.first_interval, want.scan.first_interval);
+  EXPECT_EQ(got.scan.interval_begin, want.scan.interval_begin);
+  EXPECT_EQ(got.n_stokes, want.n_stokes);
+  ASSERT_EQ(got.noise.size(), want.noise.size());
+  for (std::size_t j = 0; j < got.noise.size(); ++j) EXPECT_EQ(got.noise[j].fknee_hz, want.noise[j].fknee_hz);
+  ASSERT_EQ(got.tod.size(), want.tod.size());
+  for (std::size_t t = 0; t < got.tod.size(); ++t)
+    ASSERT_TRUE(same_bits(got.tod[t], want.tod[t])) << "sample " << t << ": " << got.tod[t] << " " << want.tod[t];
+  const Pointing& q = *got.pointing;
+  ASSERT_EQ(q.n_samples(), p.n_samples());
+  EXPECT_EQ(q.sky_pixels(), p.sky_pixels());
+  EXPECT_EQ(q.weights_in_table(), p.weights_in_table());
+  EXPECT_EQ(q.weight_pairs(), p.weight_pairs());
+  for (std::size_t t = 0; t < q.n_samples(); ++t) {
+    ASSERT_EQ(q.pixel_index()[t], p.pixel_index()[t]) << "sample " << t;
+    if (q.n_stokes() == 3) ASSERT_EQ(q.qu_weight(t), p.qu_weight(t)) << "sample " << t;
+  }
+}
+
+// Several blocks of 65,536 samples in every share, and shares that split
+// the circles between processes, or leave a process without any (the grid's
+// single interval on 2 processes).
+TEST(SimulatedShare, IsBitForBitTheHeldObservationsPointingAndTod) {
+  const std::string grid = "{type: grid, polariser: fast, nside: 64, grid: {patch_deg: 10, lines: 64, passes: 4}}";
+  const std::string circles =
+      "{type: small_circles, polariser: medium, nside: 64, circles: {count: 6, revolutions: 3, "
+      "samples_per_revolution: 30000}}";
+  const std::string slow =
+      "{type: big_circles, polariser: slow, nside: 32, circles: {count: 5, revolutions: 2, "
+      "samples_per_revolution: 20000}}";
+  const std::string intensity =
+      "{type: big_circles, polariser: none, nside: 32, circles: {count: 4, revolutions: 2, "
+      "samples_per_revolution: 9000}}";
+  for (const auto& scan : {grid, circles, slow, intensity})
+    for (const auto& [rank, size] : {std::pair{0, 1}, {0, 2}, {1, 2}, {2, 3}}) expect_share_is_the_observation(scan, rank, size);
+}
+
+}  // namespace
+}  // namespace mm::exp
