@@ -13,6 +13,7 @@
 
 #include "bench/fft_layouts.hpp"
 #include "bench/kernels.hpp"
+#include "bench/memory_rows.hpp"
 #include "bench/timer.hpp"
 #include "experiments/io/tsv_table.hpp"
 #include "experiments/run/make_scan.hpp"
@@ -41,12 +42,17 @@ DIR/bench.tsv (default results/bench) and DIR/bench_noise.png.
   --lambda-max N    largest lambda_t of the N^-1 sweep (default 524288 = 2^19)
   --quick           a small problem and short sweep (a smoke test, seconds)
   --only SECTIONS   comma-separated sections to run (default all): triad, fft,
-                    pointing, system, two_level, setup, fft_length, noise, scans
-                    (the memory rows come with every run)
+                    pointing, system, two_level, setup, fft_length, noise, scans,
+                    memory (the rows of this process's own memory come with every run)
+
+The memory section runs the mapmaker binary beside this one (and mpirun for
+its 2-process rows) on imported and simulated case 1 and on a multi-interval
+import at two sizes, and reports each run's peak resident memory beside its
+target (docs/performance.md, "Memory").
 )";
 
-const std::vector<std::string> kSections{"triad", "fft", "pointing", "system", "two_level",
-                                         "setup", "fft_length", "noise", "scans"};
+const std::vector<std::string> kSections{"triad", "fft",   "pointing", "system", "two_level",
+                                         "setup", "fft_length", "noise", "scans", "memory"};
 
 // Resident set size now, after returning freed heap pages to the system (so
 // the figure counts live data, not what malloc keeps for reuse).
@@ -87,7 +93,7 @@ int main(int argc, char** argv) {
         for (std::string s; std::getline(list, s, ',');) {
           if (std::find(kSections.begin(), kSections.end(), s) == kSections.end())
             throw std::invalid_argument("--only: unknown section \"" + s + "\" (expected triad, fft, pointing, system, "
-                                        "two_level, setup, fft_length, noise, scans)");
+                                        "two_level, setup, fft_length, noise, scans, memory)");
           only.push_back(s);
         }
       }
@@ -187,6 +193,22 @@ int main(int argc, char** argv) {
       spdlog::info("A*x, M_BD and PCG iterations");
       for (int t : {1, 2})
         for (auto& r : bench::system_rows(pb, t, fft_floor, settings)) rows.push_back(r);
+      // The same at λ_T = 1024 (256 with --quick), one thread: the side-by-side
+      // with the peer was made at 1024 and 8192 (docs/performance.md).
+      exp::SolverSpec short_band = run.solver;
+      short_band.lambda_t = quick ? 256 : 1024;
+      spdlog::info("A*x and PCG iterations at lambda_t = {}", short_band.lambda_t);
+      const auto short_obs = std::make_unique<sim::Observation>(sim::observe(
+          sim::grid_scan(run.scan.grid, run.scan.polariser), sky, {np}, 3, {run.seed, 0, true, true}));
+      exp::Problem spb =
+          exp::assemble_problem(exp::simulated_time_domain(*short_obs, short_band, 0), short_band, comm);
+      const auto& sblk = spb.noise->block(0);
+      const double short_floor = bench::fft_pair_seconds(sblk.block_length(), plans, settings.repeats) *
+                                 static_cast<double>(sblk.n_blocks()) / static_cast<double>(n) * 1e9;
+      for (auto r : bench::system_rows(spb, 1, short_floor, settings)) {
+        r.variant += " lambda_t=" + std::to_string(short_band.lambda_t);
+        rows.push_back(r);
+      }
     }
 
     if (want("two_level")) {
@@ -264,26 +286,36 @@ int main(int argc, char** argv) {
     rows.push_back({"resident before assembly", "bytes per sample", 1, n, rss_before / static_cast<double>(n), "", 0});
     rows.push_back({"peak RSS", "bytes per sample", 1, n, bench::peak_rss_bytes() / static_cast<double>(n), "", 0});
 
+    if (want("memory")) {
+      const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe");
+      for (auto& r : bench::memory_rows({(self.parent_path() / "mapmaker").string(), MAPMAKER_MPIEXEC,
+                                         out + "/memory_runs", quick}))
+        rows.push_back(r);
+    }
+
     exp::TsvTable table({"kernel", "variant", "processes", "threads", "samples", "ns_per_sample", "floor",
                          "floor_ns_per_sample", "ratio_to_floor", "median_of", "fft_planning", "commit", "flags"});
     std::ostringstream noise_dat;
+    bool noise_rows = false;
     noise_dat << "lambda_t\tns_per_sample\tfloor_ns_per_sample\n";
     std::printf("%-34s %-28s %4s %12s %12s %8s\n", "kernel", "variant", "thr", "ns/sample", "floor", "ratio");
     for (const auto& r : rows) {
       const double ratio = r.floor_ns_per_sample > 0 ? r.ns_per_sample / r.floor_ns_per_sample : 0;
-      table.add({r.kernel, r.variant, "1", std::to_string(r.threads), std::to_string(r.samples),
+      table.add({r.kernel, r.variant, std::to_string(r.processes), std::to_string(r.threads), std::to_string(r.samples),
                  exp::fmt_double(r.ns_per_sample), r.floor_name, exp::fmt_double(r.floor_ns_per_sample),
                  ratio > 0 ? exp::fmt_double(ratio) : "", std::to_string(settings.repeats),
                  to_string(settings.planning), MAPMAKER_COMMIT, MAPMAKER_FLAGS});
       std::printf("%-34s %-28s %4d %12.3f %12.3f %8.2f\n", r.kernel.c_str(), r.variant.c_str(), r.threads,
                   r.ns_per_sample, r.floor_ns_per_sample, ratio);
-      if (r.kernel == "N^-1 y")
+      if (r.kernel == "N^-1 y") {
+        noise_rows = true;
         noise_dat << r.variant.substr(9, r.variant.find(' ') - 9) << "\t" << r.ns_per_sample << "\t"
                   << r.floor_ns_per_sample << "\n";
+      }
     }
     table.write(out + "/bench.tsv");
     exp::write_file_atomically(out + "/bench_noise.tsv", noise_dat.str());
-    if (plots::gnuplot_available()) {
+    if (noise_rows && plots::gnuplot_available()) {  // --only without noise: nothing to plot
       std::ostringstream gp;
       gp << "set encoding utf8\nset terminal pngcairo size 900,600 font 'Sans,11'\nset output 'bench_noise.png'\n"
          << "set title " << plots::quote(std::string("N⁻¹ y on ") + std::to_string(n) + " samples, commit " +

@@ -17,6 +17,7 @@ struct Row {
   double ns_per_sample = 0;
   std::string floor_name;      // what ns_per_sample is compared with
   double floor_ns_per_sample = 0;
+  int processes = 1;           // MPI processes of the run measured
 };
 
 struct Settings {

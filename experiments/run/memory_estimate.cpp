@@ -1,7 +1,10 @@
 #include "experiments/run/memory_estimate.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+
+#include "solver/band_toeplitz.hpp"
 
 namespace mm::exp {
 
@@ -46,7 +49,16 @@ MemoryEstimate estimate_memory(const RunSpec& run, const OutputSpec& output, int
   const double pixels = static_cast<double>(m.size.pixels_estimate) * 1.1 * share;  // edge pixels
   // PCG's x, r, z, p, q, b and M_BD's blocks and inverse, per pixel.
   const double pixel_domain = pixels * (6 * n_stokes + 2 * (n_stokes == 3 ? 6 : 1) + 1) * 8;
-  const double fft = 2.0 * 24 * (1 << 20) * std::max(1, run.solver.threads);  // auto (0): before it is resolved
+  // N⁻¹'s FFTs at the overlap-save length L the solver will choose: one
+  // buffer of L reals and L/2 + 1 complex bins a thread, FFTW's plans for L
+  // (about 16 B a point), and each interval's real spectrum (L/2 + 1) and row.
+  const auto lambda = static_cast<std::size_t>(std::max(0, run.solver.lambda_t));
+  const double fft_length = static_cast<double>(
+      run.solver.fft_block > 0 ? static_cast<std::size_t>(run.solver.fft_block)
+                               : BandToeplitz::choose_block_length(static_cast<std::size_t>(longest), lambda));
+  const double intervals_here = std::ceil(static_cast<double>(m.size.intervals) * share);
+  const double fft = 16 * fft_length * (std::max(1, run.solver.threads) + 1) +  // auto threads (0): counted as 1
+                     intervals_here * 8 * (fft_length / 2 + 1 + static_cast<double>(lambda) + 1);
   const double dense_index = 4.0 * 12 * run.scan.nside * run.scan.nside;
   m.solver_bytes = pointing + pixel_domain + fft + dense_index;
 

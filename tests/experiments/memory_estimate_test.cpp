@@ -26,8 +26,11 @@ TEST(MemoryEstimate, CountsMonteCarloRightHandSides) {
   EXPECT_GT(ten.rhs_bytes, 0.0);
   // Nine more pixel vectors of I Q U doubles.
   EXPECT_NEAR(ten.rhs_bytes, 9 * 3 * 8 * 1.1 * static_cast<double>(ten.size.pixels_estimate), 1.0);
-  // Ten fit beside the noise generation's peak; a thousand set the run's.
-  EXPECT_GT(many.peak_bytes, one.peak_bytes + 0.9 * many.rhs_bytes);
+  // Ten fit beside the noise generation's peak; a thousand set the run's,
+  // made while the TOD is still held (8 B a sample).
+  const double n = static_cast<double>(many.size.samples);
+  EXPECT_NEAR(many.peak_bytes, many.process_bytes + 8 * n + many.solver_bytes + many.rhs_bytes, 1.0);
+  EXPECT_GT(many.peak_bytes, one.peak_bytes);
 }
 
 TEST(MemoryEstimate, CountsKrylovBasesAndTheCoarseSpace) {
@@ -42,7 +45,7 @@ TEST(MemoryEstimate, CountsKrylovBasesAndTheCoarseSpace) {
   EXPECT_LT(capped.coarse_bytes, post.coarse_bytes);
   const auto prior = estimate("solver: {preconditioner: two_level, coarse_space: a_priori}\n");
   EXPECT_GT(prior.coarse_bytes, 0.0);  // A Z
-  const auto spectrum = estimate("output: {spectrum_steps: 300}\n");
+  const auto spectrum = estimate("output: {spectrum_steps: 1000}\n");
   EXPECT_GT(spectrum.krylov_bytes, 0.0);
   EXPECT_GT(spectrum.peak_bytes, bd.peak_bytes);
 }
