@@ -34,9 +34,10 @@ struct SkyMaps {
 SkyMaps simulate_cmb(const SkyParams& params);
 // The same sky at map_nside ≤ params.nside, each map degraded as soon as it
 // is synthesised (I from the T a_lm, then Q and U from E and B), so that at
-// most two full-resolution maps and the a_lm they come from are held at once:
-// 64 MiB at nside 512, lmax 1024, where synthesising all three maps and then
-// degrading them took 160. Bit for bit degrade(simulate_cmb(params), map_nside).
+// most two full-resolution maps and the a_lm they come from are held at once
+// (the quickstart's sky, nside 512 to 256: a 124 MiB resident peak, process
+// included, where synthesising all three maps and then degrading them
+// peaked at 162). Bit for bit degrade(simulate_cmb(params), map_nside).
 SkyMaps simulate_cmb(const SkyParams& params, int map_nside);
 // Averages the sky down to a coarser nside (each coarse pixel the mean of its
 // sub-pixels); the same nside returns a copy.

@@ -33,10 +33,13 @@ void add_simulated_noise(const NoiseParams& params, std::span<double> out, const
   if (!buf || !spec) throw std::bad_alloc();
   for (std::size_t i = 0; i < m / 2; ++i) stream.normal_pair(i, buf[2 * i], buf[2 * i + 1]);
 
+  // One plan at a time: a plan of 2^21 points holds about 35 MiB, as much as
+  // both buffers, and the second is made once the first is gone (ESTIMATE
+  // plans depend on the sizes alone, so the draw is the same bit for bit).
   const int len = static_cast<int>(m);
   fftw_plan fwd = fftw_plan_dft_r2c_1d(len, buf, spec, FFTW_ESTIMATE);
-  fftw_plan bwd = fftw_plan_dft_c2r_1d(len, spec, buf, FFTW_ESTIMATE);
   fftw_execute(fwd);
+  fftw_destroy_plan(fwd);
   // Unit white noise has PSD t_samp; scale each bin by sqrt(P(f) / t_samp).
   const double t_samp = 1.0 / params.sample_rate_hz;
   const double norm = 1.0 / static_cast<double>(m);  // FFTW transforms are unnormalised
@@ -47,10 +50,10 @@ void add_simulated_noise(const NoiseParams& params, std::span<double> out, const
     spec[k][0] *= g;
     spec[k][1] *= g;
   }
+  fftw_plan bwd = fftw_plan_dft_c2r_1d(len, spec, buf, FFTW_ESTIMATE);
   fftw_execute(bwd);
-  for (std::size_t i = 0; i < n; ++i) out[i] += weight * buf[i];
-  fftw_destroy_plan(fwd);
   fftw_destroy_plan(bwd);
+  for (std::size_t i = 0; i < n; ++i) out[i] += weight * buf[i];
   fftw_free(buf);
   fftw_free(spec);
 }

@@ -28,7 +28,7 @@ MemoryEstimate estimate_memory(const RunSpec& run, const OutputSpec& output, int
   // Simulated: the scan is streamed in blocks of 65,536 samples into P and
   // the TOD (simulated_share.hpp), whose 8 B a sample stay; then the noise of
   // each interval is drawn on a periodic grid of M = 2^⌈log2 2n⌉ samples: M
-  // reals, M/2 complex bins and FFTW's plans for them (about 16 B a point
+  // reals, M/2 complex bins and FFTW's plan for one of them at a time (about 16 B a point
   // measured), 32 B a point at the longest interval.
   // Imported: P is built from blocks of 65,536 rows as they are read (the
   // pixels, the weights as stored and their Q, U pairs: 48 B a row at I Q U),

@@ -4,24 +4,28 @@
 
 #include <cmath>
 #include <cstring>
-#include <memory>
+
+#include <sys/mman.h>
 
 namespace mm::exp {
 namespace {
 
 constexpr double kMiB = 1024.0 * 1024.0;
 
-// 64 MiB written (so resident) and freed within one phase: that phase's
-// peak holds it, and the next phase's does not, since what a phase frees is
-// handed back to the system when it ends.
+// 64 MiB written (so resident) and unmapped within one phase: that phase's
+// peak holds it, and the next phase's does not. (Mapped directly, so that the
+// pages leave whatever the allocator does with freed memory: AddressSanitizer's
+// keeps it in quarantine, out of malloc_trim's reach.)
 TEST(MemoryPhases, TellsAPhasesPeakFromTheNextOnes) {
   MemoryPhases phases;
   if (!phases.known()) GTEST_SKIP() << "this kernel cannot reset the peak resident size";
   {
     const std::size_t n = 64 * 1024 * 1024;
-    auto big = std::make_unique<char[]>(n);
-    std::memset(big.get(), 1, n);
-    EXPECT_EQ(big[n - 1], 1);
+    void* big = mmap(nullptr, n, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    ASSERT_NE(big, MAP_FAILED);
+    std::memset(big, 1, n);
+    EXPECT_EQ(static_cast<const char*>(big)[n - 1], 1);
+    munmap(big, n);
   }
   phases.end_phase("large");
   phases.end_phase("small");

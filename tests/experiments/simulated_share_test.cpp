@@ -12,6 +12,7 @@
 
 #include "experiments/run/run_data.hpp"
 #include "experiments/spec/parse_spec.hpp"
+#include "tests/solver/same_pointing.hpp"
 
 namespace mm::exp {
 namespace {
@@ -73,15 +74,7 @@ void expect_share_is_the_observation(const std::string& scan, int rank, int size
   ASSERT_EQ(got.tod.size(), want.tod.size());
   for (std::size_t t = 0; t < got.tod.size(); ++t)
     ASSERT_TRUE(same_bits(got.tod[t], want.tod[t])) << "sample " << t << ": " << got.tod[t] << " " << want.tod[t];
-  const Pointing& q = *got.pointing;
-  ASSERT_EQ(q.n_samples(), p.n_samples());
-  EXPECT_EQ(q.sky_pixels(), p.sky_pixels());
-  EXPECT_EQ(q.weights_in_table(), p.weights_in_table());
-  EXPECT_EQ(q.weight_pairs(), p.weight_pairs());
-  for (std::size_t t = 0; t < q.n_samples(); ++t) {
-    ASSERT_EQ(q.pixel_index()[t], p.pixel_index()[t]) << "sample " << t;
-    if (q.n_stokes() == 3) ASSERT_EQ(q.qu_weight(t), p.qu_weight(t)) << "sample " << t;
-  }
+  test::expect_same_pointing(*got.pointing, p);
 }
 
 // Several blocks of 65,536 samples in every share, and shares that split

@@ -6,26 +6,14 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "same_pointing.hpp"
 #include "tiny_problem.hpp"
 
 namespace mm {
 namespace {
 
 // Everything a Pointing holds, compared value by value (bit for bit).
-void expect_same(const Pointing& got, const Pointing& want) {
-  ASSERT_EQ(got.n_stokes(), want.n_stokes());
-  ASSERT_EQ(got.n_samples(), want.n_samples());
-  EXPECT_EQ(got.sky_pixels(), want.sky_pixels());
-  EXPECT_EQ(got.weights_in_table(), want.weights_in_table());
-  EXPECT_EQ(got.weight_pairs(), want.weight_pairs());
-  EXPECT_DOUBLE_EQ(got.bytes_per_sample(), want.bytes_per_sample());
-  for (std::size_t t = 0; t < got.n_samples(); ++t) {
-    ASSERT_EQ(got.pixel_index()[t], want.pixel_index()[t]) << "sample " << t;
-    if (got.n_stokes() == 3) {
-      ASSERT_EQ(got.qu_weight(t), want.qu_weight(t)) << "sample " << t;
-    }
-  }
-}
+void expect_same(const Pointing& got, const Pointing& want) { test::expect_same_pointing(got, want); }
 
 // The rows [b, e) of d, added as one block.
 void add_rows(PointingBuilder& builder, const test::TinyData& d, const std::vector<double>& qu, std::size_t b,
