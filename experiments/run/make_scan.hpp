@@ -30,17 +30,15 @@ struct ScanShare {
   std::size_t n_intervals() const { return interval_begin.size() - 1; }
 };
 
-// Process `rank`'s share of the scan among `size` (intervals balanced by
-// samples, docs/method.md, "Parallel layout"), generated alone and streamed
-// to `sink` in blocks: no process generates the pointing of intervals it
-// does not hold, nor holds the pointing of its own whole.
-// The intervals [first, last) of process `rank`'s share.
+// The intervals [first, last) of process `rank`'s share among `size`,
+// balanced by samples (docs/method.md, "Parallel layout").
 inline std::pair<std::size_t, std::size_t> share_intervals(const ScanSpec& s, int rank, int size) {
   const sim::ScanSize whole = scan_size(s);
   if (size == 1) return {0, whole.intervals};
   // The intervals of a scan are of equal length (one, or one per circle pass).
+  const std::size_t per_interval = whole.samples / std::max<std::size_t>(1, whole.intervals);
   std::vector<std::size_t> begin(whole.intervals + 1);
-  for (std::size_t j = 0; j <= whole.intervals; ++j) begin[j] = j * (whole.samples / whole.intervals);
+  for (std::size_t j = 0; j <= whole.intervals; ++j) begin[j] = j * per_interval;
   const auto bounds = sim::split_intervals(begin, size);
   return {bounds[static_cast<std::size_t>(rank)], bounds[static_cast<std::size_t>(rank) + 1]};
 }
@@ -52,6 +50,9 @@ inline std::size_t share_samples(const ScanSpec& s, int rank, int size) {
   return (last - first) * (whole.samples / std::max<std::size_t>(1, whole.intervals));
 }
 
+// Process `rank`'s share of the scan among `size`, generated alone and
+// streamed to `sink` in blocks: no process generates the pointing of
+// intervals it does not hold, nor holds the pointing of its own whole.
 inline ScanShare stream_scan_share(const ScanSpec& s, int rank, int size, const sim::SampleSink& sink) {
   const auto [first, last] = share_intervals(s, rank, size);
   ScanShare share{s.nside, first, {0}};

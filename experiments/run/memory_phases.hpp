@@ -1,5 +1,5 @@
 #pragma once
-// Peak resident memory phase by phase within one run (sky, simulation,
+// Peak resident memory phase by phase within one run (sky, scan, noise,
 // operators, coarse space, solves): which phase sets the run's peak, and by
 // how much, is what a memory change has to be aimed at (issue 17). Each
 // phase's peak is the kernel's high-water mark from the phase's start
@@ -28,7 +28,7 @@ class MemoryPhases {
   // The largest phase's peak: the run's peak on this process (0 if unknown).
   double peak() const;
 
-  // "sky=164;simulate=120;…": each phase's peak in MiB, the largest over the
+  // "sky=124;scan=59;noise=106;…": each phase's peak in MiB, the largest over the
   // processes (collective: every process must have ended the same phases).
   std::string summary(const Communicator& comm) const;
 

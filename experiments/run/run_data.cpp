@@ -59,9 +59,8 @@ RunData prepare_run(const RunSpec& run, const sim::SkyMaps& sky, const Communica
   data.intervals = whole.intervals;
   validate_not_empty(data.samples, {});
   // The scan streamed into P and the TOD: its pixels and angles are never held whole.
-  SimulatedShare share = simulate_share(run, sky, comm);
+  SimulatedShare share = simulate_share(run, sky, comm, phases);
   data.sim_s = seconds_since(t_sim);
-  if (phases) phases->end_phase("simulate");
 
   const auto t_setup = std::chrono::steady_clock::now();
   TimeDomain td;

@@ -31,8 +31,8 @@ struct RunData {
 // sky: the run's sky at the scan's nside (unused with run.input). with_prior:
 // also build prior_b. comm: this process simulates (or reads, with run.input)
 // and holds only its share of the intervals.
-// phases: where given, the phases "simulate" (or "read") and "operators" are
-// ended on it as they end.
+// phases: where given, the phases "scan" and "noise" (or "read") and
+// "operators" are ended on it as they end.
 RunData prepare_run(const RunSpec& run, const sim::SkyMaps& sky, const Communicator& comm, bool with_prior,
                     MemoryPhases* phases = nullptr);
 

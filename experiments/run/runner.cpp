@@ -190,7 +190,7 @@ const std::vector<std::string>& run_columns() {
       "detail",       "prior_s",      "ritz_s",         "az_s",             "factor_s",        "correction_s",
       // The run's peak resident memory (largest over processes) and check's estimate of it, MiB.
       "peak_rss_mib", "estimate_mib",
-      // The peak of each phase of the run, "sky=…;simulate=…;…" in MiB (memory_phases.hpp).
+      // The peak of each phase of the run, "sky=…;scan=…;noise=…;…" in MiB (memory_phases.hpp).
       "peak_phases_mib"};
   return c;
 }

@@ -16,7 +16,8 @@ std::vector<sim::NoiseParams> noise_models(const RunSpec& run, std::size_t first
   return noises;
 }
 
-SimulatedShare simulate_share(const RunSpec& run, const sim::SkyMaps& sky, const Communicator& comm) {
+SimulatedShare simulate_share(const RunSpec& run, const sim::SkyMaps& sky, const Communicator& comm,
+                              MemoryPhases* phases) {
   if (sky.nside != run.scan.nside)
     throw std::invalid_argument("simulate_share: sky nside " + std::to_string(sky.nside) + " differs from the scan's " +
                                 std::to_string(run.scan.nside));
@@ -36,10 +37,12 @@ SimulatedShare simulate_share(const RunSpec& run, const sim::SkyMaps& sky, const
                                                     out.n_stokes);
                                });
   out.pointing = std::make_unique<Pointing>(builder.finish());
+  if (phases) phases->end_phase("scan");
   out.noise = noise_models(run, out.scan.first_interval, out.scan.n_intervals());
   if (run.noise.enabled)
     sim::add_noise(out.tod, out.scan.interval_begin, out.scan.first_interval, out.noise, run.seed,
                    run.noise.realisation);
+  if (phases) phases->end_phase("noise");
   return out;
 }
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "experiments/run/make_scan.hpp"
+#include "experiments/run/memory_phases.hpp"
 #include "experiments/spec/spec.hpp"
 #include "sim/cmb_sky.hpp"
 #include "sim/noise.hpp"
@@ -33,6 +34,9 @@ struct SimulatedShare {
 std::vector<sim::NoiseParams> noise_models(const RunSpec& run, std::size_t first_interval, std::size_t intervals);
 
 // sky: at the scan's nside. comm: this process makes only its share.
-SimulatedShare simulate_share(const RunSpec& run, const sim::SkyMaps& sky, const Communicator& comm);
+// phases: where given, the phases "scan" (P and the signal) and "noise" are
+// ended on it as they end.
+SimulatedShare simulate_share(const RunSpec& run, const sim::SkyMaps& sky, const Communicator& comm,
+                              MemoryPhases* phases = nullptr);
 
 }  // namespace mm::exp
