@@ -9,6 +9,7 @@ add_library(mapmaker_experiments
   run/preconditioner_setup.cpp
   run/problem.cpp
   io/problem_export.cpp
+  io/import_counts.cpp
   io/problem_import.cpp
   run/progress.cpp
   io/file_digest.cpp

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -261,10 +262,13 @@ void print_check_table(const Parsed& p, const ExperimentSpec& spec) {
   std::map<std::string, ScanCoverage> coverages;
   std::vector<std::string> warnings;
   for (const auto& r : spec.runs) {
-    const auto m = estimate_memory(r, spec.output);
-    worst = std::max(worst, m.peak_bytes);
     const bool imported = r.input.enabled();
-    std::string pixels = std::to_string(m.size.pixels_estimate) + "~", excluded = "-";
+    // An import's pixels and weight pairs counted from its arrays: its estimate is then that of its data.
+    std::optional<ImportCounts> counts;
+    if (imported) counts = count_import(r.input);
+    const auto m = estimate_memory(r, spec.output, 1, counts ? &*counts : nullptr);
+    worst = std::max(worst, m.peak_bytes);
+    std::string pixels = std::to_string(m.size.pixels_estimate) + (imported ? "" : "~"), excluded = "-";
     if (!imported && spec.mode == "solve") {
       const std::string key = coverage_key(r, spec.output);
       auto it = coverages.find(key);

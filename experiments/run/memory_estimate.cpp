@@ -8,14 +8,18 @@
 
 namespace mm::exp {
 
-MemoryEstimate estimate_memory(const RunSpec& run, const OutputSpec& output, int processes) {
+MemoryEstimate estimate_memory(const RunSpec& run, const OutputSpec& output, int processes,
+                               const ImportCounts* counts) {
   MemoryEstimate m;
   const bool imported = run.input.enabled();
-  // An import's pixel count is unknown until its indices are read: the samples bound it.
-  m.size = imported ? sim::ScanSize{run.input.samples, run.input.intervals,
-                                    std::min(run.input.samples, 12 * static_cast<std::size_t>(run.input.nside) *
-                                                                    static_cast<std::size_t>(run.input.nside))}
-                    : scan_size(run.scan);
+  // An import's pixel count is unknown until its indices are read (counts):
+  // else the samples and the sky bound it.
+  const std::size_t import_pixels =
+      counts ? counts->observed_pixels
+             : std::min(run.input.samples,
+                        12 * static_cast<std::size_t>(run.input.nside) * static_cast<std::size_t>(run.input.nside));
+  m.size = imported ? sim::ScanSize{run.input.samples, run.input.intervals, import_pixels} : scan_size(run.scan);
+  const bool import_tabled = counts && counts->weights_tabled;
   // Under MPI each process holds its share of the intervals, balanced by
   // samples, and about as large a share of the pixels (those its intervals
   // see): the per-sample and per-pixel parts divide by the process count;
@@ -42,9 +46,9 @@ MemoryEstimate estimate_memory(const RunSpec& run, const OutputSpec& output, int
   // P holds a 4 B pixel index a sample, and its Q, U weights at 1 B a sample
   // where the data take few distinct pairs. Every simulated schedule does (45°
   // steps), and P tables them from the angles as it is built. An import's
-  // weights are counted dense (16 B a sample): an upper bound, since they
-  // are only known once read.
-  const double pointing = (4 + (n_stokes == 3 ? (imported ? 16 : 1) : 0)) * n;
+  // weights are counted dense (16 B a sample) unless counted tabled: an
+  // upper bound, since they are only known once read.
+  const double pointing = (4 + (n_stokes == 3 ? (imported && !import_tabled ? 16 : 1) : 0)) * n;
   m.simulation_bytes = imported ? 8 * n + import_block : 8 * n + pointing + scan_block + 32 * grid;
   const double pixels = static_cast<double>(m.size.pixels_estimate) * 1.1 * share;  // edge pixels
   // PCG's x, r, z, p, q, b and M_BD's blocks and inverse, per pixel.

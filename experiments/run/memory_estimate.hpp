@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <string>
 
+#include "experiments/io/import_counts.hpp"
 #include "experiments/run/make_scan.hpp"
 #include "experiments/spec/spec.hpp"
 #include "sim/scan.hpp"
@@ -29,7 +30,11 @@ struct MemoryEstimate {
 // output: its spectrum_steps adds an Arnoldi basis. processes: the run's MPI
 // processes; the estimate is then each process's (`check` and the memory
 // guard estimate the whole run on one process, an upper bound for a machine).
-MemoryEstimate estimate_memory(const RunSpec& run, const OutputSpec& output = {}, int processes = 1);
+// counts: an import's pixels and weight pairs, counted from its arrays
+// (import_counts.hpp); without them its pixels are bounded by
+// min(samples, 12 nside²) and its weights counted dense.
+MemoryEstimate estimate_memory(const RunSpec& run, const OutputSpec& output = {}, int processes = 1,
+                               const ImportCounts* counts = nullptr);
 std::string human_bytes(double bytes);
 
 }  // namespace mm::exp

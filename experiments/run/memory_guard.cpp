@@ -31,7 +31,13 @@ std::optional<MemoryLimit> memory_limit(double override_gib) {
 
 void check_memory(const ExperimentSpec& spec, const MemoryLimit& limit) {
   for (const RunSpec& r : spec.runs) {
-    const double need = estimate_memory(r, spec.output).peak_bytes;
+    double need = estimate_memory(r, spec.output).peak_bytes;
+    // An import's bound from its manifest alone can be far above its need:
+    // before refusing it, its pixels and weight pairs are counted.
+    if (need > limit.bytes && r.input.enabled()) {
+      const ImportCounts counts = count_import(r.input);
+      need = estimate_memory(r, spec.output, 1, &counts).peak_bytes;
+    }
     if (need > limit.bytes)
       throw ResourceError("run " + std::to_string(r.index) + " (" + r.label + ") needs about " + human_bytes(need) +
                           ", more than the " + human_bytes(limit.bytes) + " available (" + limit.source +

@@ -631,7 +631,11 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
       ++out.resumed_runs;
     } else {
       spdlog::info("run {}/{}: {}", run.index, n_runs, run.label);
-      const auto mem = estimate_memory(run, spec.output, comm.size());  // this process's: runs.tsv compares it with the largest process's peak
+      // This process's: runs.tsv compares it with the largest process's peak.
+      // An import's arrays are counted by the process that writes the table only.
+      std::optional<ImportCounts> counts;
+      if (writer && run.input.enabled()) counts = count_import(run.input);
+      const auto mem = estimate_memory(run, spec.output, comm.size(), counts ? &*counts : nullptr);
       spdlog::debug("run {}: {} samples, about {} at peak", run.index, mem.size.samples, human_bytes(mem.peak_bytes));
       MemoryPhases phases;  // resets the high-water mark: the run's peak is its own
       try {

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "experiments/io/npy_file.hpp"
 #include "run_mapmaker.hpp"
@@ -155,6 +156,41 @@ TEST_F(Export, ImportOfTotalIntensityReproducesTheSolveToo) {
   const auto a = read_tsv(dir_ / "sim/runs.tsv"), b = read_tsv(dir_ / "imp/runs.tsv");
   const auto it = static_cast<std::size_t>(std::find(a[0].begin(), a[0].end(), "map_err_i_uk") - a[0].begin());
   EXPECT_EQ(a[1][it], b[1][it]);
+}
+
+// check counts an import's pixels and weight pairs from its arrays: the
+// pixel count it prints is the simulation's own, its estimate of the import
+// matches the simulated run's solve (P tabled, the same pixel domain), and
+// the memory guard takes that estimate, not the manifest's bound of
+// min(samples, 12 nside²) pixels and dense weights.
+TEST_F(Export, CheckCountsAnImportsPixelsAndWeightPairsFromItsArrays) {
+  ASSERT_EQ(mapmaker({"export", "tiny.yaml", "--out", "exp", "--set", "sweep="}, dir_).status, 0);
+  std::ofstream(dir_ / "imp.yaml") << "name: imp\ninput: {dir: exp}\noutput: {plots: false}\n";
+  const auto sim = mapmaker({"check", "tiny.yaml", "--set", "sweep="}, dir_);
+  const auto imp = mapmaker({"check", "imp.yaml"}, dir_);
+  ASSERT_EQ(imp.status, 0) << imp.output;
+  // The table's row: run, scan, polariser, samples, pixels, excluded…, peak mem, label.
+  auto row = [](const std::string& out) {
+    std::istringstream in(out.substr(out.find("\n1 ") + 1));
+    std::vector<std::string> cells;
+    for (std::string c; cells.size() < 4 && in >> c;) cells.push_back(c);
+    std::string pixels;
+    in >> pixels;
+    return std::pair{cells[3], pixels};
+  };
+  const auto [sim_samples, sim_pixels] = row(sim.output);
+  const auto [imp_samples, imp_pixels] = row(imp.output);
+  EXPECT_EQ(imp_samples, sim_samples);
+  EXPECT_EQ(imp_pixels, sim_pixels) << imp.output;  // exact, without the "~" of a bound
+  // The estimate, "about X MiB" on the last line, against limits either side of it.
+  const std::string tail = imp.output.substr(imp.output.find("peak memory about ") + 18);
+  const double mib = std::stod(tail);
+  ASSERT_GT(mib, 0) << imp.output;
+  const auto gib = [](double m) { return std::to_string(m / 1024.0); };
+  EXPECT_EQ(mapmaker({"check", "imp.yaml", "--memory-limit", gib(mib * 1.05)}, dir_).status, 0);
+  const auto refused = mapmaker({"check", "imp.yaml", "--memory-limit", gib(mib * 0.95)}, dir_);
+  EXPECT_EQ(refused.status, 1) << refused.output;
+  EXPECT_NE(refused.output.find("needs about"), std::string::npos) << refused.output;
 }
 
 TEST_F(Export, ImportRefusesWhatOnlyASimulationHas) {
