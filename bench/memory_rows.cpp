@@ -95,7 +95,8 @@ class ChildRuns {
     const fs::path spec = dir_ / (name + ".yaml"), out = dir_ / (name + ".out");
     write_text(spec, yaml);
     std::string command = quoted(s_.mapmaker) + " run " + quoted(spec.string()) + " --out " + quoted(out.string());
-    if (processes > 1) command = quoted(s_.mpiexec) + " --oversubscribe -np " + std::to_string(processes) + " " + command;
+    if (processes > 1)
+      command = quoted(s_.mpiexec) + " --oversubscribe -np " + std::to_string(processes) + " " + command;
     spdlog::info("memory: {} on {} process{}", name, processes, processes > 1 ? "es" : "");
     run_logged(command, dir_ / (name + ".log"));
     return read_run_peak(out / "runs.tsv");
@@ -159,8 +160,8 @@ std::vector<Row> memory_rows(const MemoryBenchSettings& s) {
     const RunPeak p1 = runs.solved_import(tag + "_np1", data, 1, 30);
     one.push_back(p1);
     const auto n = static_cast<std::size_t>(p1.samples);
-    rows.push_back({"peak RSS: imported circles", std::to_string(circles) + " intervals, 1 process, " + mib(p1.peak_bytes),
-                    1, n, per_sample(p1), "", 0});
+    rows.push_back({"peak RSS: imported circles",
+                    std::to_string(circles) + " intervals, 1 process, " + mib(p1.peak_bytes), 1, n, per_sample(p1), "", 0});
     if (s.mpiexec.empty()) continue;
     const RunPeak p2 = runs.solved_import(tag + "_np2", data, 2, 30);
     Row r{"peak RSS: imported circles", std::to_string(circles) + " intervals, 2 processes, each " + mib(p2.peak_bytes),

@@ -12,7 +12,8 @@ namespace mm::exp {
 ImportCounts count_import(const InputSpec& in) {
   constexpr std::size_t kBlock = std::size_t{1} << 16;
   ImportCounts c;
-  const auto n_sky = static_cast<std::size_t>(12) * static_cast<std::size_t>(in.nside) * static_cast<std::size_t>(in.nside);
+  const auto nside = static_cast<std::size_t>(in.nside);
+  const std::size_t n_sky = 12 * nside * nside;
   std::vector<unsigned char> seen(n_sky, 0);
   const NpyHeader ph = read_npy_header(in.pixels);
   for (std::size_t b = 0; b < in.samples; b += kBlock)

@@ -56,8 +56,10 @@ inline std::size_t share_samples(const ScanSpec& s, int rank, int size) {
 inline ScanShare stream_scan_share(const ScanSpec& s, int rank, int size, const sim::SampleSink& sink) {
   const auto [first, last] = share_intervals(s, rank, size);
   ScanShare share{s.nside, first, {0}};
-  if (s.type != "grid") share.interval_begin = sim::circle_scan_blocks(s.circles, s.polariser, first, last, sink);
-  else if (first < last) share.interval_begin = sim::grid_scan_blocks(s.grid, s.polariser, sink);  // one interval: all of it
+  if (s.type != "grid")
+    share.interval_begin = sim::circle_scan_blocks(s.circles, s.polariser, first, last, sink);
+  else if (first < last)  // the grid is one interval: all of it, or nothing
+    share.interval_begin = sim::grid_scan_blocks(s.grid, s.polariser, sink);
   return share;
 }
 
