@@ -50,7 +50,7 @@ sim::Observation simulate_observation(const RunSpec& run, const sim::SkyMaps& sk
 }
 
 RunData prepare_run(const RunSpec& run, const sim::SkyMaps& sky, const Communicator& comm, bool with_prior,
-                    MemoryPhases* phases) {
+                    MemoryPhases* phases, const std::function<void()>& sky_used) {
   if (run.input.enabled()) return prepare_imported_run(run, comm, phases);
   RunData data;
   const auto t_sim = std::chrono::steady_clock::now();
@@ -59,7 +59,7 @@ RunData prepare_run(const RunSpec& run, const sim::SkyMaps& sky, const Communica
   data.intervals = whole.intervals;
   validate_not_empty(data.samples, {});
   // The scan streamed into P and the TOD: its pixels and angles are never held whole.
-  SimulatedShare share = simulate_share(run, sky, comm, phases);
+  SimulatedShare share = simulate_share(run, sky, comm, phases, sky_used);
   data.sim_s = seconds_since(t_sim);
 
   const auto t_setup = std::chrono::steady_clock::now();
@@ -78,6 +78,8 @@ RunData prepare_run(const RunSpec& run, const sim::SkyMaps& sky, const Communica
   data.pb = assemble_problem(std::move(td), run.solver, comm);
   Problem& pb = data.pb;
   pb.total_intervals = data.intervals;
+  data.truth = input_at(share, pb.domain->sky_pixels());
+  std::vector<double>().swap(share.sky_at_pixels);
   // Every right-hand side from one TOD buffer: take a realisation out, put the next in.
   data.bs.push_back(pb.b);
   const auto& begin = share.scan.interval_begin;

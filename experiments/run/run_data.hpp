@@ -5,6 +5,7 @@
 // The scan is streamed into the Problem's compressed pointing as it is
 // simulated (simulated_share.hpp), and the TOD freed before returning.
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "experiments/run/memory_phases.hpp"
@@ -26,15 +27,20 @@ struct RunData {
   std::size_t samples = 0, intervals = 0;  // of the whole scan, over all processes
   double sim_s = 0;        // scan, sky (unless cached) and TOD
   double operators_s = 0;  // pointing, N⁻¹, M_BD and every b
+  // A simulated run's input map x at this process's solved pixels (n_pixels
+  // × n_stokes), for the map error; empty for an import (it reads its own).
+  std::vector<double> truth;
 };
 
 // sky: the run's sky at the scan's nside (unused with run.input). with_prior:
 // also build prior_b. comm: this process simulates (or reads, with run.input)
 // and holds only its share of the intervals.
 // phases: where given, the phases "scan" and "noise" (or "read") and
-// "operators" are ended on it as they end.
+// "operators" are ended on it as they end. sky_used: where given, called once
+// `sky` is no longer read (after the scan, before the noise), so that the
+// caller may free it then.
 RunData prepare_run(const RunSpec& run, const sim::SkyMaps& sky, const Communicator& comm, bool with_prior,
-                    MemoryPhases* phases = nullptr);
+                    MemoryPhases* phases = nullptr, const std::function<void()>& sky_used = {});
 
 // This process's share of the run's observation, realisation
 // run.noise.realisation: what `run` solves and `export` writes.

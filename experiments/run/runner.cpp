@@ -71,22 +71,6 @@ std::pair<double, double> rms_difference_uk(const PixelDomain& dom, std::span<co
   return {1e6 * std::sqrt(ei / n), ns == 3 ? 1e6 * std::sqrt(0.5 * equ / n) : std::nan("")};
 }
 
-// The input sky at the solved pixels, in the solution's layout.
-std::vector<double> input_map(const PixelDomain& dom, const sim::SkyMaps& sky) {
-  const auto ns = static_cast<std::size_t>(dom.n_stokes());
-  const auto pix = dom.sky_pixels();
-  std::vector<double> x(pix.size() * ns);
-  for (std::size_t p = 0; p < pix.size(); ++p) {
-    const auto s = static_cast<std::size_t>(pix[p]);
-    x[p * ns] = sky.i[s];
-    if (ns == 3) {
-      x[p * 3 + 1] = sky.q[s];
-      x[p * 3 + 2] = sky.u[s];
-    }
-  }
-  return x;
-}
-
 std::string join_values(const std::vector<double>& v, std::size_t most) {
   std::string s;
   for (std::size_t i = 0; i < v.size() && i < most; ++i) {
@@ -252,18 +236,22 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
   static const sim::SkyMaps no_sky;
   const sim::SkyMaps& run_sky = imported ? no_sky : cx.skies.get(run.sky, run.scan.nside);
   if (!imported) phases.end_phase("sky");  // synthesised above unless the run before left it
-  RunData data = prepare_run(run, run_sky, comm, posterior && !cg_from_first, &phases);
-  Problem& pb = data.pb;
   std::vector<double> truth, input_i;  // (n_pixels × n_stokes) and (12 nside²), or empty
+  // The simulation keeps the sky at its pixels: the full maps go as soon as
+  // the signal is made, unless the next run of the sweep simulates from them
+  // (the I map stays for the map plots).
+  const auto sky_used = [&] {
+    if (cx.draw_maps) input_i = run_sky.i;
+    if (!next_run_shares_sky(spec, run)) cx.skies.release();
+  };
+  RunData data = prepare_run(run, run_sky, comm, posterior && !cg_from_first, &phases, sky_used);
+  Problem& pb = data.pb;
   if (imported) {
     InputSkyAtPixels sky = read_input_sky(run.input, pb.domain->sky_pixels(), cx.draw_maps);
     truth = std::move(sky.at_pixels);
     input_i = std::move(sky.i);
   } else {
-    const sim::SkyMaps& sky = cx.skies.get(run.sky, run.scan.nside);
-    truth = input_map(*pb.domain, sky);
-    if (cx.draw_maps) input_i = sky.i;
-    if (!next_run_shares_sky(spec, run)) cx.skies.release();
+    truth = std::move(data.truth);
   }
   if (pb.excluded_pixels > 0) {
     const double percent = 100.0 * static_cast<double>(pb.excluded_pixels) / static_cast<double>(pb.observed_pixels);

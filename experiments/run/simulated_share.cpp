@@ -1,5 +1,6 @@
 #include "experiments/run/simulated_share.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -17,7 +18,7 @@ std::vector<sim::NoiseParams> noise_models(const RunSpec& run, std::size_t first
 }
 
 SimulatedShare simulate_share(const RunSpec& run, const sim::SkyMaps& sky, const Communicator& comm,
-                              MemoryPhases* phases) {
+                              MemoryPhases* phases, const std::function<void()>& sky_used) {
   if (sky.nside != run.scan.nside)
     throw std::invalid_argument("simulate_share: sky nside " + std::to_string(sky.nside) + " differs from the scan's " +
                                 std::to_string(run.scan.nside));
@@ -25,18 +26,37 @@ SimulatedShare simulate_share(const RunSpec& run, const sim::SkyMaps& sky, const
   out.n_stokes = run.scan.polariser == sim::Polariser::none ? 1 : 3;
   const std::size_t n = share_samples(run.scan, comm.rank(), comm.size());
   PointingBuilder builder(out.n_stokes, 12ll * run.scan.nside * run.scan.nside, WeightStorage::automatic, n);
-  out.tod.reserve(n);
-  const bool signal = run.sky.enabled;
   out.scan = stream_scan_share(run.scan, comm.rank(), comm.size(),
                                [&](std::span<const int64_t> pixels, std::span<const double> psi) {
                                  builder.add_angles(pixels, psi);
-                                 const std::size_t at = out.tod.size();
-                                 out.tod.resize(at + pixels.size(), 0.0);
-                                 if (signal)
-                                   sim::signal_into(std::span<double>(out.tod).subspan(at), pixels, psi, sky,
-                                                    out.n_stokes);
                                });
   out.pointing = std::make_unique<Pointing>(builder.finish());
+  const Pointing& p = *out.pointing;
+  const auto ns = static_cast<std::size_t>(out.n_stokes);
+  out.sky_pixels = p.sky_pixels();
+  out.sky_at_pixels.resize(out.sky_pixels.size() * ns);
+  for (std::size_t k = 0; k < out.sky_pixels.size(); ++k) {
+    const auto s = static_cast<std::size_t>(out.sky_pixels[k]);
+    out.sky_at_pixels[k * ns] = sky.i[s];
+    if (ns == 3) {
+      out.sky_at_pixels[k * 3 + 1] = sky.q[s];
+      out.sky_at_pixels[k * 3 + 2] = sky.u[s];
+    }
+  }
+  if (sky_used) sky_used();  // `sky` may be gone from here on
+  // d_t = I + (Q cos 2ψ + U sin 2ψ), in sim::signal_into's order, with P's
+  // weights, the very doubles of cos 2ψ and sin 2ψ: bit for bit its TOD.
+  out.tod.assign(n, 0.0);
+  const std::span<const int32_t> pix = p.pixel_index();
+  for (std::size_t t = 0; run.sky.enabled && t < out.tod.size(); ++t) {
+    const double* x = &out.sky_at_pixels[static_cast<std::size_t>(pix[t]) * ns];
+    double d = x[0];
+    if (ns == 3) {
+      const auto [c, sn] = p.qu_weight(t);
+      d += x[1] * c + x[2] * sn;
+    }
+    out.tod[t] = d;
+  }
   if (phases) phases->end_phase("scan");
   out.noise = noise_models(run, out.scan.first_interval, out.scan.n_intervals());
   if (run.noise.enabled)
@@ -44,6 +64,19 @@ SimulatedShare simulate_share(const RunSpec& run, const sim::SkyMaps& sky, const
                    run.noise.realisation);
   if (phases) phases->end_phase("noise");
   return out;
+}
+
+std::vector<double> input_at(const SimulatedShare& share, std::span<const int64_t> pixels) {
+  const auto ns = static_cast<std::size_t>(share.n_stokes);
+  std::vector<double> x(pixels.size() * ns);
+  for (std::size_t k = 0; k < pixels.size(); ++k) {
+    const auto at = std::lower_bound(share.sky_pixels.begin(), share.sky_pixels.end(), pixels[k]);
+    if (at == share.sky_pixels.end() || *at != pixels[k])
+      throw std::logic_error("input_at: pixel " + std::to_string(pixels[k]) + " is not one the share sees");
+    const auto j = static_cast<std::size_t>(at - share.sky_pixels.begin());
+    std::copy_n(share.sky_at_pixels.begin() + static_cast<long>(j * ns), ns, x.begin() + static_cast<long>(k * ns));
+  }
+  return x;
 }
 
 }  // namespace mm::exp

@@ -2,13 +2,15 @@
 // This process's share of a simulated observation made straight into what
 // the solver keeps: the scan is generated block by block (make_scan.hpp), and
 // each block's samples go into the pointing P (PointingBuilder: 5 B a sample)
-// and its signal into the TOD before the next block is made; each interval's
-// noise is added once the scan is done. The share's int64 pixels and angles
+// before the next block is made; then the signal P x goes into the TOD, from
+// the sky at P's pixels, and each interval's noise is added. The share's int64 pixels and angles
 // (16 B a sample) are never held whole, so the problem's assembly holds the
 // TOD and P, 13 B a sample, where the whole observation beside P took 29.
 // The pointing and the TOD are bit for bit those of simulate_observation's
 // observation (run_data.hpp), which `export` writes.
+#include <functional>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "experiments/run/make_scan.hpp"
@@ -27,7 +29,17 @@ struct SimulatedShare {
   std::vector<sim::NoiseParams> noise;   // (intervals) noise model of each
   std::vector<double> tod;               // (samples) d = P x + n, realisation run.noise.realisation
   std::unique_ptr<Pointing> pointing;    // P over the HEALPix pixels the share sees
+  // The input sky at those pixels, before any is excluded: (P's n_pixels ×
+  // n_stokes), in the order of pointing->sky_pixels() as made; `sky_pixels`
+  // keeps that order, since excluding pixels renumbers P. With these the full
+  // maps are no longer needed (the map error wants the solved pixels only).
+  std::vector<int64_t> sky_pixels;
+  std::vector<double> sky_at_pixels;
 };
+
+// sky_at_pixels at the given pixels (each one of share.sky_pixels): the
+// input map x of the solved pixels, (pixels × n_stokes).
+std::vector<double> input_at(const SimulatedShare& share, std::span<const int64_t> pixels);
 
 // The noise model of each interval of a share: f_knee cycles through
 // run.noise.fknee_list by the interval's index in the whole scan.
@@ -35,8 +47,9 @@ std::vector<sim::NoiseParams> noise_models(const RunSpec& run, std::size_t first
 
 // sky: at the scan's nside. comm: this process makes only its share.
 // phases: where given, the phases "scan" (P and the signal) and "noise" are
-// ended on it as they end.
+// ended on it as they end. sky_used: where given, called once `sky` is no
+// longer read (its values at P's pixels are in the result).
 SimulatedShare simulate_share(const RunSpec& run, const sim::SkyMaps& sky, const Communicator& comm,
-                              MemoryPhases* phases = nullptr);
+                              MemoryPhases* phases = nullptr, const std::function<void()>& sky_used = {});
 
 }  // namespace mm::exp
