@@ -46,7 +46,7 @@ SimulatedShare simulate_share(const RunSpec& run, const sim::SkyMaps& sky, const
   if (sky_used) sky_used();  // `sky` may be gone from here on
   // d_t = I + (Q cos 2ψ + U sin 2ψ), in sim::signal_into's order, with P's
   // weights, the very doubles of cos 2ψ and sin 2ψ: bit for bit its TOD.
-  out.tod.assign(n, 0.0);
+  out.tod.assign(p.n_samples(), 0.0);
   const std::span<const int32_t> pix = p.pixel_index();
   for (std::size_t t = 0; run.sky.enabled && t < out.tod.size(); ++t) {
     const double* x = &out.sky_at_pixels[static_cast<std::size_t>(pix[t]) * ns];
