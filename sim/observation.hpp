@@ -39,7 +39,9 @@ void add_noise(std::span<double> tod, std::span<const std::size_t> interval_begi
                const std::vector<NoiseParams>& noise, uint64_t seed, uint64_t realisation, double weight = 1.0);
 
 // tod[t] = (P x)_t of the samples of one block: I_p, plus Q_p cos 2ψ_t + U_p sin 2ψ_t
-// for n_stokes 3. The one formula of the simulated signal. sky: at the pixels' nside.
+// for n_stokes 3, in that order of additions, which the streamed simulation
+// (experiments/run/simulated_share.cpp, from P's weights) keeps, so that both
+// make the same TOD bit for bit. sky: at the pixels' nside.
 void signal_into(std::span<double> tod, std::span<const int64_t> pixels, std::span<const double> psi_rad,
                  const SkyMaps& sky, int n_stokes);
 

@@ -4,7 +4,8 @@
 // whether its Q, U weights take few enough distinct pairs for P to table them
 // (5 B a sample instead of 20). Without them `check` can only bound the pixels
 // by min(samples, 12 nside²) and count the weights dense: for the case-1
-// export, 267 MiB against a measured 43.
+// export, 267 MiB against a measured 43. (A run takes the same figures from
+// the problem it assembles instead.)
 #include <cstddef>
 
 #include "experiments/spec/spec.hpp"

@@ -211,8 +211,11 @@ bool next_run_shares_sky(const ExperimentSpec& spec, const RunSpec& run) {
 }
 
 // Simulates and solves one run; returns what it adds to the outputs (maps
-// already written, beside its journal entry, by process 0).
-RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string& hash, MemoryPhases& phases) {
+// already written, beside its journal entry, by process 0). imported: for an
+// import, what its arrays turned out to hold (for the memory estimate), set
+// once its problem is assembled.
+RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string& hash, MemoryPhases& phases,
+                    std::optional<ImportCounts>& imported_counts) {
   const ExperimentSpec& spec = cx.spec;
   const Communicator& comm = cx.comm;
   const bool writer = comm.rank() == 0;
@@ -247,6 +250,7 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
   RunData data = prepare_run(run, run_sky, comm, posterior && !cg_from_first, &phases, sky_used);
   Problem& pb = data.pb;
   if (imported) {
+    imported_counts = ImportCounts{pb.observed_pixels, pb.pointing->n_stokes() != 3 || pb.pointing->weights_in_table()};
     InputSkyAtPixels sky = read_input_sky(run.input, pb.domain->sky_pixels(), cx.draw_maps);
     truth = std::move(sky.at_pixels);
     input_i = std::move(sky.i);
@@ -620,14 +624,12 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
     } else {
       spdlog::info("run {}/{}: {}", run.index, n_runs, run.label);
       // This process's: runs.tsv compares it with the largest process's peak.
-      // An import's arrays are counted by the process that writes the table only.
-      std::optional<ImportCounts> counts;
-      if (writer && run.input.enabled()) counts = count_import(run.input);
-      const auto mem = estimate_memory(run, spec.output, comm.size(), counts ? &*counts : nullptr);
+      auto mem = estimate_memory(run, spec.output, comm.size());
       spdlog::debug("run {}: {} samples, about {} at peak", run.index, mem.size.samples, human_bytes(mem.peak_bytes));
       MemoryPhases phases;  // resets the high-water mark: the run's peak is its own
+      std::optional<ImportCounts> imported_counts;
       try {
-        rec = solve_run(run, cx, hash, phases);
+        rec = solve_run(run, cx, hash, phases, imported_counts);
       } catch (const OutputError&) {
         throw;  // the output folder cannot be written: no run could be recorded, stop
       } catch (const CollectiveFailure& e) {  // every process failed alike: recorded as alone
@@ -638,6 +640,9 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
         spdlog::error("run {}/{} ({}) failed: {}", run.index, n_runs, run.label, e.what());
         rec = failure_record(run, e.what());
       }
+      // An import's estimate from what it held, not from its manifest's bounds
+      // (import_counts.hpp), as `check` counts it from the arrays.
+      if (imported_counts) mem = estimate_memory(run, spec.output, comm.size(), &*imported_counts);
       // A failed run's last phase never ended: the mark since its start counts too.
       const double peak = phases.known() ? std::max(phases.peak(), peak_rss_bytes()) : 0.0;
       const bool failed = records_failure(*rec);  // alike on every process (see above), as the gather needs
