@@ -181,6 +181,8 @@ int main(int argc, char** argv) {
     if (want("pointing")) {
       spdlog::info("pointing kernels");
       for (auto& r : bench::pointing_rows(*pb.pointing, bw1, settings)) rows.push_back(r);
+      if (pb.pointing->walks_runs())
+        for (auto& r : bench::pointing_rows(pb.pointing->without_runs(), bw1, settings)) rows.push_back(r);
       if (pb.pointing->weights_in_table())
         for (auto& r : bench::pointing_rows(pb.pointing->with_dense_weights(), bw1, settings)) rows.push_back(r);
       // The same scan, total intensity only.

@@ -54,7 +54,10 @@ std::vector<Row> pointing_rows(const Pointing& p, double triad_gbs_1, const Sett
   // none for I) + the TOD value (read or written); the map itself stays in cache.
   const double bytes = p.bytes_per_sample() + 8.0;
   const double floor = bytes / triad_gbs_1;  // GB/s = bytes per ns
-  const std::string v = p.n_stokes() == 1 ? "I" : p.weights_in_table() ? "IQU tabled weights" : "IQU dense weights";
+  const std::string v = p.n_stokes() == 1          ? "I"
+                        : !p.weights_in_table()     ? "IQU dense weights"
+                        : p.walks_runs()            ? "IQU tabled weights, runs"
+                                                    : "IQU tabled weights, samples";
   const Timing dep = time_median([&] { p.depoint(map, 0, n, tod.data()); }, s.repeats);
   const Timing pt = time_median([&] { p.point_add(tod.data(), 0, n, map); }, s.repeats);
   return {{"P x (de-pointing)", v, 1, n, dep.median_s * ns, "stream bytes / triad", floor},
@@ -190,6 +193,13 @@ std::vector<Row> system_rows(const exp::Problem& pb, int threads, double fft_flo
   std::vector<double> x(a.cols(), 1e-5), y(a.cols());
   const Timing ta = time_median([&] { a.apply(x, y); }, s.repeats);
   rows.push_back({"A*x", v, threads, n, ta.median_s * per, "FFT pairs alone (1 thread)", fft_floor_ns});
+  if (pb.pointing->walks_runs()) {  // the same product walking the samples, not the runs, for the gain
+    const Pointing samples = pb.pointing->without_runs();
+    const SystemMatrix as(samples, *pb.noise, *pb.domain, threads);
+    const Timing ts = time_median([&] { as.apply(x, y); }, s.repeats);
+    rows.push_back({"A*x, kernels walking samples", v, threads, n, ts.median_s * per, "FFT pairs alone (1 thread)",
+                    fft_floor_ns});
+  }
   if (pb.pointing->weights_in_table()) {  // the same product with the weights held dense, for the gain
     const Pointing dense = pb.pointing->with_dense_weights();
     const SystemMatrix ad(dense, *pb.noise, *pb.domain, threads);

@@ -9,6 +9,9 @@ add_library(mapmaker_solver
   pcg.cpp
   pixel_domain.cpp
   pointing.cpp
+  pointing_avx512.cpp
+  pointing_kernels.cpp
+  pixel_runs.cpp
   pointing_builder.cpp
   mpi_communicator.cpp
   gram_schmidt.cpp
@@ -21,3 +24,5 @@ target_include_directories(mapmaker_solver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mapmaker_solver
   PUBLIC mapmaker_fftw Eigen3::Eigen OpenMP::OpenMP_CXX MPI::MPI_CXX
   PRIVATE mapmaker_warnings)
+# Its kernels must be bit for bit the scalar ones: no fused multiply-adds.
+set_source_files_properties(pointing_avx512.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

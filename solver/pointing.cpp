@@ -9,6 +9,7 @@
 #include <string>
 
 #include "solver/check.hpp"
+#include "solver/pointing_kernels.hpp"
 #include "solver/pointing_builder.hpp"
 #include "solver/weight_pairs.hpp"
 
@@ -105,6 +106,7 @@ Pointing Pointing::build(std::span<const int64_t> sky_pixel, std::span<const dou
       p.n_stokes_ = 3;
       p.table_ = pairs.values();
       p.pair_ = std::move(index);
+      p.index_runs();
       return p;
     }
   }
@@ -159,12 +161,25 @@ Pointing Pointing::with_dense_weights() const {
   }
   std::vector<double>().swap(p.table_);
   std::vector<uint8_t>().swap(p.pair_);
+  p.runs_ = {};
   return p;
+}
+
+Pointing Pointing::without_runs() const {
+  Pointing p = *this;
+  p.runs_ = {};
+  return p;
+}
+
+void Pointing::index_runs() {
+  runs_ = n_stokes_ == 3 && weights_in_table() ? PixelRuns::of(pixel_) : PixelRuns{};
 }
 
 double Pointing::bytes_per_sample() const {
   const double n = std::max<double>(1.0, static_cast<double>(n_samples()));
-  return static_cast<double>(sizeof(int32_t) * pixel_.size() + sizeof(double) * weights_.size() + pair_.size()) / n;
+  return static_cast<double>(sizeof(int32_t) * pixel_.size() + sizeof(double) * weights_.size() + pair_.size() +
+                             runs_.bytes()) /
+         n;
 }
 
 void Pointing::depoint(std::span<const double> map, std::size_t begin, std::size_t end, double* out) const {
@@ -177,7 +192,9 @@ void Pointing::depoint(std::span<const double> map, std::size_t begin, std::size
     }
     return;
   }
-  if (weights_in_table())
+  if (walks_runs())
+    depoint_runs({&runs_, pair_.data(), table_.data(), weight_pairs()}, m, begin, end, out);
+  else if (weights_in_table())
     depoint_iqu(pix, m, TableWeights{pair_.data(), table_.data()}, begin, end, out);
   else
     depoint_iqu(pix, m, DenseWeights{weights_.data()}, begin, end, out);
@@ -196,7 +213,9 @@ void Pointing::point_add(const double* tod, std::size_t begin, std::size_t end, 
     }
     return;
   }
-  if (weights_in_table())
+  if (walks_runs())
+    point_add_runs({&runs_, pair_.data(), table_.data(), weight_pairs()}, tod, begin, end, m);
+  else if (weights_in_table())
     point_add_iqu(pix, tod, TableWeights{pair_.data(), table_.data()}, begin, end, m);
   else
     point_add_iqu(pix, tod, DenseWeights{weights_.data()}, begin, end, m);
@@ -223,6 +242,7 @@ void Pointing::remove_pixels(std::span<const char> drop) {
   for (auto& p : pixel_)
     if (p >= 0) p = renumber[static_cast<std::size_t>(p)];
   sky_pixels_ = std::move(kept);
+  index_runs();  // neighbouring runs may now share the index −1
 }
 
 }  // namespace mm

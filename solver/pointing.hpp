@@ -9,7 +9,9 @@
 // the pair's index in a table. Every simulated polariser schedule steps by 45°
 // and takes 4 pairs. The table holds the very doubles it was given, so the two
 // storages give bit-identical products; the table streams 5 B per sample
-// instead of 20.
+// instead of 20. Tabled, P also indexes its runs of one pixel (PixelRuns, 8 B
+// a run, about 1 B a sample at case 1), which its kernels then walk instead of
+// the samples (pointing_kernels.hpp): bit for bit the same products again.
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -17,6 +19,7 @@
 #include <vector>
 
 #include "solver/linear_operator.hpp"
+#include "solver/pixel_runs.hpp"
 
 namespace mm {
 
@@ -65,11 +68,17 @@ class Pointing final : public LinearOperator {
   // Whether the weights are held as a table of pairs, and how many pairs it has.
   bool weights_in_table() const { return !table_.empty(); }
   std::size_t weight_pairs() const { return table_.size() / 2; }
-  // Bytes held per sample: pixel index plus weights (the table itself excluded).
+  // Whether the tabled IQU kernels walk PixelRuns (held where runs average at
+  // least PixelRuns::kMinMeanLength samples) rather than the samples.
+  bool walks_runs() const { return !runs_.empty(); }
+  // Bytes held per sample: pixel index, weights and runs (the table itself excluded).
   double bytes_per_sample() const;
   // A copy with the weights held dense: the reference the table is measured
-  // and tested against.
+  // and tested against (its kernels walk the samples).
   Pointing with_dense_weights() const;
+  // A copy whose kernels walk the samples, not the runs: the benchmark's
+  // before, the tests' reference.
+  Pointing without_runs() const;
 
   // out[t − begin] = (P map)_t for t in [begin, end).  map: (n_pixels × n_stokes).
   void depoint(std::span<const double> map, std::size_t begin, std::size_t end, double* out) const;
@@ -83,6 +92,8 @@ class Pointing final : public LinearOperator {
  private:
   void apply_impl(std::span<const double> map, std::span<double> tod) const override;
   void apply_transpose_impl(std::span<const double> tod, std::span<double> map) const override;
+  // Makes runs_ from pixel_ where the kernels use them (IQU, tabled weights).
+  void index_runs();
 
   friend class PointingBuilder;  // fills the members below (pointing_builder.hpp)
 
@@ -92,6 +103,7 @@ class Pointing final : public LinearOperator {
   std::vector<double> table_;    // (pairs × 2) the distinct cos 2ψ, sin 2ψ, or empty
   std::vector<uint8_t> pair_;    // (n_samples) index into table_ of each sample
   std::vector<int64_t> sky_pixels_;
+  PixelRuns runs_;               // of pixel_, or empty
 };
 
 }  // namespace mm

@@ -93,6 +93,7 @@ Pointing PointingBuilder::finish() {
     }
   }
   sky_.clear();
+  p.index_runs();
   return p;
 }
 

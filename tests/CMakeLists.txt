@@ -27,6 +27,7 @@ mapmaker_test(solver_tests
     solver/float_columns_test.cpp
     solver/pointing_test.cpp
     solver/pointing_builder_test.cpp
+    solver/pixel_runs_test.cpp
     solver/system_matrix_test.cpp
     solver/coarse_solve_test.cpp
     solver/two_level_test.cpp

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "solver/band_toeplitz.hpp"
+#include "solver/pixel_runs.hpp"
 
 namespace mm::exp {
 
@@ -48,7 +49,11 @@ MemoryEstimate estimate_memory(const RunSpec& run, const OutputSpec& output, int
   // steps), and P tables them from the angles as it is built. An import's
   // weights are counted dense (16 B a sample) unless counted tabled: an
   // upper bound, since they are only known once read.
-  const double pointing = (4 + (n_stokes == 3 ? (imported && !import_tabled ? 16 : 1) : 0)) * n;
+  // Tabled, it also indexes its runs of one pixel: 8 B a run, at most 2 B a
+  // sample (pixel_runs.hpp; about 1 at case 1), counted at that bound.
+  const bool tabled = n_stokes == 3 && !(imported && !import_tabled);
+  const double runs = tabled ? 8.0 / static_cast<double>(PixelRuns::kMinMeanLength) * n : 0;
+  const double pointing = (4 + (n_stokes == 3 ? (tabled ? 1 : 16) : 0)) * n + runs;
   m.simulation_bytes = imported ? 8 * n + import_block : 8 * n + pointing + scan_block + 32 * grid;
   const double pixels = static_cast<double>(m.size.pixels_estimate) * 1.1 * share;  // edge pixels
   // PCG's x, r, z, p, q, b and M_BD's blocks and inverse, per pixel.

@@ -64,10 +64,11 @@ TEST(MemoryEstimate, CountsTheSimulatedPointingTabledFromItsAngles) {
         << "the set-up is not the largest";
     EXPECT_NEAR(m.peak_bytes, m.process_bytes + solving, 1.0) << polariser;
   }
-  // I Q U against I alone: the 1 B weight index a sample, and the pixel domain's wider vectors.
+  // I Q U against I alone: the 1 B weight index a sample, the runs' bound of
+  // 2 B a sample, and the pixel domain's wider vectors.
   const auto iqu = estimate(""), i = estimate("scan: {polariser: none}\n");
   const double n = static_cast<double>(iqu.size.samples), pixels = 1.1 * static_cast<double>(iqu.size.pixels_estimate);
-  EXPECT_NEAR(iqu.solver_bytes - i.solver_bytes, n + pixels * ((6 * 3 + 2 * 6) - (6 + 2)) * 8, 1.0);
+  EXPECT_NEAR(iqu.solver_bytes - i.solver_bytes, (1 + 2) * n + pixels * ((6 * 3 + 2 * 6) - (6 + 2)) * 8, 1.0);
 }
 
 // Until the problem is assembled the TOD and the sky at the scan's nside are

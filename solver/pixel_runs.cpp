@@ -1,0 +1,33 @@
+#include "solver/pixel_runs.hpp"
+
+#include <algorithm>
+#include <limits>
+
+#include "solver/check.hpp"
+
+namespace mm {
+
+PixelRuns PixelRuns::of(std::span<const int32_t> pix) {
+  PixelRuns r;
+  if (pix.empty() || pix.size() >= std::numeric_limits<uint32_t>::max()) return r;
+  std::size_t count = 1;
+  for (std::size_t t = 1; t < pix.size(); ++t) count += pix[t] != pix[t - 1];
+  if (count * kMinMeanLength > pix.size()) return r;
+  r.start_.reserve(count + 1);
+  r.pixel_.reserve(count);
+  for (std::size_t t = 0; t < pix.size(); ++t) {
+    if (t > 0 && pix[t] == pix[t - 1]) continue;
+    r.start_.push_back(static_cast<uint32_t>(t));
+    r.pixel_.push_back(pix[t]);
+  }
+  r.start_.push_back(static_cast<uint32_t>(pix.size()));
+  return r;
+}
+
+std::size_t PixelRuns::run_of(std::size_t t) const {
+  MM_ASSERT(!empty() && t < start_.back(), "sample outside the runs");
+  // The last start ≤ t.
+  return static_cast<std::size_t>(std::upper_bound(start_.begin(), start_.end() - 1, t) - start_.begin()) - 1;
+}
+
+}  // namespace mm
