@@ -18,6 +18,7 @@ constexpr double kMiB = 1024.0 * 1024.0;
 // What one child run reports: the first row of its runs.tsv.
 struct RunPeak {
   double peak_bytes = 0;
+  double private_bytes = 0;  // the peak less the shared libraries' pages (peak_private_mib)
   double samples = 0;
   double pixels = 0;
 };
@@ -54,7 +55,7 @@ RunPeak read_run_peak(const fs::path& runs_tsv) {
       if (names[i] == name) return std::stod(cells[i]);
     throw std::runtime_error("memory bench: " + runs_tsv.string() + " has no column " + name);
   };
-  return {number("peak_rss_mib") * kMiB, number("samples"), number("pixels")};
+  return {number("peak_rss_mib") * kMiB, number("peak_private_mib") * kMiB, number("samples"), number("pixels")};
 }
 
 // The YAML of case 1 (the quickstart's scan, sky and noise) at one thread.
@@ -168,6 +169,15 @@ std::vector<Row> memory_rows(const MemoryBenchSettings& s) {
           1, n, p2.peak_bytes / p2.samples, "0.6 x the 1-process peak", 0.6 * per_sample(p1)};
     r.processes = 2;
     rows.push_back(r);
+    // The same without the pages two processes on a node share (binary, libraries).
+    rows.push_back({"peak private: imported circles",
+                    std::to_string(circles) + " intervals, 1 process, " + mib(p1.private_bytes), 1, n,
+                    p1.private_bytes / p1.samples, "", 0});
+    Row q{"peak private: imported circles",
+          std::to_string(circles) + " intervals, 2 processes, each " + mib(p2.private_bytes), 1, n,
+          p2.private_bytes / p2.samples, "0.6 x the 1-process private peak", 0.6 * p1.private_bytes / p1.samples};
+    q.processes = 2;
+    rows.push_back(q);
   }
   // peak = fixed + slope · samples, through the smallest and the largest.
   const RunPeak& big = one.back();
@@ -177,6 +187,10 @@ std::vector<Row> memory_rows(const MemoryBenchSettings& s) {
                   static_cast<std::size_t>(big.samples), slope, "", 0});
   rows.push_back({"peak RSS fixed part", "imported circles, 1 process, MiB (not per sample)", 1,
                   static_cast<std::size_t>(big.samples), fixed / kMiB, "", 0});
+  const double private_fixed = one[0].private_bytes - one[0].samples * (big.private_bytes - one[0].private_bytes) /
+                                                          (big.samples - one[0].samples);
+  rows.push_back({"peak private fixed part", "imported circles, 1 process, MiB (not per sample)", 1,
+                  static_cast<std::size_t>(big.samples), private_fixed / kMiB, "", 0});
   return rows;
 }
 

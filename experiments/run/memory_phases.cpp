@@ -10,11 +10,13 @@
 
 namespace mm::exp {
 
-MemoryPhases::MemoryPhases() : known_(reset_peak_rss()) {}
+MemoryPhases::MemoryPhases() : known_(reset_peak_rss()), file_at_start_(file_rss_bytes()) {}
 
 void MemoryPhases::end_phase(std::string name) {
   if (!known_) return;
-  peaks_.emplace_back(std::move(name), peak_rss_bytes());
+  const double peak = peak_rss_bytes();
+  peaks_.emplace_back(std::move(name), peak);
+  private_peak_ = std::max(private_peak_, peak - file_at_start_);
   // What the phase freed goes back to the system: glibc keeps freed heap
   // memory (and, once a large block has been freed, serves blocks up to
   // 32 MiB from the heap), so without this the process would keep the
@@ -22,7 +24,10 @@ void MemoryPhases::end_phase(std::string name) {
   // phase's peak could not be told from it.
   malloc_trim(0);
   reset_peak_rss();
+  file_at_start_ = file_rss_bytes();
 }
+
+double MemoryPhases::private_peak() const { return std::max(0.0, private_peak_); }
 
 double MemoryPhases::peak() const {
   double p = 0;

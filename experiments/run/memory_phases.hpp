@@ -27,6 +27,11 @@ class MemoryPhases {
   const std::vector<std::pair<std::string, double>>& peaks() const { return peaks_; }
   // The largest phase's peak: the run's peak on this process (0 if unknown).
   double peak() const;
+  // The largest phase's peak less the file-backed pages resident when the
+  // phase began (binary, shared libraries: file_rss_bytes): what this process
+  // holds that other processes on its node do not share, an upper bound
+  // since those pages only grow within a phase (0 if unknown).
+  double private_peak() const;
 
   // "sky=124;scan=59;noise=106;…": each phase's peak in MiB, the largest over the
   // processes (collective: every process must have ended the same phases).
@@ -35,6 +40,8 @@ class MemoryPhases {
  private:
   bool known_ = false;
   std::vector<std::pair<std::string, double>> peaks_;
+  double file_at_start_ = 0;  // file_rss_bytes() when the current phase began
+  double private_peak_ = 0;
 };
 
 }  // namespace mm::exp

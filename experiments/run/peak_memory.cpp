@@ -13,17 +13,24 @@ bool reset_peak_rss() {
   return static_cast<bool>(f);
 }
 
-double peak_rss_bytes() {
+namespace {
+// The value of one "Key:  N kB" line of /proc/self/status, in bytes.
+double status_bytes(const std::string& key) {
   std::ifstream f("/proc/self/status");
   std::string line;
   while (std::getline(f, line))
-    if (line.rfind("VmHWM:", 0) == 0) {
-      std::istringstream in(line.substr(6));
+    if (line.rfind(key, 0) == 0) {
+      std::istringstream in(line.substr(key.size()));
       double kib = 0;
       in >> kib;
       return kib * 1024.0;
     }
   return 0;
 }
+}  // namespace
+
+double peak_rss_bytes() { return status_bytes("VmHWM:"); }
+
+double file_rss_bytes() { return status_bytes("RssFile:"); }
 
 }  // namespace mm::exp

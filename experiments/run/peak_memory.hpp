@@ -9,5 +9,8 @@ namespace mm::exp {
 bool reset_peak_rss();
 // The high-water mark in bytes since the last reset (or the process start); 0 if unknown.
 double peak_rss_bytes();
+// Resident file-backed pages in bytes (RssFile): the binary, its shared
+// libraries and Open MPI's components, which processes on one node share; 0 if unknown.
+double file_rss_bytes();
 
 }  // namespace mm::exp

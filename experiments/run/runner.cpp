@@ -175,7 +175,9 @@ const std::vector<std::string>& run_columns() {
       // The run's peak resident memory (largest over processes) and check's estimate of it, MiB.
       "peak_rss_mib", "estimate_mib",
       // The peak of each phase of the run, "sky=…;scan=…;noise=…;…" in MiB (memory_phases.hpp).
-      "peak_phases_mib"};
+      "peak_phases_mib",
+      // The peak less the shared libraries' pages (MemoryPhases::private_peak), largest over processes, MiB.
+      "peak_private_mib"};
   return c;
 }
 
@@ -407,15 +409,18 @@ double largest_over_processes(double v, const Communicator& comm) {
   return static_cast<double>(*std::max_element(all.begin(), all.end()));
 }
 
-// Fills the memory columns of every solve of a run: measured peak (0: not
-// known here, written "-"), check's estimate and the peak of each phase.
-void record_memory(RunRecord& rec, double peak_bytes, double estimate_bytes, const std::string& phases) {
+// Fills the memory columns of every solve of a run: measured peak and its
+// private part (0: not known here, written "-"), check's estimate and the
+// peak of each phase.
+void record_memory(RunRecord& rec, double peak_bytes, double private_bytes, double estimate_bytes,
+                   const std::string& phases) {
   constexpr double mib = 1024.0 * 1024.0;
   const std::size_t peak_col = column_of("peak_rss_mib"), estimate_col = column_of("estimate_mib"),
-                    phases_col = column_of("peak_phases_mib");
+                    phases_col = column_of("peak_phases_mib"), private_col = column_of("peak_private_mib");
   for (auto& s : rec.solves) {
     s.row.resize(run_columns().size(), "-");
     s.row[peak_col] = peak_bytes > 0 ? fmt_double(std::round(peak_bytes / mib)) : "-";
+    s.row[private_col] = private_bytes > 0 ? fmt_double(std::round(private_bytes / mib)) : "-";
     s.row[estimate_col] = fmt_double(std::round(estimate_bytes / mib));
     s.row[phases_col] = phases;
   }
@@ -647,7 +652,9 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
       const double peak = phases.known() ? std::max(phases.peak(), peak_rss_bytes()) : 0.0;
       const bool failed = records_failure(*rec);  // alike on every process (see above), as the gather needs
       const std::string by_phase = phases.known() && !failed ? phases.summary(comm) : "-";
-      record_memory(*rec, peak > 0 ? largest_over_processes(peak, comm) : 0.0, mem.peak_bytes, by_phase);
+      const double private_peak = phases.known() && !failed ? phases.private_peak() : 0.0;
+      record_memory(*rec, peak > 0 ? largest_over_processes(peak, comm) : 0.0,
+                    largest_over_processes(private_peak, comm), mem.peak_bytes, by_phase);
       if (writer && by_phase != "-")
         spdlog::info("run {}/{}: peak memory by phase (MiB, largest process): {}", run.index, n_runs, by_phase);
       rec->spec_hash = hash;

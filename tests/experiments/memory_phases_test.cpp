@@ -7,6 +7,8 @@
 
 #include <sys/mman.h>
 
+#include "experiments/run/peak_memory.hpp"
+
 namespace mm::exp {
 namespace {
 
@@ -39,6 +41,26 @@ TEST(MemoryPhases, TellsAPhasesPeakFromTheNextOnes) {
   const std::string summary = phases.summary(serial);
   const auto mib = [](double b) { return std::to_string(static_cast<long long>(std::llround(b / kMiB))); };
   EXPECT_EQ(summary, "large=" + mib(phases.peaks()[0].second) + ";small=" + mib(phases.peaks()[1].second));
+}
+
+// The private peak leaves out the file-backed pages (the test binary and its
+// libraries, resident from the start) and keeps an anonymous mapping's.
+TEST(MemoryPhases, PrivatePeakIsThePeakLessTheFilePagesAndKeepsAnonymousMemory) {
+  MemoryPhases phases;
+  if (!phases.known()) GTEST_SKIP() << "this kernel cannot reset the peak resident size";
+  const double file_pages = file_rss_bytes();
+  ASSERT_GT(file_pages, 1 * kMiB);  // at least libc and the test binary's touched pages
+  {
+    const std::size_t n = 32 * 1024 * 1024;
+    void* big = mmap(nullptr, n, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    ASSERT_NE(big, MAP_FAILED);
+    std::memset(big, 1, n);
+    munmap(big, n);
+  }
+  phases.end_phase("mapped");
+  EXPECT_GT(phases.private_peak(), 32 * kMiB);
+  EXPECT_LE(phases.private_peak(), phases.peak() - file_pages + 1 * kMiB);  // pages faulted in since, at most
+  EXPECT_LT(phases.private_peak(), phases.peak());
 }
 
 // Under MPI each phase reports its largest process.
