@@ -50,6 +50,14 @@ pid_t start(const fs::path& cwd, const std::vector<std::string>& args, const std
   if (pid != 0) return pid;
   if (::chdir(cwd.c_str()) != 0) ::_exit(127);
   for (const auto& e : kFastMpi) ::putenv(const_cast<char*>(e.c_str()));
+  // Each child its own session directory, in its scratch folder: isolated
+  // singletons all take job family 0, and one that finishes removes
+  // /tmp/ompi.HOST.UID/jf.0 while another starts in it (orte_init fails:
+  // seen with the FaultInjection tests run three at a time). Leaked: the
+  // child replaces itself below.
+  auto* session = new std::string("OMPI_MCA_orte_tmpdir_base=");
+  session->append(cwd.string());
+  ::putenv(session->data());
   for (const auto& e : env) ::putenv(const_cast<char*>(e.c_str()));
   const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   ::dup2(fd, 1);
