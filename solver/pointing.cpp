@@ -9,8 +9,8 @@
 #include <string>
 
 #include "solver/check.hpp"
-#include "solver/pointing_kernels.hpp"
 #include "solver/pointing_builder.hpp"
+#include "solver/pointing_kernels.hpp"
 #include "solver/weight_pairs.hpp"
 
 namespace mm {
