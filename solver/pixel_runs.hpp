@@ -1,8 +1,9 @@
 #pragma once
-// The maximal runs of equal pixel index in P's samples (consecutive samples
-// see the same pixel for tens of samples at a crossing). The tabled IQU
-// kernels take their segments from here instead of finding each run's end
-// sample by sample, which costs a mispredicted branch a run (pointing_kernels.hpp).
+// The maximal runs of equal pixel index in P's samples: consecutive samples
+// see one pixel for 8 on average at case 1, 31 on the paper-size circles. The
+// tabled IQU kernels take their segments from here instead of finding each
+// run's end sample by sample, which costs a mispredicted branch a run
+// (pointing_kernels.hpp).
 //
 // Memory: 8 B a run (first sample, pixel); held only where runs average at
 // least kMinMeanLength samples, so never more than 2 B a sample.
