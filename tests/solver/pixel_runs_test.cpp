@@ -7,6 +7,7 @@
 
 #include "solver/pointing.hpp"
 #include "solver/pointing_avx512.hpp"
+#include "same_pointing.hpp"
 #include "tiny_problem.hpp"
 
 namespace mm {
@@ -51,26 +52,6 @@ test::TinyData runs_data(int pairs, unsigned seed) {
   return d;
 }
 
-// Every window [b, e) of a few sample offsets, as A·x's blocks cut them.
-void expect_bit_for_bit_on_every_window(const Pointing& runs, const Pointing& samples) {
-  const std::size_t n = runs.n_samples();
-  const auto x = test::random_vector(runs.cols(), 21), y = test::random_vector(n, 22);
-  std::vector<std::size_t> cuts;
-  for (std::size_t t = 0; t <= n; t += 13) cuts.push_back(t);
-  cuts.insert(cuts.end(), {1, 15, 16, 17, n - 1, n});
-  for (const std::size_t b : cuts)
-    for (const std::size_t e : cuts) {
-      if (e <= b) continue;
-      std::vector<double> out_r(e - b), out_s(e - b), map_r(runs.cols(), 0.25), map_s(runs.cols(), 0.25);
-      runs.depoint(x, b, e, out_r.data());
-      samples.depoint(x, b, e, out_s.data());
-      ASSERT_EQ(out_r, out_s) << "de-pointing [" << b << ", " << e << ")";
-      runs.point_add(y.data() + b, b, e, map_r);
-      samples.point_add(y.data() + b, b, e, map_s);
-      ASSERT_EQ(map_r, map_s) << "pointing [" << b << ", " << e << ")";
-    }
-}
-
 // 4 pairs take the AVX-512 kernels on a CPU that has it, 12 the plain loops
 // over the runs; both must give the sample-walking kernels' bits, before and
 // after pixels are removed (runs of −1 then sit beside each other).
@@ -85,14 +66,14 @@ TEST(PixelRuns, TheirKernelsAreBitForBitTheSampleWalkingOnesOnEveryWindow) {
     ASSERT_TRUE(p.walks_runs());
     const Pointing reference = p.without_runs();
     ASSERT_FALSE(reference.walks_runs());
-    expect_bit_for_bit_on_every_window(p, reference);
+    test::expect_same_products_on_every_window(p, reference);
     EXPECT_TRUE(test::dense_pointing(p).isApprox(test::dense_pointing(p.with_dense_weights()), 0.0));
 
     std::vector<char> drop(p.n_pixels(), 0);
     for (std::size_t k = 0; k < drop.size(); k += 3) drop[k] = 1;
     p.remove_pixels(drop);
     ASSERT_TRUE(p.walks_runs());
-    expect_bit_for_bit_on_every_window(p, p.without_runs());
+    test::expect_same_products_on_every_window(p, p.without_runs());
   }
 }
 

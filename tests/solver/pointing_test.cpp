@@ -6,6 +6,7 @@
 #include <numbers>
 #include <utility>
 
+#include "same_pointing.hpp"
 #include "tiny_problem.hpp"
 
 namespace mm {
@@ -125,17 +126,8 @@ TEST(PointingWeights, TabledAndDenseProductsAreBitForBitEqualOnEverySampleRange)
   const Pointing tabled = Pointing::build(d.sky_pixel, d.psi, 3, d.n_sky);
   const Pointing dense = Pointing::build(d.sky_pixel, d.psi, 3, d.n_sky, WeightStorage::dense);
   ASSERT_TRUE(tabled.weights_in_table());
-  const auto x = test::random_vector(dense.cols(), 9), y = test::random_vector(dense.rows(), 10);
   // The products A·x makes: windows that start and end inside runs of a pixel.
-  for (const auto& [b, e] : std::vector<std::pair<std::size_t, std::size_t>>{{0, 300}, {1, 299}, {17, 130}, {131, 132}}) {
-    std::vector<double> out_t(e - b), out_d(e - b), map_t(dense.cols(), 0.5), map_d(dense.cols(), 0.5);
-    tabled.depoint(x, b, e, out_t.data());
-    dense.depoint(x, b, e, out_d.data());
-    EXPECT_EQ(out_t, out_d) << "de-pointing [" << b << ", " << e << ")";
-    tabled.point_add(y.data() + b, b, e, map_t);
-    dense.point_add(y.data() + b, b, e, map_d);
-    EXPECT_EQ(map_t, map_d) << "pointing [" << b << ", " << e << ")";
-  }
+  test::expect_same_products_on_every_window(tabled, dense);
   EXPECT_TRUE(test::dense_pointing(tabled).isApprox(test::dense_pointing(dense), 0.0));
 }
 
