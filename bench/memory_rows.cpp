@@ -180,17 +180,19 @@ std::vector<Row> memory_rows(const MemoryBenchSettings& s) {
     rows.push_back(q);
   }
   // peak = fixed + slope · samples, through the smallest and the largest.
+  const RunPeak& small = one.front();
   const RunPeak& big = one.back();
-  const double slope = (big.peak_bytes - one[0].peak_bytes) / (big.samples - one[0].samples);
-  const double fixed = one[0].peak_bytes - slope * one[0].samples;
-  rows.push_back({"peak RSS slope", "imported circles, 1 process, bytes per sample", 1,
-                  static_cast<std::size_t>(big.samples), slope, "", 0});
-  rows.push_back({"peak RSS fixed part", "imported circles, 1 process, MiB (not per sample)", 1,
-                  static_cast<std::size_t>(big.samples), fixed / kMiB, "", 0});
-  const double private_fixed = one[0].private_bytes - one[0].samples * (big.private_bytes - one[0].private_bytes) /
-                                                          (big.samples - one[0].samples);
-  rows.push_back({"peak private fixed part", "imported circles, 1 process, MiB (not per sample)", 1,
-                  static_cast<std::size_t>(big.samples), private_fixed / kMiB, "", 0});
+  const auto slope_of = [&](double RunPeak::*bytes) {
+    return (big.*bytes - small.*bytes) / (big.samples - small.samples);
+  };
+  const auto fixed_of = [&](double RunPeak::*bytes) { return small.*bytes - slope_of(bytes) * small.samples; };
+  const auto at = static_cast<std::size_t>(big.samples);
+  rows.push_back({"peak RSS slope", "imported circles, 1 process, bytes per sample", 1, at,
+                  slope_of(&RunPeak::peak_bytes), "", 0});
+  rows.push_back({"peak RSS fixed part", "imported circles, 1 process, MiB (not per sample)", 1, at,
+                  fixed_of(&RunPeak::peak_bytes) / kMiB, "", 0});
+  rows.push_back({"peak private fixed part", "imported circles, 1 process, MiB (not per sample)", 1, at,
+                  fixed_of(&RunPeak::private_bytes) / kMiB, "", 0});
   return rows;
 }
 

@@ -27,8 +27,6 @@ void MemoryPhases::end_phase(std::string name) {
   file_at_start_ = file_rss_bytes();
 }
 
-double MemoryPhases::private_peak() const { return std::max(0.0, private_peak_); }
-
 double MemoryPhases::peak() const {
   double p = 0;
   for (const auto& [name, bytes] : peaks_) p = std::max(p, bytes);

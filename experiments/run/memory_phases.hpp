@@ -31,7 +31,7 @@ class MemoryPhases {
   // phase began (binary, shared libraries: file_rss_bytes): what this process
   // holds that other processes on its node do not share, an upper bound
   // since those pages only grow within a phase (0 if unknown).
-  double private_peak() const;
+  double private_peak() const { return private_peak_; }
 
   // "sky=124;scan=59;noise=106;…": each phase's peak in MiB, the largest over the
   // processes (collective: every process must have ended the same phases).
@@ -41,7 +41,7 @@ class MemoryPhases {
   bool known_ = false;
   std::vector<std::pair<std::string, double>> peaks_;
   double file_at_start_ = 0;  // file_rss_bytes() when the current phase began
-  double private_peak_ = 0;
+  double private_peak_ = 0;  // never below 0: the largest of 0 and every phase's
 };
 
 }  // namespace mm::exp
