@@ -36,6 +36,21 @@ double block_cost_ns(std::size_t L) {
 }
 }  // namespace
 
+namespace {
+// z[f] *= s[f] for the (L/2 + 1) complex values between the two transforms.
+// Cloned for AVX2, picked at load time where the CPU has it: between the two
+// transforms of 2^17 points, the generic x86-64 build's SSE2 loop adds
+// 0.22–0.30 ns an output sample, the AVX2 clone 0.16–0.22
+// (docs/performance.md). Products only, so every clone gives the same bits.
+__attribute__((target_clones("avx2", "default"))) void scale_by_spectrum(fftw_complex* __restrict z,
+                                                                          const double* __restrict s, std::size_t n) {
+  for (std::size_t f = 0; f < n; ++f) {
+    z[f][0] *= s[f];
+    z[f][1] *= s[f];
+  }
+}
+}  // namespace
+
 std::size_t BandToeplitz::choose_block_length(std::size_t n, std::size_t lambda) {
   if (lambda == 0) return std::min<std::size_t>(std::max<std::size_t>(n, 1), 1u << 16);
   // One block covering everything, or the power of two minimising
@@ -88,11 +103,7 @@ BandToeplitz::BandToeplitz(std::vector<double> row, std::size_t n, FftPlanCache&
 void BandToeplitz::convolve(const FftBuffer& buffer) const {
   MM_ASSERT(buffer.length() >= fft_length_, "FFT buffer shorter than the block length");
   fftw_execute_dft_r2c(plans_->forward, buffer.real(), buffer.spectrum());
-  fftw_complex* z = buffer.spectrum();
-  for (std::size_t f = 0; f < spectrum_.size(); ++f) {
-    z[f][0] *= spectrum_[f];
-    z[f][1] *= spectrum_[f];
-  }
+  scale_by_spectrum(buffer.spectrum(), spectrum_.data(), spectrum_.size());
   fftw_execute_dft_c2r(plans_->backward, buffer.spectrum(), buffer.real());
 }
 
