@@ -34,22 +34,34 @@ MM_AVX512 void depoint_runs(const TabledRuns& p, const double* map, std::size_t 
   for (std::size_t r = p.runs->run_of(begin); start[r] < end; ++r) {
     const std::size_t t0 = std::max<std::size_t>(start[r], begin), t1 = std::min<std::size_t>(start[r + 1], end);
     const double* mp = pixel[r] >= 0 ? map + 3 * static_cast<std::ptrdiff_t>(pixel[r]) : kZeroPixel;
+    // The run's value for each pair, (m₀ + c_k·m₁) + s_k·m₂ in the scalar
+    // order, formed once; each sample then picks its pair's lane.
     const __m512d m0 = _mm512_set1_pd(mp[0]), m1 = _mm512_set1_pd(mp[1]), m2 = _mm512_set1_pd(mp[2]);
+    const __m512d values =
+        _mm512_add_pd(_mm512_add_pd(m0, _mm512_mul_pd(cos_table, m1)), _mm512_mul_pd(sin_table, m2));
     for (std::size_t t = t0; t < t1; t += 16) {  // one step for all but the longest runs
+      double* o = out + (t - begin);
+      if (t + 16 <= end) {
+        // All 16 lanes stored: those past the run's end hold values that the
+        // runs after it, written later, overwrite. No mask to form, and every
+        // lane read and written lies inside the window.
+        // (The maskz forms with every lane on: the plain ones start from an
+        // undefined register, which GCC 12 reports as uninitialised.)
+        const __m128i k16 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p.pair + t));
+        const __m512i k_lo = _mm512_maskz_cvtepu8_epi64(0xFF, k16);
+        const __m512i k_hi = _mm512_maskz_cvtepu8_epi64(0xFF, _mm_srli_si128(k16, 8));
+        _mm512_storeu_pd(o, _mm512_maskz_permutexvar_pd(0xFF, k_lo, values));
+        _mm512_storeu_pd(o + 8, _mm512_maskz_permutexvar_pd(0xFF, k_hi, values));
+        continue;
+      }
+      // The window's last 16 samples: only the run's lanes, read and written.
       const std::size_t n = t1 - t;
       const auto lanes = static_cast<__mmask16>(n >= 16 ? 0xFFFFu : (1u << n) - 1);
       const __m128i k16 = _mm_maskz_loadu_epi8(lanes, p.pair + t);
-      double* o = out + (t - begin);
-      for (int half = 0; half < 2; ++half) {
-        // The maskz forms with every lane on: the plain ones start from an
-        // undefined register, which GCC 12 reports as uninitialised.
-        const __m512i k = _mm512_maskz_cvtepu8_epi64(0xFF, half == 0 ? k16 : _mm_srli_si128(k16, 8));
-        const __m512d c = _mm512_maskz_permutexvar_pd(0xFF, k, cos_table);
-        const __m512d s = _mm512_maskz_permutexvar_pd(0xFF, k, sin_table);
-        // (m₀ + c·m₁) + s·m₂, the scalar order
-        const __m512d y = _mm512_add_pd(_mm512_add_pd(m0, _mm512_mul_pd(c, m1)), _mm512_mul_pd(s, m2));
-        _mm512_mask_storeu_pd(o + 8 * half, static_cast<__mmask8>(lanes >> (8 * half)), y);
-      }
+      const __m512i k_lo = _mm512_maskz_cvtepu8_epi64(0xFF, k16);
+      const __m512i k_hi = _mm512_maskz_cvtepu8_epi64(0xFF, _mm_srli_si128(k16, 8));
+      _mm512_mask_storeu_pd(o, static_cast<__mmask8>(lanes), _mm512_maskz_permutexvar_pd(0xFF, k_lo, values));
+      _mm512_mask_storeu_pd(o + 8, static_cast<__mmask8>(lanes >> 8), _mm512_maskz_permutexvar_pd(0xFF, k_hi, values));
     }
   }
 }

@@ -4,8 +4,9 @@
 // unfused products and sums, in the same order, as the plain loops.
 //
 // De-pointing: a run of up to 16 samples is one step with no data-dependent
-// branch: its pixel's values broadcast, its weights looked up in a register
-// that holds the table, its outputs written by two masked stores. Pointing:
+// branch: its value for each weight pair formed once in a register, each
+// sample's picked from it by the sample's pair index, all 16 written by two
+// stores (masked only in the window's last 16 samples). Pointing:
 // each run's I, Q, U sums advance together in one register, a sample a step.
 #include <cstddef>
 
