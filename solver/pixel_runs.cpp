@@ -1,20 +1,23 @@
 #include "solver/pixel_runs.hpp"
 
 #include <algorithm>
-#include <limits>
 
 #include "solver/check.hpp"
 
 namespace mm {
 
+std::size_t PixelRuns::count(std::span<const int32_t> pix) {
+  std::size_t runs = pix.empty() ? 0 : 1;
+  for (std::size_t t = 1; t < pix.size(); ++t) runs += pix[t] != pix[t - 1];
+  return runs;
+}
+
 PixelRuns PixelRuns::of(std::span<const int32_t> pix) {
   PixelRuns r;
-  if (pix.empty() || pix.size() >= std::numeric_limits<uint32_t>::max()) return r;
-  std::size_t count = 1;
-  for (std::size_t t = 1; t < pix.size(); ++t) count += pix[t] != pix[t - 1];
-  if (count * kMinMeanLength > pix.size()) return r;
-  r.start_.reserve(count + 1);
-  r.pixel_.reserve(count);
+  const std::size_t runs = count(pix);
+  if (!held(runs, pix.size())) return r;
+  r.start_.reserve(runs + 1);
+  r.pixel_.reserve(runs);
   for (std::size_t t = 0; t < pix.size(); ++t) {
     if (t > 0 && pix[t] == pix[t - 1]) continue;
     r.start_.push_back(static_cast<uint32_t>(t));

@@ -16,12 +16,18 @@ ImportCounts count_import(const InputSpec& in) {
   const std::size_t n_sky = 12 * nside * nside;
   std::vector<unsigned char> seen(n_sky, 0);
   const NpyHeader ph = read_npy_header(in.pixels);
+  int64_t previous = 0;
   for (std::size_t b = 0; b < in.samples; b += kBlock)
-    for (const int64_t p : read_npy_int(in.pixels, ph, b, std::min(in.samples, b + kBlock)))
+    for (const int64_t p : read_npy_int(in.pixels, ph, b, std::min(in.samples, b + kBlock))) {
+      // A run as P will see it, give or take the pixels a run excludes (their
+      // runs merge): an upper bound.
+      if (c.pixel_runs == 0 || p != previous) ++c.pixel_runs;
+      previous = p;
       if (p >= 0 && static_cast<std::size_t>(p) < n_sky && !seen[static_cast<std::size_t>(p)]) {
         seen[static_cast<std::size_t>(p)] = 1;
         ++c.observed_pixels;
       }
+    }
   if (in.n_stokes != 3) return c;
   const NpyHeader wh = read_npy_header(in.weights);
   WeightPairs pairs(Pointing::kMaxWeightPairs);

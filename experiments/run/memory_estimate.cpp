@@ -49,10 +49,20 @@ MemoryEstimate estimate_memory(const RunSpec& run, const OutputSpec& output, int
   // steps), and P tables them from the angles as it is built. An import's
   // weights are counted dense (16 B a sample) unless counted tabled: an
   // upper bound, since they are only known once read.
-  // Tabled, it also indexes its runs of one pixel: 8 B a run, at most 2 B a
-  // sample (pixel_runs.hpp; about 1 at case 1), counted at that bound.
+  // Tabled, it also indexes its runs of one pixel: 8 B a run, held only where
+  // they average 4 samples or more, so at most 2 B a sample (pixel_runs.hpp;
+  // about 1 at case 1). An import's runs are counted from its pixels (each
+  // process's share starts a run of its own); a simulated scan's are not
+  // known before it is made, and are counted at the bound.
   const bool tabled = n_stokes == 3 && !(imported && !import_tabled);
-  const double runs = tabled ? 8.0 / static_cast<double>(PixelRuns::kMinMeanLength) * n : 0;
+  double runs = 0;
+  if (tabled && imported && counts && counts->pixel_runs > 0) {
+    const auto here = static_cast<std::size_t>(std::ceil(static_cast<double>(counts->pixel_runs) * share)) + 1;
+    const auto samples_here = static_cast<std::size_t>(n);
+    runs = PixelRuns::held(here, samples_here) ? static_cast<double>(PixelRuns::bytes_of(here)) : 0;
+  } else if (tabled) {
+    runs = 8.0 / static_cast<double>(PixelRuns::kMinMeanLength) * n;
+  }
   const double pointing = (4 + (n_stokes == 3 ? (tabled ? 1 : 16) : 0)) * n + runs;
   m.simulation_bytes = imported ? 8 * n + import_block : 8 * n + pointing + scan_block + 32 * grid;
   const double pixels = static_cast<double>(m.size.pixels_estimate) * 1.1 * share;  // edge pixels

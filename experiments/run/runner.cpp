@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <limits>
 #include <optional>
+#include <span>
 
 #include "experiments/io/fault_injection.hpp"
 #include "experiments/io/file_digest.hpp"
@@ -41,6 +42,7 @@
 #include "sim/observation.hpp"
 #include "solver/clock.hpp"
 #include "solver/deflated_restart.hpp"
+#include "solver/pixel_runs.hpp"
 #include "solver/ritz.hpp"
 
 namespace mm::exp {
@@ -252,7 +254,10 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
   RunData data = prepare_run(run, run_sky, comm, posterior && !cg_from_first, &phases, sky_used);
   Problem& pb = data.pb;
   if (imported) {
-    imported_counts = ImportCounts{pb.observed_pixels, pb.pointing->n_stokes() != 3 || pb.pointing->weights_in_table()};
+    double runs = static_cast<double>(PixelRuns::count(pb.pointing->pixel_index()));
+    comm.allreduce_sum(std::span<double>(&runs, 1));
+    imported_counts = ImportCounts{pb.observed_pixels, pb.pointing->n_stokes() != 3 || pb.pointing->weights_in_table(),
+                                   static_cast<std::size_t>(runs)};
     InputSkyAtPixels sky = read_input_sky(run.input, pb.domain->sky_pixels(), cx.draw_maps);
     truth = std::move(sky.at_pixels);
     input_i = std::move(sky.i);

@@ -6,6 +6,7 @@
 
 #include "experiments/run/memory_guard.hpp"
 #include "experiments/spec/parse_spec.hpp"
+#include "solver/pixel_runs.hpp"
 
 namespace mm::exp {
 namespace {
@@ -100,6 +101,34 @@ TEST(MemoryEstimate, OnSeveralProcessesCountsEachProcesssShare) {
   EXPECT_EQ(two.map_sky_bytes, one.map_sky_bytes);
   EXPECT_LT(two.peak_bytes, one.peak_bytes);
   EXPECT_GT(two.peak_bytes, 0.5 * one.peak_bytes);
+}
+
+// P's runs of one pixel: an import's counted ones at 8 B a run (held only
+// where they average 4 samples or more), else the bound of 2 B a sample; on
+// two processes each holds half the runs and one more (its share's first).
+TEST(MemoryEstimate, CountsAnImportsRunsOfOnePixelFromItsCount) {
+  RunSpec r = parse("name: x\nsky: {enabled: false}\n").runs[0];
+  r.input.dir = "imported";
+  r.input.samples = std::size_t{1} << 20;
+  r.input.intervals = 4;
+  r.input.nside = 64;
+  r.input.n_stokes = 3;
+  const std::size_t n = r.input.samples;
+  ImportCounts c{5000, true, 0};
+  const double bound = estimate_memory(r, {}, 1, &c).solver_bytes;
+  c.pixel_runs = n / 8;
+  const double counted = estimate_memory(r, {}, 1, &c).solver_bytes;
+  EXPECT_NEAR(bound - counted, 2.0 * static_cast<double>(n) - static_cast<double>(PixelRuns::bytes_of(n / 8 + 1)), 1.0);
+  c.pixel_runs = n / 2;  // 2 samples a run: not held
+  EXPECT_NEAR(bound - estimate_memory(r, {}, 1, &c).solver_bytes, 2.0 * static_cast<double>(n), 1.0);
+  c.pixel_runs = n / 8;
+  const ImportCounts uncounted{5000, true, 0};
+  const double bound2 = estimate_memory(r, {}, 2, &uncounted).solver_bytes;
+  EXPECT_NEAR(bound2 - estimate_memory(r, {}, 2, &c).solver_bytes,
+              static_cast<double>(n) - static_cast<double>(PixelRuns::bytes_of(n / 16 + 1)), 1.0);
+  c.weights_tabled = false;  // dense weights: P indexes no runs
+  const ImportCounts dense{5000, false, 0};
+  EXPECT_EQ(estimate_memory(r, {}, 1, &c).solver_bytes, estimate_memory(r, {}, 1, &dense).solver_bytes);
 }
 
 TEST(MemoryGuard, RefusesARunAboveTheLimitNamingItAndTheWayOut) {
