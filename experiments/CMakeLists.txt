@@ -24,6 +24,7 @@ add_library(mapmaker_experiments
   run/run_data.cpp
   run/run_journal.cpp
   run/simulated_share.cpp
+  run/sky_at_pixels.cpp
   run/runner.cpp
   run/scan_coverage.cpp
   modes/sizes_table.cpp

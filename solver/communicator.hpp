@@ -20,6 +20,9 @@ class Communicator {
   virtual void allreduce_sum(std::span<double> values) const = 0;
   // Every process's values, concatenated in rank order (same on all processes).
   virtual std::vector<int64_t> allgather(std::span<const int64_t> local) const = 0;
+  // Process root's values, copied into every process's (of the same length on all).
+  virtual void broadcast(std::span<double> values, int root) const = 0;
+  virtual void broadcast(std::span<int64_t> values, int root) const = 0;
   // Ends every process after an error that only some of them met (the others
   // would wait in a reduction for ever). Returns only in serial.
   virtual void abort(int code) const = 0;
@@ -34,6 +37,8 @@ class SerialCommunicator final : public Communicator {
   std::vector<int64_t> allgather(std::span<const int64_t> local) const override {
     return std::vector<int64_t>(local.begin(), local.end());
   }
+  void broadcast(std::span<double>, int) const override {}
+  void broadcast(std::span<int64_t>, int) const override {}
   void abort(int) const override {}
 };
 

@@ -51,4 +51,20 @@ std::vector<int64_t> MpiCommunicator::allgather(std::span<const int64_t> local) 
   return all;
 }
 
+namespace {
+template <class T>
+void broadcast_values(std::span<T> values, int root, MPI_Datatype type, MPI_Comm comm) {
+  if (values.size() > static_cast<std::size_t>(INT32_MAX)) throw std::length_error("broadcast: vector too long");
+  check_mpi(MPI_Bcast(values.data(), static_cast<int>(values.size()), type, root, comm), "MPI_Bcast");
+}
+}  // namespace
+
+void MpiCommunicator::broadcast(std::span<double> values, int root) const {
+  if (size_ > 1) broadcast_values(values, root, MPI_DOUBLE, comm_);
+}
+
+void MpiCommunicator::broadcast(std::span<int64_t> values, int root) const {
+  if (size_ > 1) broadcast_values(values, root, MPI_INT64_T, comm_);
+}
+
 }  // namespace mm

@@ -28,6 +28,8 @@ class MpiCommunicator final : public Communicator {
   int ranks_on_this_node() const override { return node_size_; }
   void allreduce_sum(std::span<double> values) const override;
   std::vector<int64_t> allgather(std::span<const int64_t> local) const override;
+  void broadcast(std::span<double> values, int root) const override;
+  void broadcast(std::span<int64_t> values, int root) const override;
   void abort(int code) const override { MPI_Abort(comm_, code); }
 
  private:

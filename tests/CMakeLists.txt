@@ -73,6 +73,7 @@ mapmaker_test(experiments_tests
     experiments/parse_spec_test.cpp
     experiments/run_journal_test.cpp
     experiments/simulated_share_test.cpp
+    experiments/sky_at_pixels_test.cpp
     experiments/spec_hash_test.cpp
     experiments/thread_count_test.cpp
     experiments/tsv_table_test.cpp

@@ -50,7 +50,7 @@ sim::Observation simulate_observation(const RunSpec& run, const sim::SkyMaps& sk
 }
 
 RunData prepare_run(const RunSpec& run, const sim::SkyMaps& sky, const Communicator& comm, bool with_prior,
-                    MemoryPhases* phases, const std::function<void()>& sky_used) {
+                    MemoryPhases* phases, const std::function<void()>& sky_used, SkyHolders holders) {
   if (run.input.enabled()) return prepare_imported_run(run, comm, phases);
   RunData data;
   const auto t_sim = std::chrono::steady_clock::now();
@@ -59,7 +59,7 @@ RunData prepare_run(const RunSpec& run, const sim::SkyMaps& sky, const Communica
   data.intervals = whole.intervals;
   validate_not_empty(data.samples, {});
   // The scan streamed into P and the TOD: its pixels and angles are never held whole.
-  SimulatedShare share = simulate_share(run, sky, comm, phases, sky_used);
+  SimulatedShare share = simulate_share(run, sky, comm, phases, sky_used, holders);
   data.sim_s = seconds_since(t_sim);
 
   const auto t_setup = std::chrono::steady_clock::now();

@@ -10,6 +10,7 @@
 
 #include "experiments/run/memory_phases.hpp"
 #include "experiments/run/problem.hpp"
+#include "experiments/run/sky_at_pixels.hpp"
 #include "experiments/spec/spec.hpp"
 #include "sim/cmb_sky.hpp"
 #include "solver/communicator.hpp"
@@ -32,15 +33,17 @@ struct RunData {
   std::vector<double> truth;
 };
 
-// sky: the run's sky at the scan's nside (unused with run.input). with_prior:
-// also build prior_b. comm: this process simulates (or reads, with run.input)
-// and holds only its share of the intervals.
+// sky: the run's sky at the scan's nside (unused with run.input), held as
+// `holders` says (sky_at_pixels.hpp). with_prior: also build prior_b. comm:
+// this process simulates (or reads, with run.input) and holds only its share
+// of the intervals.
 // phases: where given, the phases "scan" and "noise" (or "read") and
 // "operators" are ended on it as they end. sky_used: where given, called once
 // `sky` is no longer read (after the scan, before the noise), so that the
 // caller may free it then.
 RunData prepare_run(const RunSpec& run, const sim::SkyMaps& sky, const Communicator& comm, bool with_prior,
-                    MemoryPhases* phases = nullptr, const std::function<void()>& sky_used = {});
+                    MemoryPhases* phases = nullptr, const std::function<void()>& sky_used = {},
+                    SkyHolders holders = SkyHolders::every_process);
 
 // This process's share of the run's observation, realisation
 // run.noise.realisation: what `run` solves and `export` writes.

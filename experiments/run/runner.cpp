@@ -239,9 +239,17 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
   // into the problem and freed; a simulated sky is freed once no coming run
   // of the sweep needs it.
   const bool imported = run.input.enabled();
-  // Both branches lvalues: a temporary in one would make the cached sky a copy.
+  // Under MPI only process 0 synthesises and holds the sky; the others get
+  // their pixels' values from it (sky_at_pixels.hpp). A synthesis that fails
+  // there fails the run on every process alike.
+  const SkyHolders holders = comm.size() > 1 ? SkyHolders::first_process : SkyHolders::every_process;
   static const sim::SkyMaps no_sky;
-  const sim::SkyMaps& run_sky = imported ? no_sky : cx.skies.get(run.sky, run.scan.nside);
+  const sim::SkyMaps* held_sky = &no_sky;
+  if (!imported)
+    all_fail_alike(comm, [&] {
+      if (holders == SkyHolders::every_process || writer) held_sky = &cx.skies.get(run.sky, run.scan.nside);
+    });
+  const sim::SkyMaps& run_sky = *held_sky;
   if (!imported) phases.end_phase("sky");  // synthesised above unless the run before left it
   std::vector<double> truth, input_i;  // (n_pixels × n_stokes) and (12 nside²), or empty
   // The simulation keeps the sky at its pixels: the full maps go as soon as
@@ -251,7 +259,7 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
     if (cx.draw_maps) input_i = run_sky.i;
     if (!next_run_shares_sky(spec, run)) cx.skies.release();
   };
-  RunData data = prepare_run(run, run_sky, comm, posterior && !cg_from_first, &phases, sky_used);
+  RunData data = prepare_run(run, run_sky, comm, posterior && !cg_from_first, &phases, sky_used, holders);
   Problem& pb = data.pb;
   if (imported) {
     double runs = static_cast<double>(PixelRuns::count(pb.pointing->pixel_index()));

@@ -18,8 +18,9 @@ std::vector<sim::NoiseParams> noise_models(const RunSpec& run, std::size_t first
 }
 
 SimulatedShare simulate_share(const RunSpec& run, const sim::SkyMaps& sky, const Communicator& comm,
-                              MemoryPhases* phases, const std::function<void()>& sky_used) {
-  if (sky.nside != run.scan.nside)
+                              MemoryPhases* phases, const std::function<void()>& sky_used, SkyHolders holders) {
+  const bool reads_sky = holders == SkyHolders::every_process || comm.rank() == 0;
+  if (reads_sky && sky.nside != run.scan.nside)
     throw std::invalid_argument("simulate_share: sky nside " + std::to_string(sky.nside) + " differs from the scan's " +
                                 std::to_string(run.scan.nside));
   SimulatedShare out;
@@ -34,15 +35,7 @@ SimulatedShare simulate_share(const RunSpec& run, const sim::SkyMaps& sky, const
   const Pointing& p = *out.pointing;
   const auto ns = static_cast<std::size_t>(out.n_stokes);
   out.sky_pixels = p.sky_pixels();
-  out.sky_at_pixels.resize(out.sky_pixels.size() * ns);
-  for (std::size_t k = 0; k < out.sky_pixels.size(); ++k) {
-    const auto s = static_cast<std::size_t>(out.sky_pixels[k]);
-    out.sky_at_pixels[k * ns] = sky.i[s];
-    if (ns == 3) {
-      out.sky_at_pixels[k * 3 + 1] = sky.q[s];
-      out.sky_at_pixels[k * 3 + 2] = sky.u[s];
-    }
-  }
+  out.sky_at_pixels = sky_at_pixels(sky, holders, out.sky_pixels, out.n_stokes, comm);
   if (sky_used) sky_used();  // `sky` may be gone from here on
   // d_t = I + (Q cos 2ψ + U sin 2ψ), in sim::signal_into's order, with P's
   // weights, the very doubles of cos 2ψ and sin 2ψ: bit for bit its TOD.

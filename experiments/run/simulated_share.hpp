@@ -15,6 +15,7 @@
 
 #include "experiments/run/make_scan.hpp"
 #include "experiments/run/memory_phases.hpp"
+#include "experiments/run/sky_at_pixels.hpp"
 #include "experiments/spec/spec.hpp"
 #include "sim/cmb_sky.hpp"
 #include "sim/noise.hpp"
@@ -45,11 +46,14 @@ std::vector<double> input_at(const SimulatedShare& share, std::span<const int64_
 // run.noise.fknee_list by the interval's index in the whole scan.
 std::vector<sim::NoiseParams> noise_models(const RunSpec& run, std::size_t first_interval, std::size_t intervals);
 
-// sky: at the scan's nside. comm: this process makes only its share.
+// sky: at the scan's nside, held as `holders` says (sky_at_pixels.hpp:
+// with first_process the call is collective, and the other processes' sky
+// is not read). comm: this process makes only its share.
 // phases: where given, the phases "scan" (P and the signal) and "noise" are
 // ended on it as they end. sky_used: where given, called once `sky` is no
 // longer read (its values at P's pixels are in the result).
 SimulatedShare simulate_share(const RunSpec& run, const sim::SkyMaps& sky, const Communicator& comm,
-                              MemoryPhases* phases = nullptr, const std::function<void()>& sky_used = {});
+                              MemoryPhases* phases = nullptr, const std::function<void()>& sky_used = {},
+                              SkyHolders holders = SkyHolders::every_process);
 
 }  // namespace mm::exp

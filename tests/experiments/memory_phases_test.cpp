@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 
 #include <sys/mman.h>
 
@@ -77,6 +78,9 @@ class OtherProcessHolds final : public Communicator {
     all.push_back(0);
     return all;
   }
+  // Not used by these tests: a call is a failure, not a silent no-op.
+  void broadcast(std::span<double>, int) const override { throw std::logic_error("broadcast not expected"); }
+  void broadcast(std::span<int64_t>, int) const override { throw std::logic_error("broadcast not expected"); }
   void abort(int) const override {}
 };
 

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 #include <string>
 
 #include "experiments/run/run_data.hpp"
@@ -28,6 +29,9 @@ class ShareOf final : public Communicator {
   std::vector<int64_t> allgather(std::span<const int64_t> local) const override {
     return std::vector<int64_t>(local.begin(), local.end());
   }
+  // Not used by these tests: a call is a failure, not a silent no-op.
+  void broadcast(std::span<double>, int) const override { throw std::logic_error("broadcast not expected"); }
+  void broadcast(std::span<int64_t>, int) const override { throw std::logic_error("broadcast not expected"); }
   void abort(int) const override {}
 
  private:

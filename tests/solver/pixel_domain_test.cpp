@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
 namespace mm {
 namespace {
 
@@ -19,6 +21,9 @@ class TwoCopies final : public Communicator {
     all.insert(all.end(), local.begin(), local.end());
     return all;
   }
+  // Not used by these tests: a call is a failure, not a silent no-op.
+  void broadcast(std::span<double>, int) const override { throw std::logic_error("broadcast not expected"); }
+  void broadcast(std::span<int64_t>, int) const override { throw std::logic_error("broadcast not expected"); }
   void abort(int) const override {}
 };
 
@@ -40,6 +45,9 @@ class TwoProcesses final : public Communicator {
     all.push_back(9);
     return all;
   }
+  // Not used by these tests: a call is a failure, not a silent no-op.
+  void broadcast(std::span<double>, int) const override { throw std::logic_error("broadcast not expected"); }
+  void broadcast(std::span<int64_t>, int) const override { throw std::logic_error("broadcast not expected"); }
   void abort(int) const override {}
 };
 
