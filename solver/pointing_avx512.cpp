@@ -10,10 +10,6 @@
 
 namespace mm::avx512 {
 
-namespace {
-constexpr double kZeroPixel[3] = {0.0, 0.0, 0.0};  // the map values an excluded sample sees
-}  // namespace
-
 bool available() {
   static const bool yes = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
                           __builtin_cpu_supports("avx512vl");
@@ -30,10 +26,9 @@ MM_AVX512 void depoint_runs(const TabledRuns& p, const double* map, std::size_t 
   }
   const __m512d cos_table = _mm512_load_pd(tc), sin_table = _mm512_load_pd(ts);
   const uint32_t* start = p.runs->starts();
-  const int32_t* pixel = p.runs->pixels();
   for (std::size_t r = p.runs->run_of(begin); start[r] < end; ++r) {
     const std::size_t t0 = std::max<std::size_t>(start[r], begin), t1 = std::min<std::size_t>(start[r + 1], end);
-    const double* mp = pixel[r] >= 0 ? map + 3 * static_cast<std::ptrdiff_t>(pixel[r]) : kZeroPixel;
+    const double* mp = p.map_values(map, r);
     // The run's value for each pair, (m₀ + c_k·m₁) + s_k·m₂ in the scalar
     // order, formed once; each sample then picks its pair's lane.
     const __m512d m0 = _mm512_set1_pd(mp[0]), m1 = _mm512_set1_pd(mp[1]), m2 = _mm512_set1_pd(mp[2]);

@@ -6,18 +6,13 @@
 
 namespace mm {
 
-namespace {
-constexpr double kZeroPixel[3] = {0.0, 0.0, 0.0};  // the map values an excluded sample sees
-}  // namespace
-
 void depoint_runs(const TabledRuns& p, const double* map, std::size_t begin, std::size_t end, double* out) {
   if (begin >= end) return;
   if (p.pairs <= avx512::kMaxPairs && avx512::available()) return avx512::depoint_runs(p, map, begin, end, out);
   const uint32_t* start = p.runs->starts();
-  const int32_t* pixel = p.runs->pixels();
   for (std::size_t r = p.runs->run_of(begin); start[r] < end; ++r) {
     const std::size_t t0 = std::max<std::size_t>(start[r], begin), t1 = std::min<std::size_t>(start[r + 1], end);
-    const double* mp = pixel[r] >= 0 ? map + 3 * static_cast<std::ptrdiff_t>(pixel[r]) : kZeroPixel;
+    const double* mp = p.map_values(map, r);
     const double m0 = mp[0], m1 = mp[1], m2 = mp[2];
     for (std::size_t t = t0; t < t1; ++t) {
       const double* w = p.table + 2 * std::size_t{p.pair[t]};

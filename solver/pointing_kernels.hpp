@@ -18,6 +18,14 @@ struct TabledRuns {
   const uint8_t* pair;   // (n_samples) each sample's index into table
   const double* table;   // (pairs × 2) the distinct cos 2ψ, sin 2ψ
   std::size_t pairs;
+
+  // The three map values run r's samples see: its pixel's, or zeros where
+  // the pixel is excluded (−1).
+  const double* map_values(const double* map, std::size_t r) const {
+    static constexpr double kZeroPixel[3] = {0.0, 0.0, 0.0};
+    const int32_t pixel = runs->pixels()[r];
+    return pixel >= 0 ? map + 3 * static_cast<std::ptrdiff_t>(pixel) : kZeroPixel;
+  }
 };
 
 // out[t − begin] = m₀ + c_t m₁ + s_t m₂ at sample t's pixel (0 where it is −1), t in [begin, end).
