@@ -40,6 +40,7 @@ SolveOutcome SolveSession::solve(std::span<const double> b, IterationObserver* o
   if (!bd_first && pre_.two_level && spec_.start == "deflated") {
     x0 = pre_.two_level->deflated_start(b);
     popt.x0 = x0;
+    popt.invariant = pre_.guard.get();  // A-DEF2: Zᵀ r = 0 held to round-off
   }
   const Preconditioner& m = bd_first || restart_ ? static_cast<const Preconditioner&>(*pb_.bd) : *pre_.m;
   const exp::TimedPreconditioner timed(m);

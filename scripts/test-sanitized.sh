@@ -2,7 +2,8 @@
 # The test suite under AddressSanitizer + UndefinedBehaviorSanitizer
 # (MAPMAKER_SANITIZE=ON, -fno-sanitize-recover=undefined: any UB fails its
 # test), built in build-asan/ and run with ctest minus the `study` and `bench`
-# labels. Needs the packages of scripts/setup.sh; .ci/run calls it after
+# labels, and minus `battery` (issue 28's numerical battery: iteration counts,
+# not memory, and 5 minutes uninstrumented). Needs the packages of scripts/setup.sh; .ci/run calls it after
 # scripts/test.sh. Ends with ctest's summary.
 #
 # -O1 -g1: ASan's recommended optimisation, with line tables for the reports,
@@ -25,6 +26,6 @@ asan="halt_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 cd build-asan
 status=0
-ASAN_OPTIONS="$asan:detect_leaks=1" ctest --output-on-failure -j"$jobs" -LE 'study|bench|cli|mpi|regression' || status=1
+ASAN_OPTIONS="$asan:detect_leaks=1" ctest --output-on-failure -j"$jobs" -LE 'study|bench|cli|mpi|regression|battery' || status=1
 ASAN_OPTIONS="$asan:detect_leaks=0" ctest --output-on-failure -j"$jobs" -L 'cli|mpi|regression' || status=1
 exit $status

@@ -1,6 +1,8 @@
 add_library(mapmaker_solver
   band_toeplitz.cpp
   block_diagonal.cpp
+  coarse_basis.cpp
+  coarse_gain.cpp
   coarse_solve.cpp
   coarse_space.cpp
   fft_plans.cpp
@@ -19,7 +21,8 @@ add_library(mapmaker_solver
   system_matrix.cpp
   tridiagonal_eigen.cpp
   two_level.cpp
-  deflated_restart.cpp)
+  deflated_restart.cpp
+  deflation_guard.cpp)
 target_include_directories(mapmaker_solver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mapmaker_solver
   PUBLIC mapmaker_fftw Eigen3::Eigen OpenMP::OpenMP_CXX MPI::MPI_CXX

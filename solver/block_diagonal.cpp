@@ -102,4 +102,16 @@ void BlockDiagonal::apply_impl(std::span<const double> r, std::span<double> z) c
   }
 }
 
+void BlockDiagonal::apply_blocks(std::span<const double> x, std::span<double> y, std::size_t first_pixel) const {
+  if (n_stokes_ == 1) {
+    for (std::size_t p = 0; p < x.size(); ++p) y[p] = x[p] / inverse_[first_pixel + p];
+    return;
+  }
+  for (std::size_t p = 0; p < x.size() / 3; ++p) {
+    const Eigen::Matrix3d block = unpack(&inverse_[6 * (first_pixel + p)]).inverse();  // SPD 3 × 3
+    Eigen::Map<Eigen::Vector3d> out(&y[3 * p]);
+    out = block * Eigen::Map<const Eigen::Vector3d>(&x[3 * p]);
+  }
+}
+
 }  // namespace mm

@@ -34,6 +34,11 @@ class BlockDiagonal final : public Preconditioner {
   std::size_t cols() const override { return rows(); }
   std::string name() const override { return "bd"; }
   int n_stokes() const { return n_stokes_; }
+  // y = M_BD⁻¹ x on the pixels [first_pixel, first_pixel + x.size() / n_stokes):
+  // the blocks Pᵀ diag(N⁻¹) P themselves, each inverted back from the stored
+  // inverse (set-up only: the two-level preconditioner's measure of how much
+  // its coarse solve amplifies, coarse_gain.hpp).
+  void apply_blocks(std::span<const double> x, std::span<double> y, std::size_t first_pixel = 0) const;
 
  private:
   void apply_impl(std::span<const double> r, std::span<double> z) const override;

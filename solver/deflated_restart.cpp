@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "solver/clock.hpp"
 
@@ -25,6 +26,11 @@ class OffsetObserver final : public IterationObserver {
 // The whole solve from its two phases: rest's iterations after first's, and one
 // residual history end to end (rest's entry 0, its r₀, adds no iteration).
 SolveResult joined(SolveResult first, SolveResult rest) {
+  if (!rest.invariant_drift.empty()) {  // none in the M_BD phase: NaN there
+    std::vector<double> drift(first.rel_residual.size(), std::nan(""));
+    drift.insert(drift.end(), rest.invariant_drift.begin() + 1, rest.invariant_drift.end());
+    rest.invariant_drift = std::move(drift);
+  }
   first.rel_residual.insert(first.rel_residual.end(), rest.rel_residual.begin() + 1, rest.rel_residual.end());
   rest.rel_residual = std::move(first.rel_residual);
   rest.iterations += first.iterations;
@@ -75,6 +81,9 @@ RestartResult deflated_restart_pcg(const SystemMatrix& a, const BlockDiagonal& b
                                                 options.storage);  // rs.has_az: PCG kept its products
   out.factor_s = tl->setup().factor_s;
   out.correction_s = tl->setup().correction_s;
+  out.storage = to_string(tl->storage());
+  out.storage_reason = tl->setup().storage_reason;
+  out.coarse_gain = tl->setup().coarse_gain;
 
   // x₀ = x_m + Z E⁻¹ Zᵀ (b − A x_m): Zᵀ r₀ = 0, the deflated start from x_m.
   std::vector<double> r(b.size());
@@ -84,6 +93,8 @@ RestartResult deflated_restart_pcg(const SystemMatrix& a, const BlockDiagonal& b
   for (std::size_t i = 0; i < x0.size(); ++i) x0[i] += first.x[i];
   PcgOptions from;
   from.x0 = x0;
+  std::optional<DeflationGuard> guard;
+  if (options.variant == DeflationVariant::adef2) from.invariant = &guard.emplace(*tl, a);
   OffsetObserver shifted(observer, first.iterations);
   out.restarted = true;
   SolveResult rest = pcg(a, *tl, b, domain, {stop.tolerance, left, stop.stagnation_window}, &shifted, from);

@@ -9,7 +9,8 @@
 //      Z_D = V Y, and A Z_D = (A V) Y, again without an A-product.
 //   3. TwoLevel from Z_D and A Z_D (E, C; A-DEF2 by default), then PCG again
 //      from the current iterate corrected onto range(Z), x₀ = x_m + Z E⁻¹ Zᵀ r_m
-//      (the deflated start, two_level.hpp), to the same tolerance on ‖b‖.
+//      (the deflated start, two_level.hpp), to the same tolerance on ‖b‖;
+//      A-DEF2 holds Zᵀ r = 0 through it (deflation_guard.hpp).
 //
 // Extra cost over M_BD: two pixel vectors per harvested iteration held until
 // the restart, two GEMMs of n × m × dim Z, E (n dim Z² flops), C (dim Z
@@ -24,6 +25,7 @@
 #include <vector>
 
 #include "solver/block_diagonal.hpp"
+#include "solver/deflation_guard.hpp"
 #include "solver/pcg.hpp"
 #include "solver/ritz.hpp"
 #include "solver/system_matrix.hpp"
@@ -35,7 +37,7 @@ struct RestartOptions {
   int harvest_iterations = 100;  // m: M_BD iterations before the restart
   RitzSelection select;          // which Ritz pairs enter Z_D (eps_tol, max_dim)
   DeflationVariant variant = DeflationVariant::adef2;
-  CoarseStorage storage = CoarseStorage::float32;
+  CoarseStorage storage = CoarseStorage::automatic;
 };
 
 struct RestartResult {
@@ -48,6 +50,8 @@ struct RestartResult {
   std::vector<double> ritz_values, ritz_residuals;
   double ritz_s = 0;              // Z_D and A Z_D from the basis
   double factor_s = 0, correction_s = 0;  // E and its factorisation, C
+  std::string storage = "-", storage_reason = "-";  // how C and Z_D were held, and why
+  double coarse_gain = 0;                 // γ (coarse_gain.hpp)
   std::string fallback;           // why no restart happened although M_BD had not converged; empty otherwise
 };
 

@@ -14,6 +14,22 @@ std::string sci(double v) {
   std::snprintf(buf, sizeof buf, "%.3e", v);
   return buf;
 }
+// Measures the invariant's drift for r (nothing without one), restores it when
+// the drift passes the threshold, and records the drift r is left with.
+// last: the last search direction and its product (null at the start).
+void hold_invariant(const PcgOptions& options, std::span<double> x, std::span<double> r,
+                    const ResidualInvariant::Direction* last, SolveResult& res) {
+  const ResidualInvariant* inv = options.invariant;
+  if (!inv) return;
+  double d = inv->drift(r);
+  if (d > inv->threshold()) {
+    inv->restore(x, r, last);
+    ++res.restorations;
+    d = inv->drift(r);
+  }
+  res.invariant_drift.push_back(d);
+}
+
 }  // namespace
 
 std::string to_string(StopReason r) {
@@ -56,6 +72,7 @@ SolveResult pcg(const LinearOperator& a, const Preconditioner& m, std::span<cons
     a.apply(res.x, q);
     for (std::size_t i = 0; i < n; ++i) r[i] -= q[i];
   }
+  hold_invariant(options, res.x, r, nullptr, res);
   m.apply(r, z);
   auto [rho, rr] = domain.dot2(r, z, r, r);
   res.rel_residual.push_back(std::sqrt(rr / bb));
@@ -108,6 +125,8 @@ SolveResult pcg(const LinearOperator& a, const Preconditioner& m, std::span<cons
       res.x[i] += alpha * p[i];
       r[i] -= alpha * q[i];
     }
+    const ResidualInvariant::Direction last{p, q};
+    hold_invariant(options, res.x, r, &last, res);
     m.apply(r, z);
     const auto [rho_new, rr_new] = domain.dot2(r, z, r, r);
     const double rel = std::sqrt(rr_new / bb);

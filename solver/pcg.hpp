@@ -1,9 +1,12 @@
 #pragma once
 // Preconditioned conjugate gradient, from x₀ = 0 or a given starting guess
-// (PcgOptions::x0, e.g. the deflated start of a two-level solve, two_level.hpp).
+// (PcgOptions::x0, e.g. the deflated start of a two-level solve, two_level.hpp),
+// optionally holding a residual invariant (PcgOptions::invariant, e.g. A-DEF2's
+// Zᵀ r = 0, deflation_guard.hpp) to round-off through the whole solve.
 //
 // per iteration: 1 A-product, 1 M application, 2 pixel-space reductions
-// (pᵀAp, then ‖r‖² and rᵀz fused), 3 axpy-like updates.
+// (pᵀAp, then ‖r‖² and rᵀz fused), 3 axpy-like updates; with an invariant,
+// one more reduction for its drift, and one A-product on each restoration.
 #include <optional>
 #include <span>
 #include <string>
@@ -57,6 +60,39 @@ struct SolveResult {
   // own products (A z_i = A p_i − β_i A p_{i−1}), so that A Z_D = (A V) Y
   // costs no A-product. One per iteration done (v_0 … v_{iterations−1}).
   std::vector<std::vector<double>> lanczos_products;
+  // With PcgOptions::invariant: its drift (ResidualInvariant::drift) for the
+  // residual each iteration hands to M, after any restoration (iterations + 1
+  // entries, like rel_residual), and how many restorations there were.
+  std::vector<double> invariant_drift;
+  int restorations = 0;
+};
+
+// A linear constraint that the residual keeps in exact arithmetic and that
+// the preconditioner relies on, such as A-DEF2's Zᵀ r = 0 from the deflated
+// start. In floating point it drifts; PCG measures the drift every iteration
+// and restores the constraint when the drift passes threshold(). The
+// restoration moves the iterate and the residual together (r = b − A x still
+// holds) and takes the constraint's part out of the last search direction
+// too (which would otherwise put it back into the next residual); both
+// corrections are, to first order, orthogonal to the Krylov vectors built so
+// far, so CG goes on without a restart.
+class ResidualInvariant {
+ public:
+  virtual ~ResidualInvariant() = default;
+  // How far r is from the constraint, relative (collective: every process
+  // gets the same value).
+  virtual double drift(std::span<const double> r) const = 0;
+  virtual double threshold() const = 0;
+  // The last search direction p and its product A p.
+  struct Direction {
+    std::span<double> p;
+    std::span<const double> ap;
+  };
+  // x += δ and r −= A δ, δ chosen so that the constraint holds again for the
+  // r of the last drift() call; the last direction (null at the start, the
+  // same on every process) loses its part that would move r off the
+  // constraint (collective).
+  virtual void restore(std::span<double> x, std::span<double> r, const Direction* last) const = 0;
 };
 
 struct PcgOptions {
@@ -67,6 +103,8 @@ struct PcgOptions {
   // optional, not an empty span: a process holding no pixels passes an empty
   // guess and must still take part in that product.
   std::optional<std::span<const double>> x0;
+  // A constraint on the residual to hold (see ResidualInvariant); not owned.
+  const ResidualInvariant* invariant = nullptr;
 };
 
 // Sees every iteration (progress displays, history writers); solvers never print.

@@ -2,50 +2,33 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "solver/clock.hpp"
+#include "solver/coarse_basis.hpp"
 
 namespace mm {
 
 std::string to_string(DeflationVariant v) { return v == DeflationVariant::adef1 ? "adef1" : "adef2"; }
 
-std::string to_string(CoarseStorage s) { return s == CoarseStorage::float32 ? "float32" : "float64"; }
+std::string to_string(CoarseStorage s) {
+  switch (s) {
+    case CoarseStorage::automatic: return "auto";
+    case CoarseStorage::float32: return "float32";
+    case CoarseStorage::float64: return "float64";
+  }
+  return "unknown";
+}
 
 CoarseStorage coarse_storage_from_string(const std::string& s) {
+  if (s == "auto") return CoarseStorage::automatic;
   if (s == "float32") return CoarseStorage::float32;
   if (s == "float64") return CoarseStorage::float64;
-  throw std::invalid_argument("expected float32 | float64");
+  throw std::invalid_argument("expected auto | float32 | float64");
 }
 
-namespace {
-
-// e = Zᵀ W (A Z) for dense n × r column-major Z and A Z, W the pixel-domain
-// weights: this process's part. One GEMM (r GEMVs would stream Z r times);
-// with weights, over row blocks of W Z so that no weighted copy of Z is held.
-void dense_gram_local(std::span<const double> z, std::span<const double> az, std::size_t n, std::size_t r,
-                      const PixelDomain& domain, std::span<double> e) {
-  const auto nd = static_cast<Eigen::Index>(n), rd = static_cast<Eigen::Index>(r);
-  const Eigen::Map<const Eigen::MatrixXd> zm(z.data(), nd, rd), azm(az.data(), nd, rd);
-  Eigen::Map<Eigen::MatrixXd> em(e.data(), rd, rd);
-  if (domain.is_unweighted()) {
-    em.noalias() = zm.transpose() * azm;
-    return;
-  }
-  em.setZero();
-  const auto ns = static_cast<std::size_t>(domain.n_stokes());
-  constexpr std::size_t kPixels = 1024;
-  Eigen::MatrixXd block;
-  for (std::size_t p0 = 0; p0 < domain.n_pixels(); p0 += kPixels) {
-    const std::size_t p1 = std::min(domain.n_pixels(), p0 + kPixels);
-    const auto r0 = static_cast<Eigen::Index>(p0 * ns), rows = static_cast<Eigen::Index>((p1 - p0) * ns);
-    block = zm.middleRows(r0, rows);
-    for (std::size_t p = p0; p < p1; ++p) block.middleRows(static_cast<Eigen::Index>((p - p0) * ns), static_cast<Eigen::Index>(ns)) *= domain.weight(p);
-    em.noalias() += block.transpose() * azm.middleRows(r0, rows);
-  }
-}
-
-}  // namespace
 
 std::unique_ptr<TwoLevel> TwoLevel::build(const BlockDiagonal& base, CoarseSpace z, const SystemMatrix& a,
                                           DeflationVariant variant, CoarseStorage storage) {
@@ -63,13 +46,21 @@ std::unique_ptr<TwoLevel> TwoLevel::build_with_products(const BlockDiagonal& bas
 
 TwoLevel::TwoLevel(const BlockDiagonal& base, CoarseSpace z, const SystemMatrix& a, DeflationVariant variant,
                    CoarseStorage storage, std::optional<std::vector<double>> az)
-    : base_(&base), z_(std::move(z)), domain_(&a.domain()), variant_(variant), storage_(storage) {
-  const std::size_t n = z_.rows(), r = z_.dim();
+    : base_(&base), z_(std::move(z)), domain_(&a.domain()), variant_(variant) {
+  const std::size_t n = z_.rows();
+  std::size_t r = z_.dim();
   if (n != a.rows() || n != base.rows())
     throw std::invalid_argument("TwoLevel: coarse space of " + std::to_string(n) + " rows for a system of " +
                                 std::to_string(a.rows()));
   if (r == 0) throw std::invalid_argument("TwoLevel: empty coarse space");
   const double t0 = now_s();
+  // A dense Z (Ritz vectors) is made orthonormal and loses its nearly
+  // dependent directions first (coarse_basis.hpp): E is then as well
+  // conditioned as A is on range(Z).
+  if (!z_.is_sparse()) {
+    setup_.dropped_columns = orthonormalise(z_, az ? &*az : nullptr, *domain_);
+    r = z_.dim();
+  }
   const InverseNoise& noise = a.noise();
   const double n_samples = static_cast<double>(a.pointing().n_samples());
   // Whether A Z is given must not depend on this process's share: a process
@@ -116,6 +107,12 @@ TwoLevel::TwoLevel(const BlockDiagonal& base, CoarseSpace z, const SystemMatrix&
   e_ = 0.5 * (e_ + e_.transpose()).eval();  // symmetric in exact arithmetic
   e_solve_.emplace(e_);
   setup_.e_rank = static_cast<long>(e_solve_->rank());
+  // γ from F = Zᵀ M_BD⁻¹ Z (one more r² reduction), for the storage rule and
+  // the deflation guard's threshold (deflation_guard.hpp).
+  Eigen::MatrixXd f = block_gram_local(z_, base, *domain_);
+  domain_->comm().allreduce_sum(std::span<double>(f.data(), r * r));
+  setup_.coarse_gain = coarse_gain(e_, f);
+  storage_ = resolve_storage(storage);
   setup_.factor_s = now_s() - t1;
 
   // C = Z − M_BD A Z, overwriting A Z: with it both variants need one pass
@@ -142,6 +139,27 @@ TwoLevel::TwoLevel(const BlockDiagonal& base, CoarseSpace z, const SystemMatrix&
   }
   setup_.correction_s = now_s() - t2;
   coarse_.resize(r);
+}
+
+CoarseStorage TwoLevel::resolve_storage(CoarseStorage asked) {
+  if (asked != CoarseStorage::automatic) {
+    setup_.storage_reason = "asked for";
+    return asked;
+  }
+  const double u = 0x1p-24;  // float32's unit round-off
+  const double bound = u * setup_.coarse_gain * std::sqrt(static_cast<double>(z_.dim()));
+  char why[160];
+  if (z_.dim() < kFloat32MinDim) {
+    std::snprintf(why, sizeof why, "dim Z %zu < %zu", z_.dim(), kFloat32MinDim);
+    setup_.storage_reason = why;
+    return CoarseStorage::float64;
+  }
+  const double limit = variant_ == DeflationVariant::adef2 ? kFloat32LimitAdef2 : kFloat32LimitAdef1;
+  const bool fits = bound <= limit;
+  std::snprintf(why, sizeof why, "u*gain*sqrt(dim Z) = %.2g %s %.0e (%s)", bound, fits ? "<=" : ">", limit,
+                to_string(variant_).c_str());
+  setup_.storage_reason = why;
+  return fits ? CoarseStorage::float32 : CoarseStorage::float64;
 }
 
 std::vector<double> TwoLevel::correction_column(std::size_t j) const {

@@ -32,6 +32,8 @@ mapmaker_test(solver_tests
     solver/coarse_solve_test.cpp
     solver/two_level_test.cpp
     solver/deflated_start_test.cpp
+    solver/deflation_guard_test.cpp
+    solver/coarse_basis_test.cpp
     solver/deflated_restart_test.cpp
     solver/tridiagonal_eigen_test.cpp
     solver/ritz_test.cpp
@@ -149,11 +151,28 @@ foreach(key grid circles intensity schedules)
   set_tests_properties(RegressionIterationsMatchTheBaseline.${key} PROPERTIES LABELS regression TIMEOUT 120)
 endforeach()
 
-# Issue 15: the a priori two-level solve never stalls where M_BD converges.
-foreach(key grid_intensity grid_fast_fknee5 small_circles_medium)
+# Issue 15: the a priori two-level solve never stalls where M_BD converges
+# (issue 28 added the seed-4 grid, where A-DEF2's Zᵀ r used to drift).
+foreach(key grid_intensity grid_fast_fknee5 small_circles_medium grid_intensity_seed4)
   add_test(NAME TwoLevelNeverLosesToMbd.${key}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/two_level/never_loses.sh $<TARGET_FILE:mapmaker>
             ${CMAKE_CURRENT_SOURCE_DIR}/two_level/${key}.yaml
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(TwoLevelNeverLosesToMbd.${key} PROPERTIES LABELS regression TIMEOUT 300)
 endforeach()
+
+# Issue 28's battery (tests/two_level/battery.py): 40 problems drawn by seed
+# and the seed-4 grid, each solved with M_BD and every two-level coarse space
+# in several round-off paths (float32/float64 storage, two FFT block lengths,
+# 1 and 2 threads). Label battery: in the default run (about 5 minutes on 2
+# cores in four shards), not in the sanitized one (scripts/test-sanitized.sh).
+foreach(shard 0-9 10-19 20-29 30-39)
+  add_test(NAME TwoLevelBatteryNeverLosesNorHangsOnRoundOff.${shard}
+    COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/two_level/battery.py $<TARGET_FILE:mapmaker> --problems ${shard}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(TwoLevelBatteryNeverLosesNorHangsOnRoundOff.${shard} PROPERTIES LABELS battery TIMEOUT 1200)
+endforeach()
+add_test(NAME TwoLevelBatteryNeverLosesNorHangsOnRoundOff.fixed
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/two_level/battery.py $<TARGET_FILE:mapmaker> --problems "" --fixed
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(TwoLevelBatteryNeverLosesNorHangsOnRoundOff.fixed PROPERTIES LABELS battery TIMEOUT 1200)

@@ -108,8 +108,9 @@ MemoryEstimate estimate_memory(const RunSpec& run, const OutputSpec& output, int
   m.krylov_bytes = krylov;
   if (sv.preconditioner == "two_level") {
     // The set-up's peak: A Z (then C) in double, plus C's float32 copy made
-    // before the double one is freed; float64 keeps C alone.
-    const double c_peak = sv.coarse_storage == "float32" ? 1.5 : 1.0;
+    // before the double one is freed; float64 keeps C alone (auto may take
+    // either: counted as float32, the larger peak).
+    const double c_peak = sv.coarse_storage != "float64" ? 1.5 : 1.0;
     double dim = 0;
     if (sv.coarse_space == "a_priori") {
       dim = static_cast<double>(m.size.intervals);

@@ -81,6 +81,9 @@ PreconditionerSetup setup_preconditioner(const Problem& pb, const SolverSpec& sp
                        : TwoLevel::build_with_products(*pb.bd, std::move(z), std::move(az), *pb.a, variant, storage);
   out.a_products += tl->setup().az_a_products;
   out.dim_z = tl->coarse_space().dim();
+  if (tl->setup().dropped_columns > 0)
+    spdlog::info("coarse space: {} of its {} Ritz vectors were nearly dependent on the others and dropped; dim Z = {}",
+                 tl->setup().dropped_columns, out.dim_z + tl->setup().dropped_columns, out.dim_z);
   if (static_cast<std::size_t>(tl->setup().e_rank) < out.dim_z)
     spdlog::warn("coarse space: E = Zᵀ A Z has rank {} for dim Z = {} (dependent columns, e.g. intervals that "
                  "observe the same pixels alike); its pseudo-inverse is used",
@@ -88,6 +91,11 @@ PreconditionerSetup setup_preconditioner(const Problem& pb, const SolverSpec& sp
   out.az_s = tl->setup().az_s;
   out.factor_s = tl->setup().factor_s;
   out.correction_s = tl->setup().correction_s;
+  out.storage = to_string(tl->storage());
+  out.storage_reason = tl->setup().storage_reason;
+  out.coarse_gain = tl->setup().coarse_gain;
+  if (variant == DeflationVariant::adef2 && spec.start == "deflated")
+    out.guard = std::make_unique<DeflationGuard>(*tl, *pb.a);
   out.m = tl.get();
   out.two_level = tl.get();
   out.owned = std::move(tl);
@@ -106,6 +114,9 @@ PreconditionerSetup restart_setup(const RestartResult& rr) {
   pre.factor_s = rr.factor_s;
   pre.correction_s = rr.correction_s;
   pre.setup_s = rr.ritz_s + rr.factor_s + rr.correction_s;
+  pre.storage = rr.storage;
+  pre.storage_reason = rr.storage_reason;
+  pre.coarse_gain = rr.coarse_gain;
   pre.a_products = rr.restarted ? 2 : 0;  // r_m = b − A x_m, then the restarted PCG's r₀ = b − A x₀
   pre.fallback = rr.fallback;
   return pre;

@@ -9,6 +9,7 @@
 #include "experiments/run/problem.hpp"
 #include "experiments/spec/spec.hpp"
 #include "solver/deflated_restart.hpp"
+#include "solver/deflation_guard.hpp"
 #include "solver/pcg.hpp"
 #include "solver/preconditioner.hpp"
 #include "solver/two_level.hpp"
@@ -19,6 +20,9 @@ struct PreconditionerSetup {
   std::unique_ptr<Preconditioner> owned;  // the two-level one; M_BD lives in the Problem
   const Preconditioner* m = nullptr;      // what PCG uses
   const TwoLevel* two_level = nullptr;    // m when it is two-level, for the deflated start
+  // A-DEF2 from the deflated start: what holds Zᵀ r = 0 through the solve
+  // (PcgOptions::invariant); null otherwise.
+  std::unique_ptr<DeflationGuard> guard;
   std::string coarse_space = "none";
   std::size_t dim_z = 0;
   std::vector<double> ritz_values, ritz_residuals;  // a posteriori: the kept Ritz pairs
@@ -29,6 +33,9 @@ struct PreconditionerSetup {
   // its Lanczos coefficients came from an earlier solve), the Ritz vectors
   // from its basis, then TwoLevel's A Z, E and its factorisation, C.
   double prior_s = 0, ritz_s = 0, az_s = 0, factor_s = 0, correction_s = 0;
+  // How C and a dense Z are held, and why (runs.tsv); the coarse gain γ.
+  std::string storage = "-", storage_reason = "-";
+  double coarse_gain = 0;
   // Non-empty when the run asked for two-level and fell back to M_BD (an a
   // posteriori space with no Ritz value below eps_tol): why, for runs.tsv.
   std::string fallback;

@@ -43,7 +43,11 @@ void write_journal_entry(const std::string& out_dir, const RunRecord& record) {
     s << "solve\t" << k;
     for (const auto& c : sv.row) s << '\t' << c;
     s << '\n';
-    for (const auto& h : sv.history) s << "history\t" << k << '\t' << h << '\n';
+    for (std::size_t i = 0; i < sv.history.size(); ++i) {
+      s << "history\t" << k << '\t' << sv.history[i];
+      if (i < sv.coarse_drift.size()) s << '\t' << sv.coarse_drift[i];
+      s << '\n';
+    }
     for (const auto& row : sv.spectrum) {
       s << "spectrum\t" << k;
       for (const auto& c : row) s << '\t' << c;
@@ -91,10 +95,13 @@ std::optional<RunRecord> read_journal_entry(const std::string& out_dir, const st
       if (c.size() != n_columns + 2 || c[1] != std::to_string(rec.solves.size()))
         return bad("a solve line of " + std::to_string(c.size()) + " cells, expected " + std::to_string(n_columns + 2));
       rec.solves.push_back({{c.begin() + 2, c.end()}, {}, {}, {}, {}});
-    } else if (tag == "history" && c.size() == 3) {
+    } else if (tag == "history" && (c.size() == 3 || c.size() == 4)) {
       SolveRecord* s = solve_of(c);
       if (!s) return bad("history of an unknown solve");
+      if ((c.size() == 4) != (s->coarse_drift.size() == s->history.size()) && !s->history.empty())
+        return bad("history lines with and without a coarse drift");
       s->history.push_back(c[2]);
+      if (c.size() == 4) s->coarse_drift.push_back(c[3]);
     } else if (tag == "spectrum" && c.size() == 5) {
       SolveRecord* s = solve_of(c);
       if (!s) return bad("spectrum of an unknown solve");

@@ -10,7 +10,7 @@
 //   mapmaker-journal 1
 //   spec <line of canonical_run_text>            (every line of it)
 //   solve <k> <cells of runs.tsv, run_columns() order>
-//   history <k> <rel_residual>                   (iterations 0, 1, … in order)
+//   history <k> <rel_residual> [<coarse_drift>]  (iterations 0, 1, … in order)
 //   spectrum <k> <which> <index> <value>
 //   kappa <k> <κ as printed in the spectrum legend>
 //   map <k> <file_digest() of journal_map_path(k)>   (with output.maps)
@@ -29,6 +29,7 @@ struct SolveRecord {
   std::vector<std::vector<std::string>> spectrum;  // rows (which, index, value) of spectrum.tsv
   std::string kappa;  // κ for the spectrum plot's legend; empty without a spectrum
   std::string map_digest = {};  // file_digest() of its journal map; empty without output.maps
+  std::vector<std::string> coarse_drift = {};  // like history, ‖Qᵀrᵢ‖/‖rᵢ‖ (deflation_guard.hpp), or empty
 };
 
 struct RunRecord {

@@ -179,7 +179,10 @@ const std::vector<std::string>& run_columns() {
       // The peak of each phase of the run, "sky=…;scan=…;noise=…;…" in MiB (memory_phases.hpp).
       "peak_phases_mib",
       // The peak less the shared libraries' pages (MemoryPhases::private_peak), largest over processes, MiB.
-      "peak_private_mib"};
+      "peak_private_mib",
+      // Two-level: how C and a dense Z were held and why, the coarse gain γ, how often
+      // A-DEF2's Zᵀ r = 0 was restored and the largest ‖Qᵀr‖/‖r‖ left (docs/two_level.md).
+      "coarse_storage", "storage_reason", "coarse_gain", "restorations", "max_coarse_drift"};
   return c;
 }
 
@@ -212,6 +215,20 @@ bool next_run_shares_sky(const ExperimentSpec& spec, const RunSpec& run) {
   const RunSpec& next = spec.runs[i + 1];
   return !run.input.enabled() && !next.input.enabled() &&
          SkyCache::key(next.sky, next.scan.nside) == SkyCache::key(run.sky, run.scan.nside);
+}
+
+// Position of a column in run_columns().
+std::size_t column_of(const char* name) {
+  const auto& c = run_columns();
+  return static_cast<std::size_t>(std::find(c.begin(), c.end(), name) - c.begin());
+}
+
+// The largest finite value of v (NaN if none).
+double largest_finite(const std::vector<double>& v) {
+  double m = std::nan("");
+  for (double d : v)
+    if (std::isfinite(d) && !(d <= m)) m = d;
+  return m;
 }
 
 // Simulates and solves one run; returns what it adds to the outputs (maps
@@ -306,6 +323,7 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
     if (!bd_first && pre.two_level && sv.start == "deflated") {
       x0 = pre.two_level->deflated_start(data.bs[ks]);
       popt.x0 = x0;
+      popt.invariant = pre.guard.get();  // A-DEF2: Zᵀ r = 0 held to round-off
     }
     // A restarted solve starts from M_BD each time (pre then only reports
     // the previous restart's harvest and holds no preconditioner).
@@ -402,17 +420,18 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
                two_level ? join_values(pre.ritz_values, 8) : "-", two_level ? join_values(pre.ritz_residuals, 8) : "-",
                fmt_double(kappa), label, detail_text(pre.fallback, res.detail), fmt_seconds(pre.prior_s),
                fmt_seconds(pre.ritz_s), fmt_seconds(pre.az_s), fmt_seconds(pre.factor_s), fmt_seconds(pre.correction_s)};
+    // Filled in by the caller (record_memory) before the two-level columns.
+    out.row.resize(column_of("coarse_storage"), "-");
+    out.row.insert(out.row.end(), {two_level ? pre.storage : "-", two_level ? pre.storage_reason : "-",
+                                   two_level ? fmt_double(pre.coarse_gain) : "-",
+                                   res.invariant_drift.empty() ? "-" : std::to_string(res.restorations),
+                                   res.invariant_drift.empty() ? "-" : fmt_double(largest_finite(res.invariant_drift))});
     for (double r : res.rel_residual) out.history.push_back(fmt_double(r));
+    for (double d : res.invariant_drift) out.coarse_drift.push_back(fmt_double(d));
     rec.solves.push_back(std::move(out));
   }
   phases.end_phase("solve");
   return rec;
-}
-
-// Position of a column in run_columns().
-std::size_t column_of(const char* name) {
-  const auto& c = run_columns();
-  return static_cast<std::size_t>(std::find(c.begin(), c.end(), name) - c.begin());
 }
 
 // The largest of every process's value (collective).
@@ -608,7 +627,7 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
   out.spec_yaml = (dir / "spec.yaml").string();
 
   TsvTable runs(run_table_columns());
-  TsvTable history({"run", "iter", "rel_residual"});
+  TsvTable history({"run", "iter", "rel_residual", "coarse_drift"});
   TsvTable spectrum({"run", "which", "index", "value"});
   std::vector<std::pair<int, std::string>> spectrum_legend;
   SkyCache skies;
@@ -694,7 +713,8 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
         out.not_converged.push_back("run " + std::to_string(solve_id) + " (" + label + "): " + row[reason_col]);
       runs.add(std::move(row));
       for (std::size_t i = 0; i < s.history.size(); ++i)
-        history.add({std::to_string(solve_id), std::to_string(i), s.history[i]});
+        history.add({std::to_string(solve_id), std::to_string(i), s.history[i],
+                     i < s.coarse_drift.size() ? s.coarse_drift[i] : "-"});
       for (const auto& sp : s.spectrum) spectrum.add({std::to_string(solve_id), sp[0], sp[1], sp[2]});
       if (!s.kappa.empty()) spectrum_legend.emplace_back(solve_id, label + "  κ = " + s.kappa);
       if (failed) continue;

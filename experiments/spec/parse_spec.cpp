@@ -185,7 +185,7 @@ SolverSpec parse_solver(YamlSection s) {
   v.rank = s.int_at_least("rank", v.rank, 0);
   v.eps_tol = s.positive("eps_tol", v.eps_tol);
   v.variant = s.one_of("variant", v.variant, {"adef1", "adef2"});
-  v.coarse_storage = s.one_of("coarse_storage", v.coarse_storage, {"float32", "float64"});
+  v.coarse_storage = s.one_of("coarse_storage", v.coarse_storage, {"auto", "float32", "float64"});
   v.start = s.one_of("start", v.start, {"deflated", "zero"});
   v.krylov_steps = s.int_at_least("krylov_steps", v.krylov_steps, 1);
   v.harvest_iterations = s.int_at_least("harvest_iterations", v.harvest_iterations, 1);

@@ -47,7 +47,8 @@ struct SolverSpec {
   int rank = 0;                       // a_priori: interval groups (0 = one per interval); a posteriori: cap on dim Z (0 = none)
   double eps_tol = 0.2;               // a posteriori: keep Ritz values below this
   std::string variant = "adef2";      // adef2 | adef1 (the paper's eq. 2; can stall, docs/two_level.md)
-  std::string coarse_storage = "float32";  // float32 | float64: how C and a dense Z are held for the application
+  std::string coarse_storage = "auto";  // auto | float32 | float64: how C and a dense Z are held for the application
+                                       // (auto: by the rounding error bound, two_level.hpp)
   std::string start = "deflated";     // two_level: deflated (x₀ = Z E⁻¹ Zᵀ b) | zero (x₀ = 0, the paper's)
   int krylov_steps = 500;             // a_posteriori: most Arnoldi steps of the prior solve
   bool az_from_krylov = true;         // a posteriori: A Z_D from the Krylov basis' own products (one more pixel

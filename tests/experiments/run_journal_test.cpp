@@ -20,6 +20,7 @@ class RunJournal : public ::testing::Test {
     rec_.spec_text = "seed=1\nsolver.tolerance=1e-06\n";
     rec_.solves.push_back({{"", "1", "grid"}, {"1", "0.5", "0.01"}, {{"smallest", "1", "0.25"}}, "12.5"});
     rec_.solves.push_back({{"", "1", "grid"}, {"1", "0.1"}, {}, ""});
+    rec_.solves[0].coarse_drift = {"1e-18", "2.5e-12", "9.9e-09"};  // a two-level solve's ‖Qᵀr‖/‖r‖
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::string dir_;
@@ -36,7 +37,9 @@ TEST_F(RunJournal, AnEntryReadsBackAsItWasWritten) {
   EXPECT_EQ(got->solves[0].history, rec_.solves[0].history);
   EXPECT_EQ(got->solves[0].spectrum, rec_.solves[0].spectrum);
   EXPECT_EQ(got->solves[0].kappa, "12.5");
+  EXPECT_EQ(got->solves[0].coarse_drift, rec_.solves[0].coarse_drift);
   EXPECT_EQ(got->solves[1].history, rec_.solves[1].history);
+  EXPECT_TRUE(got->solves[1].coarse_drift.empty());
   EXPECT_TRUE(got->solves[1].kappa.empty());
 }
 

@@ -26,7 +26,8 @@ run() {  # run NP OUT ARGS...
   timeout 300 "$mpiexec" --oversubscribe --mca pml ob1 --mca btl self,vader -np "$np" \
     "$mapmaker" --log-level warn run "$@" --out "$work/$out" >/dev/null
 }
-# Same runs and iterations, residuals within 1e-9 relative (column 3 of history.tsv).
+# Same runs and iterations, residuals within 1e-9 relative (column 3 of
+# history.tsv's four: run, iter, rel_residual, coarse_drift).
 # The process count changes the order in which a shared pixel's partial sums
 # are added, and CG carries that round-off on; history.tsv prints 10 digits, so
 # 1e-10 would be its print resolution (seen: 1.4e-10 after 54 iterations).
@@ -36,8 +37,8 @@ same() {  # same OUT_A OUT_B
     { echo "FAIL: $1 and $2 differ in runs or iterations"; diff <(cut -f1,5,6,8,19,20 "$a/runs.tsv") <(cut -f1,5,6,8,19,20 "$b/runs.tsv"); exit 1; }
   paste "$a/history.tsv" "$b/history.tsv" | awk -F'\t' -v name="$1 vs $2" '
     NR > 1 {
-      if ($1 != $4 || $2 != $5) { print "FAIL: " name ": history rows differ at line " NR; exit 1 }
-      d = $3 - $6; if (d < 0) d = -d; r = d / ($3 > 0 ? $3 : 1); if (r > m) m = r
+      if ($1 != $5 || $2 != $6) { print "FAIL: " name ": history rows differ at line " NR; exit 1 }
+      d = $3 - $7; if (d < 0) d = -d; r = d / ($3 > 0 ? $3 : 1); if (r > m) m = r
     }
     END { if (m > 1e-9) { printf "FAIL: %s: residuals differ by %.3e relative\n", name, m; exit 1 }
           printf "ok: %s, %d residuals, largest relative difference %.3e\n", name, NR - 1, m }'
