@@ -58,6 +58,8 @@ Result make_result(const SolveOutcome& o, const exp::Problem& pb, int nside, con
   r.detail = res.detail;
   r.residuals = vector_array(res.rel_residual);
   r.true_residual = res.true_rel_residual;
+  r.coarse_drift = vector_array(res.invariant_drift);
+  r.restorations = res.restorations;
   r.preconditioner = o.preconditioner;
   r.coarse_space = o.coarse_space;
   r.variant = o.variant;
@@ -103,6 +105,10 @@ void bind_result(py::module_& m) {
       .def_readonly("detail", &Result::detail)
       .def_readonly("residuals", &Result::residuals, "(iterations + 1) ‖r_i‖/‖b‖, as history.tsv")
       .def_readonly("true_residual", &Result::true_residual, "‖b − A x‖/‖b‖ recomputed at the end")
+      .def_readonly("coarse_drift", &Result::coarse_drift,
+                    "(iterations + 1) ‖Qᵀr_i‖/‖r_i‖ held below 1e-8 by A-DEF2's deflation guard, as history.tsv; "
+                    "empty without it")
+      .def_readonly("restorations", &Result::restorations, "restorations of Zᵀ r = 0 (one A-product each)")
       .def_readonly("preconditioner", &Result::preconditioner)
       .def_readonly("coarse_space", &Result::coarse_space)
       .def_readonly("variant", &Result::variant)

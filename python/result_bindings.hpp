@@ -27,6 +27,8 @@ struct Result {
   std::string detail;         // why it stopped short, or why a converged solve is odd; "" otherwise
   pybind11::array residuals;  // (iterations + 1) ‖rᵢ‖/‖b‖, the history.tsv column
   double true_residual = 0;   // ‖b − A x‖/‖b‖ recomputed at the end
+  pybind11::array coarse_drift;  // (iterations + 1) ‖Qᵀrᵢ‖/‖rᵢ‖ of A-DEF2 from the deflated start, else empty
+  int restorations = 0;          // of Zᵀ r = 0 by the deflation guard (one A-product each)
   std::string preconditioner, coarse_space, variant, fallback;
   std::size_t dim_z = 0;
   pybind11::array ritz_values, ritz_residuals;  // (dim Z) a posteriori: the kept Ritz pairs

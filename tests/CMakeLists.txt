@@ -152,8 +152,9 @@ foreach(key grid circles intensity schedules)
 endforeach()
 
 # Issue 15: the a priori two-level solve never stalls where M_BD converges
-# (issue 28 added the seed-4 grid, where A-DEF2's Zᵀ r used to drift).
-foreach(key grid_intensity grid_fast_fknee5 small_circles_medium grid_intensity_seed4)
+# (issue 28 added the seed-4 grid, where A-DEF2's Zᵀ r used to drift, and a
+# first-PCG a posteriori space with ghost Ritz vectors).
+foreach(key grid_intensity grid_fast_fknee5 small_circles_medium grid_intensity_seed4 ghost_ritz_vectors)
   add_test(NAME TwoLevelNeverLosesToMbd.${key}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/two_level/never_loses.sh $<TARGET_FILE:mapmaker>
             ${CMAKE_CURRENT_SOURCE_DIR}/two_level/${key}.yaml
@@ -161,12 +162,12 @@ foreach(key grid_intensity grid_fast_fknee5 small_circles_medium grid_intensity_
   set_tests_properties(TwoLevelNeverLosesToMbd.${key} PROPERTIES LABELS regression TIMEOUT 300)
 endforeach()
 
-# Issue 28's battery (tests/two_level/battery.py): 40 problems drawn by seed
+# Issue 28's battery (tests/two_level/battery.py): 44 problems drawn by seed
 # and the seed-4 grid, each solved with M_BD and every two-level coarse space
 # in several round-off paths (float32/float64 storage, two FFT block lengths,
-# 1 and 2 threads). Label battery: in the default run (about 5 minutes on 2
-# cores in four shards), not in the sanitized one (scripts/test-sanitized.sh).
-foreach(shard 0-9 10-19 20-29 30-39)
+# 1 and 2 threads). Label battery: outside scripts/test.sh's run and the
+# sanitized one; .ci/run runs it (ctest -L battery).
+foreach(shard 0-10 11-21 22-32 33-43)
   add_test(NAME TwoLevelBatteryNeverLosesNorHangsOnRoundOff.${shard}
     COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/two_level/battery.py $<TARGET_FILE:mapmaker> --problems ${shard}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -22,6 +22,7 @@ def test_a_posteriori_from_python_equals_the_cli(space, tmp_path):
     rows = [l.rstrip("\n").split("\t") for l in open(tmp_path / "runs.tsv")]
     cli = dict(zip(rows[0], rows[1]))
     history = [l.split("\t")[2].strip() for l in open(tmp_path / "history.tsv").readlines()[1:]]
+    drift = [l.split("\t")[3].strip() for l in open(tmp_path / "history.tsv").readlines()[1:]]
 
     overrides = ["sweep=", "solver.lambda_t=128"]
     sim = mapmaker.simulate(SCAN, overrides=overrides)
@@ -33,3 +34,7 @@ def test_a_posteriori_from_python_equals_the_cli(space, tmp_path):
     assert ",".join("%.10g" % v for v in r.ritz_values[:8]) + ("" if r.dim_z <= 8 else ",...") == cli["ritz_values"]
     assert r.iterations == int(cli["iterations"])
     assert history_text(r.residuals) == history
+    # A-DEF2's deflation guard: the same drift history and restorations, held within 1e-8.
+    assert history_text(r.coarse_drift) == drift
+    assert r.restorations == int(cli["restorations"])
+    assert len(r.coarse_drift) == r.iterations + 1 and max(r.coarse_drift) <= 1e-8

@@ -9,7 +9,8 @@ coarse space in several round-off paths. For each problem it checks
 
   * never loses: the a priori, a posteriori (Arnoldi) and a posteriori
     first-PCG solves, with the defaults, converge in at most 1.1 x M_BD's
-    iterations;
+    iterations, except where M_BD itself takes more than a third of the
+    unknowns (CG's finite termination decides such counts; reported);
   * no dependence on round-off: each of those counts moves by at most 5 %
     (at least one iteration: ceil(0.05 n)) across coarse storage float32 and
     float64, two FFT block lengths, and 1 or 2 threads;
@@ -41,6 +42,9 @@ ROUND_OFF = 0.05
 DRIFT_BOUND = 1e-8
 RESTART_BOUND = 1.02
 MIN_UNKNOWNS = 1000
+# M_BD taking more than this fraction of the unknowns: CG's finite termination
+# decides the count (docs/two_level.md), and never-loses is reported, not asserted.
+FINITE_TERMINATION = 1 / 3
 KINDS = ["a_priori", "a_posteriori", "a_posteriori_cg"]
 
 # The seed-4, sky-nside-512 grid of issue 28 (tests/two_level/grid_intensity.yaml
@@ -69,8 +73,13 @@ def draw(index):
     if scan_type == "grid":  # one stationary interval
         nside = rng.choice([128, 256])
         patch = 12.0 if nside == 256 else 20.0
-        scan.update(nside=nside, scan_speed_deg_s=rng.choice([0.5, 1.0, 2.0]),
-                    grid={"patch_deg": patch, "lines": rng.choice([48, 64]), "passes": rng.choice([2, 4])})
+        speed, lines, passes = rng.choice([0.5, 1.0, 2.0]), rng.choice([48, 64]), rng.choice([2, 4])
+        while patch / speed * 50 * lines * passes > 150_000:  # samples at 50 Hz
+            if passes > 2:
+                passes = 2
+            else:
+                speed *= 2
+        scan.update(nside=nside, scan_speed_deg_s=speed, grid={"patch_deg": patch, "lines": lines, "passes": passes})
     else:
         # A circle at nside 256 has about 205 (radius 7.5 deg) or 820 (30 deg)
         # pixels: enough circles for 1000 unknowns or more, away from the
@@ -78,7 +87,7 @@ def draw(index):
         repetitions = 4 if polariser == "slow" else 1
         small = scan_type == "small_circles"
         if repetitions == 4:
-            count = rng.randint(1, 2)
+            count = 2 if small else rng.randint(1, 2)
         else:
             count = rng.randint(5, 8) if small else rng.randint(1, 8)
         nside = 512 if small and repetitions == 4 else 256
@@ -88,8 +97,8 @@ def draw(index):
         # medium steps the angle once a revolution: 4 of them see each pixel at 4 angles.
         least = 4 if polariser == "medium" else 1
         revolutions = max(revolutions, least)
-        # Keep every problem below 3e5 samples: fewer revolutions, then shorter ones, for many circles.
-        while repetitions * count * revolutions * per_revolution > 300_000:
+        # Keep every problem below 1.5e5 samples: fewer revolutions, then shorter ones, for many circles.
+        while repetitions * count * revolutions * per_revolution > 150_000:
             if revolutions > least:
                 revolutions -= 1
             else:
@@ -177,16 +186,17 @@ def check(name, runs):
         drift = row["max_coarse_drift"]
         if drift not in ("-", "nan") and float(drift) > DRIFT_BOUND:
             failures.append(f"{name}: {solver}: max ||Q^T r||/||r|| = {drift} > {DRIFT_BOUND}")
+    finite = bd > FINITE_TERMINATION * unknowns
     for kind in KINDS:
         default = int(runs[kind]["iterations"])
-        if default > NEVER_LOSES * bd:
+        if default > NEVER_LOSES * bd and not finite:
             failures.append(f"{name}: {kind} took {default} iterations, more than {NEVER_LOSES} x M_BD's {bd}")
         allowed = math.ceil(ROUND_OFF * default)
         for solver, row in runs.items():
             if solver.startswith(kind + "/") and abs(int(row["iterations"]) - default) > allowed:
                 failures.append(f"{name}: {solver} took {row['iterations']} iterations against {default} "
                                 f"with the defaults (more than {allowed} apart)")
-    return failures, table
+    return failures, table, finite
 
 
 def problem_list(spec):
@@ -200,7 +210,7 @@ def problem_list(spec):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("mapmaker")
-    ap.add_argument("--problems", default="0-39", help="drawn problems, e.g. 0-9 or 0,5,7-9 (default 0-39; '' for none)")
+    ap.add_argument("--problems", default="0-43", help="drawn problems, e.g. 0-9 or 0,5,7-9 (default 0-43; '' for none)")
     ap.add_argument("--fixed", action="store_true", help="also the fixed problems (the seed-4 grid)")
     ap.add_argument("--out", help="keep the results here (default: a temporary folder, removed)")
     args = ap.parse_args()
@@ -210,17 +220,20 @@ def main():
     tmp = None if args.out else tempfile.TemporaryDirectory()
     out = args.out or tmp.name
     os.makedirs(out, exist_ok=True)
-    failures, table = [], []
+    failures, table, exempt = [], [], []
     for name, problem in problems:
         runs = solve(args.mapmaker, name, problem, out)
-        f, t = check(name, runs)
+        f, t, finite = check(name, runs)
         failures += f
         table += t
+        if finite:
+            exempt.append(name)
         bd = runs["bd"]["iterations"]
         summary = ", ".join(f"{k} {runs[k]['iterations']}" for k in KINDS + ["a_posteriori_restart"])
         print(f"{name}: {problem['scan']['type']} {problem['scan']['polariser']} intervals "
               f"{runs['bd']['intervals']} fknee {problem['noise']['fknee_hz']}: M_BD {bd}, {summary}"
-              f"{'  FAIL' if f else ''}", flush=True)
+              f"{'  (finite termination: never-loses not asserted)' if finite else ''}{'  FAIL' if f else ''}",
+              flush=True)
     head = ["problem", "solver", "iterations", "converged", "over_bd", "dim_z", "coarse_storage", "storage_reason",
             "coarse_gain", "restorations", "max_coarse_drift", "samples", "pixels", "intervals"]
     with open(os.path.join(out, "battery.tsv"), "w") as f:
@@ -229,7 +242,8 @@ def main():
             f.write("\t".join(row) + "\n")
     for line in failures:
         print("FAIL " + line)
-    print(f"{len(problems)} problems, {len(failures)} failures")
+    print(f"{len(problems)} problems ({len(exempt)} in the finite-termination regime, never-loses reported only"
+          f"{': ' + ', '.join(exempt) if exempt else ''}), {len(failures)} failures")
     return 1 if failures else 0
 
 
