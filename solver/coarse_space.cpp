@@ -67,6 +67,30 @@ CoarseSpace CoarseSpace::a_priori(const Pointing& pointing, const InverseNoise& 
   return z;
 }
 
+CoarseSpace CoarseSpace::a_priori_binned(const Pointing& pointing, const InverseNoise& noise, const LinearOperator& m_bd,
+                                         std::size_t rank, const PixelDomain* domain, std::size_t first_interval,
+                                         std::size_t total_intervals) {
+  const std::size_t k_local = noise.n_intervals();
+  const std::size_t k = total_intervals ? total_intervals : k_local;
+  if (rank == 0 || rank > k) rank = k;
+  const std::size_t n = pointing.cols();
+  std::vector<double> columns(n * rank, 0.0), tod(pointing.rows(), 0.0), map(n);
+  for (std::size_t g = 0; g < rank; ++g) {
+    std::fill(tod.begin(), tod.end(), 0.0);
+    for (std::size_t j = 0; j < k_local; ++j)
+      if ((first_interval + j) * rank / k == g)
+        std::fill(tod.begin() + static_cast<std::ptrdiff_t>(noise.interval_begin(j)),
+                  tod.begin() + static_cast<std::ptrdiff_t>(noise.interval_end(j)), noise.diagonal(j));
+    pointing.apply_transpose(tod, map);
+    if (domain) domain->reduce(map);  // every process's share of the group's samples
+    m_bd.apply(map, std::span<double>(columns).subspan(g * n, n));
+  }
+  CoarseSpace z = dense_matrix(std::move(columns), n, rank, pointing.n_stokes());
+  z.group_of_interval_.resize(k_local);
+  for (std::size_t j = 0; j < k_local; ++j) z.group_of_interval_[j] = (first_interval + j) * rank / k;
+  return z;
+}
+
 CoarseSpace CoarseSpace::dense(std::vector<std::vector<double>> columns, std::size_t n, int n_stokes) {
   CoarseSpace z;
   z.n_ = n;
@@ -143,6 +167,17 @@ void weighted_transpose_product(std::span<const double> matrix, std::size_t r, s
   Eigen::VectorXd wv(nd);
   domain.weight_values(v, std::span<double>(wv.data(), n));
   Eigen::Map<Eigen::VectorXd>(c.data(), rd) = m.transpose() * wv;
+}
+
+std::vector<double> CoarseSpace::sparse_gram_local(const PixelDomain& domain) const {
+  MM_ASSERT(sparse_, "sparse_gram_local of a dense coarse space");
+  std::vector<double> g(dim_ * dim_, 0.0);
+  for (std::size_t p = 0; p + 1 < row_start_.size(); ++p) {
+    const double w = domain.weight(p);
+    for (std::size_t a = row_start_[p]; a < row_start_[p + 1]; ++a)
+      for (std::size_t b = row_start_[p]; b < row_start_[p + 1]; ++b) g[col_[b] * dim_ + col_[a]] += w * val_[a] * val_[b];
+  }
+  return g;
 }
 
 std::vector<double> CoarseSpace::column(std::size_t j) const {

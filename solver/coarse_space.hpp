@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "solver/inverse_noise.hpp"
+#include "solver/linear_operator.hpp"
 #include "solver/pixel_domain.hpp"
 #include "solver/pointing.hpp"
 
@@ -34,6 +35,16 @@ class CoarseSpace {
   static CoarseSpace a_priori(const Pointing& pointing, const InverseNoise& noise, std::size_t rank = 0,
                               const PixelDomain* domain = nullptr, std::size_t first_interval = 0,
                               std::size_t total_intervals = 0);
+  // The binned map of each interval group's offset: column g = M_BD Pᵀ D 1_g,
+  // D = diag(N⁻¹), 1_g the time stream that is 1 on the group's samples.
+  // In I it is Z_S weighted by each interval's white-noise level; in Q, U it
+  // holds what an offset of those samples looks like through the polariser,
+  // so that the slow polariser's repetitions, which Z_S cannot tell apart
+  // (identical columns), give independent columns. Dense (n × groups).
+  // m_bd: M_BD applied to a map (the block-diagonal preconditioner).
+  static CoarseSpace a_priori_binned(const Pointing& pointing, const InverseNoise& noise, const LinearOperator& m_bd,
+                                     std::size_t rank = 0, const PixelDomain* domain = nullptr,
+                                     std::size_t first_interval = 0, std::size_t total_intervals = 0);
   // Dense columns, each of length n.
   static CoarseSpace dense(std::vector<std::vector<double>> columns, std::size_t n, int n_stokes);
   // Dense, from an n × r column-major matrix (taken over, not copied).
@@ -59,6 +70,9 @@ class CoarseSpace {
   std::span<const uint32_t> columns_of_pixel(std::size_t p) const {
     return std::span<const uint32_t>(col_).subspan(row_start_[p], row_start_[p + 1] - row_start_[p]);
   }
+  // Sparse only: G = Zᵀ W Z (dim × dim, column-major), this process's part
+  // (sum over processes for the whole), from each pixel's few entries.
+  std::vector<double> sparse_gram_local(const PixelDomain& domain) const;
   // Column j as a dense vector of length n.
   std::vector<double> column(std::size_t j) const;
 

@@ -58,6 +58,10 @@ RestartResult deflated_restart_pcg(const SystemMatrix& a, const BlockDiagonal& b
   }
 
   const double t1 = now_s();
+  // Every Ritz pair below eps_tol, resolved or not (not kResolvedRitzResidual):
+  // the restart loses the M_BD solve's search directions, and the unresolved
+  // low end of the spectrum is part of what they held (only the resolved
+  // pairs cost 12 % more iterations on DeflatedRestart's test).
   RitzSpace rs = lanczos_ritz(first, domain, options.select);
   std::vector<std::vector<double>>().swap(first.lanczos_vectors);  // the basis is no longer needed
   std::vector<std::vector<double>>().swap(first.lanczos_products);

@@ -136,6 +136,7 @@ RitzSpace arnoldi_ritz(const LinearOperator& a, const Preconditioner& m, std::sp
     if (!(lam(i).real() < select.eps_tol)) continue;
     if (select.max_dim && kept.size() >= select.max_dim) continue;
     const double resid = std::abs(h_next) * std::abs(y(md - 1, i)) / y.col(i).norm();
+    if (!(resid <= select.max_relative_residual * std::abs(lam(i).real()))) continue;  // not resolved yet
     if (lam(i).imag() < 0) continue;  // the conjugate's real and imaginary parts are taken with its twin
     kept.push_back(y.col(i).real());
     out.values.push_back(lam(i).real());
@@ -173,14 +174,20 @@ RitzSpace lanczos_ritz(const SolveResult& r, const PixelDomain& domain, const Ri
   for (Eigen::Index i = 0; i < md; ++i) {
     const double lam = values(i);
     out.all_values.push_back(lam);
-    if (lam < select.eps_tol && (!select.max_dim || out.values.size() < select.max_dim)) out.values.push_back(lam);
+    if (lam < select.eps_tol) out.values.push_back(lam);  // candidates; the cap applies to the resolved ones
   }
   const Eigen::MatrixXd y = tridiagonal_eigenvectors(diag, sub, out.values);
   std::vector<Eigen::VectorXd> kept;
+  std::vector<double> resolved;  // the values of the pairs kept
   for (Eigen::Index j = 0; j < y.cols(); ++j) {
+    const double resid = std::abs(t_next * y(md - 1, j)), lam = out.values[static_cast<std::size_t>(j)];
+    if (!(resid <= select.max_relative_residual * std::abs(lam))) continue;  // not resolved yet
+    if (select.max_dim && kept.size() >= select.max_dim) break;
     kept.push_back(y.col(j));
-    out.residuals.push_back(std::abs(t_next * y(md - 1, j)));
+    resolved.push_back(lam);
+    out.residuals.push_back(resid);
   }
+  out.values = std::move(resolved);
   const bool with_products = r.lanczos_products.size() >= m;
   out.z = ritz_vectors(basis, kept, domain, with_products ? &r.lanczos_products : nullptr, &out.az, &out.has_az);
   return out;

@@ -9,6 +9,7 @@
 //     A-product: PCG's α, β give the Lanczos tridiagonal T_m of M A and its
 //     Lanczos vectors v_i = ±z_i/√(r_iᵀz_i) the basis (Saad, Iterative Methods,
 //     section 6.7.3).
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -23,7 +24,20 @@ namespace mm {
 struct RitzSelection {
   double eps_tol = 0.2;     // keep Ritz values with Re λ < eps_tol
   std::size_t max_dim = 0;  // keep at most this many (the smallest first); 0 = no cap
+  // ... and whose residual estimate ‖M A u − λ u‖ (unit u) is at most this
+  // times λ; infinity keeps every pair below eps_tol.
+  double max_relative_residual = std::numeric_limits<double>::infinity();
 };
+
+// The a posteriori space from a PCG solve's Lanczos coefficients
+// (a_posteriori_cg) keeps only the pairs the Krylov space has resolved, with
+// a residual of at most 0.3 λ. Without the others its iteration counts agree
+// to 1 % whatever the thread count or FFT length; with them they did not (168
+// and 188 iterations, 396 and 422, on two battery problems of issue 28;
+// docs/two_level.md, "In finite precision"). 0.5 did not hold them. The
+// Arnoldi space (fully orthogonalised) held them with every pair, and keeps
+// them: the filter cost it up to 1.9× in iterations where it was tried.
+inline constexpr double kResolvedRitzResidual = 0.3;
 
 struct RitzSpace {
   CoarseSpace z;                   // Z_D, unit-norm columns

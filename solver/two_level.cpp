@@ -131,7 +131,12 @@ TwoLevel::TwoLevel(const BlockDiagonal& base, CoarseSpace z, const SystemMatrix&
   if (storage_ == CoarseStorage::float32) {
     correction_f_ = FloatColumns(correction_, n, r);
     std::vector<double>().swap(correction_);
-    if (!z_.is_sparse()) {
+    // A-DEF2 adds Z E⁻¹ Cᵀ r: Z stays in double there, since a rounded Z
+    // would put its rounding straight into range(Z)'s complement of the step
+    // and the drift of Zᵀ r (float32 Z_D needed a restoration every
+    // iteration and moved counts by up to 7 % on the battery). A-DEF1 reads
+    // Z in its transpose product only.
+    if (!z_.is_sparse() && variant_ == DeflationVariant::adef1) {
       z_f_ = FloatColumns(n, r);
       for (std::size_t g = 0; g < r; ++g) z_f_.set_column(g, z_.column(g));
     }
@@ -184,7 +189,7 @@ std::vector<double> TwoLevel::deflated_start(std::span<const double> b) const {
 }
 
 void TwoLevel::stored_transpose_product(bool of_c, std::span<const double> r, std::span<double> c) const {
-  if (!of_c && (z_.is_sparse() || storage_ == CoarseStorage::float64)) {
+  if (!of_c && (z_.is_sparse() || z_f_.empty())) {
     z_.apply_transpose_local(r, *domain_, c);
   } else if (storage_ == CoarseStorage::float32) {
     std::span<const double> v = r;
@@ -199,7 +204,7 @@ void TwoLevel::stored_transpose_product(bool of_c, std::span<const double> r, st
 }
 
 void TwoLevel::stored_add_product(bool of_c, std::span<const double> e, std::span<double> out) const {
-  if (!of_c && (z_.is_sparse() || storage_ == CoarseStorage::float64)) {
+  if (!of_c && (z_.is_sparse() || z_f_.empty())) {
     z_.apply_add(e, out);
   } else if (storage_ == CoarseStorage::float32) {
     (of_c ? correction_f_ : z_f_).add_product(e, out);

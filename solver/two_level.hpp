@@ -123,7 +123,7 @@ class TwoLevel final : public Preconditioner {
   CoarseStorage storage_ = CoarseStorage::float64;
   std::vector<double> correction_;  // (n × r) column-major: A Z during the set-up, then C (float64 only)
   FloatColumns correction_f_;       // C (float32 only)
-  FloatColumns z_f_;                // a dense Z (float32 only)
+  FloatColumns z_f_;                // a dense Z (float32 under A-DEF1 only)
   Eigen::MatrixXd e_;
   std::optional<CoarseSolve> e_solve_;
   TwoLevelSetup setup_;

@@ -2,6 +2,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include <Eigen/Dense>
+
 #include <chrono>
 
 #include "experiments/io/tsv_table.hpp"
@@ -10,6 +12,41 @@
 #include "solver/two_level.hpp"
 
 namespace mm::exp {
+
+namespace {
+
+// Whether Z_S's columns are dependent: G = Z_Sᵀ Z_S singular to 1e-12 of
+// its largest eigenvalue (collective: one reduction of dim Z² values).
+bool dependent_columns(const CoarseSpace& z, const PixelDomain& domain) {
+  std::vector<double> g = z.sparse_gram_local(domain);
+  domain.comm().allreduce_sum(g);
+  const auto r = static_cast<Eigen::Index>(z.dim());
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(Eigen::Map<Eigen::MatrixXd>(g.data(), r, r),
+                                                           Eigen::EigenvaluesOnly);
+  const Eigen::VectorXd& v = eig.eigenvalues();
+  return v(0) <= 1e-12 * v(r - 1);
+}
+
+}  // namespace
+
+CoarseSpace a_priori_space(const Problem& pb, const SolverSpec& spec, std::string& columns) {
+  const auto rank = static_cast<std::size_t>(spec.rank);
+  auto binned = [&] {
+    columns = "binned";
+    return CoarseSpace::a_priori_binned(*pb.pointing, *pb.noise, *pb.bd, rank, pb.domain.get(), pb.first_interval,
+                                        pb.total_intervals);
+  };
+  if (spec.a_priori_columns == "binned") return binned();
+  CoarseSpace z = CoarseSpace::a_priori(*pb.pointing, *pb.noise, rank, pb.domain.get(), pb.first_interval,
+                                        pb.total_intervals);
+  columns = "hit_fractions";
+  if (spec.a_priori_columns == "auto" && z.dim() > 1 && dependent_columns(z, *pb.domain)) {
+    spdlog::info("coarse space a_priori: the hit fractions of some interval groups coincide (e.g. the slow "
+                 "polariser's repetitions); taking each group's binned offset instead (solver.a_priori_columns)");
+    return binned();
+  }
+  return z;
+}
 
 PreconditionerSetup setup_preconditioner(const Problem& pb, const SolverSpec& spec, std::span<const double> prior_b,
                                          const SolveResult* lanczos) {
@@ -31,8 +68,7 @@ PreconditionerSetup setup_preconditioner(const Problem& pb, const SolverSpec& sp
   std::vector<double> az;  // A Z from the Krylov basis' products, when kept (has_az)
   bool has_az = false;
   if (spec.coarse_space == "a_priori") {
-    z = CoarseSpace::a_priori(*pb.pointing, *pb.noise, static_cast<std::size_t>(spec.rank), pb.domain.get(),
-                              pb.first_interval, pb.total_intervals);
+    z = a_priori_space(pb, spec, out.coarse_columns);
   } else {
     RitzSpace rs;
     const double t_prior = now_s();
@@ -54,7 +90,9 @@ PreconditionerSetup setup_preconditioner(const Problem& pb, const SolverSpec& sp
       }
       const double a_products = rs.a_products;
       const double t_ritz = now_s();
-      rs = lanczos_ritz(*lanczos, *pb.domain, select);
+      RitzSelection resolved = select;
+      resolved.max_relative_residual = kResolvedRitzResidual;
+      rs = lanczos_ritz(*lanczos, *pb.domain, resolved);
       rs.a_products = a_products;
       out.ritz_s = now_s() - t_ritz;
     }
@@ -73,6 +111,7 @@ PreconditionerSetup setup_preconditioner(const Problem& pb, const SolverSpec& sp
     out.ritz_values = rs.values;
     out.ritz_residuals = rs.residuals;
     z = std::move(rs.z);
+    out.coarse_columns = "ritz";
     az = std::move(rs.az);
     has_az = rs.has_az;
   }
@@ -106,6 +145,7 @@ PreconditionerSetup setup_preconditioner(const Problem& pb, const SolverSpec& sp
 PreconditionerSetup restart_setup(const RestartResult& rr) {
   PreconditionerSetup pre;
   pre.coarse_space = "a_posteriori_restart";
+  pre.coarse_columns = "ritz";
   pre.dim_z = rr.dim_z;
   pre.ritz_values = rr.ritz_values;
   pre.ritz_residuals = rr.ritz_residuals;

@@ -24,6 +24,8 @@ struct PreconditionerSetup {
   // (PcgOptions::invariant); null otherwise.
   std::unique_ptr<DeflationGuard> guard;
   std::string coarse_space = "none";
+  // Which columns: hit_fractions or binned (a priori, see a_priori_space), ritz (a posteriori), "-".
+  std::string coarse_columns = "-";
   std::size_t dim_z = 0;
   std::vector<double> ritz_values, ritz_residuals;  // a posteriori: the kept Ritz pairs
   double setup_s = 0;       // coarse-space set-up: prior solve, A Z, E
@@ -47,6 +49,12 @@ struct PreconditionerSetup {
 // use instead of a prior solve (the Monte-Carlo case); may be null.
 PreconditionerSetup setup_preconditioner(const Problem& pb, const SolverSpec& spec, std::span<const double> prior_b,
                                          const SolveResult* lanczos = nullptr);
+
+// The a priori coarse space solver.a_priori_columns asks for: the paper's
+// Z_S (hit fractions), or each interval group's binned offset M_BD Pᵀ D 1_g
+// (CoarseSpace::a_priori_binned), which `auto` takes where Z_S's columns are
+// dependent. columns: set to which. Collective.
+CoarseSpace a_priori_space(const Problem& pb, const SolverSpec& spec, std::string& columns);
 
 // What a restarted solve (a_posteriori_restart) reports as its coarse set-up:
 // the Ritz vectors, E and C (no prior solve, no A-product for A Z; the

@@ -182,7 +182,9 @@ const std::vector<std::string>& run_columns() {
       "peak_private_mib",
       // Two-level: how C and a dense Z were held and why, the coarse gain γ, how often
       // A-DEF2's Zᵀ r = 0 was restored and the largest ‖Qᵀr‖/‖r‖ left (docs/two_level.md).
-      "coarse_storage", "storage_reason", "coarse_gain", "restorations", "max_coarse_drift"};
+      "coarse_storage", "storage_reason", "coarse_gain", "restorations", "max_coarse_drift",
+      // Two-level: which columns Z has (hit_fractions or binned a priori, ritz a posteriori).
+      "coarse_columns"};
   return c;
 }
 
@@ -425,7 +427,8 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
     out.row.insert(out.row.end(), {two_level ? pre.storage : "-", two_level ? pre.storage_reason : "-",
                                    two_level ? fmt_double(pre.coarse_gain) : "-",
                                    res.invariant_drift.empty() ? "-" : std::to_string(res.restorations),
-                                   res.invariant_drift.empty() ? "-" : fmt_double(largest_finite(res.invariant_drift))});
+                                   res.invariant_drift.empty() ? "-" : fmt_double(largest_finite(res.invariant_drift)),
+                                   two_level ? pre.coarse_columns : "-"});
     for (double r : res.rel_residual) out.history.push_back(fmt_double(r));
     for (double d : res.invariant_drift) out.coarse_drift.push_back(fmt_double(d));
     rec.solves.push_back(std::move(out));

@@ -187,6 +187,7 @@ SolverSpec parse_solver(YamlSection s) {
   v.variant = s.one_of("variant", v.variant, {"adef1", "adef2"});
   v.coarse_storage = s.one_of("coarse_storage", v.coarse_storage, {"auto", "float32", "float64"});
   v.start = s.one_of("start", v.start, {"deflated", "zero"});
+  v.a_priori_columns = s.one_of("a_priori_columns", v.a_priori_columns, {"auto", "hit_fractions", "binned"});
   v.krylov_steps = s.int_at_least("krylov_steps", v.krylov_steps, 1);
   v.harvest_iterations = s.int_at_least("harvest_iterations", v.harvest_iterations, 1);
   v.az_from_krylov = s.get<bool>("az_from_krylov", v.az_from_krylov);

@@ -50,6 +50,8 @@ struct SolverSpec {
   std::string coarse_storage = "auto";  // auto | float32 | float64: how C and a dense Z are held for the application
                                        // (auto: by the rounding error bound, two_level.hpp)
   std::string start = "deflated";     // two_level: deflated (x₀ = Z E⁻¹ Zᵀ b) | zero (x₀ = 0, the paper's)
+  std::string a_priori_columns = "auto";  // a_priori: hit_fractions (the paper's Z_S) | binned (M_BD Pᵀ D 1_g) |
+                                          // auto (binned where Z_S's columns are dependent)
   int krylov_steps = 500;             // a_posteriori: most Arnoldi steps of the prior solve
   bool az_from_krylov = true;         // a posteriori: A Z_D from the Krylov basis' own products (one more pixel
                                       // vector per basis vector held) instead of dim Z new A-products

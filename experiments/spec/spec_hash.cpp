@@ -67,6 +67,7 @@ std::string canonical_run_text(const RunSpec& run, const OutputSpec& output) {
   const SolverSpec& v = run.solver;
   l("solver.preconditioner", v.preconditioner)("solver.coarse_space", v.coarse_space)("solver.rank", v.rank);
   l("solver.eps_tol", v.eps_tol)("solver.variant", v.variant)("solver.coarse_storage", v.coarse_storage)("solver.krylov_steps", v.krylov_steps);
+  l("solver.a_priori_columns", v.a_priori_columns);
   l("solver.start", v.start)("solver.harvest_iterations", v.harvest_iterations)("solver.az_from_krylov", v.az_from_krylov);
   l("solver.reference_tolerance", v.reference_tolerance)("solver.tolerance", v.tolerance);
   l("solver.max_iterations", v.max_iterations)("solver.stagnation_window", v.stagnation_window);

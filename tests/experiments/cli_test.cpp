@@ -470,7 +470,7 @@ TEST_F(Cli, AResumedSweepSkipsFinishedRunsAndMatchesAnUninterruptedOne) {
   ASSERT_EQ(got.size(), 3u);
   ASSERT_EQ(got[0], want[0]);
   EXPECT_EQ(got[0].back(), "spec_hash");
-  EXPECT_EQ(got[0].size(), 58u);  // 57 columns, then spec_hash
+  EXPECT_EQ(got[0].size(), 59u);  // 58 columns, then spec_hash
   // Measurements of the machine, not of the run: timings and the peak memory.
   const std::set<std::string> timing{"sim_s", "setup_s", "coarse_setup_s", "setup_amortised_s", "solve_s", "iter_s",
                                      "depoint_ms", "noise_ms", "point_ms", "reduce_ms", "precond_ms", "prior_s",

@@ -103,7 +103,10 @@ def draw(index):
                 revolutions -= 1
             else:
                 per_revolution //= 2
-        scan.update(nside=nside,
+        # 200 Hz: a revolution in 20-80 s, 1.6 to 9 deg/s, 1 to 8 pixels per knee
+        # period across the knee frequencies drawn (at 50 Hz M_BD needed more
+        # than 3000 iterations at f_knee 3.5 Hz on big circles).
+        scan.update(nside=nside, sample_rate_hz=200,
                     circles={"count": count, "revolutions": revolutions, "samples_per_revolution": per_revolution,
                              "interval_per_circle": per_circle})
     fknees = [fknee] if rng.random() < 0.5 else [fknee, round(max(0.25, min(5.0, fknee * rng.uniform(0.5, 2))), 3)]
