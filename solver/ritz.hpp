@@ -30,14 +30,15 @@ struct RitzSelection {
 };
 
 // The a posteriori space from a PCG solve's Lanczos coefficients
-// (a_posteriori_cg) keeps only the pairs the Krylov space has resolved, with
-// a residual of at most 0.3 λ. Without the others its iteration counts agree
-// to 1 % whatever the thread count or FFT length; with them they did not (168
-// and 188 iterations, 396 and 422, on two battery problems of issue 28;
-// docs/two_level.md, "In finite precision"). 0.5 did not hold them. The
-// Arnoldi space (fully orthogonalised) held them with every pair, and keeps
-// them: the filter cost it up to 1.9× in iterations where it was tried.
-inline constexpr double kResolvedRitzResidual = 0.3;
+// (a_posteriori_cg) keeps only the pairs its Lanczos process has resolved,
+// with a residual estimate of at most λ. Without the others its iteration
+// counts agree to 2 % whatever the thread count or FFT length; with them
+// they did not (168 against 188 iterations, 396 against 422, on two battery
+// problems of issue 28; docs/two_level.md, "In finite precision"). 3 λ did
+// not hold them; 0.3 λ held them but cost 20 % of the gain on the
+// regression problems (134 -> 163 iterations). The Arnoldi space (fully
+// orthogonalised) held its counts with every pair, and keeps them.
+inline constexpr double kResolvedRitzResidual = 1.0;
 
 struct RitzSpace {
   CoarseSpace z;                   // Z_D, unit-norm columns
