@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "solver/coarse_basis.hpp"
+
 namespace mm {
 
 DeflationGuard::DeflationGuard(const TwoLevel& m, const SystemMatrix& a) : m_(&m), a_(&a) {
@@ -11,10 +13,13 @@ DeflationGuard::DeflationGuard(const TwoLevel& m, const SystemMatrix& a) : m_(&m
     throw std::invalid_argument("DeflationGuard: only A-DEF2 keeps Zᵀ r = 0");
   const CoarseSpace& z = m.coarse_space();
   const std::size_t r = z.dim(), n = z.rows();
-  // G = Zᵀ W Z, column by column (set-up only; for dense Z one GEMV a column).
+  // G = Zᵀ W Z: from Z_S's few entries a pixel, or one GEMM over a dense Z
+  // (which TwoLevel made orthonormal: G = I to rounding).
   std::vector<double> g(r * r);
-  for (std::size_t j = 0; j < r; ++j)
-    z.apply_transpose_local(z.column(j), a.domain(), std::span<double>(g).subspan(j * r, r));
+  if (z.is_sparse())
+    g = z.sparse_gram_local(a.domain());
+  else
+    dense_gram_local(z.dense_values(), z.dense_values(), n, r, a.domain(), g);
   a.domain().comm().allreduce_sum(g);
   Eigen::MatrixXd gm = Eigen::Map<Eigen::MatrixXd>(g.data(), static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(r));
   gram_.emplace(0.5 * (gm + gm.transpose()));

@@ -107,8 +107,8 @@ TwoLevel::TwoLevel(const BlockDiagonal& base, CoarseSpace z, const SystemMatrix&
   e_ = 0.5 * (e_ + e_.transpose()).eval();  // symmetric in exact arithmetic
   e_solve_.emplace(e_);
   setup_.e_rank = static_cast<long>(e_solve_->rank());
-  // γ from F = Zᵀ M_BD⁻¹ Z (one more r² reduction), for the storage rule and
-  // the deflation guard's threshold (deflation_guard.hpp).
+  // γ from F = Zᵀ M_BD⁻¹ Z (one more r² reduction), for the storage rule
+  // and runs.tsv.
   Eigen::MatrixXd f = block_gram_local(z_, base, *domain_);
   domain_->comm().allreduce_sum(std::span<double>(f.data(), r * r));
   setup_.coarse_gain = coarse_gain(e_, f);
@@ -131,11 +131,10 @@ TwoLevel::TwoLevel(const BlockDiagonal& base, CoarseSpace z, const SystemMatrix&
   if (storage_ == CoarseStorage::float32) {
     correction_f_ = FloatColumns(correction_, n, r);
     std::vector<double>().swap(correction_);
-    // A-DEF2 adds Z E⁻¹ Cᵀ r: Z stays in double there, since a rounded Z
-    // would put its rounding straight into range(Z)'s complement of the step
-    // and the drift of Zᵀ r (float32 Z_D needed a restoration every
-    // iteration and moved counts by up to 7 % on the battery). A-DEF1 reads
-    // Z in its transpose product only.
+    // A-DEF2 adds Z E⁻¹ Cᵀ r to every step: a rounded Z would add its
+    // rounding too, and with it drift to Zᵀ r (float32 Z_D moved counts by
+    // up to 7 % on the battery), so Z stays in double there. A-DEF1 reads Z
+    // in its transpose product only.
     if (!z_.is_sparse() && variant_ == DeflationVariant::adef1) {
       z_f_ = FloatColumns(n, r);
       for (std::size_t g = 0; g < r; ++g) z_f_.set_column(g, z_.column(g));

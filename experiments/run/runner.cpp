@@ -233,6 +233,16 @@ double largest_finite(const std::vector<double>& v) {
   return m;
 }
 
+// runs.tsv's two-level columns from coarse_storage on: how C was held and
+// why, the coarse gain, the deflation guard's restorations and largest
+// drift (docs/two_level.md, "In finite precision"), Z's columns.
+std::vector<std::string> coarse_cells(const PreconditionerSetup& pre, const SolveResult& res, bool two_level) {
+  const bool guarded = !res.invariant_drift.empty();
+  return {two_level ? pre.storage : "-", two_level ? pre.storage_reason : "-",
+          two_level ? fmt_double(pre.coarse_gain) : "-", guarded ? std::to_string(res.restorations) : "-",
+          guarded ? fmt_double(largest_finite(res.invariant_drift)) : "-", two_level ? pre.coarse_columns : "-"};
+}
+
 // Simulates and solves one run; returns what it adds to the outputs (maps
 // already written, beside its journal entry, by process 0). imported: for an
 // import, what its arrays turned out to hold (for the memory estimate), set
@@ -422,13 +432,10 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
                two_level ? join_values(pre.ritz_values, 8) : "-", two_level ? join_values(pre.ritz_residuals, 8) : "-",
                fmt_double(kappa), label, detail_text(pre.fallback, res.detail), fmt_seconds(pre.prior_s),
                fmt_seconds(pre.ritz_s), fmt_seconds(pre.az_s), fmt_seconds(pre.factor_s), fmt_seconds(pre.correction_s)};
-    // Filled in by the caller (record_memory) before the two-level columns.
+    // The memory columns between, filled in by the caller (record_memory).
     out.row.resize(column_of("coarse_storage"), "-");
-    out.row.insert(out.row.end(), {two_level ? pre.storage : "-", two_level ? pre.storage_reason : "-",
-                                   two_level ? fmt_double(pre.coarse_gain) : "-",
-                                   res.invariant_drift.empty() ? "-" : std::to_string(res.restorations),
-                                   res.invariant_drift.empty() ? "-" : fmt_double(largest_finite(res.invariant_drift)),
-                                   two_level ? pre.coarse_columns : "-"});
+    const auto coarse = coarse_cells(pre, res, two_level);
+    out.row.insert(out.row.end(), coarse.begin(), coarse.end());
     for (double r : res.rel_residual) out.history.push_back(fmt_double(r));
     for (double d : res.invariant_drift) out.coarse_drift.push_back(fmt_double(d));
     rec.solves.push_back(std::move(out));
