@@ -116,6 +116,12 @@ MemoryEstimate estimate_memory(const RunSpec& run, const OutputSpec& output, int
       dim = static_cast<double>(m.size.intervals);
       if (sv.rank > 0) dim = std::min(dim, static_cast<double>(sv.rank));
       m.coarse_bytes = c_peak * dim * vec;  // A Z / C only: Z_S is one group index per interval
+      // The binned columns are dense: one more n × dim Z. `auto` takes them
+      // where hit fractions coincide, which the slow polariser's repeated
+      // scans give (imports: counted, as their schedule is unknown).
+      const bool binned = sv.a_priori_columns == "binned" ||
+                          (sv.a_priori_columns == "auto" && (imported || run.scan.polariser == sim::Polariser::slow));
+      if (binned && dim > 1) m.coarse_bytes += dim * vec;
     } else {
       dim = basis;
       if (sv.rank > 0) dim = std::min(dim, static_cast<double>(sv.rank));
