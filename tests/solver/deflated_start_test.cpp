@@ -4,21 +4,13 @@
 
 #include "solver/pcg.hpp"
 #include "solver/two_level.hpp"
-#include "tiny_problem.hpp"
+#include "two_level_problems.hpp"
 
 namespace mm {
 namespace {
 
-// One stationary interval swept slowly (20 samples per pixel, 300 pixels,
-// I Q U): Z_S is the I monopole 1_I, which 1/f noise leaves almost unseen
-// (A 1_I ≈ 0). The small-scale twin of the paper-size stalls.
-struct MonopoleProblem {
-  test::TinyProblem pb{{40000}, 300, 3, 500, 1, 0, 11, 20};
-  PixelBlocks blocks = PixelBlocks::accumulate(*pb.pointing, *pb.noise);
-  BlockDiagonal bd = BlockDiagonal::from(blocks);
-  CoarseSpace z = CoarseSpace::a_priori(*pb.pointing, *pb.noise, 1);
-  std::vector<double> b = test::random_vector(pb.a->rows(), 3);
-};
+// One slowly swept interval, Z_S the near-null I monopole (two_level_problems.hpp).
+using test::MonopoleProblem;
 
 TEST(Pcg, AStartingGuessThatSolvesTheSystemStopsAtIterationZero) {
   MonopoleProblem f;

@@ -11,26 +11,13 @@
 
 #include "solver/coarse_gain.hpp"
 #include "solver/pcg.hpp"
-#include "tiny_problem.hpp"
+#include "two_level_problems.hpp"
 
 namespace mm {
 namespace {
 
-// Four intervals, I Q U: Z_S has four columns.
-struct Fixture {
-  test::TinyProblem pb{{300, 250, 400, 350}, 40, 3, 24};
-  PixelBlocks blocks = PixelBlocks::accumulate(*pb.pointing, *pb.noise);
-  BlockDiagonal bd = BlockDiagonal::from(blocks);
-};
-
-// One slowly swept interval: Z_S is the I monopole, with A 1_I ≈ 0 (γ large).
-struct MonopoleProblem {
-  test::TinyProblem pb{{40000}, 300, 3, 500, 1, 0, 11, 20};
-  PixelBlocks blocks = PixelBlocks::accumulate(*pb.pointing, *pb.noise);
-  BlockDiagonal bd = BlockDiagonal::from(blocks);
-  CoarseSpace z = CoarseSpace::a_priori(*pb.pointing, *pb.noise, 1);
-  std::vector<double> b = test::random_vector(pb.a->rows(), 3);
-};
+using Fixture = test::FourIntervals;
+using test::MonopoleProblem;
 
 Eigen::MatrixXd dense_z(const CoarseSpace& z) {
   Eigen::MatrixXd m(static_cast<Eigen::Index>(z.rows()), static_cast<Eigen::Index>(z.dim()));

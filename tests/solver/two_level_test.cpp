@@ -4,17 +4,13 @@
 
 #include "solver/pcg.hpp"
 #include "solver/ritz.hpp"
-#include "tiny_problem.hpp"
+#include "two_level_problems.hpp"
 
 namespace mm {
 namespace {
 
 // A problem with several intervals, so that Z_S has several columns.
-struct Fixture {
-  test::TinyProblem pb{{300, 250, 400, 350}, 40, 3, 24};
-  PixelBlocks blocks = PixelBlocks::accumulate(*pb.pointing, *pb.noise);
-  BlockDiagonal bd = BlockDiagonal::from(blocks);
-};
+using Fixture = test::FourIntervals;
 
 Eigen::MatrixXd dense_z(const CoarseSpace& z) {
   Eigen::MatrixXd m(static_cast<Eigen::Index>(z.rows()), static_cast<Eigen::Index>(z.dim()));
