@@ -74,16 +74,32 @@ CoarseSpace CoarseSpace::a_priori_binned(const Pointing& pointing, const Inverse
   const std::size_t k = total_intervals ? total_intervals : k_local;
   if (rank == 0 || rank > k) rank = k;
   const std::size_t n = pointing.cols();
-  std::vector<double> columns(n * rank, 0.0), tod(pointing.rows(), 0.0), map(n);
+  const int ns = pointing.n_stokes();
+  // Pᵀ D 1_g for every group in one pass over the samples (no time stream
+  // held), then each column reduced over processes and multiplied by M_BD.
+  std::vector<double> columns(n * rank, 0.0), map(n);
+  const auto pix = pointing.pixel_index();
+  for (std::size_t j = 0; j < k_local; ++j) {
+    double* col = &columns[((first_interval + j) * rank / k) * n];
+    const double d = noise.diagonal(j);
+    for (std::size_t t = noise.interval_begin(j); t < noise.interval_end(j); ++t) {
+      if (pix[t] < 0) continue;
+      const auto p = static_cast<std::size_t>(pix[t]);
+      if (ns == 1) {
+        col[p] += d;
+        continue;
+      }
+      const auto [c, s] = pointing.qu_weight(t);
+      col[3 * p] += d;
+      col[3 * p + 1] += d * c;
+      col[3 * p + 2] += d * s;
+    }
+  }
   for (std::size_t g = 0; g < rank; ++g) {
-    std::fill(tod.begin(), tod.end(), 0.0);
-    for (std::size_t j = 0; j < k_local; ++j)
-      if ((first_interval + j) * rank / k == g)
-        std::fill(tod.begin() + static_cast<std::ptrdiff_t>(noise.interval_begin(j)),
-                  tod.begin() + static_cast<std::ptrdiff_t>(noise.interval_end(j)), noise.diagonal(j));
-    pointing.apply_transpose(tod, map);
-    if (domain) domain->reduce(map);  // every process's share of the group's samples
-    m_bd.apply(map, std::span<double>(columns).subspan(g * n, n));
+    const std::span<double> col = std::span<double>(columns).subspan(g * n, n);
+    if (domain) domain->reduce(col);  // every process's share of the group's samples
+    std::copy(col.begin(), col.end(), map.begin());
+    m_bd.apply(map, col);
   }
   CoarseSpace z = dense_matrix(std::move(columns), n, rank, pointing.n_stokes());
   z.group_of_interval_.resize(k_local);
