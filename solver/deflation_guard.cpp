@@ -33,15 +33,7 @@ double DeflationGuard::drift(std::span<const double> r) const {
   const std::size_t dim = z.dim();
   const PixelDomain& domain = a_->domain();
   z.apply_transpose_local(r, domain, std::span<double>(local_).first(dim));
-  // ‖r‖² as the domain counts it (shared pixels once), in the same reduction.
-  double rr = 0;
-  if (domain.is_unweighted()) {
-    for (double v : r) rr += v * v;
-  } else {
-    const auto ns = static_cast<std::size_t>(domain.n_stokes());
-    for (std::size_t i = 0; i < r.size(); ++i) rr += domain.weight(i / ns) * r[i] * r[i];
-  }
-  local_[dim] = rr;
+  local_[dim] = domain.local_dot(r, r);  // ‖r‖², shared pixels once, in the same reduction
   domain.comm().allreduce_sum(local_);
   s_ = Eigen::Map<const Eigen::VectorXd>(local_.data(), static_cast<Eigen::Index>(dim));
   const double total = local_[dim];
@@ -50,12 +42,13 @@ double DeflationGuard::drift(std::span<const double> r) const {
   return std::sqrt(std::max(0.0, q2) / total);
 }
 
-void DeflationGuard::restore(std::span<double> x, std::span<double> r, const Direction* last) const {
+double DeflationGuard::restore(std::span<double> x, std::span<double> r, const Direction* last) const {
   const CoarseSpace& z = m_->coarse_space();
   const std::size_t dim = z.dim();
   // E⁻¹ is exact only to E's rounding times its condition number: repeat the
   // correction (iterative refinement, one A-product each) while the drift it
   // leaves is still above the threshold.
+  double left = 0;
   for (int pass = 0; pass < kMaxPasses; ++pass) {
     const Eigen::VectorXd y = m_->coarse_solve(s_);
     z.apply(std::span<const double>(y.data(), dim), step_);
@@ -64,9 +57,10 @@ void DeflationGuard::restore(std::span<double> x, std::span<double> r, const Dir
       x[i] += step_[i];
       r[i] -= product_[i];
     }
-    if (pass + 1 < kMaxPasses && drift(r) <= kThreshold) break;  // drift() refreshes s_ for the next pass
+    left = drift(r);  // also refreshes s_ for the next pass
+    if (left <= kThreshold) break;
   }
-  if (!last) return;  // the start: no direction yet
+  if (!last) return left;  // the start: no direction yet
   // t = Zᵀ A p, then p −= Z E⁻¹ t (no A-product: A p is PCG's own).
   std::span<double> t = std::span<double>(local_).first(dim);
   z.apply_transpose_local(last->ap, a_->domain(), t);
@@ -75,6 +69,7 @@ void DeflationGuard::restore(std::span<double> x, std::span<double> r, const Dir
   std::fill(step_.begin(), step_.end(), 0.0);
   z.apply_add(std::span<const double>(w.data(), dim), step_);
   for (std::size_t i = 0; i < last->p.size(); ++i) last->p[i] -= step_[i];
+  return left;
 }
 
 }  // namespace mm

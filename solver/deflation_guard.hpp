@@ -57,7 +57,7 @@ class DeflationGuard final : public ResidualInvariant {
 
   double drift(std::span<const double> r) const override;
   double threshold() const override { return kThreshold; }
-  void restore(std::span<double> x, std::span<double> r, const Direction* last) const override;
+  double restore(std::span<double> x, std::span<double> r, const Direction* last) const override;
 
   static constexpr double kThreshold = 1e-8;
   static constexpr int kMaxPasses = 3;  // corrections of r in one restoration, at most

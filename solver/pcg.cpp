@@ -23,9 +23,8 @@ void hold_invariant(const PcgOptions& options, std::span<double> x, std::span<do
   if (!inv) return;
   double d = inv->drift(r);
   if (d > inv->threshold()) {
-    inv->restore(x, r, last);
+    d = inv->restore(x, r, last);
     ++res.restorations;
-    d = inv->drift(r);
   }
   res.invariant_drift.push_back(d);
 }

@@ -91,8 +91,8 @@ class ResidualInvariant {
   // x += δ and r −= A δ, δ chosen so that the constraint holds again for the
   // r of the last drift() call; the last direction (null at the start, the
   // same on every process) loses its part that would move r off the
-  // constraint (collective).
-  virtual void restore(std::span<double> x, std::span<double> r, const Direction* last) const = 0;
+  // constraint (collective). Returns drift() of the r it leaves.
+  virtual double restore(std::span<double> x, std::span<double> r, const Direction* last) const = 0;
 };
 
 struct PcgOptions {

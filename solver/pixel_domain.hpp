@@ -48,9 +48,11 @@ class PixelDomain {
   // Two dot products, ⟨a,b⟩ and ⟨c,d⟩, in one reduction.
   std::pair<double, double> dot2(std::span<const double> a, std::span<const double> b, std::span<const double> c,
                                  std::span<const double> d) const;
+  // This process's weighted part of ⟨a,b⟩ (summed over processes: dot), for
+  // callers that fuse it into a reduction of their own.
+  double local_dot(std::span<const double> a, std::span<const double> b) const;
 
  private:
-  double local_dot(std::span<const double> a, std::span<const double> b) const;
 
   std::vector<int64_t> sky_pixels_;
   int n_stokes_;

@@ -104,8 +104,9 @@ TEST(DeflationGuard, RestoringZeroesZtrKeepsRTheResidualOfXAndTakesZOutOfTheDire
   f.pb.a->apply(p, ap);
   ASSERT_GT(guard.drift(r), 0.01);
   const ResidualInvariant::Direction last{p, ap};
-  guard.restore(x, r, &last);
-  EXPECT_LT(guard.drift(r), 1e-13);
+  const double left = guard.restore(x, r, &last);
+  EXPECT_LT(left, 1e-13);
+  EXPECT_EQ(guard.drift(r), left);
   const auto true_r = residual(f.pb, b, x);
   EXPECT_LT((test::as_eigen(r) - test::as_eigen(true_r)).norm(), 1e-12 * test::as_eigen(b).norm());
   // Zᵀ A p = 0 for the corrected direction.
@@ -183,7 +184,7 @@ TEST(DeflationGuard, HoldsTheDriftOfAPerturbedProductBelowItsThresholdWhereUngua
     const DeflationGuard* guard = nullptr;
     double drift(std::span<const double> r) const override { return guard->drift(r); }
     double threshold() const override { return std::numeric_limits<double>::infinity(); }
-    void restore(std::span<double>, std::span<double>, const Direction*) const override {}
+    double restore(std::span<double>, std::span<double>, const Direction*) const override { return 0; }
   } measure;
   measure.guard = &guard;
   const auto x0 = tl->deflated_start(f.b);
