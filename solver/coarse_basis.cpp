@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "solver/coarse_solve.hpp"
+
 namespace mm {
 
 void dense_gram_local(std::span<const double> z, std::span<const double> az, std::size_t n, std::size_t r,
@@ -37,15 +39,10 @@ std::size_t orthonormalise(CoarseSpace& z, std::vector<double>* az, const PixelD
   dense_gram_local(z.dense_values(), z.dense_values(), n, r, domain, g);
   domain.comm().allreduce_sum(g);
   Eigen::MatrixXd gm = Eigen::Map<Eigen::MatrixXd>(g.data(), rd, rd);
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (gm + gm.transpose()));
-  if (eig.info() != Eigen::Success) throw std::runtime_error("orthonormalise: eigen-decomposition of Zᵀ Z failed");
-  const Eigen::VectorXd& values = eig.eigenvalues();  // ascending
-  const double top = values(rd - 1);
-  if (!(top > 0)) throw std::runtime_error("orthonormalise: the coarse space is zero");
-  Eigen::Index first = 0;
-  while (values(first) <= kDependent * top) ++first;
-  const Eigen::Index kept = rd - first;
-  const Eigen::MatrixXd t = eig.eigenvectors().rightCols(kept) * values.tail(kept).cwiseSqrt().cwiseInverse().asDiagonal();
+  const InverseSqrtBasis basis = inverse_sqrt_basis(0.5 * (gm + gm.transpose()), kDependent);
+  if (basis.b.cols() == 0) throw std::runtime_error("orthonormalise: the coarse space is zero");
+  const Eigen::MatrixXd& t = basis.b;
+  const Eigen::Index kept = t.cols();
   std::vector<double> zt(n * static_cast<std::size_t>(kept));
   Eigen::Map<Eigen::MatrixXd>(zt.data(), nd, kept).noalias() =
       Eigen::Map<const Eigen::MatrixXd>(z.dense_values().data(), nd, rd) * t;
@@ -56,7 +53,7 @@ std::size_t orthonormalise(CoarseSpace& z, std::vector<double>* az, const PixelD
     Eigen::Map<Eigen::MatrixXd>(azt.data(), nd, kept).noalias() = Eigen::Map<const Eigen::MatrixXd>(az->data(), nd, rd) * t;
     *az = std::move(azt);
   }
-  return static_cast<std::size_t>(first);
+  return static_cast<std::size_t>(basis.dropped);
 }
 
 }  // namespace mm

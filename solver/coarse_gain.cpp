@@ -42,17 +42,10 @@ Eigen::MatrixXd block_gram_local(const CoarseSpace& z, const BlockDiagonal& bd, 
 }
 
 double coarse_gain(const Eigen::MatrixXd& e, const Eigen::MatrixXd& f) {
-  // In E's eigenbasis scaled by Λ^{-1/2} (kept directions only), γ is the
-  // largest eigenvalue of Bᵀ F B.
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(e);
-  const Eigen::VectorXd& values = eig.eigenvalues();
-  const double top = values(values.size() - 1);
-  if (!(top > 0)) return 0.0;
-  Eigen::Index first = 0;
-  while (first < values.size() && values(first) <= CoarseSolve::null_tolerance * top) ++first;
-  const Eigen::Index kept = values.size() - first;
-  const Eigen::MatrixXd b =
-      eig.eigenvectors().rightCols(kept) * values.tail(kept).cwiseSqrt().cwiseInverse().asDiagonal();
+  // With B = V_k Λ_k^{-1/2} from E (kept directions only), γ is the largest
+  // eigenvalue of Bᵀ F B.
+  const Eigen::MatrixXd b = inverse_sqrt_basis(e, CoarseSolve::null_tolerance).b;
+  if (b.cols() == 0) return 0.0;
   const Eigen::MatrixXd g = b.transpose() * (0.5 * (f + f.transpose())) * b;
   return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(g, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff();
 }

@@ -5,6 +5,18 @@
 
 namespace mm {
 
+InverseSqrtBasis inverse_sqrt_basis(const Eigen::MatrixXd& s, double floor) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(s);
+  if (eig.info() != Eigen::Success) throw std::runtime_error("inverse_sqrt_basis: eigen-decomposition failed");
+  const Eigen::VectorXd& values = eig.eigenvalues();  // ascending
+  const Eigen::Index r = values.size();
+  if (r == 0 || !(values(r - 1) > 0)) return {Eigen::MatrixXd(r, 0), r};
+  Eigen::Index first = 0;
+  while (values(first) <= floor * values(r - 1)) ++first;
+  const Eigen::Index kept = r - first;
+  return {eig.eigenvectors().rightCols(kept) * values.tail(kept).cwiseSqrt().cwiseInverse().asDiagonal(), first};
+}
+
 CoarseSolve::CoarseSolve(const Eigen::MatrixXd& e) {
   const Eigen::Index r = e.rows();
   if (r == 0 || e.cols() != r) throw std::invalid_argument("CoarseSolve: E must be square and non-empty");

@@ -12,6 +12,17 @@
 
 namespace mm {
 
+// For a symmetric positive semi-definite S (r × r): B = V_k Λ_k^{-1/2} over
+// the eigenpairs with λ > floor · λ_max, so that Bᵀ S B = I; dropped counts
+// the others. Empty (r × 0, dropped = r) when λ_max ≤ 0. The two-level set-up
+// uses it to make a dense Z orthonormal (coarse_basis.hpp) and to measure the
+// coarse gain in E's metric (coarse_gain.hpp).
+struct InverseSqrtBasis {
+  Eigen::MatrixXd b;
+  Eigen::Index dropped = 0;
+};
+InverseSqrtBasis inverse_sqrt_basis(const Eigen::MatrixXd& s, double floor);
+
 class CoarseSolve {
  public:
   // Relative size, against E's largest eigenvalue, below which an eigenvalue
