@@ -32,6 +32,7 @@ add_library(mapmaker_experiments
   spec/thread_count.cpp
   run/time_domain_arrays.cpp
   spec/spec_hash.cpp
+  spec/knee_frequencies.cpp
   io/tsv_table.cpp
   run/validate_problem.cpp
   spec/yaml_section.cpp)

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "solver/clock.hpp"
+#include "solver/coarse_solve.hpp"
 #include "solver/gram_schmidt.hpp"
 #include "solver/tridiagonal_eigen.hpp"
 
@@ -193,4 +194,91 @@ RitzSpace lanczos_ritz(const SolveResult& r, const PixelDomain& domain, const Ri
   return out;
 }
 
+namespace {
+
+// G = Vᵀ W M⁻¹ V and H = Vᵀ W A V (this process's part; W the pixel-domain
+// weights) for the basis V and its products A V, both held as m separate
+// vectors. Over blocks of pixels: each block of V, A V and bd⁻¹ V is gathered
+// once (rows × m, in cache) and enters two GEMMs.
+void lanczos_grams_local(const std::vector<std::vector<double>>& v, const std::vector<std::vector<double>>& av,
+                         std::size_t m, const BlockDiagonal& bd, const PixelDomain& domain, Eigen::MatrixXd& g,
+                         Eigen::MatrixXd& h) {
+  constexpr std::size_t kPixels = 256;
+  const auto ns = static_cast<std::size_t>(domain.n_stokes());
+  const auto md = static_cast<Eigen::Index>(m);
+  g = Eigen::MatrixXd::Zero(md, md);
+  h = Eigen::MatrixXd::Zero(md, md);
+  Eigen::MatrixXd vb, avb, mvb;
+  for (std::size_t p0 = 0; p0 < domain.n_pixels(); p0 += kPixels) {
+    const std::size_t p1 = std::min(domain.n_pixels(), p0 + kPixels), r0 = p0 * ns, rows = (p1 - p0) * ns;
+    const auto rd = static_cast<Eigen::Index>(rows);
+    vb.resize(rd, md);
+    avb.resize(rd, md);
+    mvb.resize(rd, md);
+    for (std::size_t i = 0; i < m; ++i) {
+      const auto id = static_cast<Eigen::Index>(i);
+      vb.col(id) = Eigen::Map<const Eigen::VectorXd>(v[i].data() + r0, rd);
+      avb.col(id) = Eigen::Map<const Eigen::VectorXd>(av[i].data() + r0, rd);
+      bd.apply_blocks(std::span<const double>(v[i].data() + r0, rows), std::span<double>(mvb.col(id).data(), rows),
+                      p0);
+    }
+    if (!domain.is_unweighted())
+      for (std::size_t p = p0; p < p1; ++p)
+        vb.middleRows(static_cast<Eigen::Index>((p - p0) * ns), static_cast<Eigen::Index>(ns)) *= domain.weight(p);
+    g.noalias() += vb.transpose() * mvb;
+    h.noalias() += vb.transpose() * avb;
+  }
+}
+
+}  // namespace
+
+RitzSpace lanczos_rayleigh_ritz(const SolveResult& r, const BlockDiagonal& bd, const PixelDomain& domain,
+                                const RitzSelection& select) {
+  const std::size_t m = r.lanczos_vectors.size();
+  if (m == 0 || r.lanczos_products.size() < m)
+    throw std::invalid_argument(
+        "lanczos_rayleigh_ritz: the PCG result holds no Lanczos vectors and products (keep_lanczos_products)");
+  const std::size_t n = r.lanczos_vectors.front().size();
+  Eigen::MatrixXd g, h;
+  lanczos_grams_local(r.lanczos_vectors, r.lanczos_products, m, bd, domain, g, h);
+  const auto md = static_cast<Eigen::Index>(m);
+  std::vector<double> both(2 * m * m);
+  Eigen::Map<Eigen::MatrixXd>(both.data(), md, md) = g;
+  Eigen::Map<Eigen::MatrixXd>(both.data() + m * m, md, md) = h;
+  domain.comm().allreduce_sum(both);
+  g = Eigen::Map<Eigen::MatrixXd>(both.data(), md, md);
+  h = Eigen::Map<Eigen::MatrixXd>(both.data() + m * m, md, md);
+  g = 0.5 * (g + g.transpose()).eval();
+  h = 0.5 * (h + h.transpose()).eval();
+  // Bᵀ G B = I on the independent directions of V; the pencil becomes Bᵀ H B.
+  const Eigen::MatrixXd b = inverse_sqrt_basis(g, kKrylovDependent).b;
+  RitzSpace out;
+  out.krylov_dim = m;
+  if (b.cols() == 0) {
+    out.z = CoarseSpace::dense({}, n, domain.n_stokes());
+    return out;
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(b.transpose() * h * b);
+  if (eig.info() != Eigen::Success) throw std::runtime_error("lanczos_rayleigh_ritz: eigen-decomposition failed");
+  const Eigen::VectorXd& theta = eig.eigenvalues();  // ascending
+  std::vector<Eigen::VectorXd> kept;
+  for (Eigen::Index i = 0; i < theta.size(); ++i) {
+    out.all_values.push_back(theta(i));
+    if (!(theta(i) < select.eps_tol) || (select.max_dim && kept.size() >= select.max_dim)) continue;
+    kept.push_back(b * eig.eigenvectors().col(i));
+    out.values.push_back(theta(i));
+  }
+  out.z = ritz_vectors(r.lanczos_vectors, kept, domain, &r.lanczos_products, &out.az, &out.has_az);
+  // Residuals of the unit Ritz vectors u: ‖M (A u) − θ u‖.
+  std::vector<double> t(n);
+  for (std::size_t j = 0; j < kept.size(); ++j) {
+    const std::span<const double> u(out.z.dense_values().data() + j * n, n), au(out.az.data() + j * n, n);
+    bd.apply(au, t);
+    for (std::size_t i = 0; i < n; ++i) t[i] -= out.values[j] * u[i];
+    out.residuals.push_back(std::sqrt(domain.dot(t, t)));
+  }
+  return out;
+}
+
 }  // namespace mm
+

@@ -9,10 +9,14 @@
 //     A-product: PCG's α, β give the Lanczos tridiagonal T_m of M A and its
 //     Lanczos vectors v_i = ±z_i/√(r_iᵀz_i) the basis (Saad, Iterative Methods,
 //     section 6.7.3).
+//   lanczos_rayleigh_ritz: from the same PCG solve, with its products A v_i:
+//     the Rayleigh–Ritz pairs of the pencil (A, M⁻¹) on span{v_i} itself,
+//     from the Gram matrices Vᵀ A V and Vᵀ M⁻¹ V instead of T_m.
 #include <limits>
 #include <span>
 #include <vector>
 
+#include "solver/block_diagonal.hpp"
 #include "solver/coarse_space.hpp"
 #include "solver/linear_operator.hpp"
 #include "solver/pcg.hpp"
@@ -40,6 +44,19 @@ struct RitzSelection {
 // orthogonalised) held its counts with every pair, and keeps them.
 inline constexpr double kResolvedRitzResidual = 1.0;
 
+// Why lanczos_rayleigh_ritz: T_m is V's projection of M A only while the
+// Lanczos vectors stay orthogonal. PCG loses that orthogonality as Ritz pairs
+// converge, and T_m's unresolved Ritz vectors then follow the round-off: on
+// a battery problem of issue 28 the a posteriori counts were 125 or 138 with
+// two FFT block lengths. Rayleigh–Ritz on span(V) through the Gram matrices
+// needs no orthogonality (nearly dependent directions of V, the "ghosts", are
+// dropped with G's small eigenvalues), and its pairs below eps_tol are all
+// kept: in a dense float64 study of that problem with A-products perturbed by
+// 1e-15 to 1e-13, T_m gave 145 to 184 iterations and these pairs 124 to 126
+// (docs/two_level.md, "In finite precision"). Cost: two Grams of m² n and an
+// m × m eigen-decomposition.
+inline constexpr double kKrylovDependent = 1e-10;  // G's eigenvalues below this times its largest are dropped
+
 struct RitzSpace {
   CoarseSpace z;                   // Z_D, unit-norm columns
   std::vector<double> values;      // kept Ritz values (real parts), ascending
@@ -66,5 +83,14 @@ RitzSpace arnoldi_ritz(const LinearOperator& a, const Preconditioner& m, std::sp
 // From a PCG result made with PcgOptions::keep_lanczos_vectors (and, for
 // RitzSpace::az, keep_lanczos_products).
 RitzSpace lanczos_ritz(const SolveResult& pcg_result, const PixelDomain& domain, const RitzSelection& select);
+
+// From a PCG result made with keep_lanczos_vectors and keep_lanczos_products,
+// preconditioned by `bd`: every Rayleigh–Ritz pair of (A, bd⁻¹) on the
+// Lanczos vectors' span with value below select.eps_tol (at most max_dim,
+// the smallest first; max_relative_residual is not used: see above), with
+// RitzSpace::az. residuals: ‖M A u − θ u‖ of the unit Ritz vectors.
+// Collective (two reductions of m² values, one of dim Z).
+RitzSpace lanczos_rayleigh_ritz(const SolveResult& pcg_result, const BlockDiagonal& bd, const PixelDomain& domain,
+                                const RitzSelection& select);
 
 }  // namespace mm

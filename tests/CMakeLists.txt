@@ -68,6 +68,7 @@ mapmaker_test(schedule_tests
 mapmaker_test(experiments_tests
   SOURCES
     experiments/fits_maps_test.cpp
+    experiments/knee_frequencies_test.cpp
     experiments/import_counts_test.cpp
     experiments/memory_estimate_test.cpp
     experiments/memory_phases_test.cpp

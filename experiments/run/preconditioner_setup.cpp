@@ -90,9 +90,13 @@ PreconditionerSetup setup_preconditioner(const Problem& pb, const SolverSpec& sp
       }
       const double a_products = rs.a_products;
       const double t_ritz = now_s();
-      RitzSelection resolved = select;
-      resolved.max_relative_residual = kResolvedRitzResidual;
-      rs = lanczos_ritz(*lanczos, *pb.domain, resolved);
+      if (lanczos->lanczos_products.size() >= lanczos->lanczos_vectors.size()) {
+        rs = lanczos_rayleigh_ritz(*lanczos, *pb.bd, *pb.domain, select);  // ritz.hpp: why not T_m
+      } else {  // az_from_krylov: false, no products to form Vᵀ A V from
+        RitzSelection resolved = select;
+        resolved.max_relative_residual = kResolvedRitzResidual;
+        rs = lanczos_ritz(*lanczos, *pb.domain, resolved);
+      }
       rs.a_products = a_products;
       out.ritz_s = now_s() - t_ritz;
     }

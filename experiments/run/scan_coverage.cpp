@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "experiments/run/make_scan.hpp"
+#include "experiments/spec/knee_frequencies.hpp"
 #include "sim/noise.hpp"
 #include "solver/block_diagonal.hpp"
 #include "solver/inverse_noise.hpp"
@@ -30,7 +31,7 @@ class Diagonals {
  public:
   explicit Diagonals(const RunSpec& run) : run_(run) {}
   double of(std::size_t interval, std::size_t length) {
-    const double fknee = run_.noise.fknee_list[interval % run_.noise.fknee_list.size()];
+    const double fknee = interval_fknee(run_, interval);
     const auto key = std::make_pair(fknee, length);
     if (auto it = cache_.find(key); it != cache_.end()) return it->second;
     const sim::NoiseParams np{run_.noise.sigma2_k2, fknee, run_.scan.sample_rate_hz};

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "experiments/spec/knee_frequencies.hpp"
 #include "sim/observation.hpp"
 #include "solver/pointing_builder.hpp"
 
@@ -12,7 +13,7 @@ namespace mm::exp {
 std::vector<sim::NoiseParams> noise_models(const RunSpec& run, std::size_t first_interval, std::size_t intervals) {
   std::vector<sim::NoiseParams> noises;
   for (std::size_t j = 0; j < intervals; ++j)
-    noises.push_back({run.noise.sigma2_k2, run.noise.fknee_list[(first_interval + j) % run.noise.fknee_list.size()],
+    noises.push_back({run.noise.sigma2_k2, interval_fknee(run, first_interval + j),
                       run.scan.sample_rate_hz});
   return noises;
 }

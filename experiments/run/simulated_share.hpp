@@ -42,8 +42,8 @@ struct SimulatedShare {
 // input map x of the solved pixels, (pixels × n_stokes).
 std::vector<double> input_at(const SimulatedShare& share, std::span<const int64_t> pixels);
 
-// The noise model of each interval of a share: f_knee cycles through
-// run.noise.fknee_list by the interval's index in the whole scan.
+// The noise model of each interval of a share: f_knee from run.noise's list
+// by the interval's index in the whole scan (interval_fknee).
 std::vector<sim::NoiseParams> noise_models(const RunSpec& run, std::size_t first_interval, std::size_t intervals);
 
 // sky: at the scan's nside, held as `holders` says (sky_at_pixels.hpp:

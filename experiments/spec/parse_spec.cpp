@@ -146,6 +146,9 @@ NoiseSpec parse_noise(YamlSection s) {
   for (double f : n.fknee_list)
     if (!(f >= 0)) s.fail("fknee_hz", "must be >= 0, got " + fmt_number(f));  // 0: white noise
   n.fknee_hz = n.fknee_list.front();
+  n.fknee_cycle = s.one_of("fknee_cycle", "interval", {"interval", "circle_and_repetition"}) == "interval"
+                      ? FkneeCycle::interval
+                      : FkneeCycle::circle_and_repetition;
   n.realisation = s.get<uint64_t>("realisation", n.realisation);
   n.realisations = s.int_at_least("realisations", n.realisations, 1);
   s.finish();

@@ -21,6 +21,10 @@ struct ScanSpec {
   sim::CircleScanParams circles;               // the circle types; its nside mirrors the one above
 };
 
+// How the knee frequencies of noise.fknee_hz are given out to the
+// stationary intervals (experiments/spec/knee_frequencies.hpp).
+enum class FkneeCycle { interval, circle_and_repetition };
+
 struct NoiseSpec {
   bool enabled = true;        // add noise to the TOD
   double sigma2_k2 = 8.8e-10; // white-noise variance per sample, K²
@@ -28,6 +32,7 @@ struct NoiseSpec {
   // Knee frequencies alternating over the stationary intervals (interval j
   // gets fknee_list[j mod size]); a single value when fknee_hz is a number.
   std::vector<double> fknee_list{1.0};
+  FkneeCycle fknee_cycle = FkneeCycle::interval;  // noise.fknee_cycle
   uint64_t realisation = 0;   // noise realisation index (Monte-Carlo)
   int realisations = 1;       // right-hand sides solved on the same A: realisation, realisation + 1, …
 };

@@ -57,6 +57,7 @@ std::string canonical_run_text(const RunSpec& run, const OutputSpec& output) {
   const NoiseSpec& n = run.noise;
   l("noise.enabled", n.enabled)("noise.sigma2_k2", n.sigma2_k2);
   for (double f : n.fknee_list) l("noise.fknee_hz", f);
+  if (n.fknee_cycle != FkneeCycle::interval) l("noise.fknee_cycle", "circle_and_repetition");
   l("noise.realisation", n.realisation)("noise.realisations", n.realisations);
   const SkySpec& k = run.sky;
   l("sky.enabled", k.enabled);

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "solver/block_diagonal.hpp"
 #include "solver/two_level.hpp"
 #include "tiny_problem.hpp"
@@ -112,6 +115,69 @@ TEST(LanczosRitz, DeflatingTheSmallestRitzVectorsCutsIterations) {
   const auto with_tl = pcg(*f.pb.a, *tl, b2, *f.pb.domain, {1e-8, 1000});
   ASSERT_TRUE(with_tl.converged());
   EXPECT_LT(with_tl.iterations, with_bd.iterations);
+}
+
+// A PCG solve run long past convergence, with its Lanczos vectors and products.
+SolveResult long_pcg(const Fixture& f) {
+  PcgOptions opt;
+  opt.keep_lanczos_vectors = true;
+  opt.keep_lanczos_products = true;
+  return pcg(*f.pb.a, f.bd, f.b, *f.pb.domain, {1e-12, 1000}, nullptr, opt);
+}
+
+TEST(LanczosRayleighRitz, GivesTheSmallEigenpairsOfMbdAWithTrueResidualsAndProducts) {
+  Fixture f;
+  const auto res = long_pcg(f);
+  ASSERT_TRUE(res.converged());
+  const Eigen::VectorXd ev = f.dense_eigenvalues();
+  const double top = ev(ev.size() - 1), eps = 0.5 * (ev(2) + ev(3));
+  const RitzSpace rs = lanczos_rayleigh_ritz(res, f.bd, *f.pb.domain, {eps, 0});
+  ASSERT_EQ(rs.z.dim(), 3u);
+  ASSERT_TRUE(rs.has_az);
+  const std::size_t n = f.pb.a->rows();
+  std::vector<double> au(n);
+  for (std::size_t j = 0; j < 3; ++j) {
+    EXPECT_NEAR(rs.values[j], ev(static_cast<Eigen::Index>(j)), 1e-8 * top);
+    const std::vector<double> u = rs.z.column(j);
+    EXPECT_NEAR(rs.residuals[j], f.residual(u, rs.values[j]), 1e-9 * top);
+    // A Z_D from the kept products is A applied to Z_D.
+    f.pb.a->apply(u, au);
+    for (std::size_t i = 0; i < n; ++i) ASSERT_NEAR(rs.az[j * n + i], au[i], 1e-9 * top) << i;
+  }
+}
+
+// Run to twice the unknowns (60), long past convergence, the Lanczos vectors
+// have lost their orthogonality and T_m holds copies ("ghosts") of its
+// converged Ritz values; Rayleigh–Ritz on
+// the vectors' span holds each eigenvalue once, and no value outside M_BD A's
+// spectrum.
+TEST(LanczosRayleighRitz, HoldsEachConvergedEigenvalueOnceWhereTmHoldsGhosts) {
+  Fixture f;
+  PcgOptions opt;
+  opt.keep_lanczos_vectors = true;
+  opt.keep_lanczos_products = true;
+  const auto n = static_cast<int>(f.pb.a->rows());
+  const auto res = pcg(*f.pb.a, f.bd, f.b, *f.pb.domain, {1e-300, 2 * n}, nullptr, opt);
+  const Eigen::VectorXd ev = f.dense_eigenvalues();
+  const double top = ev(ev.size() - 1);
+  auto copies_of_smallest = [&](const std::vector<double>& values) {
+    return std::count_if(values.begin(), values.end(), [&](double v) { return std::abs(v - ev(0)) < 1e-8 * top; });
+  };
+  const RitzSpace tm = lanczos_ritz(res, *f.pb.domain, {1e9, 0});
+  const RitzSpace rr = lanczos_rayleigh_ritz(res, f.bd, *f.pb.domain, {1e9, 0});
+  ASSERT_GT(copies_of_smallest(tm.all_values), 1) << "no ghost: the test's premise does not hold";
+  EXPECT_EQ(copies_of_smallest(rr.all_values), 1);
+  EXPECT_LT(rr.all_values.size(), tm.all_values.size());  // the dependent directions are dropped
+  EXPECT_GE(rr.all_values.front(), ev(0) - 1e-8 * top);
+  EXPECT_LE(rr.all_values.back(), top + 1e-8 * top);
+}
+
+TEST(LanczosRayleighRitz, RefusesAResultWithoutLanczosProducts) {
+  Fixture f;
+  PcgOptions opt;
+  opt.keep_lanczos_vectors = true;
+  const auto res = pcg(*f.pb.a, f.bd, f.b, *f.pb.domain, {1e-6, 1000}, nullptr, opt);
+  EXPECT_THROW(lanczos_rayleigh_ritz(res, f.bd, *f.pb.domain, {}), std::invalid_argument);
 }
 
 TEST(LanczosRitz, RefusesAResultWithoutLanczosVectors) {
