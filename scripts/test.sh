@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Set up, build, and run the whole default test suite (ctest; the heavy
-# `study` label and issue 28's two-level `battery`, about 10 minutes on 2
-# cores, are excluded: `ctest -L battery` in build/ runs it).
+# `study` label and issue 28's two-level `battery`, about 12 minutes on 2
+# cores, are excluded: `ctest -L battery` in build/ runs it, and CI does).
 # Ends with ctest's summary.
 set -euo pipefail
 cd "$(dirname "$0")/.."

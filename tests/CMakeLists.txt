@@ -164,11 +164,12 @@ foreach(key grid_intensity grid_fast_fknee5 small_circles_medium grid_intensity_
 endforeach()
 
 # Issue 28's battery (tests/two_level/battery.py): 44 problems drawn by seed
-# and the seed-4 grid, each solved with M_BD and every two-level coarse space
-# in several round-off paths (float32/float64 storage, two FFT block lengths,
-# 1 and 2 threads). Label battery (`ctest -L battery`, about 10 minutes on
-# 2 cores): outside scripts/test.sh's run, the sanitized one and CI while two
-# of its checks fail (docs/two_level.md, "In finite precision").
+# and two fixed ones (the seed-4 grid, the slow polariser's identical
+# repetitions), each solved with M_BD and every two-level coarse space in
+# several round-off paths (float32/float64 storage, two FFT block lengths,
+# 1 and 2 threads). Label battery (`ctest -L battery`, about 12 minutes on
+# 2 cores): outside scripts/test.sh's run and the sanitized one; CI (.ci/run)
+# runs it after scripts/test.sh (docs/two_level.md, "In finite precision").
 foreach(shard 0-10 11-21 22-32 33-43)
   add_test(NAME TwoLevelBatteryNeverLosesNorHangsOnRoundOff.${shard}
     COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/two_level/battery.py $<TARGET_FILE:mapmaker> --problems ${shard}

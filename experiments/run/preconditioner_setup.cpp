@@ -48,6 +48,10 @@ CoarseSpace a_priori_space(const Problem& pb, const SolverSpec& spec, std::strin
   return z;
 }
 
+double prior_pcg_tolerance(const SolverSpec& spec) {
+  return spec.prior_tolerance > 0 ? spec.prior_tolerance : spec.tolerance / 3;
+}
+
 PreconditionerSetup setup_preconditioner(const Problem& pb, const SolverSpec& spec, std::span<const double> prior_b,
                                          const SolveResult* lanczos) {
   PreconditionerSetup out;
@@ -83,7 +87,7 @@ PreconditionerSetup setup_preconditioner(const Problem& pb, const SolverSpec& sp
         PcgOptions opt;
         opt.keep_lanczos_vectors = true;
         opt.keep_lanczos_products = spec.az_from_krylov;
-        prior = pcg(*pb.a, *pb.bd, prior_b, *pb.domain, {spec.tolerance, spec.max_iterations}, nullptr, opt);
+        prior = pcg(*pb.a, *pb.bd, prior_b, *pb.domain, {prior_pcg_tolerance(spec), spec.max_iterations}, nullptr, opt);
         lanczos = &prior;
         rs.a_products = prior.iterations + 1;
         out.prior_s = now_s() - t_prior;

@@ -50,6 +50,17 @@ struct PreconditionerSetup {
 PreconditionerSetup setup_preconditioner(const Problem& pb, const SolverSpec& spec, std::span<const double> prior_b,
                                          const SolveResult* lanczos = nullptr);
 
+// Where the prior PCG solve of a_posteriori_cg stops: solver.prior_tolerance,
+// or a third of solver.tolerance when it is 0. Why deeper than the solves it
+// serves: its last iterations are those that resolve the smallest
+// eigenvalues, and where a solve to the tolerance stops is itself a round-off
+// matter (a battery problem of issue 28 took 471 or 491 iterations with 1 or
+// 2 threads, and the space built from it 187 or 168 iterations); to a third
+// of the tolerance, 167-168 in every path. A tenth held the counts as well
+// but took more unresolved pairs into Z on an easy problem, 33 iterations
+// against M_BD's 29 (docs/two_level.md, "In finite precision").
+double prior_pcg_tolerance(const SolverSpec& spec);
+
 // The a priori coarse space solver.a_priori_columns asks for: the paper's
 // Z_S (hit fractions), or each interval group's binned offset M_BD Pᵀ D 1_g
 // (CoarseSpace::a_priori_binned), which `auto` takes where Z_S's columns are

@@ -199,6 +199,8 @@ SolverSpec parse_solver(YamlSection s) {
     s.fail("reference_tolerance", "must be < 1, got " + fmt_number(v.reference_tolerance));
   v.tolerance = s.positive("tolerance", v.tolerance);
   if (v.tolerance >= 1) s.fail("tolerance", "must be < 1, got " + fmt_number(v.tolerance));
+  v.prior_tolerance = s.non_negative("prior_tolerance", v.prior_tolerance);
+  if (v.prior_tolerance >= 1) s.fail("prior_tolerance", "must be < 1, got " + fmt_number(v.prior_tolerance));
   v.max_iterations = s.int_at_least("max_iterations", v.max_iterations, 1);
   v.stagnation_window = s.int_at_least("stagnation_window", v.stagnation_window, 0);
   v.lambda_t = s.int_at_least("lambda_t", v.lambda_t, 0);

@@ -63,6 +63,7 @@ struct SolverSpec {
   int harvest_iterations = 100;       // a_posteriori_restart: M_BD iterations before Z_D is harvested and PCG restarted
   double reference_tolerance = 0;     // > 0: also solve with M_BD to this tolerance and report the map error against it
   double tolerance = 1e-6;            // stop on ‖b − A x‖/‖b‖ below this
+  double prior_tolerance = 0;         // a_posteriori_cg: its prior PCG solve stops below this; 0: tolerance / 3
   int max_iterations = 1000;
   int stagnation_window = 0;          // stop when the best residual fell < 1 % over this many iterations; 0: never (default:
                                       // M_BD's plateaus go hundreds of iterations without progress, then converge)

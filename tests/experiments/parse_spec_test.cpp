@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "experiments/run/preconditioner_setup.hpp"
 #include "experiments/spec/spec_error.hpp"
 
 namespace mm::exp {
@@ -189,6 +190,17 @@ TEST(ParseSpec, OutOfRangeValueIsNamedWithTheRuleAndTheValue) {
   EXPECT_NE(error_of("name: x\nsolver: {lambda_t: 100, fft_block: 128}\n").find("solver.fft_block"),
             std::string::npos);
   EXPECT_NE(error_of("name: x\nscan: {nside: 512}\nsky: {nside: 256}\n").find("sky.nside: must be >= scan.nside"),
+            std::string::npos);
+}
+
+// a_posteriori_cg's prior solve: a third of the tolerance unless set.
+TEST(ParseSpec, ThePriorToleranceIsAThirdOfTheToleranceUnlessSet) {
+  EXPECT_DOUBLE_EQ(prior_pcg_tolerance(parse("name: x\nsolver: {tolerance: 3e-6}\n").runs.at(0).solver), 1e-6);
+  EXPECT_DOUBLE_EQ(
+      prior_pcg_tolerance(parse("name: x\nsolver: {tolerance: 1e-5, prior_tolerance: 1e-9}\n").runs.at(0).solver),
+      1e-9);
+  EXPECT_EQ(error_of("name: x\nsolver: {prior_tolerance: 1}\n"), "t.yaml: solver.prior_tolerance: must be < 1, got 1");
+  EXPECT_NE(error_of("name: x\nsolver: {prior_tolerance: -1}\n").find("solver.prior_tolerance: must be >= 0"),
             std::string::npos);
 }
 
