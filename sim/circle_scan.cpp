@@ -3,6 +3,7 @@
 #include <healpix_cxx/healpix_base.h>
 #include <healpix_cxx/vec3.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -62,9 +63,16 @@ CircleScanParams CircleScanParams::big_circles() {
   return p;
 }
 
+namespace {
+// The circles whose centres share centres_span_deg evenly.
+int spanning_circles(const CircleScanParams& p) {
+  return p.layout == CircleLayout::consecutive ? p.pattern_circles : p.circles;
+}
+}  // namespace
+
 double circle_centre_lon_deg(const CircleScanParams& p, int c) {
-  const double step = p.centres_span_deg >= 360.0 ? 360.0 / p.circles
-                                                  : (p.circles > 1 ? p.centres_span_deg / (p.circles - 1) : 0.0);
+  const int n = spanning_circles(p);
+  const double step = p.centres_span_deg >= 360.0 ? 360.0 / n : (n > 1 ? p.centres_span_deg / (n - 1) : 0.0);
   return p.first_centre_lon_deg + step * c;
 }
 
@@ -74,12 +82,20 @@ ScanSize circle_scan_size(const CircleScanParams& p, Polariser polariser) {
   s.samples = reps * static_cast<std::size_t>(p.circles) * static_cast<std::size_t>(p.revolutions) *
               p.samples_per_revolution;
   s.intervals = p.interval_per_circle ? reps * static_cast<std::size_t>(p.circles) : 1;
-  // A ring one pixel wide per circle, at most the whole band the circles cover.
+  // A ring one pixel wide per circle, at most the whole band the circles
+  // cover, and, for the consecutive layout, whose circles lie a fraction of a
+  // pixel apart and share most pixels, at most the area one ring sweeps as
+  // its centre moves across the covered longitudes.
   const double pixel = std::sqrt(4 * std::numbers::pi / (12.0 * p.nside * p.nside));
   const double ring = 2 * std::numbers::pi * std::sin(p.radius_deg * deg) * pixel;
-  const double band = 2 * std::sin(p.radius_deg * deg) *
-                      std::min(2 * std::numbers::pi, (p.centres_span_deg + 2 * p.radius_deg) * deg);
-  s.pixels_estimate = static_cast<std::size_t>(std::min(ring * p.circles, band) / (pixel * pixel));
+  // The longitudes the centres cover: all of centres_span_deg when spread, the
+  // first circles' share of it when consecutive.
+  const double covered = p.layout == CircleLayout::spread
+                             ? p.centres_span_deg
+                             : circle_centre_lon_deg(p, p.circles - 1) - circle_centre_lon_deg(p, 0);
+  const double band = 2 * std::sin(p.radius_deg * deg) * std::min(2 * std::numbers::pi, (covered + 2 * p.radius_deg) * deg);
+  const double swept = p.layout == CircleLayout::spread ? band : ring + 4 * std::sin(p.radius_deg * deg) * covered * deg;
+  s.pixels_estimate = static_cast<std::size_t>(std::min({ring * p.circles, band, swept}) / (pixel * pixel));
   return s;
 }
 

@@ -19,6 +19,13 @@
 
 namespace mm::sim {
 
+// How the centres of `circles` circles are placed along centres_span_deg:
+// spread: the circles themselves span it, evenly; consecutive: they are the
+// first `circles` of a pattern of pattern_circles circles that spans it (the
+// paper's case 3: K = 32 … 2048 are the first K of 2048 circles scanned one
+// after another, section 5.1 and figure 3).
+enum class CircleLayout { spread, consecutive };
+
 struct CircleScanParams {
   int nside = 256;                          // HEALPix resolution of the map
   int circles = 128;                        // number of circles
@@ -27,6 +34,8 @@ struct CircleScanParams {
   double radius_deg = 7.5;                  // angular radius (opening angle) of each circle
   double centres_span_deg = 75.0;           // longitude range of the centres (360: all round)
   double first_centre_lon_deg = 0.0;        // longitude of the first centre
+  CircleLayout layout = CircleLayout::spread;
+  int pattern_circles = 2048;               // consecutive: circles of the whole pattern (>= circles)
   bool interval_per_circle = false;         // one stationary interval per circle (else one in all)
 
   static CircleScanParams small_circles();  // the paper's case 2 defaults

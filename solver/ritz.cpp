@@ -281,4 +281,3 @@ RitzSpace lanczos_rayleigh_ritz(const SolveResult& r, const BlockDiagonal& bd, c
 }
 
 }  // namespace mm
-

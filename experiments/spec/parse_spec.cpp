@@ -132,6 +132,12 @@ ScanSpec parse_scan(YamlSection s) {
   c.centres_span_deg = cs.non_negative("centres_span_deg", c.centres_span_deg);
   if (c.centres_span_deg > 360) cs.fail("centres_span_deg", "must be <= 360, got " + fmt_number(c.centres_span_deg));
   c.first_centre_lon_deg = cs.get<double>("first_centre_lon_deg", c.first_centre_lon_deg);
+  c.layout = cs.one_of("layout", "spread", {"spread", "consecutive"}) == "spread" ? sim::CircleLayout::spread
+                                                                                : sim::CircleLayout::consecutive;
+  c.pattern_circles = cs.int_at_least("pattern_circles", c.pattern_circles, 1);
+  if (c.layout == sim::CircleLayout::consecutive && c.pattern_circles < c.circles)
+    cs.fail("pattern_circles", "must be >= scan.circles.count (" + std::to_string(c.circles) + ") with layout " +
+                                   "consecutive, got " + std::to_string(c.pattern_circles));
   c.interval_per_circle = cs.get<bool>("interval_per_circle", c.interval_per_circle);
   cs.finish();
   s.finish();

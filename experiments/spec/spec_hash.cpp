@@ -52,6 +52,8 @@ std::string canonical_run_text(const RunSpec& run, const OutputSpec& output) {
     l("scan.circles.count", c.circles)("scan.circles.revolutions", c.revolutions);
     l("scan.circles.samples_per_revolution", c.samples_per_revolution)("scan.circles.radius_deg", c.radius_deg);
     l("scan.circles.centres_span_deg", c.centres_span_deg)("scan.circles.first_centre_lon_deg", c.first_centre_lon_deg);
+    if (c.layout == sim::CircleLayout::consecutive)
+      l("scan.circles.layout", "consecutive")("scan.circles.pattern_circles", c.pattern_circles);
     l("scan.circles.interval_per_circle", c.interval_per_circle);
   }
   const NoiseSpec& n = run.noise;

@@ -193,6 +193,16 @@ TEST(ParseSpec, OutOfRangeValueIsNamedWithTheRuleAndTheValue) {
             std::string::npos);
 }
 
+TEST(ParseSpec, AConsecutiveLayoutNeedsAPatternAtLeastAsLongAsTheScan) {
+  const auto s = parse("name: x\nscan: {type: big_circles, circles: {count: 32, layout: consecutive}}\n");
+  EXPECT_EQ(s.runs.at(0).scan.circles.layout, sim::CircleLayout::consecutive);
+  EXPECT_EQ(s.runs.at(0).scan.circles.pattern_circles, 2048);
+  EXPECT_EQ(error_of("name: x\nscan: {type: big_circles, circles: {count: 32, layout: consecutive, pattern_circles: 16}}\n"),
+            "t.yaml: scan.circles.pattern_circles: must be >= scan.circles.count (32) with layout consecutive, got 16");
+  EXPECT_NE(error_of("name: x\nscan: {type: big_circles, circles: {layout: first}}\n").find("scan.circles.layout"),
+            std::string::npos);
+}
+
 // a_posteriori_cg's prior solve: a third of the tolerance unless set.
 TEST(ParseSpec, ThePriorToleranceIsAThirdOfTheToleranceUnlessSet) {
   EXPECT_DOUBLE_EQ(prior_pcg_tolerance(parse("name: x\nsolver: {tolerance: 3e-6}\n").runs.at(0).solver), 1e-6);

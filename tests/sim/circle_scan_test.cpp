@@ -66,6 +66,32 @@ TEST(CircleScan, CentresAreSpreadEvenlyOverTheSpan) {
   EXPECT_DOUBLE_EQ(circle_centre_lon_deg(p, 11), 10 + 330);
 }
 
+// The first K of a 2048-circle pattern are its first K circles, sample for
+// sample: the same centres, so the same pixels.
+TEST(CircleScan, AConsecutiveLayoutIsTheFirstCirclesOfTheWholePattern) {
+  CircleScanParams whole = small_test_scan();
+  whole.circles = 2048;
+  whole.centres_span_deg = 180;
+  CircleScanParams first = whole;
+  first.circles = 8;
+  first.layout = CircleLayout::consecutive;
+  first.pattern_circles = 2048;
+  for (int c = 0; c < 8; ++c) EXPECT_DOUBLE_EQ(circle_centre_lon_deg(first, c), circle_centre_lon_deg(whole, c));
+  EXPECT_NEAR(circle_centre_lon_deg(first, 7), 7 * 180.0 / 2047, 1e-12);
+  whole.circles = 8;  // only the first 8 of the whole scan, generated
+  whole.layout = CircleLayout::consecutive;
+  const Scan a = circle_scan(first, Polariser::fast);
+  EXPECT_EQ(a.pixels, circle_scan(whole, Polariser::fast).pixels);
+  // Spread, the same 8 circles span all 180 degrees.
+  first.layout = CircleLayout::spread;
+  EXPECT_DOUBLE_EQ(circle_centre_lon_deg(first, 7), 180);
+  // The pixel estimate follows the 0.62 degrees the consecutive centres cover.
+  first.layout = CircleLayout::consecutive;
+  const std::set<int64_t> distinct(a.pixels.begin(), a.pixels.end());
+  const auto estimate = static_cast<double>(circle_scan_size(first, Polariser::fast).pixels_estimate);
+  EXPECT_LT(std::abs(estimate - static_cast<double>(distinct.size())), 0.5 * static_cast<double>(distinct.size()));
+}
+
 TEST(CircleScan, CountingPixelsWithoutAllocatingAgreesWithTheScan) {
   const CircleScanParams p = small_test_scan();
   const Scan s = circle_scan(p, Polariser::fast);
