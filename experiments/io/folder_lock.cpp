@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -27,8 +28,25 @@ std::string read_holder(int fd) {
 FolderLock FolderLock::acquire(const std::string& dir, const std::string& command) {
   std::filesystem::create_directories(dir);
   const std::string path = (std::filesystem::path(dir) / ".lock").string();
-  const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd < 0) throw std::runtime_error("cannot open the folder lock " + path + ": " + std::strerror(errno));
+  // The lock is truncated and written below: never through a symbolic link
+  // (O_NOFOLLOW), which would be a user's file (issue 31), nor into something
+  // that is not a plain file (O_NONBLOCK keeps a FIFO from blocking the
+  // open). A second hard link is not refused: the staging of a new result
+  // links the lock into the staging folder (output_staging.cpp), and a run
+  // killed then leaves that link until the next run removes it.
+  const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK, 0644);
+  if (fd < 0) {
+    const int err = errno;
+    if (err == ELOOP)
+      throw std::runtime_error("the folder lock " + path +
+                               " is a symbolic link; the lock must be a plain file of its own: remove the link");
+    throw std::runtime_error("cannot open the folder lock " + path + ": " + std::strerror(err));
+  }
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    throw std::runtime_error("the folder lock " + path + " is not a plain file; the lock must be a plain file: remove it");
+  }
   if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
     const int err = errno;
     const std::string holder = read_holder(fd);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <healpix_cxx/healpix_map.h>
 #include <healpix_cxx/healpix_map_fitsio.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -51,6 +52,30 @@ TEST_F(CrashSafety, AFolderLockRefusesASecondHolderNamingTheFirstAndIsFreedWithI
   }
   first.reset();
   EXPECT_NO_THROW(FolderLock::acquire(dir, "export"));
+}
+
+// The lock is written into: never through a symbolic link to a user's file,
+// nor into a FIFO (issue 31).
+TEST_F(CrashSafety, AFolderLockThatIsASymbolicLinkOrNotAPlainFileIsRefusedAndTheFileBehindItKept) {
+  const fs::path user = dir_ / "my_notes.txt";
+  std::ofstream(user) << "keep me\n";
+  auto refused = [&](const std::string& dir, const std::string& says) {
+    try {
+      FolderLock::acquire(dir, "run");
+      ADD_FAILURE() << dir << ": the lock was granted";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(dir + "/.lock"), std::string::npos) << e.what();
+    }
+    std::ifstream in(user);
+    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "keep me\n") << dir;
+  };
+  fs::create_directories(dir_ / "sym");
+  fs::create_symlink(user, dir_ / "sym" / ".lock");
+  refused((dir_ / "sym").string(), "is a symbolic link");
+  fs::create_directories(dir_ / "fifo");
+  ASSERT_EQ(::mkfifo((dir_ / "fifo" / ".lock").c_str(), 0644), 0);
+  refused((dir_ / "fifo").string(), "is not a plain file");
 }
 
 TEST_F(CrashSafety, ASecondRunIntoTheSameFolderIsRefusedAtOnceAndLeavesItAlone) {
