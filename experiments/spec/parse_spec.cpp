@@ -1,5 +1,6 @@
 #include "experiments/spec/parse_spec.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -375,7 +376,10 @@ ExperimentSpec parse_experiment(YAML::Node root, const std::string& file, const 
   };
   std::vector<Axis> axes;
   auto checked_values = [&](const std::string& key, const YAML::Node& list, const std::string& kpath) {
-    const auto head = split_path(key).front();
+    const auto parts = split_path(key);
+    if (parts.empty() || std::any_of(parts.begin(), parts.end(), [](const std::string& p) { return p.empty(); }))
+      throw SpecError(file, kpath, "expected a key path such as noise.fknee_hz, got '" + key + "'");
+    const auto& head = parts.front();
     if (head != "scan" && head != "noise" && head != "sky" && head != "solver" && head != "seed")
       throw SpecError(file, kpath, "only scan, noise, sky, solver keys and seed can be swept");
     if (input.enabled() && head != "solver")

@@ -203,6 +203,16 @@ TEST(ParseSpec, AConsecutiveLayoutNeedsAPatternAtLeastAsLongAsTheScan) {
             std::string::npos);
 }
 
+// An empty key path, or one with an empty part, was a null dereference (issue 31).
+TEST(ParseSpec, AnEmptySweptKeyPathIsNamedNotACrash) {
+  EXPECT_EQ(error_of("name: x\nsweep: {'': [1, 2]}\n"),
+            "t.yaml: sweep.: expected a key path such as noise.fknee_hz, got ''");
+  EXPECT_EQ(error_of("name: x\nsweep: {zip: {'': [1, 2]}}\n"),
+            "t.yaml: sweep.zip.: expected a key path such as noise.fknee_hz, got ''");
+  EXPECT_NE(error_of("name: x\nsweep: {'noise..fknee_hz': [1, 2]}\n").find("got 'noise..fknee_hz'"),
+            std::string::npos);
+}
+
 // a_posteriori_cg's prior solve: a third of the tolerance unless set.
 TEST(ParseSpec, ThePriorToleranceIsAThirdOfTheToleranceUnlessSet) {
   EXPECT_DOUBLE_EQ(prior_pcg_tolerance(parse("name: x\nsolver: {tolerance: 3e-6}\n").runs.at(0).solver), 1e-6);
