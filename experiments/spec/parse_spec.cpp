@@ -463,14 +463,38 @@ ExperimentSpec parse_experiment(YAML::Node root, const std::string& file, const 
 
 namespace {
 
+// The most nodes an experiment's tree may hold with its aliases expanded: a
+// real description holds a few hundred; a "billion laughs" of nested aliases
+// would hold 10⁹ and take minutes and gigabytes before any other check.
+constexpr std::size_t kMaxExpandedNodes = 1'000'000;
+
+// The walk's state: the nodes from the root down to the current one (an alias
+// to one of them is a cycle, which any walk would follow for ever) and the
+// nodes visited so far, aliases expanded.
+struct TreeWalk {
+  std::vector<YAML::Node> ancestors;
+  std::size_t visited = 0;
+};
+
 // yaml-cpp keeps every pair of a mapping, so a key given twice is seen by
 // iteration, while lookups find only the first: refuse it, naming both lines.
-void refuse_duplicate_keys(const YAML::Node& node, const std::string& file, const std::string& path) {
+// Refuses, too, an alias that refers to a node containing it, and a tree
+// whose aliases expand it past kMaxExpandedNodes (issue 31).
+void refuse_duplicate_keys(const YAML::Node& node, const std::string& file, const std::string& path, TreeWalk& walk) {
+  if (!node.IsSequence() && !node.IsMap()) return;
+  const std::string at = "line " + std::to_string(node.Mark().line + 1);
+  for (const auto& a : walk.ancestors)
+    if (a.is(node))
+      throw SpecError(file, path, at + ": an alias refers to a list or mapping that contains it (a cycle)");
+  if (++walk.visited > kMaxExpandedNodes)
+    throw SpecError(file, path, at + ": with its aliases expanded the file holds more than " +
+                                    std::to_string(kMaxExpandedNodes) + " lists and mappings (aliases nested in aliases?)");
+  walk.ancestors.push_back(node);
   if (node.IsSequence()) {
-    for (std::size_t i = 0; i < node.size(); ++i) refuse_duplicate_keys(node[i], file, path);
+    for (std::size_t i = 0; i < node.size(); ++i) refuse_duplicate_keys(node[i], file, path, walk);
+    walk.ancestors.pop_back();
     return;
   }
-  if (!node.IsMap()) return;
   std::vector<std::pair<std::string, int>> seen;  // key, line (1-based)
   for (const auto& kv : node) {
     const int line = kv.first.Mark().line + 1;
@@ -485,8 +509,9 @@ void refuse_duplicate_keys(const YAML::Node& node, const std::string& file, cons
         throw SpecError(file, where,
                         "given twice, on lines " + std::to_string(l) + " and " + std::to_string(line) + ": keep one");
     seen.emplace_back(key, line);
-    refuse_duplicate_keys(kv.second, file, where);
+    refuse_duplicate_keys(kv.second, file, where, walk);
   }
+  walk.ancestors.pop_back();
 }
 
 }  // namespace
@@ -505,7 +530,8 @@ ExperimentSpec load_experiment(const std::string& file, const std::vector<std::s
   } catch (const YAML::Exception& e) {
     throw SpecError(file, "", "not valid YAML: " + e.msg + " (line " + std::to_string(e.mark.line + 1) + ")");
   }
-  refuse_duplicate_keys(root, file, "");
+  TreeWalk walk;
+  refuse_duplicate_keys(root, file, "", walk);
   for (const auto& o : overrides) apply_override(root, o, file);
   try {
     return parse_experiment(root, file, data_root);

@@ -272,6 +272,35 @@ TEST_F(Cli, AFailedRunIsRecordedAsItsOutcomeAndTheSweepGoesOn) {
   }
 }
 
+// A self-referencing alias was a stack overflow (SIGSEGV), and nested aliases
+// (a "billion laughs") took minutes and gigabytes before any check (issue 31).
+// An alias that only reuses a section still works.
+TEST_F(Cli, ACyclicAliasOrAnAliasBombIsRefusedAndAPlainAliasWorks) {
+  std::ofstream(dir_ / "cycle.yaml") << "name: d\nx: &x [*x]\n";
+  auto r = mapmaker({"check", "cycle.yaml"}, dir_);
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("cycle.yaml: x: line 2: an alias refers to a list or mapping that contains it (a cycle)"),
+            std::string::npos)
+      << r.output;
+  std::ofstream bomb(dir_ / "bomb.yaml");
+  bomb << "name: d\na0: &a0 [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]\n";
+  for (int i = 1; i < 9; ++i) {
+    bomb << "a" << i << ": &a" << i << " [";
+    for (int k = 0; k < 10; ++k) bomb << (k ? ", " : "") << "*a" << i - 1;
+    bomb << "]\n";
+  }
+  bomb.close();
+  r = mapmaker({"check", "bomb.yaml"}, dir_);
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("with its aliases expanded the file holds more than 1000000 lists and mappings"),
+            std::string::npos)
+      << r.output;
+  std::ofstream(dir_ / "alias.yaml") << "name: d\nscan: {nside: 32}\nsolver: &s {lambda_t: 128}\n"
+                                        "sweep:\n  solver: [*s, {lambda_t: 256}]\n";
+  r = mapmaker({"check", "alias.yaml"}, dir_);
+  EXPECT_EQ(r.status, 0) << r.output;
+}
+
 TEST_F(Cli, AKeyGivenTwiceASecondDocumentOrADirectoryIsRefusedWithWhere) {
   std::ofstream(dir_ / "dup.yaml") << "name: d\nscan: {nside: 32}\nsolver:\n  lambda_t: 128\n  lambda_t: 256\n";
   auto r = mapmaker({"check", "dup.yaml"}, dir_);
