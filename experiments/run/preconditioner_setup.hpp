@@ -54,7 +54,7 @@ PreconditionerSetup setup_preconditioner(const Problem& pb, const SolverSpec& sp
 // or a third of solver.tolerance when it is 0. Why deeper than the solves it
 // serves: its last iterations are those that resolve the smallest
 // eigenvalues, and where a solve to the tolerance stops is itself a round-off
-// matter (a battery problem of issue 28 took 471 or 491 iterations with 1 or
+// matter (a battery problem of issue 28 took 470 or 490 iterations with 1 or
 // 2 threads, and the space built from it 187 or 168 iterations); to a third
 // of the tolerance, 167-168 in every path. A tenth held the counts as well
 // but took more unresolved pairs into Z on an easy problem, 33 iterations
