@@ -107,3 +107,20 @@ def test_bad_options_give_the_yaml_message(arrays, export_dir, tmp_path):
         mapmaker.simulate("no/such.yaml")
     with pytest.raises(TypeError, match=r"comm: expected an mpi4py communicator"):
         solve_arrays(arrays, comm=3)
+
+
+def test_a_spec_that_contains_itself_raises_a_value_error_not_a_crash():
+    """A dict or list inside itself recursed until the interpreter died (issue 31)."""
+    spec = {"name": "x", "scan": {"type": "grid", "nside": 32}}
+    spec["scan"]["self"] = spec
+    with pytest.raises(ValueError, match=r"scan\.self: a dict or list that contains itself"):
+        mapmaker.simulate(spec)
+    loop = [1.0]
+    loop.append(loop)
+    with pytest.raises(ValueError, match=r"noise\.fknee_hz\[1\]: a dict or list that contains itself"):
+        mapmaker.simulate({"name": "x", "noise": {"fknee_hz": loop}})
+    # One dict used twice, not inside itself, is no cycle.
+    shared = {"lambda_t": 128}
+    out = mapmaker.simulate({"name": "x", "scan": {"nside": 32, "grid": {"lines": 8, "passes": 2}},
+                             "sky": {"nside": 32}, "solver": shared, "sweep": {"solver": [shared, dict(shared)]}})
+    assert out["nside"] == 32
