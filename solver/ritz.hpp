@@ -52,8 +52,9 @@ inline constexpr double kResolvedRitzResidual = 1.0;
 // needs no orthogonality (nearly dependent directions of V, the "ghosts", are
 // dropped with G's small eigenvalues), and its pairs below eps_tol are all
 // kept: in a dense float64 study of that problem with A-products perturbed by
-// 1e-15 to 1e-13, T_m gave 145 to 184 iterations and these pairs 124 to 126
-// (docs/two_level.md, "In finite precision"). Cost: two Grams of m² n and an
+// 0 to 1e-13 (tests/two_level/lanczos_roundoff.py), T_m's resolved pairs gave
+// 126 to 131 iterations and these 124 to 126 (docs/two_level.md, "In finite
+// precision"). Cost: two Grams of m² n and an
 // m × m eigen-decomposition.
 inline constexpr double kKrylovDependent = 1e-10;  // G's eigenvalues below this times its largest are dropped
 
