@@ -1,10 +1,5 @@
 # mapmaker-bench: kernel timings in ns per sample beside their floors.
-# The commit is looked up at every build (not only at configure time), so each
-# figure names the code that produced it.
-add_custom_target(mapmaker_commit_header
-  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/mapmaker_commit.hpp
-          -P ${PROJECT_SOURCE_DIR}/cmake/WriteCommit.cmake
-  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/mapmaker_commit.hpp)
+# The commit header's target is experiments/CMakeLists.txt's.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
 set(MAPMAKER_FLAGS "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bt}}")
 if(MAPMAKER_NATIVE)

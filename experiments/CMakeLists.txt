@@ -1,6 +1,14 @@
+# The build's commit, looked up at every build (not only at configure time),
+# so each run, benchmark and report names the code that produced it.
+add_custom_target(mapmaker_commit_header
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/mapmaker_commit.hpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/WriteCommit.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/mapmaker_commit.hpp)
+
 add_library(mapmaker_experiments
   cli.cpp
   run/all_or_none.cpp
+  run/build_commit.cpp
   run/memory_estimate.cpp
   run/memory_guard.cpp
   run/memory_phases.cpp
@@ -37,6 +45,8 @@ add_library(mapmaker_experiments
   run/validate_problem.cpp
   spec/yaml_section.cpp)
 target_include_directories(mapmaker_experiments PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(mapmaker_experiments PRIVATE ${CMAKE_BINARY_DIR}/generated)
+add_dependencies(mapmaker_experiments mapmaker_commit_header)
 target_compile_definitions(mapmaker_experiments PRIVATE
   MAPMAKER_VERSION="${PROJECT_VERSION}"
   MAPMAKER_SOURCE_ROOT="${MAPMAKER_SOURCE_ROOT}")

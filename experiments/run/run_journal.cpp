@@ -62,7 +62,8 @@ void write_journal_entry(const std::string& out_dir, const RunRecord& record) {
 }
 
 std::optional<RunRecord> read_journal_entry(const std::string& out_dir, const std::string& hash,
-                                            const std::string& spec_text, std::size_t n_columns, std::string& why) {
+                                            const std::string& spec_text, std::size_t n_columns,
+                                            std::size_t oldest_columns, std::string& why) {
   const std::string path = journal_entry_path(out_dir, hash);
   std::ifstream in(path);
   if (!in) {
@@ -92,9 +93,10 @@ std::optional<RunRecord> read_journal_entry(const std::string& out_dir, const st
     } else if (tag == "spec" && c.size() == 2) {
       rec.spec_text += c[1] + "\n";
     } else if (tag == "solve") {
-      if (c.size() != n_columns + 2 || c[1] != std::to_string(rec.solves.size()))
+      if ((c.size() != n_columns + 2 && c.size() != oldest_columns + 2) || c[1] != std::to_string(rec.solves.size()))
         return bad("a solve line of " + std::to_string(c.size()) + " cells, expected " + std::to_string(n_columns + 2));
       rec.solves.push_back({{c.begin() + 2, c.end()}, {}, {}, {}, {}});
+      rec.solves.back().row.resize(n_columns, "-");  // an older entry's columns not yet written
     } else if (tag == "history" && (c.size() == 3 || c.size() == 4)) {
       SolveRecord* s = solve_of(c);
       if (!s) return bad("history of an unknown solve");

@@ -45,8 +45,11 @@ std::string journal_map_path(const std::string& out_dir, const std::string& hash
 void write_journal_entry(const std::string& out_dir, const RunRecord& record);
 
 // The entry of the run with this hash and spec text, or nothing (why says
-// why: missing, incomplete, another spec, a bad line).
+// why: missing, incomplete, another spec, a bad line). Its solve lines hold
+// n_columns cells, or oldest_columns (an entry written before the columns
+// since were appended; they are read as "-").
 std::optional<RunRecord> read_journal_entry(const std::string& out_dir, const std::string& hash,
-                                            const std::string& spec_text, std::size_t n_columns, std::string& why);
+                                            const std::string& spec_text, std::size_t n_columns,
+                                            std::size_t oldest_columns, std::string& why);
 
 }  // namespace mm::exp

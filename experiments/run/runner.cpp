@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <numbers>
 #include <optional>
 #include <span>
 
@@ -21,6 +22,7 @@
 #include "experiments/io/problem_import.hpp"
 #include "experiments/io/tsv_table.hpp"
 #include "experiments/run/all_or_none.hpp"
+#include "experiments/run/build_commit.hpp"
 #include "experiments/run/memory_estimate.hpp"
 #include "experiments/run/memory_guard.hpp"
 #include "experiments/run/memory_phases.hpp"
@@ -184,7 +186,10 @@ const std::vector<std::string>& run_columns() {
       // A-DEF2's Zᵀ r = 0 was restored and the largest ‖Qᵀr‖/‖r‖ left (docs/two_level.md).
       "coarse_storage", "storage_reason", "coarse_gain", "restorations", "max_coarse_drift",
       // Two-level: which columns Z has (hit_fractions or binned a priori, ritz a posteriori).
-      "coarse_columns"};
+      "coarse_columns",
+      // The regime the scan ran in (the sampling rate, the speed along a line or
+      // circle, the circles' layout) and the commit of the build that made the run.
+      "sample_rate_hz", "scan_speed_deg_s", "layout", "commit"};
   return c;
 }
 
@@ -241,6 +246,20 @@ std::vector<std::string> coarse_cells(const PreconditionerSetup& pre, const Solv
   return {two_level ? pre.storage : "-", two_level ? pre.storage_reason : "-",
           two_level ? fmt_double(pre.coarse_gain) : "-", guarded ? std::to_string(res.restorations) : "-",
           guarded ? fmt_double(largest_finite(res.invariant_drift)) : "-", two_level ? pre.coarse_columns : "-"};
+}
+
+// runs.tsv's regime and provenance cells (from sample_rate_hz on): an import
+// has no scan of its own, so only the commit.
+std::vector<std::string> regime_cells(const RunSpec& run, bool imported) {
+  if (imported) return {"-", "-", "-", build_commit()};
+  const ScanSpec& sc = run.scan;
+  const bool grid = sc.type == "grid";
+  // A circle of radius r is 360° sin r long on the sky (docs/experiments.md, scan_speed_deg_s).
+  const double speed = grid ? sc.grid.scan_speed_deg_s
+                            : 360.0 * std::sin(sc.circles.radius_deg * std::numbers::pi / 180.0) * sc.sample_rate_hz /
+                                  static_cast<double>(sc.circles.samples_per_revolution);
+  const std::string layout = grid ? "-" : sc.circles.layout == sim::CircleLayout::consecutive ? "consecutive" : "spread";
+  return {fmt_double(sc.sample_rate_hz), fmt_double(speed), layout, build_commit()};
 }
 
 // Simulates and solves one run; returns what it adds to the outputs (maps
@@ -436,6 +455,8 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
     out.row.resize(column_of("coarse_storage"), "-");
     const auto coarse = coarse_cells(pre, res, two_level);
     out.row.insert(out.row.end(), coarse.begin(), coarse.end());
+    const auto regime = regime_cells(run, imported);
+    out.row.insert(out.row.end(), regime.begin(), regime.end());
     for (double r : res.rel_residual) out.history.push_back(fmt_double(r));
     for (double d : res.invariant_drift) out.coarse_drift.push_back(fmt_double(d));
     rec.solves.push_back(std::move(out));
@@ -491,6 +512,7 @@ RunRecord failure_record(const RunSpec& run, const std::string& message) {
   set("reason", "error");
   set("label", run.label);
   set("detail", detail_text(message, ""));
+  set("commit", build_commit());
   RunRecord rec;
   rec.solves.push_back({std::move(row), {}, {}, {}});
   return rec;
@@ -500,7 +522,9 @@ RunRecord failure_record(const RunSpec& run, const std::string& message) {
 // (why says why).
 std::optional<RunRecord> usable_entry(const std::string& dir, const RunContext& cx, const std::string& hash,
                                       const std::string& text, std::string& why) {
-  std::optional<RunRecord> rec = read_journal_entry(dir, hash, text, run_columns().size(), why);
+  // Entries written before the regime columns are read with those cells "-".
+  std::optional<RunRecord> rec =
+      read_journal_entry(dir, hash, text, run_columns().size(), column_of("sample_rate_hz"), why);
   if (!rec || !cx.spec.output.maps || records_failure(*rec)) return rec;
   for (std::size_t k = 0; k < rec->solves.size(); ++k) {
     const std::string map = journal_map_path(dir, hash, k);

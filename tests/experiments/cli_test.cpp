@@ -499,7 +499,14 @@ TEST_F(Cli, AResumedSweepSkipsFinishedRunsAndMatchesAnUninterruptedOne) {
   ASSERT_EQ(got.size(), 3u);
   ASSERT_EQ(got[0], want[0]);
   EXPECT_EQ(got[0].back(), "spec_hash");
-  EXPECT_EQ(got[0].size(), 59u);  // 58 columns, then spec_hash
+  ASSERT_EQ(got[0].size(), 63u);  // 62 columns, then spec_hash
+  // The regime and the build that made the run, taken back from the journal on a resume.
+  EXPECT_EQ(got[0][58], "sample_rate_hz");
+  EXPECT_EQ(got[0][61], "commit");
+  for (std::size_t r = 1; r < got.size(); ++r) {
+    EXPECT_NE(got[r][61], "-");
+    EXPECT_FALSE(got[r][61].empty());
+  }
   // Measurements of the machine, not of the run: timings and the peak memory.
   const std::set<std::string> timing{"sim_s", "setup_s", "coarse_setup_s", "setup_amortised_s", "solve_s", "iter_s",
                                      "depoint_ms", "noise_ms", "point_ms", "reduce_ms", "precond_ms", "prior_s",

@@ -30,7 +30,7 @@ class RunJournal : public ::testing::Test {
 TEST_F(RunJournal, AnEntryReadsBackAsItWasWritten) {
   write_journal_entry(dir_, rec_);
   std::string why;
-  const auto got = read_journal_entry(dir_, rec_.spec_hash, rec_.spec_text, 3, why);
+  const auto got = read_journal_entry(dir_, rec_.spec_hash, rec_.spec_text, 3, 3, why);
   ASSERT_TRUE(got) << why;
   ASSERT_EQ(got->solves.size(), 2u);
   EXPECT_EQ(got->solves[0].row, rec_.solves[0].row);
@@ -43,17 +43,29 @@ TEST_F(RunJournal, AnEntryReadsBackAsItWasWritten) {
   EXPECT_TRUE(got->solves[1].kappa.empty());
 }
 
+// An entry written before runs.tsv's last columns were appended is read with
+// them "-", so a --resume keeps the runs it holds.
+TEST_F(RunJournal, AnEntryOfTheOlderWidthIsReadWithTheNewColumnsEmpty) {
+  write_journal_entry(dir_, rec_);
+  std::string why;
+  const auto got = read_journal_entry(dir_, rec_.spec_hash, rec_.spec_text, 5, 3, why);
+  ASSERT_TRUE(got) << why;
+  const std::vector<std::string> padded{"", "1", "grid", "-", "-"};
+  EXPECT_EQ(got->solves[0].row, padded);
+  EXPECT_EQ(got->solves[0].history, rec_.solves[0].history);
+}
+
 TEST_F(RunJournal, AMissingTruncatedOrForeignEntryIsNotUsed) {
   std::string why;
-  EXPECT_FALSE(read_journal_entry(dir_, rec_.spec_hash, rec_.spec_text, 3, why));
+  EXPECT_FALSE(read_journal_entry(dir_, rec_.spec_hash, rec_.spec_text, 3, 3, why));
   EXPECT_EQ(why, "no entry");
   write_journal_entry(dir_, rec_);
   // Another spec that happens to have the same hash.
-  EXPECT_FALSE(read_journal_entry(dir_, rec_.spec_hash, "seed=2\n", 3, why));
+  EXPECT_FALSE(read_journal_entry(dir_, rec_.spec_hash, "seed=2\n", 3, 3, why));
   EXPECT_NE(why.find("another spec"), std::string::npos) << why;
-  // A table of another width (runs.tsv grew a column since).
-  EXPECT_FALSE(read_journal_entry(dir_, rec_.spec_hash, rec_.spec_text, 4, why));
-  EXPECT_NE(why.find("expected 6"), std::string::npos) << why;
+  // A table of another width than the two it may have (runs.tsv grew columns since).
+  EXPECT_FALSE(read_journal_entry(dir_, rec_.spec_hash, rec_.spec_text, 5, 4, why));
+  EXPECT_NE(why.find("expected 7"), std::string::npos) << why;
   // Cut before its end line.
   const std::string path = journal_entry_path(dir_, rec_.spec_hash);
   std::string text;
@@ -62,7 +74,7 @@ TEST_F(RunJournal, AMissingTruncatedOrForeignEntryIsNotUsed) {
     text.assign(std::istreambuf_iterator<char>(in), {});
   }
   std::ofstream(path) << text.substr(0, text.rfind("end\t"));
-  EXPECT_FALSE(read_journal_entry(dir_, rec_.spec_hash, rec_.spec_text, 3, why));
+  EXPECT_FALSE(read_journal_entry(dir_, rec_.spec_hash, rec_.spec_text, 3, 3, why));
   EXPECT_NE(why.find("incomplete"), std::string::npos) << why;
 }
 
