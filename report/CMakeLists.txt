@@ -6,7 +6,10 @@ add_library(mapmaker_report
   convergence_sections.cpp
   inputs_sections.cpp
   markdown.cpp
+  paper_regime_sections.cpp
+  paper_size_fig3.cpp
   paper_size_sections.cpp
+  paper_size_study.cpp
   regime_analysis.cpp
   regime_citation.cpp
   regime_plots.cpp

@@ -12,10 +12,11 @@ std::string render_report(const std::vector<Section>& sections, const ReportCont
   std::vector<std::vector<std::string>> overview;
   for (const Section& s : sections) {
     body += "## " + s.heading + "\n\n" + s.what + "\n\n";
-    body += "Experiment: " + s.experiment + ". " + s.configuration + "\n\n";
+    if (!s.experiment.empty() || !s.configuration.empty())
+      body += (s.experiment.empty() ? "" : "Experiment: " + s.experiment + ". ") + s.configuration + "\n\n";
     if (!s.missing.empty()) {
       body += "**Not run here:** " + s.missing + "\n\n";
-      overview.push_back({s.heading, "–", "not run"});
+      if (s.in_summary) overview.push_back({s.heading, "–", "not run"});
       ++count[Verdict::not_run];
       continue;
     }
@@ -40,11 +41,14 @@ std::string render_report(const std::vector<Section>& sections, const ReportCont
                          rows) + "\n";
       else
         body += md_table({"paper", "measured here", "verdict", "why it differs"}, rows) + "\n";
+      // Each verdict with where it was taken, so the summary says its level and regime.
       std::string verdicts;
-      for (const Claim& c : s.claims) verdicts += (verdicts.empty() ? "" : ", ") + to_string(c.verdict);
+      for (const Claim& c : s.claims)
+        verdicts += (verdicts.empty() ? "" : "; ") + to_string(c.verdict) + " (" +
+                    (c.basis.empty() ? std::string("scaled") : c.basis) + ")";
       overview.push_back({s.heading, std::to_string(s.claims.size()), verdicts});
-    } else {
-      overview.push_back({s.heading, "0", "no claim (inputs)"});
+    } else if (s.in_summary) {
+      overview.push_back({s.heading, "0", s.no_claim});
     }
   }
   std::string head =
@@ -59,7 +63,11 @@ std::string render_report(const std::vector<Section>& sections, const ReportCont
       "holds), **partly reproduced** (a real effect, at least 1.2×, but smaller), **not reproduced**. The sizes "
       "are scaled to this machine; each section says how, and how to reach the paper's sizes. Figures 3, 5 and 8–10 "
       "also have a paper-size profile (10⁶-sample circles at nside 512, `scripts/reproduce.sh --paper-size`): "
-      "where it was run, their claims show both measurements and the verdict is the paper-size one.\n\n";
+      "where it was run, their claims show both measurements and the verdict is the paper-size one. Each verdict "
+      "below says where it was taken: the profile, and for the paper-size ones the scan speed, the case and "
+      "the residual level at which the iterations were counted. How this suite's method and regime differ from "
+      "the paper's is the section [Method differences](#method-differences); which preconditioner to use is "
+      "[Which preconditioner for my problem](#which-preconditioner-for-my-problem).\n\n";
   head += md_table({"study", "claims", "verdicts"}, overview) + "\n";
   if (!ctx.run_times.empty()) head += ctx.run_times + "\n";
   head += "Totals: " + std::to_string(count[Verdict::reproduced]) + " reproduced, " +

@@ -12,6 +12,7 @@
 
 #include "mapmaker_commit.hpp"
 #include "report/markdown.hpp"
+#include "report/paper_regime_sections.hpp"
 #include "report/paper_size_sections.hpp"
 #include "report/regime_report.hpp"
 #include "report/run_times.hpp"
@@ -103,10 +104,22 @@ int main(int argc, char** argv) {
     add_fig5_paper_size(fig5, results);
     add_fig8_9_paper_size(fig8_9, results);
     add_fig10_paper_size(fig10, results);
-    std::vector<Section> sections = {table1_section(results), fig1_section(results), fig2_section(results),
-                                     fig3,                    fig4_section(results), fig5,
-                                     fig6_section(results),   fig7_section(results), fig8_9,
-                                     fig10,                   fig11_section(results)};
+    // The method differences first (every verdict is taken with them), the
+    // scan speed before the figures whose regime it fixes, the advice last.
+    std::vector<Section> sections = {method_differences_section(),
+                                     table1_section(results),
+                                     fig1_section(results),
+                                     fig2_section(results),
+                                     scan_speed_section(results),
+                                     fig3,
+                                     fig4_section(results),
+                                     fig5,
+                                     fig6_section(results),
+                                     fig7_section(results),
+                                     fig8_9,
+                                     fig10,
+                                     fig11_section(results),
+                                     which_preconditioner_section(results)};
     fs::create_directories(figures);
     if (fs::path(out).has_parent_path()) fs::create_directories(fs::path(out).parent_path());
     // Plots are copied under names that say their study: fig3_panels.png, fig2_run1_hits.png, …

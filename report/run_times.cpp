@@ -33,15 +33,18 @@ std::string run_times_markdown(const std::string& times_tsv, bool regime) {
   }
   if (latest.empty()) return "";
   std::vector<std::vector<std::string>> rows;
-  double scaled = 0, paper = 0, total = 0;
+  double scaled = 0, paper = 0, paper_50hz = 0, total = 0;
   bool loads = false;
   for (const auto& study : order) {
     const Latest& l = latest[study];
-    const bool sized = study.find("_paper_size") != std::string::npos;
-    (sized ? paper : scaled) += l.seconds;
+    // The earlier paper-size profile (experiments/paper_size_50hz/) is totalled apart.
+    const bool hz50 = study.size() >= 5 && study.compare(study.size() - 5, 5, "_50hz") == 0;
+    const bool sized = !hz50 && study.find("_paper_size") != std::string::npos;
+    (hz50 ? paper_50hz : sized ? paper : scaled) += l.seconds;
     total += l.seconds;
     loads = loads || !l.load.empty();
-    rows.push_back({study, regime ? "regime map" : sized ? "paper size" : "scaled", fixed(l.seconds, 0),
+    rows.push_back({study, regime ? "regime map" : hz50 ? "paper size, 50 Hz" : sized ? "paper size" : "scaled",
+                    fixed(l.seconds, 0),
                     l.date.substr(0, 16), l.load.empty() ? "–" : l.load});
   }
   std::vector<std::string> header = {"study", "profile", "seconds", "run at", "load (15 min)"};
@@ -53,7 +56,9 @@ std::string run_times_markdown(const std::string& times_tsv, bool regime) {
   const std::string load_note = loads ? "; the load is the 15-minute load average when the study ended" : "";
   if (regime) return intro + load_note + "): " + fixed(total / 60, 1) + " min in all.\n\n" + md_table(header, rows) + "\n";
   return intro + load_note + "): scaled profile " + fixed(scaled / 60, 1) + " min, paper-size profile " +
-         fixed(paper / 60, 1) + " min.\n\n" + md_table(header, rows) + "\n";
+         fixed(paper / 60, 1) + " min" +
+         (paper_50hz > 0 ? ", 50 Hz paper-size profile " + fixed(paper_50hz / 60, 1) + " min" : std::string()) +
+         ".\n\n" + md_table(header, rows) + "\n";
 }
 
 }  // namespace mm::report

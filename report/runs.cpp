@@ -1,6 +1,7 @@
 #include "report/runs.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "report/section.hpp"
@@ -20,6 +21,17 @@ std::string Run::kind_title() const {
   return k == "a_priori" ? "a priori" : "a posteriori";
 }
 
+std::string Run::route() const {
+  return kind() == "a_posteriori" && coarse_space == "a_posteriori_cg" ? "a_posteriori_cg" : kind();
+}
+
+std::string Run::route_title() const {
+  const std::string r = route();
+  if (r == "a_posteriori_cg") return "a posteriori (prior PCG)";
+  if (coarse_space == "a_posteriori_restart") return "a posteriori (restarted)";
+  return r == "a_posteriori" ? "a posteriori (Arnoldi)" : kind_title();
+}
+
 std::vector<Run> read_runs(const std::string& path) {
   const Table t = Table::read(path);
   std::vector<Run> out;
@@ -36,6 +48,7 @@ std::vector<Run> read_runs(const std::string& path) {
     x.lambda_t = static_cast<int>(t.number(r, "lambda_t"));
     x.iterations = static_cast<int>(t.number(r, "iterations"));
     x.processes = t.has("processes") ? static_cast<int>(t.number(r, "processes")) : 1;
+    x.repeat = t.has("repeat") ? static_cast<int>(t.number(r, "repeat")) : 1;
     x.converged = t.text(r, "converged") == "true";
     // A list of knee frequencies alternating over the intervals is written
     // "0.5,1": keep its text, and its first value as the number.
@@ -60,6 +73,10 @@ std::vector<Run> read_runs(const std::string& path) {
     x.eps_tol = t.has("eps_tol") ? t.number(r, "eps_tol") : kNaN;
     x.peak_rss_mib = t.has("peak_rss_mib") ? t.number(r, "peak_rss_mib") : kNaN;
     x.estimate_mib = t.has("estimate_mib") ? t.number(r, "estimate_mib") : kNaN;
+    x.sample_rate_hz = t.has("sample_rate_hz") ? t.number(r, "sample_rate_hz") : kNaN;
+    x.scan_speed_deg_s = t.has("scan_speed_deg_s") ? t.number(r, "scan_speed_deg_s") : kNaN;
+    x.layout = t.has("layout") ? t.text(r, "layout") : "";
+    x.commit = t.has("commit") ? t.text(r, "commit") : "";
     out.push_back(x);
   }
   return out;
@@ -70,6 +87,33 @@ std::map<int, std::map<std::string, Run>> by_processes(const std::vector<Run>& r
   for (const Run& r : runs)
     if (!out[r.processes].count(r.kind())) out[r.processes][r.kind()] = r;
   return out;
+}
+
+std::map<int, std::map<std::string, std::vector<Run>>> repeats_by_processes(const std::vector<Run>& runs) {
+  std::map<int, std::map<std::string, std::vector<Run>>> out;
+  for (const Run& r : runs) {
+    auto& v = out[r.processes][r.kind()];
+    // One run of each kind a repeat: a sweep's second run of a kind is not a repeat.
+    if (std::none_of(v.begin(), v.end(), [&](const Run& x) { return x.repeat == r.repeat; })) v.push_back(r);
+  }
+  return out;
+}
+
+Spread spread_of(const std::vector<Run>& repeats, double Run::*field) {
+  std::vector<double> v;
+  for (const Run& r : repeats)
+    if (!std::isnan(r.*field)) v.push_back(r.*field);
+  if (v.empty()) return {kNaN, kNaN, kNaN, 0};
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  const double median = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+  return {median, v.front(), v.back(), static_cast<int>(n)};
+}
+
+std::string spread_text(const Spread& s, double scale, int digits) {
+  if (s.n <= 1) return fixed(scale * s.median, digits);
+  return fixed(scale * s.median, digits) + " (" + fixed(scale * s.lo, digits) + "–" + fixed(scale * s.hi, digits) +
+         " over " + std::to_string(s.n) + ")";
 }
 
 double gain(const Run& bd, const Run& other) {

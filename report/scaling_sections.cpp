@@ -87,16 +87,13 @@ Section fig8_9_section(const std::string& results) {
         "speed-up = iteration gain × (M_BD's time per iteration / the two-level one's): here the iteration gain "
         "is at most " + ratio(iter_gain_hi) + " (this scaled case 3 has no plateau to remove, figure 3) while a "
         "two-level iteration costs up to " + ratio(1 / per_iter_lo) + " an M_BD one (figure 10), and the "
-        "a posteriori set-up is a whole prior solve";
+        "a posteriori set-up is a whole prior solve. " + std::string(kSetupRule);
     Claim a{"a posteriori: ~2.5× faster than M_BD (up to 3.5–4×)", "up to " + ratio(best_post),
             factor_verdict(best_post, 2.5), ""};
     Claim b{"a priori: ~1.5× faster than M_BD", "up to " + ratio(best_pri), factor_verdict(best_pri, 1.5), ""};
     Claim c{"with the set-up counted: a posteriori ~2×, a priori > 1×",
             "a posteriori up to " + ratio(best_post_setup) + ", a priori up to " + ratio(best_pri_setup),
-            best_post_setup >= 1.6 && best_pri_setup > 1 ? Verdict::reproduced
-            : best_post_setup > 1 || best_pri_setup > 1   ? Verdict::partly
-                                                          : Verdict::not_reproduced,
-            ""};
+            setup_verdict(best_post_setup, best_pri_setup), ""};
     for (Claim* x : {&a, &b, &c})
       if (x->verdict != Verdict::reproduced) x->reason = why;
     s.claims = {a, b, c};

@@ -22,6 +22,18 @@ Verdict factor_verdict(double measured, double paper) {
   return Verdict::not_reproduced;
 }
 
+const char* const kSetupRule =
+    "Rule: reproduced when the a posteriori speed-up with its set-up reaches 1.6× (80 % of 2×) and the a priori "
+    "one exceeds 1×; partly when both exceed 1× (each pays back its set-up) but the a posteriori one is below "
+    "1.6×; not reproduced when either set-up is not paid back.";
+
+Verdict setup_verdict(double a_posteriori, double a_priori) {
+  if (std::isnan(a_posteriori) || std::isnan(a_priori)) return Verdict::not_run;
+  if (a_posteriori >= 1.6 && a_priori > 1) return Verdict::reproduced;
+  if (a_posteriori > 1 && a_priori > 1) return Verdict::partly;
+  return Verdict::not_reproduced;
+}
+
 std::string md_table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows) {
   auto line = [](const std::vector<std::string>& cells) {
     std::string s = "|";

@@ -21,6 +21,9 @@ struct Claim {
   // The same at the paper's size (scripts/reproduce.sh --paper-size), empty
   // when that profile was not run; when set, verdict and reason are its.
   std::string paper_size = {};
+  // Where the verdict was taken, for the summary table: "scaled" when empty,
+  // else e.g. "paper size, 3.0°/s, fast, K = 32, at 1e-6".
+  std::string basis = {};
 };
 
 struct Section {
@@ -32,11 +35,20 @@ struct Section {
   std::vector<std::string> tables; // extra markdown tables (measured values)
   std::vector<Claim> claims;
   std::string missing;             // non-empty: the study's results were not found
+  // A section without claims: what the summary table says of it, or nothing
+  // when it is not a study (the method differences, the advice).
+  std::string no_claim = "no claim (inputs)";
+  bool in_summary = true;
 };
 
 // "Up to X×" claims: reproduced when the measured factor reaches 80 % of the
 // paper's, partly when it is a real gain (≥ 1.2×) but smaller, else not.
 Verdict factor_verdict(double measured, double paper);
+
+// Figures 8–9's "with the set-up counted: a posteriori ~2×, a priori > 1×":
+// the rule kSetupRule states.
+Verdict setup_verdict(double a_posteriori, double a_priori);
+extern const char* const kSetupRule;
 
 // Markdown helpers.
 std::string md_table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows);

@@ -93,7 +93,7 @@ mapmaker_test(plots_tests
 target_link_libraries(plots_tests PRIVATE PkgConfig::HEALPIX)
 
 mapmaker_test(report_tests
-  SOURCES report/report_test.cpp report/paper_size_test.cpp report/regime_test.cpp
+  SOURCES report/report_test.cpp report/paper_size_test.cpp report/paper_regime_test.cpp report/regime_test.cpp
   LIBS mapmaker_report)
 
 mapmaker_test(cli_tests

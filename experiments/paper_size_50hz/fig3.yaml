@@ -9,7 +9,7 @@
 # (2226 MiB measured); 46 minutes on 2 cores (2755 s when last run, at commit
 # d65daed, 15-minute load 1.9). A larger machine adds K = 64 and 128
 # (--set sweep.scan.circles.count=[32,64,128]: 5.4 / 11.2 GiB at K = 128).
-name: fig3_paper_size
+name: fig3_paper_size_50hz
 description: case 3 at the paper's circle length, K = 32, medium and fast polariser, BD / a priori / a posteriori (eps 0.2)
 seed: 1
 scan: {type: big_circles, nside: 512, circles: {count: 32, revolutions: 16, samples_per_revolution: 62500}}

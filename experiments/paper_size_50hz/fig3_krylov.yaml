@@ -13,7 +13,7 @@
 # both runs reached, as in fig3_reuse.yaml). At most 1.2 GiB measured (check
 # bounds it at 1.6 GiB: dim Z by the whole basis); 5 minutes on 2 cores (311 s when last run, at commit d65daed).
 # A larger machine adds 2000 steps (about 3 GiB).
-name: fig3_krylov_paper_size
+name: fig3_krylov_paper_size_50hz
 description: a posteriori Z_D from Arnoldi runs of 500 and 1000 steps, ε_tol 0.2, K = 8, paper circle length
 seed: 1
 scan: {type: big_circles, polariser: medium, nside: 512, circles: {count: 8, revolutions: 16, samples_per_revolution: 62500}}

@@ -9,7 +9,7 @@
 # nside 512, medium polariser, λ_T = 8192, tolerance 1e-6, at most 1500
 # iterations (1e-4 is reached by then: the gains are counted there). About
 # 4 minutes on 2 cores (255 s when last run, at commit d65daed).
-name: fig3_reuse_paper_size
+name: fig3_reuse_paper_size_50hz
 description: Z_D from the first solve's Lanczos vectors, applied to the second right-hand side, K = 8, paper circle length
 seed: 1
 scan: {type: big_circles, polariser: medium, nside: 512, circles: {count: 8, revolutions: 16, samples_per_revolution: 62500}}

@@ -8,7 +8,7 @@
 # About 1.6 GiB; 13 minutes on 2 cores (779 s when last run, at commit
 # d65daed, load 1.8). A larger machine adds the paper's
 # 32 circles (128 intervals, 1.28e8 samples: --set scan.circles.count=32).
-name: fig3_slow_paper_size
+name: fig3_slow_paper_size_50hz
 description: case 3 at the paper's circle length, slow polariser, 8 circles = K 32 intervals, BD / a priori / a posteriori
 seed: 1
 scan: {type: big_circles, polariser: slow, nside: 512, circles: {count: 8, revolutions: 16, samples_per_revolution: 62500}}

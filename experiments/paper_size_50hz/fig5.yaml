@@ -11,7 +11,7 @@
 # load 1.9). The
 # paper's K = 1024 needs a cluster (--set scan.circles.count=1024 with ranks
 # [1024, 256, 64, 1]).
-name: fig5_paper_size
+name: fig5_paper_size_50hz
 description: a priori with rank K, K/4 and 1 at the paper's circle length, K = 32, polarised and I only
 seed: 1
 scan: {type: big_circles, nside: 512, circles: {count: 32, revolutions: 16, samples_per_revolution: 62500}}

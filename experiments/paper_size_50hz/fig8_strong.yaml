@@ -7,7 +7,7 @@
 # its time per iteration. With fig8_weak.yaml, 11 minutes on 1 and 2
 # processes here (683 s when last run, at commit d65daed). The same file serves a cluster
 # (scripts/scaling_slurm.sh).
-name: fig8_strong_paper_size
+name: fig8_strong_paper_size_50hz
 description: strong scaling at the paper's circle length, K = 32, BD / a priori / a posteriori, 100 iterations
 seed: 1
 scan: {type: big_circles, polariser: medium, nside: 512, circles: {count: 32, revolutions: 16, samples_per_revolution: 62500}}

@@ -5,7 +5,7 @@
 # Its N-process problem that is the strong study's (2 × 16 = 32 circles on 2
 # processes) is taken from that study's journal (scripts/reproduce.sh passes
 # scaling.sh --reuse). The same file serves a cluster (scripts/scaling_slurm.sh).
-name: fig8_weak_paper_size
+name: fig8_weak_paper_size_50hz
 description: weak scaling at the paper's circle length, 16 circles per process, BD / a priori / a posteriori, 100 iterations
 seed: 1
 scan: {type: big_circles, polariser: medium, nside: 512, circles: {count: 32, revolutions: 16, samples_per_revolution: 62500}}

@@ -106,7 +106,7 @@ TEST(PaperSizeFig3, LongerArnoldiRunsAreReportedAsEvidencePerLengthAndTolerance)
   s.claims = {{"a priori: up to 2×", "", Verdict::not_reproduced, ""}, {"a posteriori: up to 3.5×", "", Verdict::not_reproduced, ""}};
   add_fig3_paper_size(s, r.root.string());
   const std::string& why = s.claims[1].reason;
-  EXPECT_NE(why.find("Arnoldi runs of other lengths or ε_tol (`experiments/paper_size/fig3_krylov.yaml`, K = 32"),
+  EXPECT_NE(why.find("Arnoldi runs of other lengths or ε_tol (`fig3_krylov.yaml`, K = 32"),
             std::string::npos)
       << why;
   // 1e-3 is the deepest level all three reach: M_BD at 1500, 250 steps at 1350, 1000 steps at 750.
@@ -190,7 +190,8 @@ TEST(PaperSizeFig8, WeakRowsThatAreTheStrongStudysRunsAreSaidToBe) {
   Section s;
   add_fig8_9_paper_size(s, r.root.string());
   ASSERT_FALSE(s.tables.empty());
-  EXPECT_NE(s.tables.back().find("medium polariser), 150 iterations a run;"), std::string::npos) << s.tables.back();
+  EXPECT_NE(s.tables.back().find("medium polariser), 150 iterations a run, 1 repeat(s) of each"), std::string::npos)
+      << s.tables.back();
   EXPECT_NE(s.tables.back().find("The weak rows on 2 processes are the strong study's runs (the same problem, the "
                                  "same spec_hash), measured once"),
             std::string::npos)
