@@ -175,6 +175,9 @@ Section fig4_section(const std::string& results) {
     bool grows = true;
     Best best;
     std::string dims;
+    // The claim's own point: case 2 at its highest knee frequency.
+    double at_claim = kNaN;
+    std::string claim_where, claim_note, claim_its;
     for (const std::string scan : {"grid", "small_circles"}) {
       Panel p{scan == "grid" ? "case 1 (grid)" : "case 2 (small circles)", {}};
       std::vector<double> fk;
@@ -198,6 +201,10 @@ Section fig4_section(const std::string& results) {
         std::string at;
         const double g = gain_or_at_level(by["bd"], by["a_posteriori"], histories, at);
         keep_best(best, g, std::string(scan == "grid" ? "case 1" : "case 2") + ", f_knee = " + fixed(fk[i], 2));
+        if (scan == "small_circles" && i + 1 == fk.size()) {
+          at_claim = g, claim_note = at, claim_where = "case 2, f_knee = " + fixed(fk[i], 2);
+          claim_its = "M_BD " + its(by["bd"]) + ", a posteriori " + its(by["a_posteriori"]);
+        }
         rows.push_back({scan == "grid" ? "1" : "2", fixed(fk[i], 2), its(by["bd"]),
                         its(by["a_posteriori"]) + " (" + (std::isnan(g) ? "neither reached 1e-3" : ratio(g) + at) + ")",
                         std::to_string(by["a_posteriori"].dim_z)});
@@ -212,8 +219,14 @@ Section fig4_section(const std::string& results) {
                         grows ? "M_BD iterations rise with f_knee in both cases (table)"
                               : "M_BD iterations do not rise monotonically with f_knee (table)",
                         grows ? Verdict::reproduced : Verdict::not_reproduced, ""});
+    // Judged where the paper makes the claim; the largest gain elsewhere stays beside it.
+    const std::string elsewhere = "; the largest anywhere " + ratio(best.factor) + " (" + best.where + ")";
     Claim c{"a posteriori: up to 5× fewer iterations at the highest f_knee (case 2)",
-            "up to " + ratio(best.factor) + " (" + best.where + ")", factor_verdict(best.factor, 5.0), ""};
+            claim_where.empty() ? "case 2 not run" + elsewhere
+            : std::isnan(at_claim)
+                ? claim_where + ": neither run reached 1e-3 (" + claim_its + ")" + elsewhere
+                : ratio(at_claim) + claim_note + " (" + claim_where + ")" + elsewhere,
+            std::isnan(at_claim) ? Verdict::not_reproduced : factor_verdict(at_claim, 5.0), ""};
     if (c.verdict != Verdict::reproduced)
       c.reason = "dim Z_D (" + dims +
                  ") grows with f_knee as the paper says, but in this regime the small eigenvalues of M_BD A form "

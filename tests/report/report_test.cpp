@@ -61,7 +61,7 @@ TEST(Table, NamesTheFileAndTheMissingColumnOrRaggedLine) {
   EXPECT_THROW(t.text(0, "c"), std::runtime_error);
 }
 
-TEST(Fig4Section, MeasuresTheLargestGainAndWhetherTheBdPlateauGrows) {
+TEST(Fig4Section, JudgesTheGainWhereThePaperClaimsItAndWhetherTheBdPlateauGrows) {
   Results r;
   r.write("fig4/runs.tsv", runs_tsv({{1, "grid", "bd", "none", 0, 0.5, 100},
                                      {2, "grid", "two_level", "a_posteriori", 10, 0.5, 50},
@@ -79,10 +79,12 @@ TEST(Fig4Section, MeasuresTheLargestGainAndWhetherTheBdPlateauGrows) {
   ASSERT_EQ(s.claims.size(), 2u);
   // Case 2's M_BD count falls from 200 to 150 as f_knee rises: the plateau claim fails.
   EXPECT_EQ(s.claims[0].verdict, Verdict::not_reproduced);
-  // The best gain is 300 / 60 = 5× (case 1, f_knee 2): reproduced against the paper's 5×.
-  EXPECT_NE(s.claims[1].measured.find("5.00×"), std::string::npos) << s.claims[1].measured;
-  EXPECT_NE(s.claims[1].measured.find("case 1"), std::string::npos) << s.claims[1].measured;
-  EXPECT_EQ(s.claims[1].verdict, Verdict::reproduced);
+  // The claim is case 2's at its highest knee: 150 / 100 = 1.5×, partly, though
+  // case 1 reaches 300 / 60 = 5×, which is said beside it.
+  EXPECT_NE(s.claims[1].measured.find("1.50× (case 2, f_knee = 2.00)"), std::string::npos) << s.claims[1].measured;
+  EXPECT_NE(s.claims[1].measured.find("the largest anywhere 5.00× (case 1, f_knee = 2.00)"), std::string::npos)
+      << s.claims[1].measured;
+  EXPECT_EQ(s.claims[1].verdict, Verdict::partly);
 }
 
 TEST(Report, AStudyNotRunIsSaidSoAndCounted) {
