@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <numbers>
 #include <sstream>
@@ -12,6 +13,13 @@
 namespace mm::exp {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+// The most runs one experiment file may expand to (a sweep's product).
+constexpr std::size_t kMaxSweepRuns = 100'000;
+
+}  // namespace
 
 namespace {
 
@@ -424,8 +432,22 @@ ExperimentSpec parse_experiment(YAML::Node root, const std::string& file, const 
   }
   top.finish();
 
+  // The product is checked before it is formed: 64 keys of 2 values wrap a
+  // size_t to 0 runs, and 10¹⁰ runs would be expanded one by one for hours.
   std::size_t total = 1;
-  for (const auto& a : axes) total *= a.points.size();
+  for (const auto& a : axes) {
+    if (a.points.size() > kMaxSweepRuns / total) {
+      double runs = 1;
+      for (const auto& b : axes) runs *= static_cast<double>(b.points.size());
+      char text[32];
+      std::snprintf(text, sizeof text, "%.3g", runs);
+      throw SpecError(file, "sweep",
+                      "gives " + std::string(text) + " runs (" + std::to_string(axes.size()) +
+                          " swept keys), more than " + std::to_string(kMaxSweepRuns) +
+                          " in one file: split the sweep over several files");
+    }
+    total *= a.points.size();
+  }
   std::vector<std::size_t> idx(axes.size(), 0);
   for (std::size_t k = 0; k < total; ++k) {
     YAML::Node tree = YAML::Clone(base);

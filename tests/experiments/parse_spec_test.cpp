@@ -213,6 +213,29 @@ TEST(ParseSpec, AnEmptySweptKeyPathIsNamedNotACrash) {
             std::string::npos);
 }
 
+// 64 swept keys of 2 values wrapped the run count to 0 ("valid, 0 runs"), and
+// 10¹⁰ runs were expanded one by one (issue 31): both are refused up front.
+TEST(ParseSpec, ASweepOfTooManyRunsIsRefusedBeforeItIsExpanded) {
+  std::string wrap = "name: x\nsweep:\n";
+  for (int i = 0; i < 64; ++i) wrap += "  noise.k" + std::to_string(i) + ": [1, 2]\n";
+  EXPECT_EQ(error_of(wrap), "t.yaml: sweep: gives 1.84e+19 runs (64 swept keys), more than 100000 in one file: split "
+                            "the sweep over several files");
+  std::string big = "name: x\nsweep:\n";
+  for (const char* key : {"seed", "noise.realisation"}) {
+    big += std::string("  ") + key + ": [";
+    for (int i = 0; i < 400; ++i) big += (i ? ", " : "") + std::to_string(i + 1);
+    big += "]\n";
+  }
+  EXPECT_NE(error_of(big).find("gives 1.6e+05 runs (2 swept keys)"), std::string::npos) << error_of(big);
+  // Below the limit: 200 × 200 runs expand.
+  std::string ok = "name: x\nsweep:\n  seed: [";
+  for (int i = 0; i < 200; ++i) ok += (i ? ", " : "") + std::to_string(i + 1);
+  ok += "]\n  noise.realisation: [";
+  for (int i = 0; i < 200; ++i) ok += (i ? ", " : "") + std::to_string(i);
+  ok += "]\n";
+  EXPECT_EQ(parse(ok).runs.size(), 40000u);
+}
+
 // a_posteriori_cg's prior solve: a third of the tolerance unless set.
 TEST(ParseSpec, ThePriorToleranceIsAThirdOfTheToleranceUnlessSet) {
   EXPECT_DOUBLE_EQ(prior_pcg_tolerance(parse("name: x\nsolver: {tolerance: 3e-6}\n").runs.at(0).solver), 1e-6);
