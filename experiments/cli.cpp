@@ -388,6 +388,7 @@ int cli_main(const std::vector<std::string>& args, const Communicator& comm) {
   spdlog::set_default_logger(logger);
   spdlog::set_pattern("[%H:%M:%S] %^%l%$ %v");
   const bool first = comm.rank() == 0;  // what every process would say, said once
+  std::string cmd;                       // the command, for messages that would not name it
   try {
     std::size_t i = 0;
     for (; i < args.size(); ++i) {
@@ -418,7 +419,7 @@ int cli_main(const std::vector<std::string>& args, const Communicator& comm) {
     }
     if (!first) spdlog::set_level(spdlog::level::off);
     if (i >= args.size()) throw UsageError("missing a command (run, check or export)");
-    const std::string cmd = args[i];
+    cmd = args[i];
     if (cmd == "run") {
       const Parsed p = parse_command_args(args, i + 1, true);
       if (p.help) return first ? std::fputs(kRunHelp, stdout), 0 : 0;
@@ -445,6 +446,12 @@ int cli_main(const std::vector<std::string>& args, const Communicator& comm) {
   } catch (const SpecError& e) {  // every process reads the same file
     if (first) std::fprintf(stderr, "mapmaker: %s\n", e.what());
     return 2;
+  } catch (const std::bad_alloc&) {  // "std::bad_alloc" alone names no cause
+    return fail_running(comm, "out of memory in `" + cmd + "`: an allocation failed, the experiment (or its data) is "
+                                  "larger than this machine's memory" +
+                                  (cmd == "check" ? std::string(" can describe (check generates each stationary "
+                                                                "interval's pointing to count its pixels)")
+                                                  : std::string("; `mapmaker check` estimates each run's peak")));
   } catch (const std::exception& e) {  // possibly this process alone: end them all
     return fail_running(comm, e.what());
   } catch (const PlanckError& e) {  // HEALPix's own, not a std::exception

@@ -18,6 +18,9 @@ namespace {
 
 // The most runs one experiment file may expand to (a sweep's product).
 constexpr std::size_t kMaxSweepRuns = 100'000;
+// The most samples one run's scan may have (80 TB of TOD; the paper's
+// largest case has 2e9).
+constexpr double kMaxSamples = 1e13;
 
 }  // namespace
 
@@ -149,6 +152,19 @@ ScanSpec parse_scan(YamlSection s) {
                                    "consecutive, got " + std::to_string(c.pattern_circles));
   c.interval_per_circle = cs.get<bool>("interval_per_circle", c.interval_per_circle);
   cs.finish();
+  // The size in doubles, before any size_t product can wrap or a plan loop
+  // over it can run for hours: above kMaxSamples no machine holds the TOD.
+  const double reps = sim::scan_repetitions(scan.polariser);
+  const double samples =
+      scan.type == "grid"
+          ? reps * g.passes * g.lines * std::max(1.0, std::round(g.patch_deg * g.sample_rate_hz / g.scan_speed_deg_s))
+          : reps * c.circles * c.revolutions * static_cast<double>(c.samples_per_revolution);
+  if (samples > kMaxSamples) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.3g samples (%.3g TB of TOD alone)", samples, samples * 8 / 1e12);
+    s.fail(scan.type == "grid" ? "grid" : "circles",
+           "gives " + std::string(text) + ", more than the 1e13 an experiment may have: shrink the scan");
+  }
   s.finish();
   return scan;
 }

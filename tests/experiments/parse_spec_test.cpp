@@ -236,6 +236,19 @@ TEST(ParseSpec, ASweepOfTooManyRunsIsRefusedBeforeItIsExpanded) {
   EXPECT_EQ(parse(ok).runs.size(), 40000u);
 }
 
+// lines × passes of 2³¹ each wrapped the sample count and looped in the FFT
+// block choice (issue 31): a scan above 1e13 samples is refused with its size.
+TEST(ParseSpec, AScanOfMoreSamplesThanAnyMachineHoldsIsRefused) {
+  EXPECT_EQ(error_of("name: x\nscan: {grid: {lines: 2147483647, passes: 2147483647}}\n"),
+            "t.yaml: scan.grid: gives 4.61e+21 samples (3.69e+10 TB of TOD alone), more than the 1e13 an experiment "
+            "may have: shrink the scan");
+  EXPECT_NE(error_of("name: x\nscan: {type: big_circles, polariser: slow, circles: {count: 2000000000, revolutions: "
+                     "2000000000}}\n")
+                .find("scan.circles: gives"),
+            std::string::npos);
+  EXPECT_EQ(parse("name: x\nscan: {grid: {lines: 100000, passes: 1000}}\n").runs.size(), 1u);  // 4e10: allowed
+}
+
 // a_posteriori_cg's prior solve: a third of the tolerance unless set.
 TEST(ParseSpec, ThePriorToleranceIsAThirdOfTheToleranceUnlessSet) {
   EXPECT_DOUBLE_EQ(prior_pcg_tolerance(parse("name: x\nsolver: {tolerance: 3e-6}\n").runs.at(0).solver), 1e-6);
