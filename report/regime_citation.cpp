@@ -11,7 +11,11 @@ namespace mm::report {
 
 std::string regime_citation(const std::string& results, const RegimeQuery& q, double factor) {
   const std::string dir = results + "/" + q.study;
-  if (!std::filesystem::exists(dir + "/runs.tsv")) return "";
+  // Without the map's results the verdict still points to where it was measured.
+  if (!std::filesystem::exists(dir + "/runs.tsv"))
+    return "Where this regime sits among its neighbours: the regime map, [regime.md](regime.md) (not cited with "
+           "numbers here: its results, results/" + q.study + "/, were not in this report's results folder; "
+           "`scripts/reproduce.sh --regime` makes them).";
   RegimeStudy st;
   try {
     st = read_regime_study(dir);

@@ -17,8 +17,9 @@ struct RegimeQuery {
 
 // A sentence citing the map's point with the same polariser, the nearest
 // f_knee, then the nearest rate and speed (in log), and the largest gain
-// and the share of points at factor over the map's whole scan. "" when the
-// map has not been run (results/<study>/ missing).
+// and the share of points at factor over the map's whole scan. When the map
+// has not been run (results/<study>/ missing), a sentence that links
+// docs/regime.md and says how to make its results.
 std::string regime_citation(const std::string& results, const RegimeQuery& q, double factor);
 
 }  // namespace mm::report

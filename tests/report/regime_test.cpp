@@ -132,8 +132,10 @@ TEST(RegimeCitation, TheNearestPointInKneeThenRateAndSpeedIsCited) {
   EXPECT_NE(cite.find("f_knee = 1.00 Hz"), std::string::npos) << cite;
   EXPECT_NE(cite.find("over the map's 10 points of this scan"), std::string::npos) << cite;
   EXPECT_NE(cite.find("and 6 reach 1.50×"), std::string::npos) << cite;
-  // A map not run cites nothing.
-  EXPECT_EQ(regime_citation(f.root.string(), RegimeQuery{"regime_small_circles", "fast", 20, 0.5, 1}, 1.5), "");
+  // A map not run is linked, and said not to be cited with numbers.
+  const std::string none = regime_citation(f.root.string(), RegimeQuery{"regime_small_circles", "fast", 20, 0.5, 1}, 1.5);
+  EXPECT_NE(none.find("[regime.md](regime.md)"), std::string::npos) << none;
+  EXPECT_NE(none.find("results/regime_small_circles/, were not in this report's results folder"), std::string::npos);
 }
 
 TEST(RegimeReport, AStudyNotRunIsSaidAndARunOneIsTabled) {
