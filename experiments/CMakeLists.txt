@@ -18,6 +18,7 @@ add_library(mapmaker_experiments
   run/problem.cpp
   io/problem_export.cpp
   io/import_counts.cpp
+  io/input_file.cpp
   io/problem_import.cpp
   run/progress.cpp
   io/file_digest.cpp

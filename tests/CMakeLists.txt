@@ -70,6 +70,7 @@ mapmaker_test(experiments_tests
     experiments/fits_maps_test.cpp
     experiments/knee_frequencies_test.cpp
     experiments/import_counts_test.cpp
+    experiments/input_file_test.cpp
     experiments/memory_estimate_test.cpp
     experiments/memory_phases_test.cpp
     experiments/npy_file_test.cpp

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "experiments/io/input_file.hpp"
+
 namespace mm::exp {
 
 // The data are read and written as the machine's own bytes.
@@ -156,8 +158,9 @@ std::string NpyHeader::shape_text() const {
 }
 
 NpyHeader read_npy_header(const std::string& path) {
+  if (const std::string why = input_file_problem(path); !why.empty()) fail(path, why);
   std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, "no such file");
+  if (!in) fail(path, "cannot be opened");
   char pre[kMagicSize + 2];
   in.read(pre, sizeof pre);
   if (!in || std::memcmp(pre, kMagic, kMagicSize) != 0) fail(path, "not a .npy file (no \\x93NUMPY magic)");

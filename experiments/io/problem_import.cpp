@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "experiments/io/input_file.hpp"
 #include "experiments/io/npy_file.hpp"
 #include "experiments/io/tsv_table.hpp"
 #include "experiments/run/time_domain_arrays.hpp"
@@ -82,7 +83,8 @@ InputSpec read_manifest(const std::string& dir) {
   in.dir = dir;
   in.manifest = (fs::path(dir) / "manifest.yaml").string();
   const std::string& m = in.manifest;
-  if (!fs::exists(m)) throw SpecError(m, "", "no such file (input.dir must hold an export's manifest.yaml)");
+  if (const std::string why = input_file_problem(m, 16'000'000); !why.empty())
+    throw SpecError(m, "", why == "no such file" ? "no such file (input.dir must hold an export's manifest.yaml)" : why);
   YAML::Node root;
   try {
     root = YAML::LoadFile(m);

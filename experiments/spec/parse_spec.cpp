@@ -7,6 +7,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "experiments/io/input_file.hpp"
 #include "experiments/io/problem_import.hpp"
 #include "experiments/spec/yaml_section.hpp"
 
@@ -18,6 +19,8 @@ namespace {
 
 // The most runs one experiment file may expand to (a sweep's product).
 constexpr std::size_t kMaxSweepRuns = 100'000;
+// The largest experiment file read (real ones are a few kilobytes).
+constexpr std::uintmax_t kMaxExperimentBytes = 16'000'000;
 // The most samples one run's scan may have (80 TB of TOD; the paper's
 // largest case has 2e9).
 constexpr double kMaxSamples = 1e13;
@@ -556,8 +559,9 @@ void refuse_duplicate_keys(const YAML::Node& node, const std::string& file, cons
 
 ExperimentSpec load_experiment(const std::string& file, const std::vector<std::string>& overrides,
                                const std::string& data_root) {
-  if (!fs::exists(file)) throw SpecError(file, "", "no such file");
-  if (fs::is_directory(file)) throw SpecError(file, "", "is a directory, not an experiment file");
+  // An experiment file is a few kilobytes; 16 MB of YAML would take minutes and gigabytes to parse.
+  if (const std::string why = input_file_problem(file, kMaxExperimentBytes); !why.empty())
+    throw SpecError(file, "", why == "is a directory, not a regular file" ? "is a directory, not an experiment file" : why);
   YAML::Node root;
   try {
     const std::vector<YAML::Node> documents = YAML::LoadAllFromFile(file);
