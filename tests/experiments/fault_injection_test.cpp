@@ -62,8 +62,7 @@ pid_t start(const fs::path& cwd, const std::vector<std::string>& args, const std
   const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   ::dup2(fd, 1);
   ::dup2(fd, 2);
-  if (file_size_limit > 0) {  // writes past it fail with EFBIG (SIGXFSZ ignored)
-    ::signal(SIGXFSZ, SIG_IGN);
+  if (file_size_limit > 0) {  // writes past it fail with EFBIG: mapmaker ignores SIGXFSZ itself
     const rlimit lim{static_cast<rlim_t>(file_size_limit), static_cast<rlim_t>(file_size_limit)};
     ::setrlimit(RLIMIT_FSIZE, &lim);
   }
@@ -387,6 +386,7 @@ TEST_F(FaultInjection, AFitsMapPastTheFileSizeLimitIsANamedErrorNotAnAbortAndLea
   EXPECT_EQ(c.signal, 0) << c.output;
   EXPECT_EQ(c.exit_status, 1) << c.output;
   EXPECT_NE(c.output.find(".map0.fits: cannot write the FITS map: File too large"), std::string::npos) << c.output;
+  EXPECT_NE(c.output.find("warning: the file size limit (ulimit -f) is 39 KiB"), std::string::npos) << c.output;
   EXPECT_EQ(summary(files_of(dir_ / "out", false)), summary(before));
   EXPECT_EQ(joined(leftovers(dir_, "out")), "");
 }
