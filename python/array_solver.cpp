@@ -68,7 +68,21 @@ ArraySolver::ArraySolver(const ArrayArguments& args, const py::handle& tod, cons
   assemble_s_ = seconds_since(t0);
 }
 
+namespace {
+
+// Takes the solver's lock without holding the GIL, so that the thread in the
+// solve can take the GIL for its progress callback meanwhile.
+std::unique_lock<std::mutex> lock_released(std::mutex& m) {
+  std::unique_lock<std::mutex> lock(m, std::defer_lock);
+  py::gil_scoped_release release;
+  lock.lock();
+  return lock;
+}
+
+}  // namespace
+
 Result ArraySolver::solve(const py::handle& tod, const py::object& progress) {
+  const auto lock = lock_released(solving_);
   RealArray d = checked_tod(tod, "tod", interval_begin_, origin_, *comm_);
   PythonProgress observer(progress, comm_->size() == 1);
   SolveOutcome out;
@@ -80,6 +94,7 @@ Result ArraySolver::solve(const py::handle& tod, const py::object& progress) {
 }
 
 Result ArraySolver::solve_first(const py::object& progress) {
+  const auto lock = lock_released(solving_);
   PythonProgress observer(progress, comm_->size() == 1);
   SolveOutcome out;
   {

@@ -6,6 +6,7 @@
 #include <pybind11/pybind11.h>
 
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,7 @@ class ArraySolver {
               pybind11::object comm, pybind11::dict options, const std::string& caller);
 
   // The right-hand side of tod (this process's n_samples), solved. Collective.
+  // Calls from several threads are served one after another.
   // progress: None or a callable(iteration, rel_residual) (progress_observer.hpp).
   Result solve(const pybind11::handle& tod, const pybind11::object& progress);
   // The right-hand side built with the operators (the constructor's tod). Collective.
@@ -51,6 +53,9 @@ class ArraySolver {
   std::vector<int64_t> hits_;
   double assemble_s_ = 0;
   std::unique_ptr<SolveSession> session_;
+  // One solve at a time: the session's work vectors are shared, and two
+  // Python threads in one solve (the GIL is released there) made garbage.
+  std::mutex solving_;
 };
 
 }  // namespace mm::py_api

@@ -25,6 +25,27 @@ def test_a_solver_solves_as_solve_does():
         assert np.array_equal(r.map, once.map) and np.array_equal(r.residuals, once.residuals)
 
 
+def test_two_threads_in_one_solver_are_served_one_after_the_other():
+    # Both returned garbage (breakdown, maps up to 1e60) before (issue 31).
+    import threading
+    sim = problem(0)
+    s = solver(sim)
+    want = s.solve(sim["tod"])
+    got = [None, None]
+
+    def work(i):
+        got[i] = s.solve(sim["tod"])
+
+    threads = [threading.Thread(target=work, args=(i,)) for i in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for r in got:
+        assert r.converged and r.iterations == want.iterations
+        assert np.array_equal(r.map, want.map)
+
+
 def test_the_first_solve_yields_the_coarse_space_of_the_next():
     first, second = problem(0), problem(1)
     s = solver(first, preconditioner="two_level", coarse_space="a_posteriori_cg", eps_tol=0.5)
