@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <chrono>
 #include <filesystem>
+#include <set>
 
 #include "experiments/io/fault_injection.hpp"
 #include "experiments/io/folder_lock.hpp"
@@ -152,16 +153,50 @@ ExportedProblem export_run(const RunSpec& run, const ExperimentSpec& spec, SkyCa
   return out;
 }
 
-// Whether an entry of an export folder belongs to the export, replaced with
-// it: the manifest, the arrays, a sweep's run<k> folders. Anything else (the
-// .lock, files put there by hand) is carried over.
-bool is_export_file(const std::string& name) {
-  if (name == "manifest.yaml") return true;
-  if (name.size() > 4 && name.compare(name.size() - 4, 4, ".npy") == 0) return true;
-  std::size_t i = 3;
-  if (name.compare(0, 3, "run") != 0) return false;
-  while (i < name.size() && name[i] >= '0' && name[i] <= '9') ++i;
-  return i > 3 && i == name.size();
+// The entries of an export folder that an earlier export wrote, and so are
+// replaced by the new one: its manifest, the arrays that manifest names, and
+// run<k> folders that hold nothing else themselves. Anything else (the
+// .lock, a hand-placed backup.npy, a README in run7/) is the user's.
+std::set<std::string> earlier_export_entries(const fs::path& dir) {
+  std::set<std::string> own;
+  const fs::path manifest = dir / "manifest.yaml";
+  std::error_code ec;
+  if (fs::is_regular_file(manifest, ec)) {
+    try {
+      const YAML::Node m = YAML::LoadFile(manifest.string());
+      if (m.IsMap() && m["format"] && m["format"].as<std::string>("") == "mapmaker-problem") {
+        own.insert("manifest.yaml");
+        if (m["arrays"] && m["arrays"].IsMap())
+          for (const auto& kv : m["arrays"])
+            if (kv.second.IsMap() && kv.second["file"]) own.insert(kv.second["file"].as<std::string>(""));
+      }
+    } catch (const YAML::Exception&) {  // not an export's manifest: the user's file
+    }
+  }
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    std::size_t i = 3;
+    if (name.compare(0, 3, "run") != 0 || !it->is_directory(ec)) continue;
+    while (i < name.size() && name[i] >= '0' && name[i] <= '9') ++i;
+    if (i == 3 || i != name.size()) continue;
+    const auto inner = earlier_export_entries(it->path());
+    bool only_export = inner.count("manifest.yaml") > 0;
+    for (fs::directory_iterator jt(it->path(), ec), jend; only_export && !ec && jt != jend; jt.increment(ec))
+      only_export = inner.count(jt->path().filename().string()) > 0;
+    if (only_export) own.insert(name);
+  }
+  return own;
+}
+
+// The entries of dir that are neither an earlier export's nor the lock.
+std::vector<std::string> foreign_entries(const fs::path& dir, const std::set<std::string>& own) {
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name != ".lock" && !own.count(name) && name.rfind(".staging.", 0) != 0) out.push_back(name);
+  }
+  return out;
 }
 
 }  // namespace
@@ -190,7 +225,16 @@ std::vector<ExportedProblem> export_problems(const ExperimentSpec& spec, const s
     out.back().dir = (sub.empty() ? fs::path(out_dir) : fs::path(out_dir) / sub).string();
     spdlog::info("run {}: {} of arrays in {:.2f} s", run.index, human_bytes(out.back().bytes), out.back().seconds);
   }
-  staged.carry_over([](const std::string& name) { return !is_export_file(name); });
+  // The user's files stay; one that the new export would overwrite stops it,
+  // the previous export left whole.
+  const std::set<std::string> own = earlier_export_entries(out_dir);
+  std::string clash;
+  for (const auto& name : foreign_entries(out_dir, own))
+    if (fs::exists(fs::path(staged.path()) / name)) clash += (clash.empty() ? "" : ", ") + name;
+  if (!clash.empty())
+    throw SpecError(out_dir, "", "holds " + clash + ", with files that no earlier export wrote, and this export "
+                                 "would replace it: move those files, or export into another folder");
+  staged.carry_over([own](const std::string& name) { return !own.count(name); });
   staged.publish();
   return out;
 }

@@ -122,6 +122,29 @@ TEST_F(Export, ASweepGoesToOneDirectoryPerRun) {
   EXPECT_NE(slurp(dir_ / "exp/run1/ninv_rows.npy"), slurp(dir_ / "exp/run2/ninv_rows.npy"));
 }
 
+// A re-export replaced every .npy and run<k> folder: a user's backup and a
+// README in a run folder were removed (issue 31).
+TEST_F(Export, AReExportReplacesOnlyWhatTheEarlierExportWrote) {
+  ASSERT_EQ(mapmaker({"export", "tiny.yaml", "--out", "exp"}, dir_).status, 0);
+  std::ofstream(dir_ / "exp" / "my_own_tod_backup.npy") << "mine";
+  fs::create_directories(dir_ / "exp" / "run7");
+  std::ofstream(dir_ / "exp" / "run7" / "README") << "notes";
+  const auto again = mapmaker({"export", "tiny.yaml", "--out", "exp", "--set", "seed=5"}, dir_);
+  ASSERT_EQ(again.status, 0) << again.output;
+  EXPECT_EQ(slurp(dir_ / "exp" / "my_own_tod_backup.npy"), "mine");
+  EXPECT_EQ(slurp(dir_ / "exp" / "run7" / "README"), "notes");
+  EXPECT_NE(slurp(dir_ / "exp" / "run1" / "manifest.yaml").find("seed: 5"), std::string::npos);
+  // A run folder the new export would replace, holding a file of the user's: refused, nothing changed.
+  std::ofstream(dir_ / "exp" / "run2" / "README") << "mine too";
+  const std::string before = slurp(dir_ / "exp" / "run1" / "manifest.yaml");
+  const auto clash = mapmaker({"export", "tiny.yaml", "--out", "exp", "--set", "seed=6"}, dir_);
+  EXPECT_EQ(clash.status, 2) << clash.output;
+  EXPECT_NE(clash.output.find("holds run2, with files that no earlier export wrote"), std::string::npos)
+      << clash.output;
+  EXPECT_EQ(slurp(dir_ / "exp" / "run1" / "manifest.yaml"), before);
+  EXPECT_EQ(slurp(dir_ / "exp" / "run2" / "README"), "mine too");
+}
+
 TEST_F(Export, ImportReproducesTheSimulatedSolveBitForBit) {
   const auto sim = mapmaker({"run", "tiny.yaml", "--out", "sim", "--set", "sweep=", "--set",
                              "sweep.solver.preconditioner=[bd, two_level]"},
