@@ -122,8 +122,22 @@ Section scan_speed_section(const std::string& results) {
            fixed(chosen->bd->map_err_i_uk, 1) + " µK. ";
   text += "The paper-size profile (`experiments/paper_size/`) runs at 3°/s, a revolution of a 30° circle a minute "
           "(Planck's spin of 1 rpm is 6°/s on its 85° circles). The earlier profile at 50 Hz, 0.144°/s "
-          "(`experiments/paper_size_50hz/`, `scripts/reproduce.sh --paper-size-50hz`) sits between the two slowest "
-          "speeds here, in a regime where M_BD needs thousands of iterations and the two-level gains vanish.";
+          "(`experiments/paper_size_50hz/`, `scripts/reproduce.sh --paper-size-50hz`)";
+  // Where 0.144°/s falls among the measured speeds.
+  const SpeedPoint* below = nullptr;
+  const SpeedPoint* above = nullptr;
+  for (const auto& p : points) {
+    if (p.speed <= 0.144) below = &p;
+    if (p.speed > 0.144 && !above) above = &p;
+  }
+  auto point_text = [](const SpeedPoint& p) {
+    return fixed(p.speed, 2) + "°/s (M_BD " + std::to_string(p.bd->iterations) + " iterations" +
+           (p.priori ? ", a priori " + ratio(gain(*p.bd, *p.priori)) : std::string()) + ")";
+  };
+  if (below && above)
+    text += " sits between " + point_text(*below) + " and " + point_text(*above) + ".";
+  else
+    text += " is outside the speeds measured here.";
   s.tables.push_back(text + "\n");
   return s;
 }
@@ -152,8 +166,8 @@ Section method_differences_section() {
        {"Ritz values kept", "below ε_tol", "every pair below ε_tol = 0.2, the ghosts of lost orthogonality dropped",
         "[experiments.md](experiments.md#coarse-spaces)"},
        {"iteration caps", "not stated", "1500 (fig3, fig3_slow, fig5, fig3_reuse), 1000 (fig3_k128), 100 for the "
-        "scaling runs, which time iterations and take their counts from figure 3; every paper-size run of figures "
-        "3 and 5 converged to 1e-6 when last run (tables)", "the YAML files"},
+        "scaling runs, which time iterations and take their counts from figure 3; the tables say how each run "
+        "ended", "the YAML files"},
        {"slow polariser's f_knee", "alternates from one repetition of a circle to the next (section 5.1)",
         "the same (`noise.fknee_cycle: circle_and_repetition`) in the paper-size profile; the scaled profile "
         "alternates over the intervals", "[experiments.md](experiments.md#noise)"},
