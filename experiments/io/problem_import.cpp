@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <optional>
 
 #include "experiments/io/input_file.hpp"
@@ -78,6 +80,26 @@ ArrayEntry read_array_entry(YamlSection& arrays, const std::string& name, const 
 
 }  // namespace
 
+namespace {
+
+std::string file_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// An export is swapped in whole (output_staging.hpp), but a run reads its
+// arrays one after another: a re-export between two reads would mix two
+// problems (the old pixels with the new TOD). Its manifest, which names the
+// spec that made the arrays, tells: read again after the arrays, it must be
+// the one read first.
+void check_unchanged(const InputSpec& in) {
+  if (file_text(in.manifest) != in.manifest_text)
+    throw DataError(in.dir + ": changed while it was read (manifest.yaml is not the one read at the start: a "
+                             "re-export?), so the arrays read may mix two exports; nothing was solved: run again");
+}
+
+}  // namespace
+
 InputSpec read_manifest(const std::string& dir) {
   InputSpec in;
   in.dir = dir;
@@ -85,9 +107,10 @@ InputSpec read_manifest(const std::string& dir) {
   const std::string& m = in.manifest;
   if (const std::string why = input_file_problem(m, 16'000'000); !why.empty())
     throw SpecError(m, "", why == "no such file" ? "no such file (input.dir must hold an export's manifest.yaml)" : why);
+  in.manifest_text = file_text(m);
   YAML::Node root;
   try {
-    root = YAML::LoadFile(m);
+    root = YAML::Load(in.manifest_text);
   } catch (const YAML::Exception& e) {
     throw SpecError(m, "", "not valid YAML: " + e.msg + " (line " + std::to_string(e.mark.line + 1) + ")");
   }
@@ -211,6 +234,7 @@ std::unique_ptr<ImportedShare> read_input_share(const InputSpec& in, int rank, i
   const auto rows = read_npy_f8(in.ninv_rows, read_npy_header(in.ninv_rows), first, last);  // (K_share × (λ + 1))
   td.ninv_rows = band_rows(rows, static_cast<std::size_t>(in.lambda_t) + 1, td.interval_begin);
   td.tod = share->tod;
+  check_unchanged(in);
   return share;
 }
 
@@ -240,6 +264,7 @@ InputSkyAtPixels read_input_sky(const InputSpec& in, std::span<const int64_t> sk
     if (whole_i)
       for (std::size_t p = b; p < e; ++p) out.i[p] = v[(p - b) * ns];
   }
+  check_unchanged(in);
   return out;
 }
 

@@ -88,6 +88,7 @@ struct OutputSpec {
 struct InputSpec {
   std::string dir;              // "" : no input, simulate
   std::string manifest;         // dir/manifest.yaml
+  std::string manifest_text;    // its bytes when read: a re-export meanwhile changes them
   int nside = 0;                // HEALPix resolution of the pixel indices, RING
   int n_stokes = 3;             // 3: stokes IQU; 1: stokes I
   double sample_rate_hz = 0;    // Hz, informational (0: not given)

@@ -13,6 +13,8 @@
 #include <sstream>
 
 #include "experiments/io/npy_file.hpp"
+#include "experiments/io/problem_import.hpp"
+#include "experiments/run/validate_problem.hpp"
 #include "run_mapmaker.hpp"
 
 namespace {
@@ -143,6 +145,22 @@ TEST_F(Export, AReExportReplacesOnlyWhatTheEarlierExportWrote) {
       << clash.output;
   EXPECT_EQ(slurp(dir_ / "exp" / "run1" / "manifest.yaml"), before);
   EXPECT_EQ(slurp(dir_ / "exp" / "run2" / "README"), "mine too");
+}
+
+// A run reading an export while it was re-exported solved the old pixels
+// with the new TOD, exit 0 (issue 31): the manifest read again after the
+// arrays tells the two exports apart.
+TEST_F(Export, AnImportThatSeesTheExportChangeWhileReadingItStops) {
+  ASSERT_EQ(mapmaker({"export", "tiny.yaml", "--out", "exp", "--set", "sweep="}, dir_).status, 0);
+  const InputSpec in = read_manifest(at("exp"));
+  EXPECT_NO_THROW(read_input_share(in, 0, 1));
+  ASSERT_EQ(mapmaker({"export", "tiny.yaml", "--out", "exp", "--set", "sweep=", "--set", "seed=9"}, dir_).status, 0);
+  try {
+    read_input_share(in, 0, 1);
+    FAIL() << "a share was read across two exports";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("changed while it was read"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(Export, ImportReproducesTheSimulatedSolveBitForBit) {
