@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "experiments/io/file_digest.hpp"
 #include "experiments/io/tsv_table.hpp"
 
 namespace mm::exp {
@@ -35,7 +36,7 @@ std::string journal_map_path(const std::string& out_dir, const std::string& hash
 
 void write_journal_entry(const std::string& out_dir, const RunRecord& record) {
   std::ostringstream s;
-  s << "mapmaker-journal\t1\n";
+  s << "mapmaker-journal\t2\n";
   std::istringstream text(record.spec_text);
   for (std::string line; std::getline(text, line);) s << "spec\t" << line << '\n';
   for (std::size_t k = 0; k < record.solves.size(); ++k) {
@@ -56,7 +57,10 @@ void write_journal_entry(const std::string& out_dir, const RunRecord& record) {
     if (!sv.kappa.empty()) s << "kappa\t" << k << '\t' << sv.kappa << '\n';
     if (!sv.map_digest.empty()) s << "map\t" << k << '\t' << sv.map_digest << '\n';
   }
-  s << "end\t" << record.solves.size() << '\n';
+  // Version 2: the end line carries the digest of every line before it, so
+  // an entry edited by hand (an iterations cell, a history line) is not taken.
+  const std::string body = s.str();
+  s << "end\t" << record.solves.size() << '\t' << text_digest(body) << '\n';
   fs::create_directories(fs::path(out_dir) / "journal");
   write_file_atomically(journal_entry_path(out_dir, record.spec_hash), s.str());
 }
@@ -73,7 +77,8 @@ std::optional<RunRecord> read_journal_entry(const std::string& out_dir, const st
   RunRecord rec;
   rec.spec_hash = hash;
   bool ended = false;
-  int line_no = 0;
+  int line_no = 0, version = 0;
+  std::string body;  // the text before the end line, for its digest
   auto bad = [&](const std::string& what) {
     why = path + " line " + std::to_string(line_no) + ": " + what;
     return std::nullopt;
@@ -88,8 +93,11 @@ std::optional<RunRecord> read_journal_entry(const std::string& out_dir, const st
     if (ended) return bad("text after the end line");
     const auto c = split_tabs(line);
     const std::string& tag = c[0];
+    if (tag != "end") body += line + '\n';
     if (line_no == 1) {
-      if (line != "mapmaker-journal\t1") return bad("not a mapmaker journal (version 1)");
+      if (line == "mapmaker-journal\t1") version = 1;  // written before entries carried a digest
+      else if (line == "mapmaker-journal\t2") version = 2;
+      else return bad("not a mapmaker journal (version 1 or 2)");
     } else if (tag == "spec" && c.size() == 2) {
       rec.spec_text += c[1] + "\n";
     } else if (tag == "solve") {
@@ -116,8 +124,9 @@ std::optional<RunRecord> read_journal_entry(const std::string& out_dir, const st
       SolveRecord* s = solve_of(c);
       if (!s) return bad("map of an unknown solve");
       s->map_digest = c[2];
-    } else if (tag == "end" && c.size() == 2) {
+    } else if (tag == "end" && c.size() == (version == 1 ? 2u : 3u)) {
       if (c[1] != std::to_string(rec.solves.size())) return bad("end line counts " + c[1] + " solves");
+      if (version == 2 && c[2] != text_digest(body)) return bad("the entry's digest does not match its text (edited?)");
       ended = true;
     } else {
       return bad("unexpected line");

@@ -55,6 +55,38 @@ TEST_F(RunJournal, AnEntryOfTheOlderWidthIsReadWithTheNewColumnsEmpty) {
   EXPECT_EQ(got->solves[0].history, rec_.solves[0].history);
 }
 
+// An entry edited by hand (an iterations cell, a history line) was taken as
+// is (issue 31): its end line's digest no longer matches. Entries of version
+// 1, written before the digest, are still read.
+TEST_F(RunJournal, AnEditedEntryIsNotUsedAndAnOlderOneWithoutDigestIs) {
+  write_journal_entry(dir_, rec_);
+  const std::string path = journal_entry_path(dir_, rec_.spec_hash);
+  std::string text;
+  {
+    std::ifstream in(path);
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  std::string why;
+  std::string edited = text;
+  edited.replace(edited.find("history\t0\t0.5"), 13, "history\t0\t0.4");
+  std::ofstream(path) << edited;
+  EXPECT_FALSE(read_journal_entry(dir_, rec_.spec_hash, rec_.spec_text, 3, 3, why));
+  EXPECT_NE(why.find("digest does not match its text"), std::string::npos) << why;
+  std::string dropped = text;
+  dropped.erase(dropped.find("history\t1\t0.1\n"), 14);
+  std::ofstream(path) << dropped;
+  EXPECT_FALSE(read_journal_entry(dir_, rec_.spec_hash, rec_.spec_text, 3, 3, why));
+  EXPECT_NE(why.find("digest does not match its text"), std::string::npos) << why;
+  // Version 1: no digest on the end line.
+  std::string v1 = text;
+  v1.replace(0, 18, "mapmaker-journal\t1");
+  v1.erase(v1.rfind('\t'), v1.size() - v1.rfind('\t') - 1);
+  std::ofstream(path) << v1;
+  const auto old = read_journal_entry(dir_, rec_.spec_hash, rec_.spec_text, 3, 3, why);
+  ASSERT_TRUE(old) << why << "\n" << v1;
+  EXPECT_EQ(old->solves[0].history, rec_.solves[0].history);
+}
+
 TEST_F(RunJournal, AMissingTruncatedOrForeignEntryIsNotUsed) {
   std::string why;
   EXPECT_FALSE(read_journal_entry(dir_, rec_.spec_hash, rec_.spec_text, 3, 3, why));
