@@ -171,6 +171,19 @@ double parse_gib(const std::string& opt, const std::string& v) {
 // --out's folder: refused when empty, which would quietly mean results/NAME.
 std::string non_empty_out(const std::string& dir) {
   if (dir.empty()) throw UsageError("--out needs a folder, got an empty one (leave --out out for results/NAME)");
+  // Refused here, where every process sees the same: later, the first to
+  // create the folder fails alone and the others are aborted (MPI_ABORT).
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  for (fs::path p = fs::path(dir); !p.empty(); p = p.parent_path()) {
+    if (fs::exists(p, ec)) {
+      if (!fs::is_directory(p, ec))
+        throw UsageError("--out " + dir + ": " + (p == fs::path(dir) ? std::string("is") : p.string() + " is") +
+                         " a file, not a folder");
+      break;
+    }
+    if (p == p.parent_path()) break;
+  }
   return dir;
 }
 

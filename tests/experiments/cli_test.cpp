@@ -321,6 +321,15 @@ TEST_F(Cli, AnEmptyOutAnUnusableClTableAndAnOutOfRangeIntegerAreNamed) {
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("--out needs a folder, got an empty one"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir_ / "results"));
+  // A file as --out, or on its path: a usage error every process sees alike
+  // (under mpirun it ended in MPI_ABORT from the first to fail, issue 31).
+  std::ofstream(dir_ / "afile") << "x";
+  r = mapmaker({"run", "tiny.yaml", "--out", "afile"}, dir_);
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--out afile: is a file, not a folder"), std::string::npos) << r.output;
+  r = mapmaker({"export", "tiny.yaml", "--out", "afile/sub"}, dir_);
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--out afile/sub: afile is a file, not a folder"), std::string::npos) << r.output;
   std::ofstream(dir_ / "empty.dat").close();
   fs::create_directories(dir_ / "cl_dir");
   for (const char* bad : {"empty.dat", "cl_dir"}) {
