@@ -14,6 +14,8 @@
 # the a posteriori one from a prior M_BD PCG solve of that right-hand side to
 # a third of the tolerance (a_posteriori_cg: Z_D from a system already solved,
 # the paper's construction). K = 128 is fig3_k128.yaml.
+# About 5 minutes on 2 cores (291 s when last run, 2026-12-22, 15-minute load
+# 2.5); check bounds its memory at 4.5 GiB.
 name: fig3_paper_size
 description: case 3 in the paper's regime, first 32 of 2048 circles at 3°/s, medium and fast polariser, BD / a priori / a posteriori (Arnoldi, prior PCG)
 seed: 1

@@ -6,6 +6,8 @@
 # solve's Lanczos basis that a_posteriori_cg holds (check's estimate takes the
 # whole basis). The paper's K = 512 … 2048 need a larger machine
 # (--set scan.circles.count=512: about 4× the memory of this file's runs).
+# About 15 minutes on 2 cores (853 s when last run, 2026-12-22, 15-minute
+# load 2.5); check bounds its memory at 12 GiB.
 name: fig3_k128_paper_size
 description: case 3 in the paper's regime, first 128 of 2048 circles at 3°/s, medium polariser, BD / a priori / a posteriori (Arnoldi, prior PCG)
 seed: 1

@@ -5,6 +5,7 @@
 # two-level preconditioner; beside it M_BD on both. The first K = 32 of 2048
 # consecutive big circles of 16 × 62,500 samples at 3°/s, nside 512, medium
 # polariser, λ_T = 8192, f_knee 0.5 / 1 Hz, tolerance 1e-6.
+# About 1.5 minutes on 2 cores (94 s when last run, 2026-12-22, load 2.3).
 name: fig3_reuse_paper_size
 description: Z_D from the first solve's Lanczos vectors, applied to the second right-hand side, first 32 of 2048 circles at 3°/s
 seed: 1

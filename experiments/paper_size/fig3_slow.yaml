@@ -6,6 +6,7 @@
 # from one circle to the next and from one repetition of a circle to the next
 # (noise.fknee_cycle: circle_and_repetition), as the paper's slow polariser
 # does (section 5.1). M_BD, a priori, and the two a posteriori spaces of fig3.yaml.
+# About 2.5 minutes on 2 cores (146 s when last run, 2026-12-22, load 2.3).
 name: fig3_slow_paper_size
 description: case 3 in the paper's regime, slow polariser, first 8 of 2048 circles × 4 repetitions = K 32 intervals, BD / a priori / a posteriori
 seed: 1

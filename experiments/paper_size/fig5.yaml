@@ -5,6 +5,7 @@
 # tolerance 1e-6. Ranks 32, 8 and 1: the paper's K, K/4 and 1 (its K = 1024
 # panel shows 1024, 256, 64 and 1). The paper's K = 1024 needs a cluster
 # (--set scan.circles.count=1024 with ranks [1024, 256, 64, 1]).
+# About 3 minutes on 2 cores (183 s when last run, 2026-12-22, load 2.3).
 name: fig5_paper_size
 description: a priori with rank K, K/4 and 1 in the paper's regime, first 32 of 2048 circles at 3°/s, polarised and I only
 seed: 1

@@ -9,7 +9,8 @@
 # 50 Hz profile (experiments/paper_size_50hz/); 1 rpm, Planck's spin, is 6°/s
 # on its 85° circles. M_BD and the a priori two-level preconditioner at each
 # speed: where M_BD needs O(100) iterations, as the paper says CMB solves do
-# (appendix A), the scan is satellite-like. About 25 minutes on 2 cores.
+# (appendix A), the scan is satellite-like. About 5 minutes on 2 cores (307 s
+# when last run, 2026-12-22, 15-minute load 2.6).
 name: scan_speed_paper_size
 description: M_BD and a priori against the scan speed (0.1–6°/s) at the paper's circle length, first 8 of 2048 circles
 seed: 1
