@@ -190,8 +190,8 @@ Section which_preconditioner_section(const std::string& results) {
   s.in_summary = false;
   s.what = "For one solve, a preconditioner pays when its iterations saved outweigh its set-up; for a series of "
            "solves on the same A (Monte-Carlo noise realisations, `noise.realisations`), Z is built once and pays "
-           "after the break-even count of solves. Measured on the paper-size problems of figure 3 (one thread per "
-           "process, 2 threads, a shared machine: times within about 30 %).";
+           "after the break-even count of solves. Measured on the paper-size problems of figure 3 (2 threads on "
+           "this 2-core machine, with other work beside them).";
   std::vector<std::vector<std::string>> rows;
   std::map<std::string, std::vector<double>> one_solve, breakeven;
   std::map<std::string, int> never;
@@ -240,9 +240,12 @@ Section which_preconditioner_section(const std::string& results) {
   }
   s.tables.push_back(
       "In short:\n\n" + advice +
-      "\nThe a priori Z_S costs a few A-products and needs stationary intervals with different noise (one column "
-      "a circle or interval): take it for a single solve. The a posteriori Z_D costs a prior solve or an Arnoldi "
-      "run of a few hundred A-products: take it for Monte-Carlo series on one scan, where it is built once. Keep "
+      "\nThe a priori Z_S costs dim Z A-products and needs stationary intervals with different noise (one column "
+      "a circle or interval): of the three it is the one that can pay within a single solve. The a posteriori Z_D "
+      "costs a prior solve or an Arnoldi run of a few hundred A-products: it pays in Monte-Carlo series on one "
+      "scan, where it is built once. These times come from one run each on a shared machine (the per-iteration "
+      "times of one problem's runs differ by up to 20 % for the same work, figure 10 has medians), so a "
+      "break-even count is good to a factor of about 2. Keep "
       "M_BD where neither gains, as where the slow polariser's repetitions give repeated eigenvalues "
       "([two_level.md](two_level.md#repeated-eigenvalues)). Where the gains come from and how they move with the "
       "knee frequency, the scan speed and the geometry: [regime.md](regime.md#summary) and "

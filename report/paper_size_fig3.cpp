@@ -137,8 +137,8 @@ void add_fig3_paper_size(Section& s, const std::string& results) {
         post_text.push_back(where + ", " + how + ": " + gain_text(g));
         post.offer(g, where + ", " + how, bd.scan_speed_deg_s);
         shallow = shallow || (g.level > 0 && g.level > 1.5e-6);
-        evidence.push_back(where + ", " + how + ": Z_D holds " + ritz_text(r) + "; a two-level iteration costs " +
-                           ratio(r.iter_s / bd.iter_s) + " an M_BD one");
+        // The cost of an iteration is figure 10's (medians over repeats), not these single runs'.
+        evidence.push_back(where + ", " + how + ": Z_D holds " + ritz_text(r));
       }
     }
     const std::string name = std::filesystem::path(st.dir).filename().string() + "_panels.png";
@@ -158,8 +158,9 @@ void add_fig3_paper_size(Section& s, const std::string& results) {
   std::string reason = joined(evidence) + ".";
   if (shallow)
     reason += " Where a run stopped before 1e-6, its gain is counted at the deepest residual level both runs reached.";
-  reason += " Where and why each two-level preconditioner pays: [two_level.md](two_level.md#the-paper-size-profile), "
-            "and the scan-speed study below.";
+  reason += " Where and why each two-level preconditioner pays: "
+            "[two_level.md](two_level.md#the-paper-size-profile-where-and-why-each-two-level-preconditioner-pays), "
+            "and the scan-speed study above.";
   if (s.claims.size() >= 2) {
     for (auto [claim, best, text, paper] :
          {std::tuple{&s.claims[0], &pri, &pri_text, 2.0}, std::tuple{&s.claims[1], &post, &post_text, 3.5}}) {
