@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "fake_histories.hpp"
 #include "report/markdown.hpp"
 #include "report/paper_regime_sections.hpp"
 #include "report/paper_size_sections.hpp"
@@ -25,12 +26,7 @@ struct Results {
   ~Results() { fs::remove_all(root); }
 };
 
-// Residual 10^(−i / per_decade) for n + 1 iterations.
-std::vector<double> geometric(int n, double per_decade) {
-  std::vector<double> h;
-  for (int i = 0; i <= n; ++i) h.push_back(std::pow(10.0, -i / per_decade));
-  return h;
-}
+using test::geometric;
 
 // One run of a fake study, with the regime and provenance columns.
 struct FakeRun {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "fake_histories.hpp"
 #include "report/markdown.hpp"
 #include "report/paper_size_sections.hpp"
 #include "report/residual_levels.hpp"
@@ -57,12 +58,7 @@ struct Results {
   ~Results() { fs::remove_all(root); }
 };
 
-// Residual 10^(−i / rate) for n + 1 iterations.
-std::vector<double> geometric(int n, double per_decade) {
-  std::vector<double> h;
-  for (int i = 0; i <= n; ++i) h.push_back(std::pow(10.0, -i / per_decade));
-  return h;
-}
+using test::geometric;
 
 // Writes a study of big-circle runs (medium polariser, 32 intervals): each
 // run's preconditioner, coarse space, dim Z, ε_tol, Arnoldi steps and history.
