@@ -1,6 +1,8 @@
 #include "experiments/spec/yaml_section.hpp"
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <sstream>
 
@@ -54,12 +56,26 @@ T YamlSection::get(const std::string& key, T fallback) {
       // An integer that does not fit is out of range, not "not an integer".
       const std::string& t = v.Scalar();
       const std::size_t digits_from = !t.empty() && (t[0] == '-' || t[0] == '+') ? 1 : 0;
-      if (t.size() > digits_from && t.find_first_not_of("0123456789", digits_from) == std::string::npos) {
+      // Hexadecimal and octal integers as YAML 1.2 writes them are integers too.
+      const bool prefixed = t.size() > digits_from + 2 && t[digits_from] == '0' &&
+                            (t[digits_from + 1] == 'x' || t[digits_from + 1] == 'o');
+      const char* digits = prefixed ? (t[digits_from + 1] == 'x' ? "0123456789abcdefABCDEF" : "01234567") : "0123456789";
+      const std::size_t body = digits_from + (prefixed ? 2 : 0);
+      if (t.size() > body && t.find_first_not_of(digits, body) == std::string::npos) {
         if (std::is_same_v<T, uint64_t> && t[0] == '-') fail(key, "must be >= 0, got " + t);
         fail(key, "out of range: at most " + std::to_string(std::numeric_limits<T>::max()) +
                       (std::is_same_v<T, int> ? ", at least " + std::to_string(std::numeric_limits<int>::min()) : "") +
                       ", got " + t);
       }
+    }
+    if constexpr (std::is_same_v<T, double>) {
+      // A number beyond a double's range (1e400) is a number, out of range.
+      const std::string& t = v.Scalar();
+      char* end = nullptr;
+      errno = 0;
+      std::strtod(t.c_str(), &end);
+      if (!t.empty() && end == t.c_str() + t.size() && errno == ERANGE)
+        fail(key, "out of range of a double (magnitudes from about 2.2e-308 to 1.8e308, or 0), got " + t);
     }
     fail(key, std::string("expected ") + type_name<T>() + ", got " + show(v));
   }

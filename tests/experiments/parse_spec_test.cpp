@@ -260,6 +260,19 @@ TEST(ParseSpec, ThePriorToleranceIsAThirdOfTheToleranceUnlessSet) {
             std::string::npos);
 }
 
+// 1e400 was "expected a number" and an out-of-range hexadecimal integer
+// "expected an integer" (issue 31): both are numbers, out of range.
+TEST(ParseSpec, ANumberBeyondItsTypesRangeIsSaidToBeOutOfRange) {
+  EXPECT_EQ(error_of("name: x\nnoise: {sigma2_k2: 1e400}\n"),
+            "t.yaml: noise.sigma2_k2: out of range of a double (magnitudes from about 2.2e-308 to 1.8e308, or 0), got "
+            "1e400");
+  EXPECT_NE(error_of("name: x\nsolver: {max_iterations: 0xFFFFFFFFFF}\n")
+                .find("solver.max_iterations: out of range: at most 2147483647"),
+            std::string::npos)
+      << error_of("name: x\nsolver: {max_iterations: 0xFFFFFFFFFF}\n");
+  EXPECT_EQ(parse("name: x\nsolver: {max_iterations: 0x10}\n").runs.at(0).solver.max_iterations, 16);
+}
+
 TEST(ParseSpec, WrongTypeIsNamedWithTheExpectedType) {
   EXPECT_EQ(error_of("name: x\nsolver: {max_iterations: 1.5}\n"),
             "t.yaml: solver.max_iterations: expected an integer, got 1.5");
