@@ -133,6 +133,11 @@ ScanSpec parse_scan(YamlSection s) {
     // 360° · sin(radius) long on the sky, covered at speed / rate per sample.
     const double derived = 360.0 * std::sin(c.radius_deg * std::numbers::pi / 180) * scan.sample_rate_hz /
                            g.scan_speed_deg_s;
+    // Refused before rounding: a rate of 1e12 Hz would round past a long.
+    if (!(derived <= 2e9))
+      s.fail("scan_speed_deg_s", "gives " + fmt_number(derived) + " samples per revolution at circles.radius_deg = " +
+                                     fmt_number(c.radius_deg) + " and sample_rate_hz = " +
+                                     fmt_number(scan.sample_rate_hz) + " (at most 2e9): speed it up");
     const auto spr = static_cast<long>(std::lround(derived));
     if (spr < 8)
       s.fail("scan_speed_deg_s", "gives " + std::to_string(spr) + " samples per revolution at circles.radius_deg = " +

@@ -43,8 +43,12 @@ T YamlSection::get(const std::string& key, T fallback) {
   if (!v.IsScalar()) fail(key, std::string("expected ") + type_name<T>() + ", got " + show(v));
   try {
     if constexpr (std::is_same_v<T, uint64_t>) {
-      // yaml-cpp would wrap "-1" around; reject a sign explicitly.
-      if (!v.Scalar().empty() && v.Scalar()[0] == '-') throw YAML::BadConversion(v.Mark());
+      // yaml-cpp would wrap "-1" around; reject a sign explicitly ("-0" is 0).
+      const std::string& t = v.Scalar();
+      if (!t.empty() && t[0] == '-') {
+        if (t.size() > 1 && t.find_first_not_of('0', 1) == std::string::npos) return T{0};
+        throw YAML::BadConversion(v.Mark());
+      }
     }
     T out = v.as<T>();
     if constexpr (std::is_same_v<T, double>) {

@@ -271,6 +271,14 @@ TEST(ParseSpec, ANumberBeyondItsTypesRangeIsSaidToBeOutOfRange) {
             std::string::npos)
       << error_of("name: x\nsolver: {max_iterations: 0xFFFFFFFFFF}\n");
   EXPECT_EQ(parse("name: x\nsolver: {max_iterations: 0x10}\n").runs.at(0).solver.max_iterations, 16);
+  // "-0" is zero, not a negative ("must be >= 0, got -0").
+  EXPECT_EQ(parse("name: x\nnoise: {realisation: -0}\n").runs.at(0).noise.realisation, 0u);
+  // A sampling rate of 1e12 Hz at 1°/s: samples per revolution past a long
+  // ("-9223372036854775808 samples … slow it down").
+  EXPECT_NE(error_of("name: x\nscan: {type: small_circles, sample_rate_hz: 1e12, scan_speed_deg_s: 1}\n")
+                .find("scan.scan_speed_deg_s: gives 4.69894e+13 samples per revolution"),
+            std::string::npos)
+      << error_of("name: x\nscan: {type: small_circles, sample_rate_hz: 1e12, scan_speed_deg_s: 1}\n");
 }
 
 TEST(ParseSpec, WrongTypeIsNamedWithTheExpectedType) {
