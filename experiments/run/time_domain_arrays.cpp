@@ -1,6 +1,7 @@
 #include "experiments/run/time_domain_arrays.hpp"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "experiments/io/tsv_table.hpp"
 
@@ -36,9 +37,13 @@ std::vector<double> qu_weights_from_rows(std::span<const double> rows, int n_sto
   const std::size_t n = rows.size() / ns;
   // P's I entry is 1 by construction (pointing.hpp).
   for (std::size_t t = 0; t < n; ++t)
-    if (rows[t * ns] != 1.0)
-      throw DataError(where.source + ": pointing weight I is " + fmt_double(rows[t * ns]) + " at " +
+    if (rows[t * ns] != 1.0) {
+      // 17 digits: 1 + 1e-12 must not print as "1".
+      char value[32];
+      std::snprintf(value, sizeof value, "%.17g", rows[t * ns]);
+      throw DataError(where.source + ": pointing weight I is " + value + " at " +
                       describe_sample(first + t, interval_begin, where) + ": this solver takes I weights of exactly 1");
+    }
   std::vector<double> qu(ns == 3 ? 2 * n : 0);
   for (std::size_t t = 0; ns == 3 && t < n; ++t) {
     qu[2 * t] = rows[3 * t + 1];

@@ -123,6 +123,10 @@ TEST_F(BadData, AnIWeightOtherThanOneIsRefused) {
   a.weights[3 * 601] = 0.5;
   write(a);
   expect_failure(4, "pointing weight I is 0.5 at sample 601 (interval 1, its sample 1)");
+  // One part in 10¹²: printed so that it does not read as 1 (issue 31).
+  a.weights[3 * 601] = 1 + 1e-12;
+  write(a);
+  expect_failure(4, "pointing weight I is 1.000000000001");
 }
 
 TEST_F(BadData, AnIntervalShorterThanTheNoiseBandNamesItsLengthAndLambda) {
