@@ -797,8 +797,14 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
           fail_output("draw", (stage / gp).string(), injected);
         plots::run_gnuplot((stage / gp).string(), script);
       };
-      plot("convergence.gp", plots::convergence_script("convergence.png", title, "history.tsv", legend));
-      out.convergence_png = (dir / "convergence.png").string();
+      // With every run failed there is nothing to draw, and gnuplot would
+      // fail on an empty plot and hide the runs' own errors.
+      if (history.size() == 0) {
+        spdlog::warn("no run has a convergence history: no convergence plot");
+      } else {
+        plot("convergence.gp", plots::convergence_script("convergence.png", title, "history.tsv", legend));
+        out.convergence_png = (dir / "convergence.png").string();
+      }
       if (spectrum.size() > 0)
         plot("spectrum.gp", plots::spectrum_script("spectrum.png", title + " — 20 smallest and largest eigenvalues",
                                                    "spectrum.tsv", spectrum_legend));

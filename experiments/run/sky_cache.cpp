@@ -3,8 +3,11 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 
 #include "experiments/io/tsv_table.hpp"
+#include "experiments/run/validate_problem.hpp"
 #include "solver/clock.hpp"
 
 namespace mm::exp {
@@ -13,6 +16,30 @@ std::string SkyCache::key(const SkySpec& s, int map_nside) {
   return s.cl_file + "|" + std::to_string(s.nside) + "|" + std::to_string(s.lmax) + "|" + fmt_double(s.fwhm_arcmin) +
          "|" + std::to_string(s.seed) + "|" + std::to_string(map_nside) + "|" + (s.enabled ? "1" : "0");
 }
+
+namespace {
+
+// A synthesis that overflows or underflows (a beam of 1e6 arcmin zeroes every
+// a_lm and the maps come out NaN) is named by its keys here, not later as a
+// NaN in the TOD.
+std::string number_text(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+
+void check_finite(const sim::SkyMaps& m, const SkySpec& s) {
+  const char* names[] = {"I", "Q", "U"};
+  const std::vector<double>* maps[] = {&m.i, &m.q, &m.u};
+  for (int k = 0; k < 3; ++k)
+    for (std::size_t p = 0; p < maps[k]->size(); ++p)
+      if (!std::isfinite((*maps[k])[p]))
+        throw DataError("the simulated sky's " + std::string(names[k]) + " is " + std::to_string((*maps[k])[p]) +
+                        " at pixel " + std::to_string(p) + ": check sky.fwhm_arcmin (" + number_text(s.fwhm_arcmin) +
+                        "), sky.lmax and sky.cl_file");
+}
+
+}  // namespace
 
 void SkyCache::release() {
   key_.clear();
@@ -27,6 +54,7 @@ const sim::SkyMaps& SkyCache::get(const SkySpec& s, int map_nside) {
     const auto t0 = std::chrono::steady_clock::now();
     sim::SkyParams p{s.cl_file, s.nside, s.lmax, s.fwhm_arcmin, s.seed};
     maps_ = sim::simulate_cmb(p, map_nside);
+    check_finite(maps_, s);
     spdlog::debug("sky: nside {} → {} in {:.2f} s", s.nside, map_nside, seconds_since(t0));
   } else {
     const auto np = static_cast<std::size_t>(12) * map_nside * map_nside;

@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 
+#include "plots/gnuplot.hpp"
 #include "run_mapmaker.hpp"
 
 namespace {
@@ -249,6 +250,20 @@ std::size_t column(const std::vector<std::string>& header, const std::string& na
   const auto it = std::find(header.begin(), header.end(), name);
   EXPECT_NE(it, header.end()) << name;
   return static_cast<std::size_t>(it - header.begin());
+}
+
+// A beam of 1e6 arcmin gave a NaN sky, reported as a NaN TOD sample, and with
+// every run failed gnuplot's error on the empty plot hid it (issue 31).
+TEST_F(Cli, ANonFiniteSkyNamesItsKeysAndAllRunsFailedDrawNoEmptyPlot) {
+  if (!mm::plots::gnuplot_available()) GTEST_SKIP() << "gnuplot not found";
+  const auto r = mapmaker({"run", "tiny.yaml", "--out", "out", "--set", "output.plots=true", "--set",
+                           "sky.fwhm_arcmin=1e6"},
+                          dir_);
+  EXPECT_EQ(r.status, 4) << r.output;
+  EXPECT_NE(r.output.find("the simulated sky's"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("check sky.fwhm_arcmin (1e+06)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("no convergence plot"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("gnuplot failed"), std::string::npos) << r.output;
 }
 
 TEST_F(Cli, AFailedRunIsRecordedAsItsOutcomeAndTheSweepGoesOn) {
