@@ -4,23 +4,52 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstdio>
 
 #include "experiments/run/all_or_none.hpp"
 
 namespace mm::exp {
 
 std::vector<std::vector<double>> inverse_noise_rows(const sim::Observation& obs, const SolverSpec& spec) {
-  return inverse_noise_rows(obs.scan.interval_begin, obs.noise, spec);
+  return inverse_noise_rows(obs.scan.interval_begin, obs.noise, spec, obs.scan.first_interval);
 }
 
+namespace {
+
+std::string number_text(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+
+// A row the solver cannot use (c_0 out of range, a lag not finite) comes from a
+// spectrum whose inverse under- or overflows in doubles: named by the noise
+// keys that made it, not later as a bad N⁻¹ diagonal or a NaN breakdown.
+void check_row(const std::vector<double>& row, const sim::NoiseParams& np, const SolverSpec& spec, std::size_t j) {
+  // Beyond 1e±150 the squares in the solver's inner products over- or underflow.
+  const bool finite = std::all_of(row.begin(), row.end(), [](double c) { return std::isfinite(c); });
+  if (finite && !row.empty() && row[0] >= 1e-150 && row[0] <= 1e150) return;
+  throw DataError("stationary interval " + std::to_string(j) + ": the inverse noise row is not usable (" +
+                  (finite ? "c_0 = " + number_text(row.empty() ? 0.0 : row[0]) + ", outside [1e-150, 1e150]"
+                          : std::string("a lag is not finite")) +
+                  ") for noise.fknee_hz = " + number_text(np.fknee_hz) + ", noise.sigma2_k2 = " +
+                  number_text(np.sigma2_k2) + " and solver.lambda_t = " + std::to_string(spec.lambda_t) +
+                  ": the noise spectrum's inverse under- or overflows in double precision");
+}
+
+}  // namespace
+
 std::vector<std::vector<double>> inverse_noise_rows(std::span<const std::size_t> interval_begin,
-                                                    const std::vector<sim::NoiseParams>& noise, const SolverSpec& spec) {
+                                                    const std::vector<sim::NoiseParams>& noise, const SolverSpec& spec,
+                                                    std::size_t first_interval) {
   std::vector<std::vector<double>> rows;
   const InverseNoiseRowOptions row_opts{static_cast<std::size_t>(spec.lambda_t), spec.apodize};
   for (std::size_t j = 0; j + 1 < interval_begin.size(); ++j) {
     const sim::NoiseParams np = noise[j];
     rows.push_back(inverse_noise_row([&np](double f) { return np.psd(f); }, np.sample_rate_hz,
                                      interval_begin[j + 1] - interval_begin[j], row_opts));
+    check_row(rows.back(), np, spec, first_interval + j);
   }
   return rows;
 }

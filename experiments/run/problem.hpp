@@ -67,8 +67,11 @@ TimeDomain simulated_time_domain(const sim::Observation& obs, const SolverSpec& 
 // First rows of N⁻¹ for each interval of obs, exactly as the solver uses them
 // (band min(λ_T, n − 1), apodized if asked): (n_intervals) × (λ + 1).
 std::vector<std::vector<double>> inverse_noise_rows(const sim::Observation& obs, const SolverSpec& spec);
-// The same for intervals at interval_begin (n_intervals + 1 offsets) with the given noise models.
+// The same for intervals at interval_begin (n_intervals + 1 offsets) with the given noise models;
+// first_interval: the first one's index in the whole scan, for messages. A row the solver
+// cannot use (c_0 not > 0, a lag not finite) is a DataError naming the noise keys.
 std::vector<std::vector<double>> inverse_noise_rows(std::span<const std::size_t> interval_begin,
-                                                    const std::vector<sim::NoiseParams>& noise, const SolverSpec& spec);
+                                                    const std::vector<sim::NoiseParams>& noise, const SolverSpec& spec,
+                                                    std::size_t first_interval = 0);
 
 }  // namespace mm::exp

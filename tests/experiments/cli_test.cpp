@@ -264,6 +264,17 @@ TEST_F(Cli, ANonFiniteSkyNamesItsKeysAndAllRunsFailedDrawNoEmptyPlot) {
   EXPECT_NE(r.output.find("check sky.fwhm_arcmin (1e+06)"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("no convergence plot"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("gnuplot failed"), std::string::npos) << r.output;
+  // A noise level whose inverse overflows the solver's inner products was a
+  // NaN breakdown after 0 iterations; a knee of 1e300 Hz "c_0 = 0 must be > 0".
+  for (const char* set : {"noise.sigma2_k2=1e-300", "noise.fknee_hz=1e300"}) {
+    const auto n = mapmaker({"run", "tiny.yaml", "--out", "noise", "--set", "output.plots=false", "--set", "sweep=",
+                             "--set", set},
+                            dir_);
+    EXPECT_EQ(n.status, 4) << n.output;
+    EXPECT_NE(n.output.find("the inverse noise row is not usable"), std::string::npos) << n.output;
+    EXPECT_NE(n.output.find(std::string(set).substr(0, std::string(set).find('=')) + " = 1e"), std::string::npos)
+        << n.output;
+  }
 }
 
 TEST_F(Cli, AFailedRunIsRecordedAsItsOutcomeAndTheSweepGoesOn) {
