@@ -58,9 +58,17 @@ void validate_pixels(std::span<const int64_t> pixels, int nside, std::span<const
 
 void validate_samples(std::span<const double> tod, std::span<const double> qu_weights,
                       std::span<const std::size_t> interval_begin, const SampleOrigin& where, std::size_t first) {
-  for (std::size_t t = 0; t < tod.size(); ++t)
+  // Finite but past 1e150, a sample's square (in b and the residual norms)
+  // overflows: named here with its sample, not later as a bad solve.
+  constexpr double kLargestSample = 1e150;
+  for (std::size_t t = 0; t < tod.size(); ++t) {
     if (!std::isfinite(tod[t]))
       throw DataError(where.source + ": tod is " + number(tod[t]) + " at " + describe_sample(first + t, interval_begin, where));
+    if (std::abs(tod[t]) > kLargestSample)
+      throw DataError(where.source + ": tod is " + number(tod[t]) + " at " +
+                      describe_sample(first + t, interval_begin, where) +
+                      ": beyond 1e150 in magnitude, its square overflows the solver's inner products (the TOD's units?)");
+  }
   for (std::size_t i = 0; i < qu_weights.size(); ++i)
     if (!std::isfinite(qu_weights[i]))
       throw DataError(where.source + ": pointing weight " + (i % 2 == 0 ? "Q (cos 2ψ)" : "U (sin 2ψ)") + " is " +

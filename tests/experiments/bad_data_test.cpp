@@ -111,6 +111,14 @@ TEST_F(BadData, ANanInTheTodNamesItsIntervalAndSample) {
   expect_failure(4, "input in: tod is nan at sample 700 (interval 1, its sample 100)");
 }
 
+// A finite 1e308 was blamed on "the data or N⁻¹" after a failed solve (issue 31).
+TEST_F(BadData, AFiniteButHugeTodSampleIsNamed) {
+  Arrays a;
+  a.tod[701] = 1e308;
+  write(a);
+  expect_failure(4, "input in: tod is 1e+308 at sample 701 (interval 1, its sample 101): beyond 1e150");
+}
+
 TEST_F(BadData, AnInfiniteWeightNamesItsStokesIntervalAndSample) {
   Arrays a;
   a.weights[3 * 5 + 2] = std::numeric_limits<double>::infinity();
