@@ -182,11 +182,25 @@ py::dict run(const py::handle& spec_obj, const std::string& out, const std::vect
   opt.retry_failed = retry_failed;
   opt.progress = progress ? exp::ProgressMode::log : exp::ProgressMode::off;
   opt.comm = comm.get();
+  // Ctrl-C: Python's handler only flags it, so the sweep asks after every
+  // iteration and between runs. On one process only: a process that stopped
+  // alone would leave the others in a reduction.
+  if (comm->size() == 1)
+    opt.check_interrupt = [] {
+      py::gil_scoped_acquire gil;
+      if (PyErr_CheckSignals() != 0) throw exp::Interrupted("interrupted");
+    };
   exp::ExperimentOutputs o;
+  bool interrupted = false;
   {
     py::gil_scoped_release release;
-    o = exp::run_experiment(spec, opt);
+    try {
+      o = exp::run_experiment(spec, opt);
+    } catch (const exp::Interrupted&) {
+      interrupted = true;  // the KeyboardInterrupt stays set, raised below with the GIL held
+    }
   }
+  if (interrupted) throw py::error_already_set();
   d["dir"] = o.dir;
   d["runs_tsv"] = o.runs_tsv;
   d["history_tsv"] = o.history_tsv;

@@ -204,6 +204,20 @@ std::string solve_label(const RunSpec& run, std::size_t k) {
 // File prefix of solve k's map PNGs in the journal folder.
 std::string map_png_tag(const std::string& hash, std::size_t k) { return hash + ".map" + std::to_string(k); }
 
+// The solve's progress, then the interrupt check (RunnerOptions::check_interrupt).
+class InterruptibleProgress final : public IterationObserver {
+ public:
+  InterruptibleProgress(IterationObserver& inner, const std::function<void()>& check) : inner_(inner), check_(check) {}
+  void on_iteration(int iteration, double rel_residual) override {
+    inner_.on_iteration(iteration, rel_residual);
+    if (check_) check_();
+  }
+
+ private:
+  IterationObserver& inner_;
+  const std::function<void()>& check_;
+};
+
 struct RunContext {
   const ExperimentSpec& spec;
   const RunnerOptions& options;
@@ -345,8 +359,9 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
     const bool bd_first = cg_from_first && k == 0;
     const std::string label = solve_label(run, ks);
     const auto t_solve = std::chrono::steady_clock::now();
-    ProgressLine progress(writer ? cx.options.progress : ProgressMode::off, run.index, n_runs, label, sv.tolerance,
-                          sv.max_iterations);
+    ProgressLine line(writer ? cx.options.progress : ProgressMode::off, run.index, n_runs, label, sv.tolerance,
+                      sv.max_iterations);
+    InterruptibleProgress progress(line, cx.options.check_interrupt);
     PcgOptions popt;
     popt.keep_lanczos_vectors = bd_first;
     popt.keep_lanczos_products = bd_first && sv.az_from_krylov;
@@ -681,6 +696,7 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
   std::vector<std::pair<std::string, std::string>> from_journal;
 
   for (const RunSpec& run : spec.runs) {
+    if (options.check_interrupt) options.check_interrupt();
     const std::string text = canonical_run_text(run, spec.output);
     const std::string hash = spec_hash(run, spec.output);
     std::optional<RunRecord> rec;
@@ -701,6 +717,8 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
       std::optional<ImportCounts> imported_counts;
       try {
         rec = solve_run(run, cx, hash, phases, imported_counts);
+      } catch (const Interrupted&) {
+        throw;  // asked to stop: no outcome of this run, the sweep ends
       } catch (const OutputError&) {
         throw;  // the output folder cannot be written: no run could be recorded, stop
       } catch (const CollectiveFailure& e) {  // every process failed alike: recorded as alone

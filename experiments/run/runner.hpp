@@ -24,6 +24,8 @@
 // process, since one raised by some cannot be told apart from one raised by
 // all. Resume takes a recorded failure from the journal too unless
 // retry_failed.
+#include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -50,6 +52,16 @@ struct RunnerOptions {
   // scaling study's N-process run that is the strong study's). Searched in
   // order, after this folder's own journal when resuming.
   std::vector<std::string> reuse_dirs;
+  // Called between runs and after every iteration when set; throws
+  // Interrupted to stop the sweep there (the Python module's Ctrl-C, which
+  // Python's own handler only flags). The journal keeps the runs finished.
+  std::function<void()> check_interrupt;
+};
+
+// Thrown by check_interrupt: not a run's failure, so it ends the sweep.
+class Interrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 struct ExperimentOutputs {

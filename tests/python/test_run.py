@@ -32,3 +32,28 @@ def test_run_writes_the_cli_tables(tmp_path):
     again = mapmaker.run(tree, out=str(tmp_path / "dict"), overrides=overrides)
     assert open(again["history_tsv"]).read() == open(out["history_tsv"]).read()
     assert os.path.exists(again["spec_yaml"])
+
+
+def test_ctrl_c_stops_a_sweep_within_an_iteration(tmp_path):
+    # mapmaker.run ignored Ctrl-C until the whole sweep ended (52.8 s for
+    # 3 runs; the CLI stops in 0.1 s). _thread.interrupt_main() is what a
+    # SIGINT does to Python: it only flags it, and the sweep must ask.
+    import _thread
+    import threading
+    import time
+    quick = os.path.join(os.path.dirname(SCAN), "..", "..", "experiments", "quickstart.yaml")
+    timer = threading.Timer(1.0, _thread.interrupt_main)
+    start = time.monotonic()
+    timer.start()
+    try:
+        mapmaker.run(quick, out=str(tmp_path / "q"), overrides=["sweep.seed=[1, 2, 3, 4, 5, 6, 7, 8]",
+                                                                  "output.plots=false"])
+    except KeyboardInterrupt:
+        pass
+    else:
+        raise AssertionError("the sweep ran to its end")
+    finally:
+        timer.cancel()
+    assert time.monotonic() - start < 10
+    # The sweep stopped: no complete result was published.
+    assert not (tmp_path / "q" / "runs.tsv").exists()
