@@ -3,6 +3,8 @@
 // (array_solver.hpp, export_solve.hpp).
 #include <pybind11/pybind11.h>
 
+#include <string>
+
 #include "python/array_solver.hpp"
 #include "python/bindings.hpp"
 #include "python/export_solve.hpp"
@@ -13,10 +15,25 @@ namespace py = pybind11;
 
 namespace {
 
-ArrayArguments arguments(py::object pixels, py::object intervals, int nside, py::object psi, py::object weights,
-                         py::object ninv_rows, py::object noise) {
-  return {std::move(pixels),    std::move(intervals), std::move(psi), std::move(weights),
-          std::move(ninv_rows), std::move(noise),     nside};
+// nside is taken as any object and checked here: pybind11's own refusal of
+// a missing or float nside ("incompatible function arguments") dumped the
+// arrays and named no argument.
+int checked_nside(const py::object& nside, const std::string& caller) {
+  if (nside.is_none()) throw py::type_error(caller + ": nside is missing: the HEALPix nside of pixels (RING)");
+  if (!py::isinstance<py::int_>(nside) || py::isinstance<py::bool_>(nside))
+    throw py::type_error(caller + ": nside: expected an integer, got " + py::repr(nside).cast<std::string>() + " (" +
+                         py::str(nside.get_type().attr("__name__")).cast<std::string>() + ")");
+  // Its value is checked with the arrays ("nside = 33: must be a power of two"); one past an int is out of range.
+  const long long v = nside.cast<long long>();
+  if (v < 1 || v > 8192) throw py::value_error(caller + ": nside = " + std::to_string(v) + ": must be a power of two up to 8192");
+  return static_cast<int>(v);
+}
+
+ArrayArguments arguments(py::object pixels, py::object intervals, const py::object& nside, py::object psi,
+                         py::object weights, py::object ninv_rows, py::object noise, const std::string& caller) {
+  return {std::move(pixels),    std::move(intervals), std::move(psi),
+          std::move(weights),   std::move(ninv_rows), std::move(noise),
+          checked_nside(nside, caller)};
 }
 
 }  // namespace
@@ -25,14 +42,15 @@ void bind_solve(py::module_& m) {
   py::class_<ArraySolver>(m, "Solver", R"(A map-making problem's operators (P, N⁻¹, A, M_BD) and preconditioner,
 kept for one right-hand side after another: the coarse space is built once and
 carries over (the Monte-Carlo reuse). Arguments as for solve(), without tod.)")
-      .def(py::init([](py::object pixels, py::object intervals, int nside, py::object psi, py::object weights,
+      .def(py::init([](py::object pixels, py::object intervals, py::object nside, py::object psi, py::object weights,
                        py::object ninv_rows, py::object noise, py::object prior_tod, py::object comm,
                        py::kwargs options) {
-             return std::make_unique<ArraySolver>(arguments(pixels, intervals, nside, psi, weights, ninv_rows, noise),
-                                                  py::none(), prior_tod, std::move(comm), py::dict(options),
-                                                  "Solver()");
+             return std::make_unique<ArraySolver>(
+                 arguments(pixels, intervals, nside, psi, weights, ninv_rows, noise, "Solver()"), py::none(), prior_tod,
+                 std::move(comm), py::dict(options), "Solver()");
            }),
-           py::arg("pixels"), py::arg("intervals"), py::kw_only(), py::arg("nside"), py::arg("psi") = py::none(),
+           py::arg("pixels"), py::arg("intervals"), py::kw_only(), py::arg("nside") = py::none(),
+           py::arg("psi") = py::none(),
            py::arg("weights") = py::none(), py::arg("ninv_rows") = py::none(), py::arg("noise") = py::none(),
            py::arg("prior_tod") = py::none(), py::arg("comm") = py::none())
       .def("solve", &ArraySolver::solve, py::arg("tod"), py::kw_only(), py::arg("progress") = py::none(),
@@ -44,7 +62,7 @@ carries over (the Monte-Carlo reuse). Arguments as for solve(), without tod.)")
 
   m.def(
       "solve",
-      [](py::object pixels, py::object tod, py::object intervals, int nside, py::object psi, py::object weights,
+      [](py::object pixels, py::object tod, py::object intervals, py::object nside, py::object psi, py::object weights,
          py::object ninv_rows, py::object noise, py::object prior_tod, py::object comm, py::object progress,
          py::kwargs options) {
         if (tod.is_none()) throw py::type_error("tod: expected an array, got None");
@@ -54,11 +72,11 @@ carries over (the Monte-Carlo reuse). Arguments as for solve(), without tod.)")
           throw py::value_error("solve(): coarse_space = \"" + space +
                                 "\" needs prior_tod, a noise-only TOD of the "
                                 "same samples (or use mapmaker.Solver, whose first solve yields Z_D for the next)");
-        ArraySolver s(arguments(pixels, intervals, nside, psi, weights, ninv_rows, noise), tod, prior_tod,
+        ArraySolver s(arguments(pixels, intervals, nside, psi, weights, ninv_rows, noise, "solve()"), tod, prior_tod,
                       std::move(comm), py::dict(options), "solve()");
         return s.solve_first(progress);
       },
-      py::arg("pixels"), py::arg("tod"), py::arg("intervals"), py::kw_only(), py::arg("nside"),
+      py::arg("pixels"), py::arg("tod"), py::arg("intervals"), py::kw_only(), py::arg("nside") = py::none(),
       py::arg("psi") = py::none(), py::arg("weights") = py::none(), py::arg("ninv_rows") = py::none(),
       py::arg("noise") = py::none(), py::arg("prior_tod") = py::none(), py::arg("comm") = py::none(),
       py::arg("progress") = py::none(),

@@ -82,6 +82,12 @@ def test_wrong_shapes_raise_value_errors(arrays):
         solve_arrays(arrays, intervals=arrays["intervals"].reshape(-1))
     with pytest.raises(ValueError, match=r"nside = 33: must be a power of two"):
         solve_arrays(arrays, nside=33)
+    # A float or missing nside: named, not pybind11's "incompatible function arguments" with the arrays dumped.
+    with pytest.raises(TypeError, match=r"^solve\(\): nside: expected an integer, got 32.0 \(float\)$"):
+        solve_arrays(arrays, nside=32.0)
+    with pytest.raises(TypeError, match=r"^Solver\(\): nside is missing"):
+        mapmaker.Solver(arrays["pixels"], arrays["intervals"], weights=arrays["weights"],
+                        ninv_rows=arrays["ninv_rows"])
     with pytest.raises(ValueError, match=r"psi and weights both given"):
         solve_arrays(arrays, psi=np.zeros(n))
     with pytest.raises(ValueError, match=r"lambda_t = 64, but ninv_rows has 129 columns"):
