@@ -37,7 +37,9 @@ def map_errors_uk(solved, sky, seen):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--out", default="results/demo1_mapmaking_py", help="folder for the PNGs")
+    # Under the repository's results/, wherever the demo is started from.
+    parser.add_argument("--out", default=os.path.normpath(os.path.join(HERE, "..", "..", "results", "demo1_mapmaking_py")),
+                        help="folder for the PNGs (default: the repository's results/demo1_mapmaking_py)")
     args = parser.parse_args()
 
     # The arrays `mapmaker run` would solve: pointing, TOD, intervals, N⁻¹ rows, input sky.
