@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "experiments/run/all_or_none.hpp"
+#include "experiments/run/scan_coverage.hpp"
 #include "python/mpi_comm.hpp"
 #include "python/progress_observer.hpp"
 #include "python/solve_checks.hpp"
@@ -102,6 +103,16 @@ Result ArraySolver::solve_first(const py::object& progress) {
     out = session_->solve(session_->problem().b, &observer);
   }
   return result(out);
+}
+
+void ArraySolver::warn_if_many_excluded() const {
+  const exp::Problem& pb = session_->problem();
+  if (comm_->rank() != 0 || pb.excluded_pixels == 0 || pb.observed_pixels == 0) return;
+  const double percent = 100.0 * static_cast<double>(pb.excluded_pixels) / static_cast<double>(pb.observed_pixels);
+  if (percent <= exp::kExcludedWarnPercent) return;
+  const std::string text =
+      exp::excluded_pixels_warning(pb.excluded_pixels, pb.observed_pixels, session_->spec().rcond_threshold);
+  if (PyErr_WarnEx(PyExc_UserWarning, text.c_str(), 1) != 0) throw py::error_already_set();
 }
 
 Result ArraySolver::result(const SolveOutcome& out) {

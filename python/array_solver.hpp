@@ -39,6 +39,10 @@ class ArraySolver {
   std::size_t solved_pixels() const { return session_->problem().domain->n_global_pixels(); }
   std::size_t excluded_pixels() const { return session_->problem().excluded_pixels; }
   const exp::SolverSpec& spec() const { return session_->spec(); }
+  // A Python UserWarning, as `mapmaker run` warns, when more than
+  // kExcludedWarnPercent of the observed pixels are excluded (rcond below the
+  // threshold): solve() excluded them without a word. Process 0 only; the GIL held.
+  void warn_if_many_excluded() const;
   int nside() const { return nside_; }
 
  private:

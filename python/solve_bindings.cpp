@@ -45,9 +45,11 @@ carries over (the Monte-Carlo reuse). Arguments as for solve(), without tod.)")
       .def(py::init([](py::object pixels, py::object intervals, py::object nside, py::object psi, py::object weights,
                        py::object ninv_rows, py::object noise, py::object prior_tod, py::object comm,
                        py::kwargs options) {
-             return std::make_unique<ArraySolver>(
+             auto s = std::make_unique<ArraySolver>(
                  arguments(pixels, intervals, nside, psi, weights, ninv_rows, noise, "Solver()"), py::none(), prior_tod,
                  std::move(comm), py::dict(options), "Solver()");
+             s->warn_if_many_excluded();
+             return s;
            }),
            py::arg("pixels"), py::arg("intervals"), py::kw_only(), py::arg("nside") = py::none(),
            py::arg("psi") = py::none(),
@@ -74,6 +76,7 @@ carries over (the Monte-Carlo reuse). Arguments as for solve(), without tod.)")
                                 "same samples (or use mapmaker.Solver, whose first solve yields Z_D for the next)");
         ArraySolver s(arguments(pixels, intervals, nside, psi, weights, ninv_rows, noise, "solve()"), tod, prior_tod,
                       std::move(comm), py::dict(options), "solve()");
+        s.warn_if_many_excluded();
         return s.solve_first(progress);
       },
       py::arg("pixels"), py::arg("tod"), py::arg("intervals"), py::kw_only(), py::arg("nside") = py::none(),

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import mapmaker
-from conftest import cli_solve, load_export, run_cli
+from conftest import SCAN, cli_solve, load_export, run_cli
 
 
 def cli_error(export_dir, work_dir):
@@ -130,3 +130,15 @@ def test_a_spec_that_contains_itself_raises_a_value_error_not_a_crash():
     out = mapmaker.simulate({"name": "x", "scan": {"nside": 32, "grid": {"lines": 8, "passes": 2}},
                              "sky": {"nside": 32}, "solver": shared, "sweep": {"solver": [shared, dict(shared)]}})
     assert out["nside"] == 32
+
+
+def test_solve_warns_as_run_does_when_many_pixels_are_excluded():
+    # solve() excluded pixels without a word; run() warns above 0.5 % (issue 30).
+    # The tiny scan's edge pixels are seen at too few angles: 8 % excluded.
+    sim = mapmaker.simulate(SCAN)
+    args = dict(nside=sim["nside"], psi=sim["psi"], ninv_rows=sim["ninv_rows"])
+    with pytest.warns(UserWarning, match=r"excluded (\d+) of (\d+) observed pixels \(.* %, rcond < 0.001\)") as w:
+        r = mapmaker.solve(sim["pixels"], sim["tod"], sim["intervals"], **args)
+    assert f"excluded {r.excluded_pixels} of" in str(w[0].message)
+    with pytest.warns(UserWarning, match=r"excluded"):
+        mapmaker.Solver(sim["pixels"], sim["intervals"], **args)
