@@ -80,6 +80,7 @@ std::unique_ptr<ArrayShare> array_share(const ArrayArguments& args, const exp::S
     if (nside < 1 || (nside & (nside - 1)) != 0 || nside > 8192)
       throw py::value_error("nside = " + std::to_string(nside) + ": must be a power of two up to 8192");
     share->pixels = IndexArray::from(args.pixels, "pixels");
+    if (args.nest) share->pixels.nest_to_ring(args.nside);
     if (share->pixels.shape().size() != 1)
       throw py::value_error("pixels has shape " + shape_text(share->pixels.shape()) +
                             ": expected a 1-d array (n_samples)");

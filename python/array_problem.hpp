@@ -16,7 +16,7 @@ namespace mm::py_api {
 
 // The arguments that describe the problem (Python objects, unchecked).
 struct ArrayArguments {
-  pybind11::object pixels;     // (n) HEALPix RING index per sample, int64 (int32 read too)
+  pybind11::object pixels;     // (n) HEALPix index per sample (RING, or NEST with nest), int64 (int32 read too)
   pybind11::object intervals;  // (K × 2) [begin, end), tiling this process's n samples in order
   pybind11::object psi;        // (n) polariser angle, rad: stokes IQU; or None
   pybind11::object weights;    // (n × 3) 1, cos 2ψ, sin 2ψ, or (n × 1) ones; or None (I, unless psi)
@@ -24,6 +24,7 @@ struct ArrayArguments {
   pybind11::object noise;      // … or a dict of PSD parameters per interval: sigma2_k2, fknee_hz
                                //   (scalars or (K)), sample_rate_hz (scalar)
   int nside = 0;
+  bool nest = false;           // pixels in NEST ordering: made RING before anything reads them
 };
 
 // What the rows are built from: this decides the lambda_t the options must have.

@@ -1,5 +1,7 @@
 #include "python/array_views.hpp"
 
+#include <healpix_cxx/healpix_base.h>
+
 namespace mm::py_api {
 
 namespace py = pybind11;
@@ -68,6 +70,17 @@ IndexArray IndexArray::from(const py::handle& obj, const std::string& name) {
     return r;
   }
   throw py::type_error(name + ": expected dtype int64 or int32, got " + dtype_text(a));
+}
+
+void IndexArray::nest_to_ring(int nside) {
+  const T_Healpix_Base<int64_t> base(nside, NEST, SET_NSIDE);
+  const int64_t npix = base.Npix();
+  std::vector<int64_t> ring(data_, data_ + size_);
+  for (auto& p : ring)
+    if (p >= 0 && p < npix) p = base.nest2ring(p);
+  widened_ = std::move(ring);
+  keep_ = py::array();
+  data_ = widened_.data();
 }
 
 void expect_shape(const std::string& name, const std::vector<std::size_t>& shape, const std::vector<std::size_t>& want,

@@ -41,6 +41,9 @@ class IndexArray {
   IndexArray(const IndexArray&) = delete;  // a copy's data_ would point into the original
   static IndexArray from(const pybind11::handle& obj, const std::string& name);
   std::span<const int64_t> values() const { return {data_, size_}; }
+  // NEST indices at nside made RING ones, in a copy of their own; values
+  // outside [0, 12 nside²) are kept, for the checks to name them.
+  void nest_to_ring(int nside);
   const std::vector<std::size_t>& shape() const { return shape_; }
 
  private:

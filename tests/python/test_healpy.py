@@ -3,9 +3,10 @@ import os
 
 import healpy as hp
 import numpy as np
+import pytest
 
 import mapmaker
-from conftest import TOLERANCE
+from conftest import SCAN, TOLERANCE
 
 
 def test_a_round_trip_through_healpy(arrays, tmp_path):
@@ -28,3 +29,15 @@ def test_a_round_trip_through_healpy(arrays, tmp_path):
     plt.savefig(png)
     plt.close("all")
     assert os.path.getsize(png) > 1000
+
+
+def test_nest_pixels_are_converted_and_solve_as_their_ring_ones():
+    # NEST indices were taken as RING without a word (issue 30).
+    sim = mapmaker.simulate(SCAN)
+    nest = hp.ring2nest(sim["nside"], sim["pixels"])
+    args = dict(nside=sim["nside"], psi=sim["psi"], ninv_rows=sim["ninv_rows"])
+    ring = mapmaker.solve(sim["pixels"], sim["tod"], sim["intervals"], **args)
+    from_nest = mapmaker.solve(nest, sim["tod"], sim["intervals"], ordering="NEST", **args)
+    assert np.array_equal(from_nest.map, ring.map) and from_nest.iterations == ring.iterations
+    with pytest.raises(ValueError, match=r'ordering: expected "RING" or "NEST", got "nested"'):
+        mapmaker.solve(nest, sim["tod"], sim["intervals"], ordering="nested", **args)
