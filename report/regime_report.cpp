@@ -7,6 +7,7 @@
 #include <sstream>
 #include <vector>
 
+#include "report/paper_size_study.hpp"
 #include "report/regime_analysis.hpp"
 #include "report/regime_plots.hpp"
 #include "report/section.hpp"
@@ -25,6 +26,18 @@ const std::vector<StudyEntry> kStudies = {
     {"regime_small_circles", "Small circles (case 2's geometry)", "experiments/regime/small_circles.yaml"},
     {"regime_big_circles", "Big circles at the paper's circle length (case 3)", "experiments/regime/big_circles.yaml"},
 };
+
+// The commits of the builds that made the map's runs (paper_size_study.hpp).
+std::string regime_commits(const std::string& results) {
+  std::vector<Run> all;
+  for (const StudyEntry& e : kStudies) {
+    const std::string path = results + "/" + e.folder + "/runs.tsv";
+    if (!std::filesystem::exists(path)) continue;
+    const auto runs = read_runs(path);
+    all.insert(all.end(), runs.begin(), runs.end());
+  }
+  return commits_text(all);
+}
 
 // The paper's factors: a priori about 2×, a posteriori 3.5–5× (its figures 3–6).
 double paper_factor(const std::string& coarse) { return coarse == "a_priori" ? 2.0 : 3.5; }
@@ -180,8 +193,8 @@ std::string render_regime_report(const std::string& results, const RegimeReportC
         "grid and the small circles are one interval, so their a priori Z is the single I monopole, as in the "
         "paper's cases 1 and 2.\n\n"
         "Reproduce with\n\n    "
-     << ctx.command << "\n\nMade at commit `" << ctx.commit << "` on " << ctx.machine
-     << ", one thread per run (`solver.threads: 1`). Iteration counts are deterministic; times are not, and "
+     << ctx.command << "\n\nRuns made at " << regime_commits(results) << " (runs.tsv's commit column); drawn by the "
+     << "report tool of commit `" << ctx.commit << "`; on " << ctx.machine << ", one thread per run (`solver.threads: 1`). Iteration counts are deterministic; times are not, and "
         "the time gains are only as steady as the machine was while the studies ran (the load column below).\n\n";
   if (!ctx.run_times.empty()) md << ctx.run_times << "\n";
 
