@@ -45,7 +45,8 @@ std::string render_report(const std::vector<Section>& sections, const ReportCont
       std::string verdicts;
       for (const Claim& c : s.claims)
         verdicts += (verdicts.empty() ? "" : "; ") + to_string(c.verdict) + " (" +
-                    (c.basis.empty() ? std::string("scaled") : c.basis) + ")";
+                    (c.basis.empty() ? std::string("scaled profile, 50 Hz; its row gives the level") : c.basis) +
+                    ")";
       overview.push_back({s.heading, std::to_string(s.claims.size()), verdicts});
     } else if (s.in_summary) {
       overview.push_back({s.heading, "0", s.no_claim});
