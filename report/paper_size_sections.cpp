@@ -112,6 +112,24 @@ std::vector<Run> read_scaling_runs(const std::string& results, const std::string
   return read_runs(path);
 }
 
+// Weak scaling's N-process problem can be the strong study's (the same
+// spec_hash): then it is one run, measured once and taken by both (--reuse),
+// and the table says so; "" when no row is shared.
+std::string shared_runs_note(const std::vector<Run>& strong, const std::vector<Run>& weak) {
+  std::string counts;
+  for (auto& [np, by] : by_processes(weak)) {
+    bool same = !by.empty();
+    for (auto& [k, r] : by)
+      same = same && !r.spec_hash.empty() &&
+             std::any_of(strong.begin(), strong.end(), [&](const Run& x) { return x.spec_hash == r.spec_hash; });
+    if (same) counts += (counts.empty() ? "" : ", ") + std::to_string(np);
+  }
+  if (counts.empty()) return "";
+  return "The weak rows on " + counts +
+         " processes are the strong study's runs (the same problem, the same spec_hash), measured once and taken "
+         "from its journal (`scaling.sh --reuse`).";
+}
+
 }  // namespace
 
 void add_fig8_9_paper_size(Section& s, const std::string& results) {
@@ -158,23 +176,7 @@ void add_fig8_9_paper_size(Section& s, const std::string& results) {
       rows.push_back(row);
     }
   }
-  // Weak scaling's N-process problem can be the strong study's (the same
-  // spec_hash): then it is one run, measured once and taken by both (--reuse).
-  std::vector<int> shared;
-  for (auto& [np, by] : by_processes(weak)) {
-    bool same = !by.empty();
-    for (auto& [k, r] : by)
-      same = same && !r.spec_hash.empty() &&
-             std::any_of(strong.begin(), strong.end(), [&](const Run& x) { return x.spec_hash == r.spec_hash; });
-    if (same) shared.push_back(np);
-  }
-  std::string shared_note;
-  for (int np : shared)
-    shared_note += (shared_note.empty() ? "" : ", ") + std::to_string(np);
-  if (!shared_note.empty())
-    shared_note = "The weak rows on " + shared_note +
-                  " processes are the strong study's runs (the same problem, the same spec_hash), measured once and "
-                  "taken from its journal (`scaling.sh --reuse`).";
+  const std::string shared_note = shared_runs_note(strong, weak);
   // Each run stops after a fixed number of iterations (fig8_strong.yaml).
   const std::vector<Run>& any = strong.empty() ? weak : strong;
   const std::string regime = regime_text(any);
