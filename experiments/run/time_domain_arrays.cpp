@@ -20,6 +20,10 @@ std::vector<std::size_t> interval_offsets(std::span<const int64_t> bounds, std::
       throw DataError(source + ": intervals row " + std::to_string(first_interval + j) + " is [" + std::to_string(b) +
                       ", " + std::to_string(e) + "): the intervals must tile [" + std::to_string(start) + ", " +
                       std::to_string(end) + ") in order, this one starting at " + std::to_string(at));
+    // An empty interval has no noise model to build (inverse_noise_row: empty interval).
+    if (e == b)
+      throw DataError(source + ": intervals row " + std::to_string(first_interval + j) + " is [" + std::to_string(b) +
+                      ", " + std::to_string(e) + "), empty: a stationary interval needs at least one sample (drop the row)");
     at = e;
     begin.push_back(static_cast<std::size_t>(e - start));
   }

@@ -149,6 +149,10 @@ TEST_F(BadData, IntervalsThatDoNotTileTheSamplesAreRefused) {
   a.intervals = {0, 600, 601, 1200};
   write(a);
   expect_failure(4, "intervals row 1 is [601, 1200)");
+  // An empty interval tiles, but has no noise model: it was "inverse_noise_row: empty interval" (issue 31).
+  a.intervals = {0, 1200, 1200, 1200};
+  write(a);
+  expect_failure(4, "intervals row 1 is [1200, 1200), empty: a stationary interval needs at least one sample");
 }
 
 TEST_F(BadData, APixelOutsideTheMapNamesTheSampleAndValue) {
