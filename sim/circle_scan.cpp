@@ -70,6 +70,8 @@ int spanning_circles(const CircleScanParams& p) {
 }
 }  // namespace
 
+double circle_length_deg(double radius_deg) { return 360.0 * std::sin(radius_deg * deg); }
+
 double circle_centre_lon_deg(const CircleScanParams& p, int c) {
   const int n = spanning_circles(p);
   const double step = p.centres_span_deg >= 360.0 ? 360.0 / n : (n > 1 ? p.centres_span_deg / (n - 1) : 0.0);

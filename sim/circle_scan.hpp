@@ -61,4 +61,8 @@ std::size_t count_observed_pixels(const CircleScanParams& p);
 // Centre (longitude, degrees) of circle c: centres evenly spaced over the span.
 double circle_centre_lon_deg(const CircleScanParams& p, int c);
 
+// The length on the sky of a circle of angular radius radius_deg: 360° sin r,
+// degrees (what a scan speed along the circle is measured against).
+double circle_length_deg(double radius_deg);
+
 }  // namespace mm::sim

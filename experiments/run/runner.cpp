@@ -9,7 +9,6 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
-#include <numbers>
 #include <optional>
 #include <span>
 
@@ -268,9 +267,8 @@ std::vector<std::string> regime_cells(const RunSpec& run, bool imported) {
   if (imported) return {"-", "-", "-", build_commit()};
   const ScanSpec& sc = run.scan;
   const bool grid = sc.type == "grid";
-  // A circle of radius r is 360° sin r long on the sky (docs/experiments.md, scan_speed_deg_s).
   const double speed = grid ? sc.grid.scan_speed_deg_s
-                            : 360.0 * std::sin(sc.circles.radius_deg * std::numbers::pi / 180.0) * sc.sample_rate_hz /
+                            : sim::circle_length_deg(sc.circles.radius_deg) * sc.sample_rate_hz /
                                   static_cast<double>(sc.circles.samples_per_revolution);
   const std::string layout = grid ? "-" : sc.circles.layout == sim::CircleLayout::consecutive ? "consecutive" : "spread";
   return {fmt_double(sc.sample_rate_hz), fmt_double(speed), layout, build_commit()};

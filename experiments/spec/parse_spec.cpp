@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <numbers>
 #include <sstream>
 
 #include "experiments/io/input_file.hpp"
@@ -131,8 +130,7 @@ ScanSpec parse_scan(YamlSection s) {
   if (scan.type != "grid" && s.has("scan_speed_deg_s")) {
     // A circle's speed sets its samples per revolution: the circle is
     // 360° · sin(radius) long on the sky, covered at speed / rate per sample.
-    const double derived = 360.0 * std::sin(c.radius_deg * std::numbers::pi / 180) * scan.sample_rate_hz /
-                           g.scan_speed_deg_s;
+    const double derived = sim::circle_length_deg(c.radius_deg) * scan.sample_rate_hz / g.scan_speed_deg_s;
     // Refused before rounding: a rate of 1e12 Hz would round past a long.
     if (!(derived <= 2e9))
       s.fail("scan_speed_deg_s", "gives " + fmt_number(derived) + " samples per revolution at circles.radius_deg = " +
