@@ -4,8 +4,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cmath>
-#include <cstdio>
 
 #include "experiments/run/all_or_none.hpp"
 
@@ -17,24 +15,15 @@ std::vector<std::vector<double>> inverse_noise_rows(const sim::Observation& obs,
 
 namespace {
 
-std::string number_text(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%g", v);
-  return b;
-}
-
-// A row the solver cannot use (c_0 out of range, a lag not finite) comes from a
+// A simulated row the solver cannot use (ninv_row_problem) comes from a
 // spectrum whose inverse under- or overflows in doubles: named by the noise
 // keys that made it, not later as a bad N⁻¹ diagonal or a NaN breakdown.
 void check_row(const std::vector<double>& row, const sim::NoiseParams& np, const SolverSpec& spec, std::size_t j) {
-  // Beyond 1e±150 the squares in the solver's inner products over- or underflow.
-  const bool finite = std::all_of(row.begin(), row.end(), [](double c) { return std::isfinite(c); });
-  if (finite && !row.empty() && row[0] >= 1e-150 && row[0] <= 1e150) return;
-  throw DataError("stationary interval " + std::to_string(j) + ": the inverse noise row is not usable (" +
-                  (finite ? "c_0 = " + number_text(row.empty() ? 0.0 : row[0]) + ", outside [1e-150, 1e150]"
-                          : std::string("a lag is not finite")) +
-                  ") for noise.fknee_hz = " + number_text(np.fknee_hz) + ", noise.sigma2_k2 = " +
-                  number_text(np.sigma2_k2) + " and solver.lambda_t = " + std::to_string(spec.lambda_t) +
+  const std::string why = ninv_row_problem(row);
+  if (why.empty()) return;
+  throw DataError("stationary interval " + std::to_string(j) + ": the inverse noise row is not usable (" + why +
+                  ") for noise.fknee_hz = " + message_number(np.fknee_hz) + ", noise.sigma2_k2 = " +
+                  message_number(np.sigma2_k2) + " and solver.lambda_t = " + std::to_string(spec.lambda_t) +
                   ": the noise spectrum's inverse under- or overflows in double precision");
 }
 

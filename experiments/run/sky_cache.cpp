@@ -4,7 +4,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 
 #include "experiments/io/tsv_table.hpp"
 #include "experiments/run/validate_problem.hpp"
@@ -22,20 +21,14 @@ namespace {
 // A synthesis that overflows or underflows (a beam of 1e6 arcmin zeroes every
 // a_lm and the maps come out NaN) is named by its keys here, not later as a
 // NaN in the TOD.
-std::string number_text(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%g", v);
-  return b;
-}
-
 void check_finite(const sim::SkyMaps& m, const SkySpec& s) {
   const char* names[] = {"I", "Q", "U"};
   const std::vector<double>* maps[] = {&m.i, &m.q, &m.u};
   for (int k = 0; k < 3; ++k)
     for (std::size_t p = 0; p < maps[k]->size(); ++p)
       if (!std::isfinite((*maps[k])[p]))
-        throw DataError("the simulated sky's " + std::string(names[k]) + " is " + std::to_string((*maps[k])[p]) +
-                        " at pixel " + std::to_string(p) + ": check sky.fwhm_arcmin (" + number_text(s.fwhm_arcmin) +
+        throw DataError("the simulated sky's " + std::string(names[k]) + " is " + message_number((*maps[k])[p]) +
+                        " at pixel " + std::to_string(p) + ": check sky.fwhm_arcmin (" + message_number(s.fwhm_arcmin) +
                         "), sky.lmax and sky.cl_file");
 }
 

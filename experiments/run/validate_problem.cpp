@@ -6,15 +6,22 @@
 
 namespace mm::exp {
 
-namespace {
-
-std::string number(double v) {
+std::string message_number(double v) {
   std::ostringstream os;
   os << v;
   return os.str();
 }
 
-}  // namespace
+std::string ninv_row_problem(std::span<const double> row) {
+  for (std::size_t k = 0; k < row.size(); ++k)
+    if (!std::isfinite(row[k])) return "N⁻¹ row lag " + std::to_string(k) + " is " + message_number(row[k]);
+  if (row.empty()) return "empty N⁻¹ row";
+  if (!(row[0] > 0)) return "N⁻¹ diagonal c_0 = " + message_number(row[0]) + " must be > 0";
+  if (row[0] < 1e-150 || row[0] > 1e150)
+    return "N⁻¹ diagonal c_0 = " + message_number(row[0]) +
+           " is outside [1e-150, 1e150], where the solver's inner products over- or underflow";
+  return "";
+}
 
 std::string describe_sample(std::size_t t, std::span<const std::size_t> begin, const SampleOrigin& where) {
   const auto j = static_cast<std::size_t>(std::upper_bound(begin.begin(), begin.end(), t) - begin.begin()) - 1;
@@ -38,11 +45,7 @@ void validate_intervals(std::span<const std::size_t> interval_begin, const std::
     if (row.size() > n)
       throw DataError(src + ": " + name + " has " + std::to_string(n) + " samples, shorter than its N⁻¹ band of " +
                       std::to_string(row.size()) + " lags (lambda_t = " + std::to_string(lambda_t) + ")");
-    for (std::size_t k = 0; k < row.size(); ++k)
-      if (!std::isfinite(row[k]))
-        throw DataError(src + ": " + name + ": N⁻¹ row lag " + std::to_string(k) + " is " + number(row[k]));
-    if (!(row[0] > 0))
-      throw DataError(src + ": " + name + ": N⁻¹ diagonal c_0 = " + number(row[0]) + " must be > 0");
+    if (const std::string why = ninv_row_problem(row); !why.empty()) throw DataError(src + ": " + name + ": " + why);
   }
 }
 
@@ -63,16 +66,16 @@ void validate_samples(std::span<const double> tod, std::span<const double> qu_we
   constexpr double kLargestSample = 1e150;
   for (std::size_t t = 0; t < tod.size(); ++t) {
     if (!std::isfinite(tod[t]))
-      throw DataError(where.source + ": tod is " + number(tod[t]) + " at " + describe_sample(first + t, interval_begin, where));
+      throw DataError(where.source + ": tod is " + message_number(tod[t]) + " at " + describe_sample(first + t, interval_begin, where));
     if (std::abs(tod[t]) > kLargestSample)
-      throw DataError(where.source + ": tod is " + number(tod[t]) + " at " +
+      throw DataError(where.source + ": tod is " + message_number(tod[t]) + " at " +
                       describe_sample(first + t, interval_begin, where) +
                       ": beyond 1e150 in magnitude, its square overflows the solver's inner products (the TOD's units?)");
   }
   for (std::size_t i = 0; i < qu_weights.size(); ++i)
     if (!std::isfinite(qu_weights[i]))
       throw DataError(where.source + ": pointing weight " + (i % 2 == 0 ? "Q (cos 2ψ)" : "U (sin 2ψ)") + " is " +
-                      number(qu_weights[i]) + " at " + describe_sample(first + i / 2, interval_begin, where));
+                      message_number(qu_weights[i]) + " at " + describe_sample(first + i / 2, interval_begin, where));
   // A polariser's weights are ε (cos 2ψ, sin 2ψ) with an efficiency ε ≤ 1:
   // anything longer is a unit or layout mistake (degrees for radians, IQU
   // columns shifted), which would solve to a wrong map without complaint.
@@ -80,8 +83,8 @@ void validate_samples(std::span<const double> tod, std::span<const double> qu_we
   for (std::size_t t = 0; 2 * t + 1 < qu_weights.size(); ++t) {
     const double q = qu_weights[2 * t], u = qu_weights[2 * t + 1], len2 = q * q + u * u;
     if (len2 > 1 + kSlack)
-      throw DataError(where.source + ": pointing weights Q, U = " + number(q) + ", " + number(u) + " at " +
-                      describe_sample(first + t, interval_begin, where) + " have Q² + U² = " + number(len2) +
+      throw DataError(where.source + ": pointing weights Q, U = " + message_number(q) + ", " + message_number(u) + " at " +
+                      describe_sample(first + t, interval_begin, where) + " have Q² + U² = " + message_number(len2) +
                       " > 1 (a polariser gives ε (cos 2ψ, sin 2ψ) with ε ≤ 1)");
   }
 }
@@ -90,7 +93,7 @@ void validate_angles(std::span<const double> psi_rad, std::span<const std::size_
                      const SampleOrigin& where) {
   for (std::size_t t = 0; t < psi_rad.size(); ++t)
     if (!std::isfinite(psi_rad[t]))
-      throw DataError(where.source + ": polariser angle ψ is " + number(psi_rad[t]) + " at " +
+      throw DataError(where.source + ": polariser angle ψ is " + message_number(psi_rad[t]) + " at " +
                       describe_sample(t, interval_begin, where));
 }
 
@@ -102,7 +105,7 @@ void validate_pixels_left(std::size_t observed, std::size_t kept, double rcond_t
   if (kept > 0) return;
   if (observed == 0) throw DataError(where.source + ": no pixel is observed: nothing to solve for");
   throw DataError(where.source + ": no pixel left to solve for: all " + std::to_string(observed) +
-                  " observed pixels have rcond below solver.rcond_threshold = " + number(rcond_threshold));
+                  " observed pixels have rcond below solver.rcond_threshold = " + message_number(rcond_threshold));
 }
 
 }  // namespace mm::exp

@@ -31,9 +31,18 @@ struct SampleOrigin {
 // interval_begin: (n_intervals + 1) local sample offsets, from 0, ascending.
 std::string describe_sample(std::size_t t, std::span<const std::size_t> interval_begin, const SampleOrigin& where);
 
+// A number as the messages print it (six significant digits: 1e+06, 0.5, nan).
+std::string message_number(double v);
+
+// Why a first row c_0 … c_λ of an N⁻¹ block cannot be used, "" when it can:
+// a lag not finite ("N⁻¹ row lag 3 is nan"), c_0 not > 0, or c_0 outside
+// [1e-150, 1e150], where the squares in the solver's inner products over- or
+// underflow.
+std::string ninv_row_problem(std::span<const double> row);
+
 // rows: (n_intervals) first rows of the N⁻¹ blocks, c_0 … c_λ. Each must fit
 // its interval (λ + 1 <= its samples: a band wider than the interval would
-// correlate samples that are not there), be finite, and have c_0 > 0.
+// correlate samples that are not there) and be usable (ninv_row_problem).
 // lambda_t: the configured λ_T, quoted in the message.
 void validate_intervals(std::span<const std::size_t> interval_begin, const std::vector<std::vector<double>>& rows,
                         std::size_t lambda_t, const SampleOrigin& where);

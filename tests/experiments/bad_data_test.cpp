@@ -111,6 +111,15 @@ TEST_F(BadData, ANanInTheTodNamesItsIntervalAndSample) {
   expect_failure(4, "input in: tod is nan at sample 700 (interval 1, its sample 100)");
 }
 
+// An imported N⁻¹ diagonal whose square overflows the inner products is
+// refused as a simulated one is (validate_problem.hpp, ninv_row_problem).
+TEST_F(BadData, AnNinvDiagonalBeyondTheInnerProductsRangeIsRefused) {
+  Arrays a;
+  a.rows[0] = 1e200;
+  write(a);
+  expect_failure(4, "interval 0: N⁻¹ diagonal c_0 = 1e+200 is outside [1e-150, 1e150]");
+}
+
 // A finite 1e308 was blamed on "the data or N⁻¹" after a failed solve (issue 31).
 TEST_F(BadData, AFiniteButHugeTodSampleIsNamed) {
   Arrays a;
