@@ -82,12 +82,6 @@ std::vector<Run> read_runs(const std::string& path) {
   return out;
 }
 
-std::map<int, std::map<std::string, Run>> by_processes(const std::vector<Run>& runs) {
-  std::map<int, std::map<std::string, Run>> out;
-  for (const Run& r : runs)
-    if (!out[r.processes].count(r.kind())) out[r.processes][r.kind()] = r;
-  return out;
-}
 
 std::map<int, std::map<std::string, std::vector<Run>>> repeats_by_processes(const std::vector<Run>& runs) {
   std::map<int, std::map<std::string, std::vector<Run>>> out;
@@ -96,6 +90,13 @@ std::map<int, std::map<std::string, std::vector<Run>>> repeats_by_processes(cons
     // One run of each kind a repeat: a sweep's second run of a kind is not a repeat.
     if (std::none_of(v.begin(), v.end(), [&](const Run& x) { return x.repeat == r.repeat; })) v.push_back(r);
   }
+  return out;
+}
+
+std::map<int, std::map<std::string, Run>> by_processes(const std::vector<Run>& runs) {
+  std::map<int, std::map<std::string, Run>> out;
+  for (const auto& [np, by] : repeats_by_processes(runs))
+    for (const auto& [k, repeats] : by) out[np][k] = repeats.front();
   return out;
 }
 

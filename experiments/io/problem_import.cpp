@@ -78,10 +78,6 @@ ArrayEntry read_array_entry(YamlSection& arrays, const std::string& name, const 
   return e;
 }
 
-}  // namespace
-
-namespace {
-
 std::string file_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), {});

@@ -24,10 +24,6 @@ constexpr std::uintmax_t kMaxExperimentBytes = 16'000'000;
 // largest case has 2e9).
 constexpr double kMaxSamples = 1e13;
 
-}  // namespace
-
-namespace {
-
 // A number as a user would write it (std::to_string prints 1.000000).
 std::string fmt_number(double v) {
   std::ostringstream os;

@@ -13,36 +13,34 @@
 #include "experiments/io/npy_file.hpp"
 #include "experiments/spec/parse_spec.hpp"
 #include "experiments/spec/spec_error.hpp"
+#include "run_mapmaker.hpp"
 
 namespace mm::exp {
 namespace {
 namespace fs = std::filesystem;
 
-struct Dir {
-  fs::path root = fs::temp_directory_path() / ("mapmaker_input_file_" + std::to_string(::getpid()));
-  Dir() { fs::create_directories(root); }
-  ~Dir() { fs::remove_all(root); }
+class InputFile : public mm::test::ScratchDirTest {
+ protected:
+  InputFile() : ScratchDirTest("input_file") {}
 };
 
-TEST(InputFile, ARegularReadableFileWithinTheLimitPasses) {
-  Dir d;
-  const std::string f = (d.root / "a.yaml").string();
+TEST_F(InputFile, ARegularReadableFileWithinTheLimitPasses) {
+  const std::string f = (dir_ / "a.yaml").string();
   std::ofstream(f) << "name: x\n";
   EXPECT_EQ(input_file_problem(f), "");
   EXPECT_EQ(input_file_problem(f, 8), "");
   EXPECT_EQ(input_file_problem(f, 4), "is 0.0 MB, more than the 0.0 MB such a file may have");
   // A symlink to it is its target.
-  fs::create_symlink(f, d.root / "link.yaml");
-  EXPECT_EQ(input_file_problem((d.root / "link.yaml").string()), "");
+  fs::create_symlink(f, dir_ / "link.yaml");
+  EXPECT_EQ(input_file_problem((dir_ / "link.yaml").string()), "");
 }
 
-TEST(InputFile, FifosDirectoriesAndMissingFilesAreNamed) {
-  Dir d;
-  const std::string fifo = (d.root / "tod.npy").string();
+TEST_F(InputFile, FifosDirectoriesAndMissingFilesAreNamed) {
+  const std::string fifo = (dir_ / "tod.npy").string();
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   EXPECT_EQ(input_file_problem(fifo), "is a FIFO, not a regular file");
-  EXPECT_EQ(input_file_problem(d.root.string()), "is a directory, not a regular file");
-  EXPECT_EQ(input_file_problem((d.root / "none").string()), "no such file");
+  EXPECT_EQ(input_file_problem(dir_.string()), "is a directory, not a regular file");
+  EXPECT_EQ(input_file_problem((dir_ / "none").string()), "no such file");
   // The readers say so instead of blocking on the FIFO.
   try {
     read_npy_header(fifo);
@@ -50,7 +48,7 @@ TEST(InputFile, FifosDirectoriesAndMissingFilesAreNamed) {
   } catch (const NpyError& e) {
     EXPECT_NE(std::string(e.what()).find("tod.npy: is a FIFO, not a regular file"), std::string::npos) << e.what();
   }
-  const std::string exp = (d.root / "e.yaml").string();
+  const std::string exp = (dir_ / "e.yaml").string();
   ASSERT_EQ(::mkfifo(exp.c_str(), 0600), 0);
   try {
     load_experiment(exp, {}, ".");
@@ -60,18 +58,16 @@ TEST(InputFile, FifosDirectoriesAndMissingFilesAreNamed) {
   }
 }
 
-TEST(InputFile, AnUnreadableFileSaysWhy) {
+TEST_F(InputFile, AnUnreadableFileSaysWhy) {
   if (::geteuid() == 0) GTEST_SKIP() << "root reads every file";
-  Dir d;
-  const std::string f = (d.root / "secret.yaml").string();
+  const std::string f = (dir_ / "secret.yaml").string();
   std::ofstream(f) << "name: x\n";
   fs::permissions(f, fs::perms::none);
   EXPECT_EQ(input_file_problem(f), "cannot be read: Permission denied");
 }
 
-TEST(InputFile, AnExperimentFileOfManyMegabytesIsRefusedBeforeItIsParsed) {
-  Dir d;
-  const std::string f = (d.root / "big.yaml").string();
+TEST_F(InputFile, AnExperimentFileOfManyMegabytesIsRefusedBeforeItIsParsed) {
+  const std::string f = (dir_ / "big.yaml").string();
   {
     std::ofstream out(f);
     out << "name: x\nunknown: [";
