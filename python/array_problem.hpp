@@ -23,6 +23,7 @@ struct ArrayArguments {
   pybind11::object ninv_rows;  // (K × (λ + 1)) first rows of N⁻¹; or None …
   pybind11::object noise;      // … or a dict of PSD parameters per interval: sigma2_k2, fknee_hz
                                //   (scalars or (K)), sample_rate_hz (scalar)
+  pybind11::object flags;      // (n) bool or integer, nonzero where a sample is flagged; or None
   int nside = 0;
   bool nest = false;           // pixels in NEST ordering: made RING before anything reads them
 };

@@ -1,5 +1,7 @@
 #include "python/array_views.hpp"
 
+#include "solver/pointing.hpp"
+
 #include <healpix_cxx/healpix_base.h>
 
 namespace mm::py_api {
@@ -79,6 +81,15 @@ void IndexArray::nest_to_ring(int nside) {
   for (auto& p : ring)
     if (p >= 0 && p < npix) p = base.nest2ring(p);
   widened_ = std::move(ring);
+  keep_ = py::array();
+  data_ = widened_.data();
+}
+
+void IndexArray::flag(std::span<const bool> flagged) {
+  std::vector<int64_t> own(data_, data_ + size_);
+  for (std::size_t t = 0; t < own.size() && t < flagged.size(); ++t)
+    if (flagged[t]) own[t] = kFlaggedPixel;
+  widened_ = std::move(own);
   keep_ = py::array();
   data_ = widened_.data();
 }

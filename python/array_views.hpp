@@ -44,6 +44,8 @@ class IndexArray {
   // NEST indices at nside made RING ones, in a copy of their own; values
   // outside [0, 12 nside²) are kept, for the checks to name them.
   void nest_to_ring(int nside);
+  // kFlaggedPixel (−1) where flagged[t], in a copy of their own.
+  void flag(std::span<const bool> flagged);
   const std::vector<std::size_t>& shape() const { return shape_; }
 
  private:

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "experiments/io/fits_maps.hpp"
+#include "solver/pointing.hpp"
 
 namespace mm::py_api {
 
@@ -21,7 +22,8 @@ py::array_t<double> vector_array(const std::vector<double>& v) {
 std::vector<int64_t> hit_counts(std::span<const int64_t> pixels, int nside, const Communicator& comm) {
   const std::size_t npix = 12 * static_cast<std::size_t>(nside) * static_cast<std::size_t>(nside);
   std::vector<double> hits(npix, 0.0);  // doubles for the reduction: exact below 2⁵³ samples
-  for (const int64_t p : pixels) hits[static_cast<std::size_t>(p)] += 1;
+  for (const int64_t p : pixels)
+    if (p != kFlaggedPixel) hits[static_cast<std::size_t>(p)] += 1;  // a flagged sample hits nothing
   return summed_hits(std::move(hits), comm);
 }
 

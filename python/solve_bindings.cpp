@@ -37,11 +37,11 @@ bool is_nest(const std::string& ordering, const std::string& caller) {
 }
 
 ArrayArguments arguments(py::object pixels, py::object intervals, const py::object& nside, py::object psi,
-                         py::object weights, py::object ninv_rows, py::object noise, const std::string& ordering,
-                         const std::string& caller) {
+                         py::object weights, py::object ninv_rows, py::object noise, py::object flags,
+                         const std::string& ordering, const std::string& caller) {
   return {std::move(pixels),    std::move(intervals), std::move(psi),
           std::move(weights),   std::move(ninv_rows), std::move(noise),
-          checked_nside(nside, caller), is_nest(ordering, caller)};
+          std::move(flags),     checked_nside(nside, caller), is_nest(ordering, caller)};
 }
 
 }  // namespace
@@ -51,10 +51,11 @@ void bind_solve(py::module_& m) {
 kept for one right-hand side after another: the coarse space is built once and
 carries over (the Monte-Carlo reuse). Arguments as for solve(), without tod.)")
       .def(py::init([](py::object pixels, py::object intervals, py::object nside, py::object psi, py::object weights,
-                       py::object ninv_rows, py::object noise, py::object prior_tod, py::object comm,
-                       const std::string& ordering, py::kwargs options) {
+                       py::object ninv_rows, py::object noise, py::object flags, py::object prior_tod,
+                       py::object comm, const std::string& ordering, py::kwargs options) {
              auto s = std::make_unique<ArraySolver>(
-                 arguments(pixels, intervals, nside, psi, weights, ninv_rows, noise, ordering, "Solver()"), py::none(),
+                 arguments(pixels, intervals, nside, psi, weights, ninv_rows, noise, flags, ordering, "Solver()"),
+                 py::none(),
                  prior_tod, std::move(comm), py::dict(options), "Solver()");
              s->warn_if_many_excluded();
              return s;
@@ -62,7 +63,8 @@ carries over (the Monte-Carlo reuse). Arguments as for solve(), without tod.)")
            py::arg("pixels"), py::arg("intervals"), py::kw_only(), py::arg("nside") = py::none(),
            py::arg("psi") = py::none(),
            py::arg("weights") = py::none(), py::arg("ninv_rows") = py::none(), py::arg("noise") = py::none(),
-           py::arg("prior_tod") = py::none(), py::arg("comm") = py::none(), py::arg("ordering") = "RING")
+           py::arg("flags") = py::none(), py::arg("prior_tod") = py::none(), py::arg("comm") = py::none(),
+           py::arg("ordering") = "RING")
       .def("solve", &ArraySolver::solve, py::arg("tod"), py::kw_only(), py::arg("progress") = py::none(),
            "Solves for the TOD of this process's samples: a mapmaker.Result.")
       .def_property_readonly("dim_z", &ArraySolver::dim_z, "dimension of the coarse space the next solve uses")
@@ -73,8 +75,8 @@ carries over (the Monte-Carlo reuse). Arguments as for solve(), without tod.)")
   m.def(
       "solve",
       [](py::object pixels, py::object tod, py::object intervals, py::object nside, py::object psi, py::object weights,
-         py::object ninv_rows, py::object noise, py::object prior_tod, py::object comm, py::object progress,
-         const std::string& ordering, py::kwargs options) {
+         py::object ninv_rows, py::object noise, py::object flags, py::object prior_tod, py::object comm,
+         py::object progress, const std::string& ordering, py::kwargs options) {
         if (tod.is_none()) throw py::type_error("tod: expected an array, got None");
         // One right-hand side: an a posteriori space needs its previous system given.
         const std::string space = options.contains("coarse_space") ? py::str(options["coarse_space"]) : py::str("");
@@ -82,15 +84,16 @@ carries over (the Monte-Carlo reuse). Arguments as for solve(), without tod.)")
           throw py::value_error("solve(): coarse_space = \"" + space +
                                 "\" needs prior_tod, a noise-only TOD of the "
                                 "same samples (or use mapmaker.Solver, whose first solve yields Z_D for the next)");
-        ArraySolver s(arguments(pixels, intervals, nside, psi, weights, ninv_rows, noise, ordering, "solve()"), tod,
+        ArraySolver s(arguments(pixels, intervals, nside, psi, weights, ninv_rows, noise, flags, ordering, "solve()"),
+                      tod,
                       prior_tod, std::move(comm), py::dict(options), "solve()");
         s.warn_if_many_excluded();
         return s.solve_first(progress);
       },
       py::arg("pixels"), py::arg("tod"), py::arg("intervals"), py::kw_only(), py::arg("nside") = py::none(),
       py::arg("psi") = py::none(), py::arg("weights") = py::none(), py::arg("ninv_rows") = py::none(),
-      py::arg("noise") = py::none(), py::arg("prior_tod") = py::none(), py::arg("comm") = py::none(),
-      py::arg("progress") = py::none(), py::arg("ordering") = "RING",
+      py::arg("noise") = py::none(), py::arg("flags") = py::none(), py::arg("prior_tod") = py::none(),
+      py::arg("comm") = py::none(), py::arg("progress") = py::none(), py::arg("ordering") = "RING",
       R"(Solves A x = b, A = Pᵀ N⁻¹ P, b = Pᵀ N⁻¹ tod, with PCG (docs/python.md).
 
 pixels (n) int64 HEALPix indices at nside, RING (or NEST with ordering="NEST";
@@ -99,7 +102,9 @@ intervals (K, 2) [begin, end) stationary intervals tiling the n samples;
 psi (n) polariser angles in rad, or weights (n, 3) = 1, cos 2psi, sin 2psi
 (neither: intensity only); ninv_rows (K, lambda_t + 1) N⁻¹ first rows, or
 noise = {sigma2_k2, fknee_hz, sample_rate_hz} per interval (scalars or (K)),
-built with lambda_t and apodize; prior_tod: a noise-only TOD for the a
+built with lambda_t and apodize; flags (n) bool (or integer, nonzero = flagged):
+samples that take no part in the solution, as a pixel of -1 does (their tod
+values must still be finite); prior_tod: a noise-only TOD for the a
 posteriori coarse spaces; comm: an mpi4py communicator, each process passing
 its own intervals; progress: a callable(iteration, rel_residual) called after
 each iteration (Ctrl-C stops a solve on one process). Other keywords: the solver keys of docs/experiments.md

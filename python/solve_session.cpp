@@ -34,8 +34,9 @@ SolveOutcome SolveSession::solve(std::span<const double> b, IterationObserver* o
   const StoppingCriterion stop{spec_.tolerance, spec_.max_iterations, spec_.stagnation_window};
   SolveOutcome out;
   PcgOptions popt;
-  popt.keep_lanczos_vectors = bd_first;
-  popt.keep_lanczos_products = bd_first && spec_.az_from_krylov;
+  const bool keep_vectors = bd_first && spec_.prior_vectors == "kept";  // else regenerated in the set-up
+  popt.keep_lanczos_vectors = keep_vectors;
+  popt.keep_lanczos_products = keep_vectors && spec_.az_from_krylov;
   std::vector<double> x0;  // the deflated start: Zᵀ r₀ = 0 (docs/two_level.md)
   if (!bd_first && pre_.two_level && spec_.start == "deflated") {
     x0 = pre_.two_level->deflated_start(b);
@@ -97,7 +98,7 @@ SolveOutcome SolveSession::solve(std::span<const double> b, IterationObserver* o
   }
   if (!bd_first) setup_reported_ = true;
   if (bd_first) {  // Z_D from this solve's Lanczos vectors, for the next right-hand sides
-    pre_ = exp::setup_preconditioner(pb_, spec_, {}, &out.result);
+    pre_ = exp::setup_preconditioner(pb_, spec_, b, &out.result);
     coarse_from_first_ = false;
     out.result.lanczos_vectors.clear();
     out.result.lanczos_products.clear();

@@ -224,17 +224,15 @@ Section which_preconditioner_section(const std::string& results) {
   s.tables.push_back(md_table({"problem", "M", "iterations to 1e-6, M_BD / M", "solve (s), M_BD / M", "set-up (s)",
                                "one solve with set-up, gain over M_BD", "break-even solves"},
                               rows));
-  auto median = [](std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v.empty() ? kNaN : v[v.size() / 2];
-  };
+  // A median of counts: "8", or "4.5" between two.
+  auto count = [](double n) { return fixed(n, n == std::floor(n) ? 0 : 1); };
   std::string advice;
   for (const auto& [title, gains] : one_solve) {
     const auto& b = breakeven[title];
-    advice += "* **" + title + "**: one solve with its set-up " + ratio(median(gains)) + " M_BD's speed (median over " +
+    advice += "* **" + title + "**: one solve with its set-up " + ratio(median_of(gains)) + " M_BD's speed (median over " +
               std::to_string(gains.size()) + " problems, " + ratio(*std::min_element(gains.begin(), gains.end())) +
               "–" + ratio(*std::max_element(gains.begin(), gains.end())) + "); pays for its set-up after " +
-              (b.empty() ? std::string("no number of solves") : fixed(median(b), 0) + " solves (median)") +
+              (b.empty() ? std::string("no number of solves") : count(median_of(b)) + " solves (median)") +
               (never[title] ? ", never on " + std::to_string(never[title]) + " problem(s) where it saves no time" : "") +
               ".\n";
   }

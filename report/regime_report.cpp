@@ -91,8 +91,7 @@ std::string median_gain(const RegimeStudy& st, const std::string& coarse, bool t
   for (const auto& p : st.points)
     if (point_gain(p, coarse, time) > 0) g.push_back(point_gain(p, coarse, time));
   if (g.empty()) return "–";
-  std::sort(g.begin(), g.end());
-  return ratio(g[g.size() / 2]);
+  return ratio(median_of(g));
 }
 
 int fell_back(const RegimeStudy& st, const std::string& coarse) {
@@ -118,8 +117,7 @@ std::string median_break_even(const RegimeStudy& st, const std::string& coarse) 
     if (it != p.outcomes.end() && !std::isnan(it->second.break_even_solves)) n.push_back(it->second.break_even_solves);
   }
   if (n.empty()) return "–";
-  std::sort(n.begin(), n.end());
-  return solves(n[n.size() / 2]);
+  return solves(median_of(n));
 }
 
 std::string copy_plot(const std::string& png, const std::string& folder, const RegimeReportContext& ctx) {

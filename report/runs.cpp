@@ -100,15 +100,20 @@ std::map<int, std::map<std::string, Run>> by_processes(const std::vector<Run>& r
   return out;
 }
 
+double median_of(std::vector<double> v) {
+  if (v.empty()) return kNaN;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
 Spread spread_of(const std::vector<Run>& repeats, double Run::*field) {
   std::vector<double> v;
   for (const Run& r : repeats)
     if (!std::isnan(r.*field)) v.push_back(r.*field);
   if (v.empty()) return {kNaN, kNaN, kNaN, 0};
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  const double median = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-  return {median, v.front(), v.back(), static_cast<int>(n)};
+  const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+  return {median_of(v), *lo, *hi, static_cast<int>(v.size())};
 }
 
 std::string spread_text(const Spread& s, double scale, int digits) {

@@ -47,6 +47,10 @@ std::map<int, std::map<std::string, Run>> by_processes(const std::vector<Run>& r
 // Every repeat of each kind at each process count, in table order.
 std::map<int, std::map<std::string, std::vector<Run>>> repeats_by_processes(const std::vector<Run>& runs);
 
+// The median: the middle value, or the mean of the two middle ones for an
+// even count; NaN for none.
+double median_of(std::vector<double> values);
+
 // The median of a measurement over repeats, with its range: what a timing
 // on a shared machine can be quoted as.
 struct Spread {

@@ -5,6 +5,7 @@ add_library(mapmaker_sim
   noise.cpp
   observation.cpp
   polariser.cpp
+  sample_flags.cpp
   scan.cpp)
 target_include_directories(mapmaker_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mapmaker_sim

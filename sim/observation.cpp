@@ -31,6 +31,7 @@ void add_noise(std::span<double> tod, std::span<const std::size_t> interval_begi
 void signal_into(std::span<double> tod, std::span<const int64_t> pixels, std::span<const double> psi_rad,
                  const SkyMaps& sky, int n_stokes) {
   for (std::size_t t = 0; t < pixels.size(); ++t) {
+    if (pixels[t] < 0) continue;  // flagged: no sky
     const auto p = static_cast<std::size_t>(pixels[t]);
     double d = sky.i[p];
     if (n_stokes == 3) d += sky.q[p] * std::cos(2 * psi_rad[t]) + sky.u[p] * std::sin(2 * psi_rad[t]);
@@ -50,6 +51,8 @@ Observation observe(Scan scan, const SkyMaps& sky, std::vector<NoiseParams> nois
   obs.n_stokes = n_stokes;
   obs.tod.assign(scan.n_samples(), 0.0);
   if (options.signal) signal_into(obs.tod, scan.pixels, scan.psi_rad, sky, n_stokes);
+  for (std::size_t t = 0; t < scan.pixels.size(); ++t)
+    if (scan.pixels[t] < 0) obs.tod[t] = options.glitch_k;
   if (options.noise) add_noise(obs.tod, scan, noise, options.seed, options.realisation);
   obs.scan = std::move(scan);
   obs.noise = std::move(noise);

@@ -23,6 +23,7 @@ struct TodOptions {
   uint64_t realisation = 0;  // noise realisation (Monte-Carlo index)
   bool signal = true;        // add P x
   bool noise = true;         // add n
+  double glitch_k = 0;       // a flagged sample's (pixel −1) datum: this plus its noise, no sky (sample_flags.hpp)
 };
 
 // tod += weight · n, n the noise realisation `realisation` of every interval

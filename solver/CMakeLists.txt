@@ -18,6 +18,8 @@ add_library(mapmaker_solver
   mpi_communicator.cpp
   gram_schmidt.cpp
   ritz.cpp
+  ritz_accumulator.cpp
+  marginal_samples.cpp
   system_matrix.cpp
   tridiagonal_eigen.cpp
   two_level.cpp

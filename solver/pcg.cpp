@@ -80,12 +80,14 @@ SolveResult pcg(const LinearOperator& a, const Preconditioner& m, std::span<cons
     res.true_rel_residual = res.rel_residual.back();
     return res;
   }
+  LanczosSink* sink = options.lanczos_sink;
   auto keep = [&](int i) {
-    if (!options.keep_lanczos_vectors) return;
+    if (!options.keep_lanczos_vectors && !sink) return;
     const double scale = (i % 2 ? -1.0 : 1.0) / std::sqrt(rho);
     std::vector<double> v(z);
     for (double& x : v) x *= scale;
-    res.lanczos_vectors.push_back(std::move(v));
+    if (sink) sink->on_vector(i, v);
+    if (options.keep_lanczos_vectors) res.lanczos_vectors.push_back(std::move(v));
   };
   if (!(rho > 0.0)) {  // bᵀM b: M not positive definite, or NaN
     res.reason = StopReason::breakdown;
@@ -97,7 +99,8 @@ SolveResult pcg(const LinearOperator& a, const Preconditioner& m, std::span<cons
   p = z;
   std::vector<double> best{1.0};  // (iterations + 1) minⱼ≤ᵢ ‖rⱼ‖/‖b‖, for the stagnation rule
   // keep_lanczos_products: q_prev holds A p of the previous iteration.
-  const bool products = options.keep_lanczos_vectors && options.keep_lanczos_products;
+  const bool kept_products = options.keep_lanczos_vectors && options.keep_lanczos_products;
+  const bool products = kept_products || (sink && sink->wants_products());
   std::vector<double> q_prev(products ? n : 0);
   for (int it = 1; it <= stop.max_iterations; ++it) {
     a.apply(p, q);
@@ -109,7 +112,8 @@ SolveResult pcg(const LinearOperator& a, const Preconditioner& m, std::span<cons
       const double beta = i > 0 ? res.beta[static_cast<std::size_t>(i - 1)] : 0.0;
       std::vector<double> av(n);
       for (std::size_t k = 0; k < n; ++k) av[k] = scale * (q[k] - beta * q_prev[k]);
-      res.lanczos_products.push_back(std::move(av));
+      if (sink) sink->on_product(i, av);
+      if (kept_products) res.lanczos_products.push_back(std::move(av));
       q_prev = q;
     }
     const double pq = domain.dot(p, q);

@@ -95,6 +95,18 @@ class ResidualInvariant {
   virtual double restore(std::span<double> x, std::span<double> r, const Direction* last) const = 0;
 };
 
+// Sees PCG's Lanczos vectors as they are made, for a caller that reduces
+// them on the fly (ritz.hpp's regenerated route, which holds dim Z vectors
+// instead of one per iteration). v_i comes after the i-th residual, A v_i
+// one iteration later, from PCG's own products, as for keep_lanczos_products.
+class LanczosSink {
+ public:
+  virtual ~LanczosSink() = default;
+  virtual bool wants_products() const = 0;
+  virtual void on_vector(int i, std::span<const double> v) = 0;
+  virtual void on_product(int i, std::span<const double> av) = 0;
+};
+
 struct PcgOptions {
   bool keep_lanczos_vectors = false;  // costs one pixel vector per iteration
   bool keep_lanczos_products = false; // with keep_lanczos_vectors: one more pixel vector per iteration
@@ -105,6 +117,8 @@ struct PcgOptions {
   std::optional<std::span<const double>> x0;
   // A constraint on the residual to hold (see ResidualInvariant); not owned.
   const ResidualInvariant* invariant = nullptr;
+  // Handed every Lanczos vector (and, if it wants them, their products); not owned.
+  LanczosSink* lanczos_sink = nullptr;
 };
 
 // Sees every iteration (progress displays, history writers); solvers never print.

@@ -1,8 +1,8 @@
 #pragma once
 // The pointing matrix P (n_samples × n_stokes·n_pixels): row t has one non-zero
 // (1) for total intensity, three (1, cos 2ψ_t, sin 2ψ_t) for I, Q, U. Pixels are
-// compressed to the observed ones; samples of excluded pixels have an all-zero
-// row (index −1).
+// compressed to the observed ones; flagged samples and the samples of excluded
+// pixels have an all-zero row (index −1).
 //
 // Memory per sample: 4 B pixel index, plus for IQU either 16 B (cos 2ψ, sin 2ψ)
 // or, when the samples take at most 256 distinct (cos 2ψ, sin 2ψ) pairs, 1 B:
@@ -23,6 +23,11 @@
 
 namespace mm {
 
+// The sky pixel of a flagged sample: it gets an all-zero row of P, as the
+// samples of excluded pixels do, and SystemMatrix::rhs leaves its datum out
+// of b, so that it takes no part in the solution.
+inline constexpr int64_t kFlaggedPixel = -1;
+
 // How the Q, U weights are held. automatic: as a table where the data allow
 // it (at most kMaxWeightPairs distinct pairs), else dense. dense: always dense
 // (the benchmark's and the tests' reference).
@@ -32,7 +37,8 @@ class Pointing final : public LinearOperator {
  public:
   static constexpr std::size_t kMaxWeightPairs = 256;
 
-  // sky_pixel: (n_samples) HEALPix index of each sample, in [0, n_sky_pixels).
+  // sky_pixel: (n_samples) HEALPix index of each sample, in [0, n_sky_pixels),
+  // or kFlaggedPixel.
   // psi_rad:   (n_samples) polariser angle, read only when n_stokes == 3.
   // Where the angles give few pairs the table is made from them directly,
   // without the dense weights ever being held (5 B a sample at the peak, not 21).

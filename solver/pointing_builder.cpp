@@ -47,7 +47,7 @@ void PointingBuilder::add_angles(std::span<const int64_t> sky_pixel, std::span<c
 }
 
 void PointingBuilder::add_row(int64_t s, const std::array<double, 2>& w) {
-  if (s < 0 || s >= n_sky_)
+  if ((s < 0 && s != kFlaggedPixel) || s >= n_sky_)
     throw std::invalid_argument("Pointing: sample " + std::to_string(sky_.size()) + " has pixel " +
                                 std::to_string(s) + " outside [0, " + std::to_string(n_sky_) + ")");
   sky_.push_back(static_cast<int32_t>(s));
@@ -73,14 +73,16 @@ Pointing PointingBuilder::finish() {
   // Dense map sky pixel → local index: O(n_samples + n_sky_pixels), no sort
   // of the samples; the local indices replace the sky indices in place.
   std::vector<int32_t> local(static_cast<std::size_t>(n_sky_), -1);
-  for (const int32_t s : sky_) local[static_cast<std::size_t>(s)] = 0;
+  for (const int32_t s : sky_)
+    if (s >= 0) local[static_cast<std::size_t>(s)] = 0;
   int32_t next = 0;
   for (std::size_t s = 0; s < local.size(); ++s) {
     if (local[s] < 0) continue;
     local[s] = next++;
     p.sky_pixels_.push_back(static_cast<int64_t>(s));
   }
-  for (int32_t& s : sky_) s = local[static_cast<std::size_t>(s)];
+  for (int32_t& s : sky_)
+    if (s >= 0) s = local[static_cast<std::size_t>(s)];  // a flagged sample stays −1: a zero row
   std::vector<int32_t>().swap(local);
   p.pixel_ = std::move(sky_);
   if (n_stokes_ == 3) {

@@ -22,7 +22,7 @@ class PointingBuilder {
                   std::size_t expected_samples = 0);
 
   // The next rows of P. sky_pixel: (rows) HEALPix index of each, in [0,
-  // n_sky_pixels). qu_weights: (rows × 2) cos 2ψ, sin 2ψ interleaved for
+  // n_sky_pixels), or kFlaggedPixel for a flagged sample (a zero row). qu_weights: (rows × 2) cos 2ψ, sin 2ψ interleaved for
   // I, Q, U; empty for I.
   void add(std::span<const int64_t> sky_pixel, std::span<const double> qu_weights);
   // The same from the polariser angles (simulated data): each row's weights

@@ -9,6 +9,7 @@
 #include "solver/clock.hpp"
 #include "solver/coarse_solve.hpp"
 #include "solver/gram_schmidt.hpp"
+#include "solver/ritz_accumulator.hpp"
 #include "solver/tridiagonal_eigen.hpp"
 
 namespace mm {
@@ -153,44 +154,111 @@ RitzSpace arnoldi_ritz(const LinearOperator& a, const Preconditioner& m, std::sp
   return out;
 }
 
-RitzSpace lanczos_ritz(const SolveResult& r, const PixelDomain& domain, const RitzSelection& select) {
-  const std::size_t m = r.alpha.size();
-  if (m == 0 || r.lanczos_vectors.size() < m || r.beta.size() < m)
-    throw std::invalid_argument("lanczos_ritz: the PCG result holds no Lanczos information (keep_lanczos_vectors)");
+namespace {
+
+// T_m's Ritz pairs that lanczos_ritz keeps, from PCG's α, β alone: the
+// coefficient vectors Y (m × k), with their values and residual estimates.
+struct TridiagonalPairs {
+  Eigen::MatrixXd y;
+  std::vector<double> values, residuals, all_values;
+};
+
+TridiagonalPairs tridiagonal_pairs(const std::vector<double>& alpha, const std::vector<double>& beta,
+                                   const RitzSelection& select) {
+  const std::size_t m = alpha.size();
   const auto md = static_cast<Eigen::Index>(m);
   // T_m as its diagonal and sub-diagonal: the tridiagonal QR needs no
   // reduction to tridiagonal form (a dense solver would spend 4/3 m³ on it).
   Eigen::VectorXd diag(md), sub(std::max<Eigen::Index>(md - 1, 0));
   for (std::size_t i = 0; i < m; ++i) {
     const auto ii = static_cast<Eigen::Index>(i);
-    diag(ii) = 1.0 / r.alpha[i] + (i > 0 ? r.beta[i - 1] / r.alpha[i - 1] : 0.0);
-    if (i + 1 < m) sub(ii) = std::sqrt(r.beta[i]) / r.alpha[i];
+    diag(ii) = 1.0 / alpha[i] + (i > 0 ? beta[i - 1] / alpha[i - 1] : 0.0);
+    if (i + 1 < m) sub(ii) = std::sqrt(beta[i]) / alpha[i];
   }
-  const double t_next = std::sqrt(r.beta[m - 1]) / r.alpha[m - 1];  // T_{m+1,m}
-  // Every eigenvalue, then eigenvectors for the kept ones only.
+  const double t_next = std::sqrt(beta[m - 1]) / alpha[m - 1];  // T_{m+1,m}
+  // Every eigenvalue, then eigenvectors for the candidates only.
   const Eigen::VectorXd values = tridiagonal_eigenvalues(diag, sub);  // ascending
-  RitzSpace out;
-  out.krylov_dim = m;
-  const auto& basis = r.lanczos_vectors;  // its first m vectors: combine reads as many as Y has rows
+  TridiagonalPairs out;
+  std::vector<double> candidates;  // the cap applies to the resolved ones
   for (Eigen::Index i = 0; i < md; ++i) {
-    const double lam = values(i);
-    out.all_values.push_back(lam);
-    if (lam < select.eps_tol) out.values.push_back(lam);  // candidates; the cap applies to the resolved ones
+    out.all_values.push_back(values(i));
+    if (values(i) < select.eps_tol) candidates.push_back(values(i));
   }
-  const Eigen::MatrixXd y = tridiagonal_eigenvectors(diag, sub, out.values);
-  std::vector<Eigen::VectorXd> kept;
-  std::vector<double> resolved;  // the values of the pairs kept
+  const Eigen::MatrixXd y = tridiagonal_eigenvectors(diag, sub, candidates);
+  std::vector<Eigen::Index> kept;
   for (Eigen::Index j = 0; j < y.cols(); ++j) {
-    const double resid = std::abs(t_next * y(md - 1, j)), lam = out.values[static_cast<std::size_t>(j)];
+    const double resid = std::abs(t_next * y(md - 1, j)), lam = candidates[static_cast<std::size_t>(j)];
     if (!(resid <= select.max_relative_residual * std::abs(lam))) continue;  // not resolved yet
     if (select.max_dim && kept.size() >= select.max_dim) break;
-    kept.push_back(y.col(j));
-    resolved.push_back(lam);
+    kept.push_back(j);
+    out.values.push_back(lam);
     out.residuals.push_back(resid);
   }
-  out.values = std::move(resolved);
+  out.y.resize(md, static_cast<Eigen::Index>(kept.size()));
+  for (std::size_t j = 0; j < kept.size(); ++j) out.y.col(static_cast<Eigen::Index>(j)) = y.col(kept[j]);
+  return out;
+}
+
+}  // namespace
+
+RitzSpace lanczos_ritz(const SolveResult& r, const PixelDomain& domain, const RitzSelection& select) {
+  const std::size_t m = r.alpha.size();
+  if (m == 0 || r.lanczos_vectors.size() < m || r.beta.size() < m)
+    throw std::invalid_argument("lanczos_ritz: the PCG result holds no Lanczos information (keep_lanczos_vectors)");
+  TridiagonalPairs pairs = tridiagonal_pairs(r.alpha, r.beta, select);
+  RitzSpace out;
+  out.krylov_dim = m;
+  out.values = std::move(pairs.values);
+  out.residuals = std::move(pairs.residuals);
+  out.all_values = std::move(pairs.all_values);
+  std::vector<Eigen::VectorXd> kept;
+  for (Eigen::Index j = 0; j < pairs.y.cols(); ++j) kept.push_back(pairs.y.col(j));
   const bool with_products = r.lanczos_products.size() >= m;
-  out.z = ritz_vectors(basis, kept, domain, with_products ? &r.lanczos_products : nullptr, &out.az, &out.has_az);
+  // The basis' first m vectors: combine reads as many as Y has rows.
+  out.z = ritz_vectors(r.lanczos_vectors, kept, domain, with_products ? &r.lanczos_products : nullptr, &out.az,
+                       &out.has_az);
+  return out;
+}
+
+RitzSpace regenerated_lanczos_ritz(const SolveResult& first, const LinearOperator& a, const Preconditioner& m,
+                                   std::span<const double> b, const PixelDomain& domain, const RitzSelection& select,
+                                   bool with_products) {
+  const std::size_t steps = first.alpha.size();
+  if (steps == 0 || first.beta.size() < steps)
+    throw std::invalid_argument("regenerated_lanczos_ritz: the first PCG solve made no iteration");
+  TridiagonalPairs pairs = tridiagonal_pairs(first.alpha, first.beta, select);
+  RitzSpace out;
+  out.krylov_dim = steps;
+  out.values = std::move(pairs.values);
+  out.residuals = std::move(pairs.residuals);
+  out.all_values = std::move(pairs.all_values);
+  out.a_products = static_cast<double>(first.iterations + 1);
+  const std::size_t n = b.size(), k = static_cast<std::size_t>(pairs.y.cols());
+  if (k == 0) {  // nothing kept: no second solve
+    out.z = CoarseSpace::dense({}, n, domain.n_stokes());
+    return out;
+  }
+  const double t0 = now_s();
+  RitzAccumulator acc(std::move(pairs.y), n, with_products);
+  PcgOptions opt;
+  opt.lanczos_sink = &acc;
+  // The same solve again, for exactly as many iterations (tolerance 0: no
+  // earlier stop), so that it makes the same v_0 … v_{m−1}.
+  const SolveResult second = pcg(a, m, b, domain, {0.0, static_cast<int>(steps)}, nullptr, opt);
+  acc.finish();
+  out.a_products += static_cast<double>(second.iterations + 1);
+  for (std::size_t i = 0; i < std::min(steps, second.alpha.size()); ++i)
+    out.regeneration_mismatch =
+        std::max(out.regeneration_mismatch, std::abs(second.alpha[i] - first.alpha[i]) / std::abs(first.alpha[i]));
+  if (second.alpha.size() < steps) out.regeneration_mismatch = std::numeric_limits<double>::infinity();
+  std::vector<double> u = std::move(acc.u());
+  if (with_products) {
+    out.az = std::move(acc.au());
+    out.has_az = true;
+  }
+  normalise_columns(u, with_products ? &out.az : nullptr, n, k, domain);
+  out.z = CoarseSpace::dense_matrix(std::move(u), n, k, domain.n_stokes());
+  out.ritz_s = now_s() - t0;
   return out;
 }
 

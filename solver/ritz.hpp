@@ -71,6 +71,9 @@ struct RitzSpace {
   // needs no A-product. Else empty.
   std::vector<double> az;
   bool has_az = false;  // whether az was formed (it is empty on a process holding no pixels)
+  // regenerated_lanczos_ritz: the largest relative difference between the two
+  // solves' α (0 when the second made the first's vectors bit for bit).
+  double regeneration_mismatch = 0;
 };
 
 // Arnoldi from w₁ = M b / ‖M b‖, stopping when the GMRES residual estimate
@@ -84,6 +87,22 @@ RitzSpace arnoldi_ritz(const LinearOperator& a, const Preconditioner& m, std::sp
 // From a PCG result made with PcgOptions::keep_lanczos_vectors (and, for
 // RitzSpace::az, keep_lanczos_products).
 RitzSpace lanczos_ritz(const SolveResult& pcg_result, const PixelDomain& domain, const RitzSelection& select);
+
+// lanczos_ritz's Z_D without the Lanczos vectors held, for a prior whose m
+// vectors do not fit in memory: `first` is a PCG solve of A x = b with M
+// from x₀ = 0 made without keep_lanczos_vectors; its α, β give T_m and the
+// resolved pairs' coefficients Y. A second PCG solve of m iterations, the
+// same in every operation, regenerates v_0 … v_{m−1} one at a time and
+// accumulates Z_D = V Y (ritz_accumulator.hpp), and with with_products
+// A Z_D = (A V) Y from its own products. Holds dim Z (2 dim Z) vectors and a
+// block of 16 (32), where lanczos_ritz holds m (2m); costs the second solve's
+// m + 1 A-products. The suite's products sum in a fixed order for given
+// process and thread counts (system_matrix.cpp), so the two solves agree
+// bit for bit; RitzSpace::regeneration_mismatch says whether they did.
+// Collective.
+RitzSpace regenerated_lanczos_ritz(const SolveResult& first, const LinearOperator& a, const Preconditioner& m,
+                                   std::span<const double> b, const PixelDomain& domain, const RitzSelection& select,
+                                   bool with_products);
 
 // From a PCG result made with keep_lanczos_vectors and keep_lanczos_products,
 // preconditioned by `bd`: every Rayleigh–Ritz pair of (A, bd⁻¹) on the

@@ -23,18 +23,62 @@ SystemMatrix::SystemMatrix(const Pointing& pointing, const InverseNoise& noise, 
     for (std::size_t k = 0; k < noise.block(j).n_blocks(); ++k) items_.push_back({j, k});
   for (int t = 0; t < threads_; ++t) buffers_.emplace_back(noise.max_block_length());
   partial_.resize(static_cast<std::size_t>(threads_ - 1), std::vector<double>(domain.size()));
+  marginal_ = MarginalSamples(pointing, noise);
+  for (std::size_t k = 0; k < marginal_.n_slots(); ++k)
+    flagged_values_.emplace_back(marginal_.offsets(static_cast<int>(k)).size());
 }
 
 template <class Gather>
 void SystemMatrix::weighted_transpose(Gather&& gather, std::span<double> y, std::span<const char> active) const {
   std::fill(y.begin(), y.end(), 0.0);
+  for (auto& p : partial_) std::fill(p.begin(), p.end(), 0.0);
+  const bool marginal = !marginal_.empty();
+  // Pᵀ N⁻¹ s, recording (N⁻¹ s)_f at the flagged samples f.
+  accumulate(gather, y, active, marginal);
+  if (marginal) {
+    // ẑ = K⁻¹ (N⁻¹ s)_f on each interval with flagged samples, then
+    // −Pᵀ N⁻¹ ẑ (marginal_samples.hpp): the Schur complement's term.
+    const auto slots = static_cast<int>(marginal_.n_slots());
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads_) if (threads_ > 1)
+    for (int k = 0; k < slots; ++k)
+      if (active.empty() || active[marginal_.interval(k)]) marginal_.solve(k, flagged_values_[static_cast<std::size_t>(k)]);
+    std::vector<char> flagged_active(noise_->n_intervals(), 0);
+    for (int k = 0; k < slots; ++k) {
+      const std::size_t j = marginal_.interval(k);
+      flagged_active[j] = active.empty() || active[j];
+    }
+    accumulate(
+        [&](std::size_t j, std::size_t i0, std::size_t i1, double* dst) {
+          std::fill(dst, dst + (i1 - i0), 0.0);
+          const int k = marginal_.slot_of(j);
+          const std::span<const std::size_t> off = marginal_.offsets(k);
+          const std::vector<double>& z = flagged_values_[static_cast<std::size_t>(k)];
+          for (auto at = std::lower_bound(off.begin(), off.end(), i0); at != off.end() && *at < i1; ++at)
+            dst[*at - i0] = -z[static_cast<std::size_t>(at - off.begin())];
+        },
+        y, flagged_active, false);
+  }
+  // Sum the threads' partial maps in a fixed order; with the static schedule the
+  // result is the same on every run with the same thread count.
+  for (const auto& p : partial_)
+    for (std::size_t i = 0; i < y.size(); ++i) y[i] += p[i];
+  const double t0 = timing_ ? now_s() : 0;
+  domain_->reduce(y);
+  if (timing_) {
+    timings_.reduce_s += now_s() - t0;
+    ++timings_.products;
+  }
+}
+
+template <class Gather>
+void SystemMatrix::accumulate(Gather&& gather, std::span<double> y, std::span<const char> active,
+                              bool record_flagged) const {
   const bool timing = timing_;
   double t_gather = 0, t_fft = 0, t_scatter = 0;
 #pragma omp parallel num_threads(threads_) if (threads_ > 1)
   {
     const auto tid = static_cast<std::size_t>(omp_get_thread_num());
     std::span<double> acc = tid == 0 ? y : std::span<double>(partial_[tid - 1]);
-    if (tid > 0) std::fill(acc.begin(), acc.end(), 0.0);
     const FftBuffer& buffer = buffers_[tid];
     double mark = 0, tg = 0, tf = 0, ts = 0;
 #pragma omp for schedule(static, 1)
@@ -42,6 +86,7 @@ void SystemMatrix::weighted_transpose(Gather&& gather, std::span<double> y, std:
       const auto [j, k] = items_[w];
       if (!active.empty() && !active[j]) continue;
       const std::size_t offset = noise_->interval_begin(j);
+      const int slot = record_flagged ? marginal_.slot_of(j) : -1;
       if (timing) mark = now_s();
       noise_->block(j).apply_block(
           k, buffer,
@@ -59,6 +104,12 @@ void SystemMatrix::weighted_transpose(Gather&& gather, std::span<double> y, std:
               tf += t - mark;
               mark = t;
             }
+            if (slot >= 0) {  // blocks cover disjoint samples: no two threads write one value
+              const std::span<const std::size_t> off = marginal_.offsets(slot);
+              std::vector<double>& w_f = flagged_values_[static_cast<std::size_t>(slot)];
+              for (auto at = std::lower_bound(off.begin(), off.end(), i0); at != off.end() && *at < i1; ++at)
+                w_f[static_cast<std::size_t>(at - off.begin())] = src[*at - i0];
+            }
             pointing_->point_add(src, offset + i0, offset + i1, acc);
             if (timing) ts += now_s() - mark;
           });
@@ -69,18 +120,10 @@ void SystemMatrix::weighted_transpose(Gather&& gather, std::span<double> y, std:
       t_scatter = ts;
     }
   }
-  // Sum the threads' partial maps in a fixed order; with the static schedule the
-  // result is the same on every run with the same thread count.
-  for (const auto& p : partial_)
-    for (std::size_t i = 0; i < y.size(); ++i) y[i] += p[i];
-  const double t0 = timing ? now_s() : 0;
-  domain_->reduce(y);
   if (timing) {
     timings_.depoint_s += t_gather;
     timings_.fft_s += t_fft;
     timings_.point_s += t_scatter;
-    timings_.reduce_s += now_s() - t0;
-    ++timings_.products;
   }
 }
 
@@ -105,10 +148,11 @@ void SystemMatrix::apply_on_intervals(std::span<const double> x, std::span<doubl
 void SystemMatrix::rhs(std::span<const double> tod, std::span<double> b) const {
   if (tod.size() != pointing_->n_samples() || b.size() != domain_->size())
     throw std::invalid_argument("SystemMatrix::rhs: sizes do not match the problem");
+  const std::span<const int32_t> pixel = pointing_->pixel_index();
   weighted_transpose(
       [&](std::size_t j, std::size_t i0, std::size_t i1, double* dst) {
         const std::size_t offset = noise_->interval_begin(j);
-        std::copy(tod.data() + offset + i0, tod.data() + offset + i1, dst);
+        for (std::size_t t = offset + i0; t < offset + i1; ++t) *dst++ = pixel[t] < 0 ? 0.0 : tod[t];
       },
       b);
 }

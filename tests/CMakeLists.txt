@@ -37,6 +37,8 @@ mapmaker_test(solver_tests
     solver/deflated_restart_test.cpp
     solver/tridiagonal_eigen_test.cpp
     solver/ritz_test.cpp
+    solver/ritz_accumulator_test.cpp
+    solver/flagged_samples_test.cpp
     solver/gram_schmidt_test.cpp
   LIBS mapmaker_solver)
 
@@ -56,6 +58,7 @@ mapmaker_test(sim_tests
     sim/observation_test.cpp
     sim/polariser_test.cpp
     sim/scan_split_test.cpp
+    sim/sample_flags_test.cpp
   LIBS mapmaker_sim)
 # The noise test takes periodograms with FFTW directly (mapmaker_sim links it privately).
 target_link_libraries(sim_tests PRIVATE mapmaker_fftw)

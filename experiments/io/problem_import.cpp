@@ -218,7 +218,8 @@ std::unique_ptr<ImportedShare> read_input_share(const InputSpec& in, int rank, i
     const auto pixels = read_npy_int(in.pixels, ph, b, e);
     validate_pixels(pixels, in.nside, td.interval_begin, td.origin, b - t0);
     if (count_hits)
-      for (const int64_t p : pixels) share->hits[static_cast<std::size_t>(p)] += 1;
+      for (const int64_t p : pixels)
+        if (p != kFlaggedPixel) share->hits[static_cast<std::size_t>(p)] += 1;
     const auto qu = qu_weights_from_rows(read_npy_f8(in.weights, wh, b, e), in.n_stokes, td.interval_begin,
                                          td.origin, b - t0);
     validate_samples({}, qu, td.interval_begin, td.origin, b - t0);

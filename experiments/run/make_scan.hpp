@@ -50,6 +50,13 @@ inline std::size_t share_samples(const ScanSpec& s, int rank, int size) {
   return (last - first) * (whole.samples / std::max<std::size_t>(1, whole.intervals));
 }
 
+// The index in the whole scan of the first sample of process `rank`'s share
+// (what the simulated flags are keyed by: sim/sample_flags.hpp).
+inline std::size_t share_first_sample(const ScanSpec& s, int rank, int size) {
+  const sim::ScanSize whole = scan_size(s);
+  return share_intervals(s, rank, size).first * (whole.samples / std::max<std::size_t>(1, whole.intervals));
+}
+
 // Process `rank`'s share of the scan among `size`, generated alone and
 // streamed to `sink` in blocks: no process generates the pointing of
 // intervals it does not hold, nor holds the pointing of its own whole.

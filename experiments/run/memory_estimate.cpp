@@ -6,6 +6,7 @@
 
 #include "solver/band_toeplitz.hpp"
 #include "solver/pixel_runs.hpp"
+#include "solver/ritz_accumulator.hpp"
 
 namespace mm::exp {
 
@@ -96,6 +97,10 @@ MemoryEstimate estimate_memory(const RunSpec& run, const OutputSpec& output, int
   // With az_from_krylov each basis vector's product A v is held beside it.
   const double per_basis_vector = sv.az_from_krylov && basis > 0 ? 2 : 1;
   double krylov = per_basis_vector * basis * vec + basis * basis * 8;
+  // prior_vectors regenerated: only a block of incoming vectors (Z_D and
+  // A Z_D, accumulated as they come, are the coarse space's, below).
+  if (sv.coarse_space == "a_posteriori_cg" && sv.prior_vectors == "regenerated")
+    krylov = per_basis_vector * static_cast<double>(RitzAccumulator::kBlock) * vec;
   // a_posteriori_restart: the harvest keeps a Lanczos vector and its product
   // per iteration, until Z_D and A Z_D are formed from them.
   if (sv.coarse_space == "a_posteriori_restart") {

@@ -83,10 +83,11 @@ PreconditionerSetup setup_preconditioner(const Problem& pb, const SolverSpec& sp
       out.prior_s = now_s() - t_prior - rs.ritz_s;
     } else {  // a_posteriori_cg
       SolveResult prior;
+      const bool regenerated = spec.prior_vectors == "regenerated";
       if (!lanczos) {
         PcgOptions opt;
-        opt.keep_lanczos_vectors = true;
-        opt.keep_lanczos_products = spec.az_from_krylov;
+        opt.keep_lanczos_vectors = !regenerated;
+        opt.keep_lanczos_products = !regenerated && spec.az_from_krylov;
         prior = pcg(*pb.a, *pb.bd, prior_b, *pb.domain, {prior_pcg_tolerance(spec), spec.max_iterations}, nullptr, opt);
         lanczos = &prior;
         rs.a_products = prior.iterations + 1;
@@ -94,14 +95,24 @@ PreconditionerSetup setup_preconditioner(const Problem& pb, const SolverSpec& sp
       }
       const double a_products = rs.a_products;
       const double t_ritz = now_s();
-      if (lanczos->lanczos_products.size() >= lanczos->lanczos_vectors.size()) {
+      if (regenerated) {
+        RitzSelection resolved = select;
+        resolved.max_relative_residual = kResolvedRitzResidual;
+        rs = regenerated_lanczos_ritz(*lanczos, *pb.a, *pb.bd, prior_b, *pb.domain, resolved, spec.az_from_krylov);
+        out.regeneration_mismatch = rs.regeneration_mismatch;
+        if (rs.regeneration_mismatch > 0)
+          spdlog::warn("coarse space a_posteriori_cg: the solve that regenerated the Lanczos vectors differs from "
+                       "the first by up to {:.3g} in α (relative): Z_D is formed from slightly different vectors",
+                       rs.regeneration_mismatch);
+        rs.a_products += a_products - static_cast<double>(lanczos->iterations + 1);
+      } else if (lanczos->lanczos_products.size() >= lanczos->lanczos_vectors.size()) {
         rs = lanczos_rayleigh_ritz(*lanczos, *pb.bd, *pb.domain, select);  // ritz.hpp: why not T_m
       } else {  // az_from_krylov: false, no products to form Vᵀ A V from
         RitzSelection resolved = select;
         resolved.max_relative_residual = kResolvedRitzResidual;
         rs = lanczos_ritz(*lanczos, *pb.domain, resolved);
       }
-      rs.a_products = a_products;
+      if (!regenerated) rs.a_products = a_products;
       out.ritz_s = now_s() - t_ritz;
     }
     out.prior_iterations = static_cast<int>(rs.krylov_dim);

@@ -91,6 +91,11 @@ Problem assemble_problem(TimeDomain td, const SolverSpec& spec, const Communicat
     d.reduce_blocks(b.hits, 1);
     return b;
   };
+  // Before the exclusion gives more samples pixel −1.
+  const std::span<const int32_t> pixel = pb.pointing->pixel_index();
+  std::array<double, 1> flagged{static_cast<double>(std::count(pixel.begin(), pixel.end(), -1))};
+  comm.allreduce_sum(flagged);
+  pb.flagged_samples = static_cast<std::size_t>(flagged[0]);
   auto domain = std::make_unique<PixelDomain>(PixelDomain::distributed(pb.pointing->sky_pixels(), td.n_stokes, comm));
   pb.observed_pixels = domain->n_global_pixels();
   PixelBlocks blocks = global_blocks(*domain);

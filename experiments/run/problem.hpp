@@ -31,6 +31,7 @@ struct Problem {
   std::vector<double> b;          // (n_pixels × n_stokes) Pᵀ N⁻¹ d
   std::size_t observed_pixels = 0;  // before exclusion, over all processes
   std::size_t excluded_pixels = 0;  // never solved for: rcond below the threshold
+  std::size_t flagged_samples = 0;  // pixel −1 in the data (kFlaggedPixel), over all processes
   std::size_t first_interval = 0;   // this process's share of the intervals starts here …
   std::size_t total_intervals = 0;  // … of this many in the whole scan
 };

@@ -44,9 +44,11 @@ sim::Observation simulate_observation(const RunSpec& run, const sim::SkyMaps& sk
   // samples); the noise of an interval is keyed by its index in the whole
   // scan, so the data do not depend on the split.
   sim::Scan scan = make_scan_share(run.scan, comm.rank(), comm.size());
+  sim::flag_pixels(run.scan.flags, run.seed, share_first_sample(run.scan, comm.rank(), comm.size()), scan.pixels);
   std::vector<sim::NoiseParams> noises = noise_models(run, scan.first_interval, scan.n_intervals());
   return sim::observe(std::move(scan), sky, std::move(noises), n_stokes,
-                      sim::TodOptions{run.seed, run.noise.realisation, run.sky.enabled, run.noise.enabled});
+                      sim::TodOptions{run.seed, run.noise.realisation, run.sky.enabled, run.noise.enabled,
+                                      run.scan.flags.glitch_k});
 }
 
 RunData prepare_run(const RunSpec& run, const sim::SkyMaps& sky, const Communicator& comm, bool with_prior,
@@ -64,9 +66,7 @@ RunData prepare_run(const RunSpec& run, const sim::SkyMaps& sky, const Communica
 
   const auto t_setup = std::chrono::steady_clock::now();
   TimeDomain td;
-  // The intervals of a simulated scan are of equal length (make_scan.hpp).
-  const std::size_t first_sample =
-      share.scan.first_interval * (whole.samples / std::max<std::size_t>(1, whole.intervals));
+  const std::size_t first_sample = share_first_sample(run.scan, comm.rank(), comm.size());
   td.origin = {"simulated data", share.scan.first_interval, first_sample};
   td.nside = share.scan.nside;
   td.n_stokes = share.n_stokes;

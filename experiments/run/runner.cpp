@@ -332,6 +332,14 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
   } else {
     truth = std::move(data.truth);
   }
+  if (pb.flagged_samples > 0)
+    spdlog::info("run {}: {} of {} samples flagged ({:.2f} %): they take no part in the solution", run.index,
+                 pb.flagged_samples, data.samples,
+                 100.0 * static_cast<double>(pb.flagged_samples) / static_cast<double>(std::max<std::size_t>(1, data.samples)));
+  if (const MarginalSamples& ms = pb.a->marginal(); !ms.empty())
+    spdlog::info("run {}: {} samples with no pixel (flagged or in excluded pixels) marginalised on {} interval(s) of "
+                 "this process, their N⁻¹ factors {:.1f} MiB", run.index, ms.samples(), ms.n_slots(),
+                 ms.factor_bytes() / (1024.0 * 1024.0));
   if (pb.excluded_pixels > 0) {
     const double percent = 100.0 * static_cast<double>(pb.excluded_pixels) / static_cast<double>(pb.observed_pixels);
     if (percent > kExcludedWarnPercent)
@@ -361,8 +369,9 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
                       sv.max_iterations);
     InterruptibleProgress progress(line, cx.options.check_interrupt);
     PcgOptions popt;
-    popt.keep_lanczos_vectors = bd_first;
-    popt.keep_lanczos_products = bd_first && sv.az_from_krylov;
+    const bool keep_vectors = bd_first && sv.prior_vectors == "kept";  // else regenerated in the set-up
+    popt.keep_lanczos_vectors = keep_vectors;
+    popt.keep_lanczos_products = keep_vectors && sv.az_from_krylov;
     std::vector<double> x0;  // the deflated start: Zᵀ r₀ = 0 (docs/two_level.md)
     if (!bd_first && pre.two_level && sv.start == "deflated") {
       x0 = pre.two_level->deflated_start(data.bs[ks]);
@@ -397,7 +406,7 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
     const double products = static_cast<double>(std::max<std::size_t>(1, after.products - before.products));
     auto per_product_ms = [&](double a, double b) { return fmt_double(1e3 * (a - b) / products); };
     if (bd_first) {
-      pre = setup_preconditioner(pb, sv, {}, &res);
+      pre = setup_preconditioner(pb, sv, data.bs[ks], &res);
       spdlog::info("run {}: coarse space a_posteriori_cg of dimension {} from the first solve, {:.2f} s", run.index,
                    pre.dim_z, pre.setup_s);
     }

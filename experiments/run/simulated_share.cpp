@@ -28,8 +28,17 @@ SimulatedShare simulate_share(const RunSpec& run, const sim::SkyMaps& sky, const
   out.n_stokes = run.scan.polariser == sim::Polariser::none ? 1 : 3;
   const std::size_t n = share_samples(run.scan, comm.rank(), comm.size());
   PointingBuilder builder(out.n_stokes, 12ll * run.scan.nside * run.scan.nside, WeightStorage::automatic, n);
+  const sim::FlagParams& flags = run.scan.flags;
+  std::size_t next_sample = share_first_sample(run.scan, comm.rank(), comm.size());  // in the whole scan
+  std::vector<int64_t> flagged;  // a block's pixels with its flags applied
   out.scan = stream_scan_share(run.scan, comm.rank(), comm.size(),
                                [&](std::span<const int64_t> pixels, std::span<const double> psi) {
+                                 if (flags.any()) {
+                                   flagged.assign(pixels.begin(), pixels.end());
+                                   sim::flag_pixels(flags, run.seed, next_sample, flagged);
+                                   pixels = flagged;
+                                 }
+                                 next_sample += pixels.size();
                                  builder.add_angles(pixels, psi);
                                });
   out.pointing = std::make_unique<Pointing>(builder.finish());
@@ -39,10 +48,16 @@ SimulatedShare simulate_share(const RunSpec& run, const sim::SkyMaps& sky, const
   out.sky_at_pixels = sky_at_pixels(sky, holders, out.sky_pixels, out.n_stokes, comm);
   if (sky_used) sky_used();  // `sky` may be gone from here on
   // d_t = I + (Q cos 2ψ + U sin 2ψ), in sim::signal_into's order, with P's
-  // weights, the very doubles of cos 2ψ and sin 2ψ: bit for bit its TOD.
+  // weights, the very doubles of cos 2ψ and sin 2ψ: bit for bit its TOD. A
+  // flagged sample holds the glitch instead (sim::observe's rule).
   out.tod.assign(p.n_samples(), 0.0);
   const std::span<const int32_t> pix = p.pixel_index();
-  for (std::size_t t = 0; run.sky.enabled && t < out.tod.size(); ++t) {
+  for (std::size_t t = 0; t < out.tod.size(); ++t) {
+    if (pix[t] < 0) {
+      out.tod[t] = flags.glitch_k;
+      continue;
+    }
+    if (!run.sky.enabled) continue;
     const double* x = &out.sky_at_pixels[static_cast<std::size_t>(pix[t]) * ns];
     double d = x[0];
     if (ns == 3) {

@@ -1,5 +1,7 @@
 #include "experiments/run/validate_problem.hpp"
 
+#include "solver/pointing.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -53,10 +55,10 @@ void validate_pixels(std::span<const int64_t> pixels, int nside, std::span<const
                      const SampleOrigin& where, std::size_t first) {
   const int64_t n_pix = 12 * static_cast<int64_t>(nside) * nside;
   for (std::size_t t = 0; t < pixels.size(); ++t)
-    if (pixels[t] < 0 || pixels[t] >= n_pix)
+    if ((pixels[t] < 0 && pixels[t] != kFlaggedPixel) || pixels[t] >= n_pix)
       throw DataError(where.source + ": " + describe_sample(first + t, interval_begin, where) + " has pixel " +
                       std::to_string(pixels[t]) + ", outside the map: [0, " + std::to_string(n_pix) + ") at nside " +
-                      std::to_string(nside));
+                      std::to_string(nside) + ", or -1 for a flagged sample");
 }
 
 void validate_samples(std::span<const double> tod, std::span<const double> qu_weights,

@@ -47,7 +47,8 @@ std::string ninv_row_problem(std::span<const double> row);
 void validate_intervals(std::span<const std::size_t> interval_begin, const std::vector<std::vector<double>>& rows,
                         std::size_t lambda_t, const SampleOrigin& where);
 
-// pixels: (n_samples) HEALPix RING indices, each in [0, 12 nside²).
+// pixels: (n_samples) HEALPix RING indices, each in [0, 12 nside²), or −1
+// (kFlaggedPixel) for a flagged sample.
 // first: the share's local index of pixels[0] (a block of an import's share).
 void validate_pixels(std::span<const int64_t> pixels, int nside, std::span<const std::size_t> interval_begin,
                      const SampleOrigin& where, std::size_t first = 0);

@@ -84,6 +84,23 @@ std::string resolve_file(YamlSection& s, const std::string& key, const std::stri
   return found;
 }
 
+// scan.flags: the simulated glitches and cuts (sim/sample_flags.hpp).
+sim::FlagParams parse_flags(YamlSection s) {
+  sim::FlagParams f;
+  auto fraction = [&](const char* key, double fallback) {
+    const double v = s.non_negative(key, fallback);
+    if (v >= 1) s.fail(key, "must be < 1 (a share of the samples), got " + fmt_number(v));
+    return v;
+  };
+  f.random_fraction = fraction("random_fraction", f.random_fraction);
+  f.chunk_fraction = fraction("chunk_fraction", f.chunk_fraction);
+  f.chunk_samples = static_cast<std::size_t>(s.int_at_least("chunk_samples", static_cast<int>(f.chunk_samples), 1));
+  f.glitch_k = s.get<double>("glitch_k", f.glitch_k);
+  if (!(std::abs(f.glitch_k) <= 1e150)) s.fail("glitch_k", "must be finite and at most 1e150 in magnitude, got " + fmt_number(f.glitch_k));
+  s.finish();
+  return f;
+}
+
 ScanSpec parse_scan(YamlSection s) {
   ScanSpec scan;
   scan.type = s.one_of("type", scan.type, {"grid", "small_circles", "big_circles"});
@@ -154,6 +171,7 @@ ScanSpec parse_scan(YamlSection s) {
                                    "consecutive, got " + std::to_string(c.pattern_circles));
   c.interval_per_circle = cs.get<bool>("interval_per_circle", c.interval_per_circle);
   cs.finish();
+  scan.flags = parse_flags(s.section("flags"));
   // The size in doubles, before any size_t product can wrap or a plan loop
   // over it can run for hours: above kMaxSamples no machine holds the TOD.
   const double reps = sim::scan_repetitions(scan.polariser);
@@ -227,6 +245,11 @@ SolverSpec parse_solver(YamlSection s) {
   v.krylov_steps = s.int_at_least("krylov_steps", v.krylov_steps, 1);
   v.harvest_iterations = s.int_at_least("harvest_iterations", v.harvest_iterations, 1);
   v.az_from_krylov = s.get<bool>("az_from_krylov", v.az_from_krylov);
+  v.prior_vectors = s.one_of("prior_vectors", v.prior_vectors, {"kept", "regenerated"});
+  if (!two_level) v.prior_vectors = "kept";  // as coarse_space: a sweep over the preconditioner shares it
+  if (v.prior_vectors == "regenerated" && v.coarse_space != "a_posteriori_cg")
+    s.fail("prior_vectors", "regenerated is for coarse_space a_posteriori_cg (the Lanczos vectors of a PCG prior), "
+                            "got coarse_space \"" + v.coarse_space + "\"");
   v.reference_tolerance = s.non_negative("reference_tolerance", v.reference_tolerance);
   if (v.reference_tolerance >= 1)
     s.fail("reference_tolerance", "must be < 1, got " + fmt_number(v.reference_tolerance));

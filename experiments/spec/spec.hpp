@@ -9,6 +9,7 @@
 #include "sim/circle_scan.hpp"
 #include "sim/grid_scan.hpp"
 #include "sim/polariser.hpp"
+#include "sim/sample_flags.hpp"
 
 namespace mm::exp {
 
@@ -19,6 +20,7 @@ struct ScanSpec {
   double sample_rate_hz = 50.0;                // samples per second
   sim::GridScanParams grid;                    // type grid; its nside and rate mirror the two above
   sim::CircleScanParams circles;               // the circle types; its nside mirrors the one above
+  sim::FlagParams flags;                       // scan.flags: simulated glitches and cuts (none by default)
 };
 
 // How the knee frequencies of noise.fknee_hz are given out to the
@@ -60,6 +62,9 @@ struct SolverSpec {
   int krylov_steps = 500;             // a_posteriori: most Arnoldi steps of the prior solve
   bool az_from_krylov = true;         // a posteriori: A Z_D from the Krylov basis' own products (one more pixel
                                       // vector per basis vector held) instead of dim Z new A-products
+  std::string prior_vectors = "kept";  // a_posteriori_cg: kept (its prior's Lanczos vectors held, one pixel vector per
+                                       // iteration, two with az_from_krylov) | regenerated (a second, identical solve
+                                       // regenerates them and Z_D = V Y is accumulated: dim Z vectors held; T_m's pairs)
   int harvest_iterations = 100;       // a_posteriori_restart: M_BD iterations before Z_D is harvested and PCG restarted
   double reference_tolerance = 0;     // > 0: also solve with M_BD to this tolerance and report the map error against it
   double tolerance = 1e-6;            // stop on ‖b − A x‖/‖b‖ below this

@@ -56,6 +56,9 @@ std::string canonical_run_text(const RunSpec& run, const OutputSpec& output) {
       l("scan.circles.layout", "consecutive")("scan.circles.pattern_circles", c.pattern_circles);
     l("scan.circles.interval_per_circle", c.interval_per_circle);
   }
+  if (const sim::FlagParams& f = run.scan.flags; f.any() || f.glitch_k != 0)  // older journals' hashes hold
+    l("scan.flags.random_fraction", f.random_fraction)("scan.flags.chunk_fraction", f.chunk_fraction)(
+        "scan.flags.chunk_samples", f.chunk_samples)("scan.flags.glitch_k", f.glitch_k);
   const NoiseSpec& n = run.noise;
   l("noise.enabled", n.enabled)("noise.sigma2_k2", n.sigma2_k2);
   for (double f : n.fknee_list) l("noise.fknee_hz", f);
@@ -74,6 +77,7 @@ std::string canonical_run_text(const RunSpec& run, const OutputSpec& output) {
   l("solver.start", v.start)("solver.harvest_iterations", v.harvest_iterations)("solver.az_from_krylov", v.az_from_krylov);
   l("solver.reference_tolerance", v.reference_tolerance)("solver.tolerance", v.tolerance);
   if (v.prior_tolerance != 0) l("solver.prior_tolerance", v.prior_tolerance);
+  if (v.prior_vectors != "kept") l("solver.prior_vectors", v.prior_vectors);  // older journals' hashes hold
   l("solver.max_iterations", v.max_iterations)("solver.stagnation_window", v.stagnation_window);
   l("solver.lambda_t", v.lambda_t)("solver.apodize", v.apodize)("solver.rcond_threshold", v.rcond_threshold);
   l("solver.fft_block", v.fft_block)("solver.fft_planning", v.fft_planning)("solver.fft_wisdom", v.fft_wisdom);

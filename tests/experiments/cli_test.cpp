@@ -90,6 +90,72 @@ TEST_F(Cli, TwoLevelRunsReportTheirCoarseSpaceAndBeatBd) {
   EXPECT_EQ(at(2, "converged"), "true");
 }
 
+// solver.prior_vectors regenerated forms Z_D from T_m's resolved pairs like
+// kept vectors without products do (az_from_krylov: false), from a second
+// solve instead of held vectors: the same dim Z and iterations, both for a
+// prior solve (one realisation) and for a series' first solve.
+TEST_F(Cli, RegeneratedPriorVectorsGiveTheKeptVectorsCoarseSpace) {
+  for (const char* realisations : {"1", "2"}) {
+    std::vector<std::vector<std::vector<std::string>>> tables;
+    for (const char* vectors : {"kept", "regenerated"}) {
+      const std::string name = std::string("pv_") + vectors + realisations;
+      std::ofstream(dir_ / (name + ".yaml"))
+          << "name: " << name << "\nseed: 5\n"
+          << "scan: {nside: 32, grid: {lines: 24, passes: 2}}\n"
+             "sky: {nside: 32, cl_file: " MAPMAKER_SOURCE_ROOT "/data/FFP10_wdipole_lensedCls.dat}\n"
+          << "noise: {realisations: " << realisations << "}\n"
+          << "solver: {lambda_t: 128, preconditioner: two_level, coarse_space: a_posteriori_cg, eps_tol: 0.3,"
+             " az_from_krylov: false, prior_vectors: " << vectors << "}\n";
+      const auto t = mapmaker({"run", name + ".yaml", "--out", name}, dir_);
+      ASSERT_EQ(t.status, 0) << t.output;
+      EXPECT_EQ(t.output.find("differs from the first"), std::string::npos) << t.output;
+      tables.push_back(read_tsv(dir_ / name / "runs.tsv"));
+    }
+    const auto& h = tables[0][0];
+    auto at = [&](std::size_t table, std::size_t row, const std::string& c) {
+      return tables[table][row][static_cast<std::size_t>(std::find(h.begin(), h.end(), c) - h.begin())];
+    };
+    const std::size_t last = tables[0].size() - 1;
+    ASSERT_EQ(tables[1].size(), tables[0].size());
+    EXPECT_EQ(at(0, last, "preconditioner"), "two_level");
+    EXPECT_GT(std::stoi(at(0, last, "dim_z")), 0);
+    for (const char* c : {"preconditioner", "dim_z", "iterations", "converged", "ritz_values"})
+      EXPECT_EQ(at(1, last, c), at(0, last, c)) << c << " with " << realisations << " realisation(s)";
+  }
+}
+
+// Noise-free data with 10 % of the samples flagged at random and 10 % in
+// chunks, each flagged sample holding a 1 K glitch, and with the pixels the
+// rcond cut excludes: the map is the input sky at every solved pixel, to
+// round-off (issue 30). Before, an excluded pixel's sky leaked into its
+// neighbours through N⁻¹.
+TEST_F(Cli, FlaggedSamplesAndExcludedPixelsLeaveNoTraceInANoiseFreeMap) {
+  std::ofstream(dir_ / "nf.yaml")
+      << "name: nf\nseed: 11\n"
+         "scan: {type: big_circles, nside: 64, circles: {count: 16, revolutions: 2, samples_per_revolution: 2048},\n"
+         "       flags: {random_fraction: 0.1, chunk_fraction: 0.1, chunk_samples: 500, glitch_k: 1.0}}\n"
+         "sky: {nside: 64, cl_file: " MAPMAKER_SOURCE_ROOT "/data/FFP10_wdipole_lensedCls.dat}\n"
+         "noise: {enabled: false, fknee_hz: [0.5, 1.0]}\n"
+         "solver: {lambda_t: 256, tolerance: 1.0e-12, max_iterations: 3000}\n"
+         "output: {plots: false}\n"
+         "sweep:\n  scan.flags.random_fraction: [0.0, 0.1]\n";
+  const auto t = mapmaker({"run", "nf.yaml", "--out", "nf"}, dir_);
+  ASSERT_EQ(t.status, 0) << t.output;
+  EXPECT_NE(t.output.find("samples flagged"), std::string::npos) << t.output;
+  const auto rows = read_tsv(dir_ / "nf" / "runs.tsv");
+  ASSERT_EQ(rows.size(), 3u);
+  const auto& h = rows[0];
+  auto at = [&](std::size_t row, const std::string& c) {
+    return rows[row][static_cast<std::size_t>(std::find(h.begin(), h.end(), c) - h.begin())];
+  };
+  for (std::size_t r = 1; r <= 2; ++r) {
+    EXPECT_EQ(at(r, "converged"), "true") << r;
+    EXPECT_GT(std::stoi(at(r, "excluded_pixels")), 0) << r;
+    EXPECT_LT(std::stod(at(r, "map_err_i_uk")), 1e-6) << r;  // the sky is ~100 µK
+    EXPECT_LT(std::stod(at(r, "map_err_qu_uk")), 1e-6) << r;
+  }
+}
+
 // A Monte-Carlo series restarted per solve: every solve harvests its own Z_D
 // from M_BD (the second used to start from the first one's spent
 // preconditioner, a null one: undefined behaviour, caught by the sanitized run).

@@ -260,6 +260,22 @@ TEST(ParseSpec, ThePriorToleranceIsAThirdOfTheToleranceUnlessSet) {
             std::string::npos);
 }
 
+TEST(ParseSpec, RegeneratedPriorVectorsAreForThePcgPriorOnly) {
+  EXPECT_EQ(parse("name: x\nsolver: {preconditioner: two_level, coarse_space: a_posteriori_cg, prior_vectors: "
+                  "regenerated}\n")
+                .runs.at(0)
+                .solver.prior_vectors,
+            "regenerated");
+  EXPECT_NE(error_of("name: x\nsolver: {preconditioner: two_level, coarse_space: a_posteriori, prior_vectors: "
+                     "regenerated}\n")
+                .find("solver.prior_vectors: regenerated is for coarse_space a_posteriori_cg"),
+            std::string::npos);
+  EXPECT_NE(error_of("name: x\nsolver: {prior_vectors: dropped}\n").find("solver.prior_vectors"), std::string::npos);
+  // Ignored with bd, as coarse_space is, so that a sweep over the preconditioner can share it.
+  EXPECT_EQ(parse("name: x\nsolver: {preconditioner: bd, prior_vectors: regenerated}\n").runs.at(0).solver.prior_vectors,
+            "kept");
+}
+
 // 1e400 was "expected a number" and an out-of-range hexadecimal integer
 // "expected an integer" (issue 31): both are numbers, out of range.
 TEST(ParseSpec, ANumberBeyondItsTypesRangeIsSaidToBeOutOfRange) {

@@ -185,6 +185,26 @@ TEST_F(Export, ImportReproducesTheSimulatedSolveBitForBit) {
   EXPECT_EQ(rows[2][4], "two_level");
 }
 
+// Flagged samples are exported as pixel −1, and the import marginalises them
+// as the simulation did: the same history bit for bit.
+TEST_F(Export, FlaggedSamplesTravelAsPixelMinusOneAndSolveAlike) {
+  const std::vector<std::string> flags{"--set", "sweep=", "--set", "scan.flags.random_fraction=0.05",
+                                       "--set", "scan.flags.chunk_fraction=0.1", "--set",
+                                       "scan.flags.chunk_samples=100", "--set", "scan.flags.glitch_k=1"};
+  auto with = [&](std::vector<std::string> a) {
+    a.insert(a.end(), flags.begin(), flags.end());
+    return a;
+  };
+  const auto sim = mapmaker(with({"run", "tiny.yaml", "--out", "sim"}), dir_);
+  ASSERT_EQ(sim.status, 0) << sim.output;
+  EXPECT_NE(sim.output.find("samples flagged"), std::string::npos) << sim.output;
+  ASSERT_EQ(mapmaker(with({"export", "tiny.yaml", "--out", "exp"}), dir_).status, 0);
+  std::ofstream(dir_ / "imp.yaml") << "name: imp\ninput: {dir: exp}\noutput: {plots: false}\n";
+  const auto imp = mapmaker({"run", "imp.yaml", "--out", "imp"}, dir_);
+  ASSERT_EQ(imp.status, 0) << imp.output;
+  EXPECT_EQ(slurp(dir_ / "sim/history.tsv"), slurp(dir_ / "imp/history.tsv"));
+}
+
 TEST_F(Export, ImportOfTotalIntensityReproducesTheSolveToo) {
   const std::vector<std::string> i_only{"--set", "sweep=", "--set", "scan.polariser=none", "--set",
                                         "noise.fknee_hz=2"};

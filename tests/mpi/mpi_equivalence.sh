@@ -3,7 +3,8 @@
 #  1. the iteration counts and every residual of the history are the same for
 #     1, 2 and 3 processes (3 oversubscribed), within 1e-9 relative, for BD and
 #     the two-level preconditioners (6 intervals shared out);
-#  2. more processes than intervals (a one-interval scan on 3 processes: two hold
+#  2. flagged samples change nothing in that either;
+#  2b. more processes than intervals (a one-interval scan on 3 processes: two hold
 #     no data and still take part in every reduction) changes nothing;
 #  3. an export of the 6-interval problem, imported on 1 and 3 processes (each
 #     reading only its intervals' samples), gives the simulated solve's
@@ -56,6 +57,13 @@ for np in 1 3; do
     --set scan.circles.interval_per_circle=false
 done
 same one1 one3
+
+# Flagged samples (random and in chunks, keyed by the sample's index in the
+# whole scan): the same flags, marginalised alike, on any process count.
+flags=(--set scan.flags.random_fraction=0.05 --set scan.flags.chunk_fraction=0.05 --set scan.flags.chunk_samples=300
+  --set scan.flags.glitch_k=1)
+for np in 1 3; do run "$np" "flag$np" "$src/tests/mpi/tiny_circles.yaml" "${flags[@]}"; done
+same flag1 flag3
 
 timeout 120 "$mapmaker" --log-level warn export "$src/tests/mpi/tiny_circles.yaml" --set sweep= --set solver.lambda_t=128 --out "$work/exp" >/dev/null
 printf 'name: imp\ninput: {dir: %s}\noutput: {plots: false}\nsweep:\n  solver:\n    - {preconditioner: bd, tolerance: 1.0e-8}\n    - {preconditioner: two_level, coarse_space: a_priori, tolerance: 1.0e-8}\n' \

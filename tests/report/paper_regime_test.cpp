@@ -2,6 +2,8 @@
 // posteriori routes apart, timing verdicts from medians with their spread,
 // the scan-speed study and the break-even advice.
 #include <gtest/gtest.h>
+
+#include <limits>
 #include <unistd.h>
 
 #include <cmath>
@@ -131,6 +133,15 @@ TEST(Spread, MedianAndRangeOverRepeats) {
   rs.pop_back();
   EXPECT_DOUBLE_EQ(spread_of(rs, &Run::iter_s).median, 0.2);  // the mean of the middle two
   EXPECT_EQ(spread_text(spread_of({rs[0]}, &Run::iter_s), 1e3, 0), "300");
+}
+
+// The break-even medians of "Which preconditioner" took the upper middle
+// value of an even count (8 for 1, 1, 8, 17).
+TEST(Spread, TheMedianOfAnEvenCountIsTheMeanOfTheMiddleTwo) {
+  EXPECT_DOUBLE_EQ(median_of({17, 1, 8, 1}), 4.5);
+  EXPECT_DOUBLE_EQ(median_of({3, 1, 2}), 2);
+  EXPECT_EQ(median_of({1, std::numeric_limits<double>::infinity()}), std::numeric_limits<double>::infinity());
+  EXPECT_TRUE(std::isnan(median_of({})));
 }
 
 // Figure 10's reason comes from the breakdown: an excess that sits in work

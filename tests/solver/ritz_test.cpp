@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "solver/block_diagonal.hpp"
+#include "solver/ritz_accumulator.hpp"
 #include "solver/two_level.hpp"
 #include "tiny_problem.hpp"
 
@@ -184,6 +185,60 @@ TEST(LanczosRitz, RefusesAResultWithoutLanczosVectors) {
   Fixture f;
   const auto res = pcg(*f.pb.a, f.bd, f.b, *f.pb.domain, {1e-6, 1000});
   EXPECT_THROW(lanczos_ritz(res, *f.pb.domain, {}), std::invalid_argument);
+}
+
+// The regenerated route forms from α, β and a second solve what lanczos_ritz
+// forms from the kept vectors: the same pairs, the same Z_D and A Z_D to
+// round-off (its sums run in blocks, combine's in rows), with the two solves
+// agreeing bit for bit.
+TEST(RegeneratedLanczosRitz, GivesTheSpaceOfTheKeptVectorsWithoutHoldingThem) {
+  Fixture f;
+  PcgOptions opt;
+  opt.keep_lanczos_vectors = true;
+  opt.keep_lanczos_products = true;
+  const auto kept = pcg(*f.pb.a, f.bd, f.b, *f.pb.domain, {1e-8, 1000}, nullptr, opt);
+  const auto first = pcg(*f.pb.a, f.bd, f.b, *f.pb.domain, {1e-8, 1000});
+  ASSERT_TRUE(first.converged());
+  ASSERT_GT(first.iterations, static_cast<int>(RitzAccumulator::kBlock));  // at least one whole block
+  RitzSelection select{0.3, 0, kResolvedRitzResidual};
+  const RitzSpace want = lanczos_ritz(kept, *f.pb.domain, select);
+  const RitzSpace got = regenerated_lanczos_ritz(first, *f.pb.a, f.bd, f.b, *f.pb.domain, select, true);
+  EXPECT_EQ(got.regeneration_mismatch, 0.0);
+  EXPECT_EQ(got.krylov_dim, want.krylov_dim);
+  EXPECT_EQ(got.a_products, 2.0 * (first.iterations + 1));
+  ASSERT_GT(want.z.dim(), 0u);
+  ASSERT_EQ(got.z.dim(), want.z.dim());
+  ASSERT_TRUE(got.has_az && want.has_az);
+  EXPECT_EQ(got.values, want.values);
+  EXPECT_EQ(got.residuals, want.residuals);
+  const std::size_t n = f.pb.a->rows();
+  for (std::size_t j = 0; j < got.z.dim(); ++j) {
+    const std::vector<double> u = got.z.column(j), w = want.z.column(j);
+    for (std::size_t i = 0; i < n; ++i) {
+      ASSERT_NEAR(u[i], w[i], 1e-12) << "column " << j << ", row " << i;
+      ASSERT_NEAR(got.az[j * n + i], want.az[j * n + i], 1e-10 * (1 + std::abs(want.az[j * n + i])));
+    }
+  }
+  // Without products: Z_D alone, and A Z_D left to the two-level set-up.
+  const RitzSpace bare = regenerated_lanczos_ritz(first, *f.pb.a, f.bd, f.b, *f.pb.domain, select, false);
+  EXPECT_FALSE(bare.has_az);
+  EXPECT_TRUE(bare.az.empty());
+  EXPECT_EQ(bare.z.dim(), want.z.dim());
+}
+
+TEST(RegeneratedLanczosRitz, SkipsTheSecondSolveWhenNoPairIsKept) {
+  Fixture f;
+  const auto first = pcg(*f.pb.a, f.bd, f.b, *f.pb.domain, {1e-8, 1000});
+  const RitzSpace rs = regenerated_lanczos_ritz(first, *f.pb.a, f.bd, f.b, *f.pb.domain, {1e-12, 0}, true);
+  EXPECT_EQ(rs.z.dim(), 0u);
+  EXPECT_EQ(rs.a_products, first.iterations + 1.0);
+  EXPECT_EQ(rs.all_values.size(), static_cast<std::size_t>(first.iterations));
+}
+
+TEST(RegeneratedLanczosRitz, RefusesASolveWithoutIterations) {
+  Fixture f;
+  SolveResult none;
+  EXPECT_THROW(regenerated_lanczos_ritz(none, *f.pb.a, f.bd, f.b, *f.pb.domain, {}, true), std::invalid_argument);
 }
 
 }  // namespace
