@@ -19,6 +19,7 @@
 #include "experiments/run/make_scan.hpp"
 #include "experiments/run/memory_estimate.hpp"
 #include "experiments/run/problem.hpp"
+#include "experiments/run/simulated_share.hpp"
 #include "experiments/spec/parse_spec.hpp"
 #include "mapmaker_commit.hpp"
 #include "plots/gnuplot.hpp"
@@ -132,7 +133,7 @@ int main(int argc, char** argv) {
     const auto sky = sim::degrade(sim::simulate_cmb({run.sky.cl_file, run.sky.nside, run.sky.lmax, run.sky.fwhm_arcmin,
                                                      run.sky.seed}),
                                   run.scan.nside);
-    const sim::NoiseParams np{run.noise.sigma2_k2, run.noise.fknee_hz, run.scan.sample_rate_hz};
+    const sim::NoiseParams np = exp::noise_params(run, run.noise.fknee_hz);
     auto scan = sim::grid_scan(run.scan.grid, run.scan.polariser);
     std::vector<sim::NoiseParams> noises(scan.n_intervals(), np);
     auto obs = std::make_unique<sim::Observation>(

@@ -43,6 +43,7 @@ pybind11_add_module(mapmaker_python MODULE
   export_solve.cpp
   module.cpp
   mpi_comm.cpp
+  noise_fit_bindings.cpp
   progress_observer.cpp
   result_bindings.cpp
   solve_bindings.cpp

@@ -27,21 +27,28 @@ std::vector<double> per_interval(const py::dict& noise, const char* key, std::si
   return {a.values().begin(), a.values().end()};
 }
 
-// The N⁻¹ rows of 1/f + white noise, P(f) = σ² t_samp (1 + (f_knee / f)²),
-// built as a simulation's are (experiments/run/problem.cpp, inverse_noise_rows).
+// The N⁻¹ rows of 1/f + white noise, P(f) = σ² t_samp (f^α + f_knee^α) /
+// (f^α + f_min^α) (sim/noise.hpp), built as a simulation's are
+// (experiments/run/problem.cpp, inverse_noise_rows).
 std::vector<std::vector<double>> psd_rows(const py::handle& noise_obj, std::span<const std::size_t> begin,
                                           const exp::SolverSpec& spec) {
   if (!py::isinstance<py::dict>(noise_obj))
-    throw py::type_error("noise: expected a dict {sigma2_k2, fknee_hz, sample_rate_hz}, got " +
+    throw py::type_error("noise: expected a dict {sigma2_k2, fknee_hz, sample_rate_hz[, alpha, fmin_hz]}, got " +
                          py::repr(py::type::of(noise_obj)).cast<std::string>());
   const auto noise = py::reinterpret_borrow<py::dict>(noise_obj);
   for (const auto& [key, value] : noise) {
     const auto k = py::str(key).cast<std::string>();
-    if (k != "sigma2_k2" && k != "fknee_hz" && k != "sample_rate_hz")
-      throw py::value_error("noise: unknown key " + k + " (expected sigma2_k2, fknee_hz, sample_rate_hz)");
+    if (k != "sigma2_k2" && k != "fknee_hz" && k != "sample_rate_hz" && k != "alpha" && k != "fmin_hz")
+      throw py::value_error("noise: unknown key " + k + " (expected sigma2_k2, fknee_hz, sample_rate_hz, alpha, fmin_hz)");
   }
   const std::size_t k = begin.size() - 1;
   const auto sigma2 = per_interval(noise, "sigma2_k2", k), fknee = per_interval(noise, "fknee_hz", k);
+  // The slope and floor default to the paper's eq. 13: α = 2, no floor.
+  auto optional = [&](const char* key, double fallback) {
+    if (!noise.contains(key)) return std::vector<double>(k, fallback);
+    return per_interval(noise, key, k);
+  };
+  const auto alpha = optional("alpha", 2.0), fmin = optional("fmin_hz", 0.0);
   if (!noise.contains("sample_rate_hz")) throw py::value_error("noise: missing sample_rate_hz");
   const double rate = noise["sample_rate_hz"].cast<double>();
   if (!(rate > 0)) throw py::value_error("noise: sample_rate_hz = " + std::to_string(rate) + ": must be > 0");
@@ -51,7 +58,11 @@ std::vector<std::vector<double>> psd_rows(const py::handle& noise_obj, std::span
     if (!(sigma2[j] > 0) || !(fknee[j] >= 0))
       throw py::value_error("noise: interval " + std::to_string(j) + " has sigma2_k2 = " + std::to_string(sigma2[j]) +
                             ", fknee_hz = " + std::to_string(fknee[j]) + ": expected sigma2_k2 > 0, fknee_hz >= 0");
-    const sim::NoiseParams np{sigma2[j], fknee[j], rate};
+    if (!(alpha[j] > 0 && alpha[j] <= 8) || !(fmin[j] >= 0 && fmin[j] < rate / 2))
+      throw py::value_error("noise: interval " + std::to_string(j) + " has alpha = " + std::to_string(alpha[j]) +
+                            ", fmin_hz = " + std::to_string(fmin[j]) +
+                            ": expected 0 < alpha <= 8 and 0 <= fmin_hz < sample_rate_hz / 2");
+    const sim::NoiseParams np{sigma2[j], fknee[j], rate, alpha[j], fmin[j]};
     rows.push_back(inverse_noise_row([&np](double f) { return np.psd(f); }, rate, begin[j + 1] - begin[j], opt));
   }
   return rows;

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "experiments/run/all_or_none.hpp"
+#include "experiments/run/map_products.hpp"
 #include "experiments/run/scan_coverage.hpp"
 #include "python/mpi_comm.hpp"
 #include "python/progress_observer.hpp"
@@ -87,11 +88,13 @@ Result ArraySolver::solve(const py::handle& tod, const py::object& progress) {
   RealArray d = checked_tod(tod, "tod", interval_begin_, origin_, *comm_);
   PythonProgress observer(progress, comm_->size() == 1);
   SolveOutcome out;
+  std::vector<double> binned_b;
   {
     py::gil_scoped_release release;
+    binned_b = exp::binned_rhs(session_->problem(), d.values());  // collective
     out = session_->solve(session_->rhs(d.values()), &observer);
   }
-  return result(out);
+  return result(out, binned_b);
 }
 
 Result ArraySolver::solve_first(const py::object& progress) {
@@ -102,7 +105,7 @@ Result ArraySolver::solve_first(const py::object& progress) {
     py::gil_scoped_release release;
     out = session_->solve(session_->problem().b, &observer);
   }
-  return result(out);
+  return result(out, session_->problem().binned_b);
 }
 
 void ArraySolver::warn_if_many_excluded() const {
@@ -115,8 +118,8 @@ void ArraySolver::warn_if_many_excluded() const {
   if (PyErr_WarnEx(PyExc_UserWarning, text.c_str(), 1) != 0) throw py::error_already_set();
 }
 
-Result ArraySolver::result(const SolveOutcome& out) {
-  Result r = make_result(out, session_->problem(), nside_, hits_, samples_, intervals_, assemble_s_);
+Result ArraySolver::result(const SolveOutcome& out, std::span<const double> binned_b) {
+  Result r = make_result(out, session_->problem(), nside_, hits_, binned_b, samples_, intervals_, assemble_s_);
   assemble_s_ = 0;  // the operators' set-up is reported with the first solve only
   return r;
 }

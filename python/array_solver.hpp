@@ -46,7 +46,7 @@ class ArraySolver {
   int nside() const { return nside_; }
 
  private:
-  Result result(const SolveOutcome& out);
+  Result result(const SolveOutcome& out, std::span<const double> binned_b);
 
   pybind11::object comm_obj_;           // keeps the mpi4py communicator alive
   std::unique_ptr<Communicator> comm_;  // before session_: the problem's domain refers to it

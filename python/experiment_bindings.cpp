@@ -113,14 +113,18 @@ py::dict simulate(const py::handle& spec_obj, int index, const std::vector<std::
   for (std::size_t j = 0; j < k; ++j)
     std::copy(rows[j].begin(), rows[j].end(), padded.begin() + static_cast<long>(j * width));
   d["ninv_rows"] = array_of<double>(padded, {sk, static_cast<py::ssize_t>(width)});
-  std::vector<double> sigma2(k), fknee(k);
+  std::vector<double> sigma2(k), fknee(k), alpha(k), fmin(k);
   for (std::size_t j = 0; j < k; ++j) {
     sigma2[j] = obs->noise[j].sigma2_k2;
     fknee[j] = obs->noise[j].fknee_hz;
+    alpha[j] = obs->noise[j].alpha;
+    fmin[j] = obs->noise[j].fmin_hz;
   }
   py::dict noise;
   noise["sigma2_k2"] = array_of<double>(sigma2, {sk});
   noise["fknee_hz"] = array_of<double>(fknee, {sk});
+  noise["alpha"] = array_of<double>(alpha, {sk});
+  noise["fmin_hz"] = array_of<double>(fmin, {sk});
   noise["sample_rate_hz"] = run.scan.sample_rate_hz;
   d["noise"] = noise;
   if (run.sky.enabled) {

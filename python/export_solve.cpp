@@ -43,8 +43,8 @@ Result solve_export(const std::string& dir, py::object comm_obj, const py::dict&
     assemble_s = seconds_since(t0);
     out = session->solve(session->problem().b, &observer);
   }
-  return make_result(out, session->problem(), run.scan.nside, hits, share->total_samples, share->total_intervals,
-                     assemble_s);
+  return make_result(out, session->problem(), run.scan.nside, hits, session->problem().binned_b, share->total_samples,
+                     share->total_intervals, assemble_s);
 }
 
 }  // namespace mm::py_api

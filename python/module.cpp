@@ -59,4 +59,5 @@ PYBIND11_MODULE(mapmaker, m) {
   mm::py_api::bind_result(m);
   mm::py_api::bind_solve(m);
   mm::py_api::bind_experiments(m);
+  mm::py_api::bind_noise_fit(m);
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "experiments/io/fits_maps.hpp"
+#include "experiments/run/map_products.hpp"
 #include "solver/pointing.hpp"
 
 namespace mm::py_api {
@@ -33,22 +34,33 @@ std::vector<int64_t> summed_hits(std::vector<double> local, const Communicator& 
 }
 
 Result make_result(const SolveOutcome& o, const exp::Problem& pb, int nside, const std::vector<int64_t>& hits,
-                   std::size_t samples, std::size_t intervals, double assemble_s) {
+                   std::span<const double> binned_b, std::size_t samples, std::size_t intervals, double assemble_s) {
   Result r;
   const SolveResult& res = o.result;
   const int ns = pb.domain->n_stokes();
-  std::vector<std::vector<double>> maps;
+  exp::ProductColumns columns;
   {
     py::gil_scoped_release release;
-    maps = exp::full_sky_maps(*pb.domain, res.x, nside);  // collective
+    columns = exp::product_columns(pb, res.x, exp::map_products(pb, binned_b), nside);  // collective
   }
   const auto npix = static_cast<py::ssize_t>(12) * nside * nside;
-  py::array_t<double> map = ns == 3 ? py::array_t<double>({py::ssize_t{3}, npix}) : py::array_t<double>(npix);
-  double* out = map.mutable_data();
-  for (std::size_t k = 0; k < maps.size(); ++k)
-    for (std::size_t s = 0; s < maps[k].size(); ++s)
-      out[k * maps[k].size() + s] = std::isfinite(maps[k][s]) ? maps[k][s] : kUnseen;
-  r.map = map;
+  // Columns [first, first + count) as one array: (count, npix), or (npix) for one.
+  auto stacked = [&](std::size_t first, std::size_t count) {
+    py::array_t<double> a = count > 1 ? py::array_t<double>({static_cast<py::ssize_t>(count), npix})
+                                      : py::array_t<double>(npix);
+    double* out = a.mutable_data();
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::vector<double>& m = columns.maps[first + k];
+      for (std::size_t s = 0; s < m.size(); ++s) out[k * m.size() + s] = std::isfinite(m[s]) ? m[s] : kUnseen;
+    }
+    return a;
+  };
+  // product_columns' order: the map, HITS, RCOND, the covariance, the binned map.
+  const auto n = static_cast<std::size_t>(ns), width = ns == 3 ? std::size_t{6} : std::size_t{1};
+  r.map = stacked(0, n);
+  r.rcond = stacked(n + 1, 1);
+  r.cov = stacked(n + 2, width);
+  r.binned = stacked(n + 2 + width, n);
   py::array_t<int64_t> h(npix);
   std::copy(hits.begin(), hits.end(), h.mutable_data());
   r.hits = h;
@@ -99,6 +111,14 @@ void bind_result(py::module_& m) {
       .def_readonly("map", &Result::map,
                     "(3, 12 nside²) I, Q, U or (12 nside²) I, K_CMB; UNSEEN outside the solved pixels")
       .def_readonly("hits", &Result::hits, "(12 nside²) int64 samples per pixel")
+      .def_readonly("rcond", &Result::rcond,
+                    "(12 nside²) reciprocal condition number of each solved pixel's I, Q, U block; UNSEEN elsewhere")
+      .def_readonly("cov", &Result::cov,
+                    "(6, 12 nside²) II IQ IU QQ QU UU of the white-noise covariance (P^T diag(N^-1) P)^-1, K^2 "
+                    "((12 nside²) for I); UNSEEN outside the solved pixels")
+      .def_readonly("binned", &Result::binned,
+                    "as map: the binned map (P^T diag(N^-1) P)^-1 P^T diag(N^-1) d, K_CMB; UNSEEN outside the solved "
+                    "pixels")
       .def_readonly("nside", &Result::nside)
       .def_readonly("stokes", &Result::stokes, "IQU or I")
       .def_readonly("iterations", &Result::iterations)

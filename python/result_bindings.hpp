@@ -19,6 +19,10 @@ inline constexpr double kUnseen = -1.6375e30;
 struct Result {
   pybind11::array map;   // (3, 12 nside²) I, Q, U or (12 nside²) I, K_CMB; UNSEEN where not solved
   pybind11::array hits;  // (12 nside²) int64 samples per pixel (excluded pixels included)
+  // The map products (experiments/run/map_products.hpp), UNSEEN outside the solved pixels:
+  pybind11::array rcond;   // (12 nside²) reciprocal condition number of each pixel's I, Q, U block
+  pybind11::array cov;     // (6, 12 nside²) II IQ IU QQ QU UU of (Pᵀ diag(N⁻¹) P)⁻¹, K²; (12 nside²) for I
+  pybind11::array binned;  // as map: the binned (white-noise weighted) map, K_CMB
   int nside = 0;
   std::string stokes;  // IQU | I
   int iterations = 0;
@@ -37,10 +41,11 @@ struct Result {
   pybind11::dict timings;                  // seconds (…_s) and milliseconds per A-product part (…_ms)
 };
 
-// hits: (12 nside²) over all processes. assemble_s: the operators' set-up.
-// Collective (the map is summed over the processes); call with the GIL held.
+// hits: (12 nside²) over all processes. binned_b: exp::binned_rhs of the
+// solve's TOD. assemble_s: the operators' set-up. Collective (the maps are
+// summed over the processes); call with the GIL held.
 Result make_result(const SolveOutcome& outcome, const exp::Problem& pb, int nside, const std::vector<int64_t>& hits,
-                   std::size_t samples, std::size_t intervals, double assemble_s);
+                   std::span<const double> binned_b, std::size_t samples, std::size_t intervals, double assemble_s);
 
 // Samples per pixel over all processes, (12 nside²). pixels: this process's, checked in range. Collective.
 std::vector<int64_t> hit_counts(std::span<const int64_t> pixels, int nside, const Communicator& comm);

@@ -3,6 +3,7 @@ add_library(mapmaker_sim
   cmb_sky.cpp
   grid_scan.cpp
   noise.cpp
+  noise_fit.cpp
   observation.cpp
   polariser.cpp
   sample_flags.cpp
@@ -10,4 +11,4 @@ add_library(mapmaker_sim
 target_include_directories(mapmaker_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mapmaker_sim
   PUBLIC PkgConfig::HEALPIX PkgConfig::CFITSIO
-  PRIVATE mapmaker_fftw mapmaker_warnings)
+  PRIVATE mapmaker_fftw Eigen3::Eigen mapmaker_warnings)

@@ -11,9 +11,14 @@ namespace mm::sim {
 double NoiseParams::psd(double f_hz) const {
   const double t_samp = 1.0 / sample_rate_hz;
   if (fknee_hz == 0.0) return sigma2_k2 * t_samp;
+  if (fmin_hz > 0) {
+    const double fa = std::pow(f_hz, alpha);
+    return sigma2_k2 * t_samp * (fa + std::pow(fknee_hz, alpha)) / (fa + std::pow(fmin_hz, alpha));
+  }
   if (f_hz == 0.0) return std::numeric_limits<double>::infinity();
   const double r = fknee_hz / f_hz;
-  return sigma2_k2 * t_samp * (1.0 + r * r);
+  // α = 2 as r·r: eq. 13's values bit for bit, whatever pow rounds to.
+  return sigma2_k2 * t_samp * (1.0 + (alpha == 2 ? r * r : std::pow(r, alpha)));
 }
 
 std::vector<double> simulate_noise(const NoiseParams& params, std::size_t n, const RandomStream& stream) {

@@ -1,6 +1,10 @@
 #pragma once
 // Stationary 1/f + white noise, P(f) = σ² t_samp (1 + (f_knee / f)²)
-// (paper eq. 13), and its Gaussian realisations.
+// (paper eq. 13), generalised to a slope α and a floor f_min,
+//   P(f) = σ² t_samp (f^α + f_knee^α) / (f^α + f_min^α),
+// which is eq. 13 for α = 2, f_min = 0 (the defaults), and its Gaussian
+// realisations. σ² is the white-noise variance per sample; a detector's NET
+// (K √s) gives σ² = NET² · sample_rate.
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -14,8 +18,10 @@ struct NoiseParams {
   double sigma2_k2 = 8.8e-10;   // white-noise variance per sample σ², K²
   double fknee_hz = 1.0;        // knee frequency, Hz (0: white noise)
   double sample_rate_hz = 50;   // 1 / t_samp, Hz
+  double alpha = 2;             // slope of the 1/f part, > 0
+  double fmin_hz = 0;           // below it the 1/f part flattens (0: it never does)
 
-  // P(f) in K² s; infinite at f = 0 when f_knee > 0.
+  // P(f) in K² s; infinite at f = 0 when f_knee > 0 and f_min = 0.
   double psd(double f_hz) const;
 };
 

@@ -39,6 +39,9 @@ class BlockDiagonal final : public Preconditioner {
   // inverse (set-up only: the two-level preconditioner's measure of how much
   // its coarse solve amplifies, coarse_gain.hpp).
   void apply_blocks(std::span<const double> x, std::span<double> y, std::size_t first_pixel = 0) const;
+  // The inverted blocks, PixelBlocks::values' layout: the white-noise covariance
+  // (Pᵀ diag(N⁻¹) P)⁻¹ of each pixel's I, Q, U (the map products, K²).
+  std::span<const double> inverse_blocks() const { return inverse_; }
 
  private:
   void apply_impl(std::span<const double> r, std::span<double> z) const override;

@@ -59,6 +59,7 @@ mapmaker_test(sim_tests
     sim/polariser_test.cpp
     sim/scan_split_test.cpp
     sim/sample_flags_test.cpp
+    sim/noise_fit_test.cpp
   LIBS mapmaker_sim)
 # The noise test takes periodograms with FFTW directly (mapmaker_sim links it privately).
 target_link_libraries(sim_tests PRIVATE mapmaker_fftw)

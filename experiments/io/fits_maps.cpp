@@ -19,8 +19,11 @@
 namespace mm::exp {
 
 void write_healpix_fits(const std::string& path, const FitsColumns& columns) {
-  if (columns.maps.size() != 1 && columns.maps.size() != 3)
-    throw std::invalid_argument("write_healpix_fits: 1 or 3 maps, got " + std::to_string(columns.maps.size()));
+  const bool named = !columns.names.empty();
+  if (named ? columns.names.size() != columns.maps.size() || columns.column_units.size() != columns.maps.size()
+            : columns.maps.size() != 1 && columns.maps.size() != 3)
+    throw std::invalid_argument("write_healpix_fits: 1 or 3 maps, or a name and unit for each, got " +
+                                std::to_string(columns.maps.size()) + " maps");
   std::vector<Healpix_Map<double>> maps;
   for (const auto* c : columns.maps) {
     arr<double> a(c->size());
@@ -44,11 +47,21 @@ void write_healpix_fits(const std::string& path, const FitsColumns& columns) {
   errno = 0;
   try {
     out->create(tmp);
-    if (maps.size() == 1) write_Healpix_map_to_fits(*out, maps[0], PLANCK_FLOAT64);
-    else write_Healpix_map_to_fits(*out, maps[0], maps[1], maps[2], PLANCK_FLOAT64);
+    if (named) {
+      arr<std::string> names(columns.names.size());
+      for (std::size_t k = 0; k < columns.names.size(); ++k) names[k] = columns.names[k];
+      prepare_Healpix_fitsmap(*out, maps[0], PLANCK_FLOAT64, names);
+      for (std::size_t k = 0; k < maps.size(); ++k) out->write_column(static_cast<int>(k) + 1, maps[k].Map());
+    } else if (maps.size() == 1) {
+      write_Healpix_map_to_fits(*out, maps[0], PLANCK_FLOAT64);
+    } else {
+      write_Healpix_map_to_fits(*out, maps[0], maps[1], maps[2], PLANCK_FLOAT64);
+    }
     out->set_key("COORDSYS", columns.coordinates, "pixelisation coordinate system");
-    for (std::size_t k = 0; k < maps.size(); ++k)
-      if (!columns.units.empty()) out->set_key("TUNIT" + std::to_string(k + 1), columns.units, "physical unit");
+    for (std::size_t k = 0; k < maps.size(); ++k) {
+      const std::string& unit = named ? columns.column_units[k] : columns.units;
+      if (!unit.empty()) out->set_key("TUNIT" + std::to_string(k + 1), unit, "physical unit");
+    }
     closing = true;
     out->close();  // flushes: a full disk shows here, as an exception, not in a destructor
     delete out;
@@ -74,8 +87,12 @@ void write_healpix_fits(const std::string& path, const FitsColumns& columns) {
 }
 
 std::vector<std::vector<double>> full_sky_maps(const PixelDomain& domain, const std::vector<double>& x, int nside) {
+  return full_sky_columns(domain, x, static_cast<std::size_t>(domain.n_stokes()), nside);
+}
+
+std::vector<std::vector<double>> full_sky_columns(const PixelDomain& domain, std::span<const double> x,
+                                                  std::size_t ns, int nside) {
   const auto npix = static_cast<std::size_t>(12) * static_cast<std::size_t>(nside) * static_cast<std::size_t>(nside);
-  const auto ns = static_cast<std::size_t>(domain.n_stokes());
   // Weighted sums over the processes (weights 1 / holders), and a coverage map
   // to tell solved pixels from the rest.
   std::vector<double> sum(npix * (ns + 1), 0.0);

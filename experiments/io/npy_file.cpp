@@ -2,6 +2,7 @@
 
 #include <bit>
 #include <cctype>
+#include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -161,20 +162,34 @@ NpyHeader read_npy_header(const std::string& path) {
   if (const std::string why = input_file_problem(path); !why.empty()) fail(path, why);
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(path, "cannot be opened");
+  // A read that fails for the device (EIO) is said as such, not as a file
+  // that is no .npy (issue 31): errno is set by the read that failed.
+  auto read_or_fail = [&](char* dst, std::size_t bytes, const char* what) {
+    errno = 0;
+    in.read(dst, static_cast<std::streamsize>(bytes));
+    if (!in && errno != 0 && errno != EINTR) fail(path, std::string("cannot be read (") + what + "): " + std::strerror(errno));
+    return static_cast<bool>(in);
+  };
   char pre[kMagicSize + 2];
-  in.read(pre, sizeof pre);
-  if (!in || std::memcmp(pre, kMagic, kMagicSize) != 0) fail(path, "not a .npy file (no \\x93NUMPY magic)");
+  if (!read_or_fail(pre, sizeof pre, "its magic") || std::memcmp(pre, kMagic, kMagicSize) != 0)
+    fail(path, "not a .npy file (no \\x93NUMPY magic)");
   const int major = static_cast<unsigned char>(pre[kMagicSize]);
   std::size_t header_len = 0, len_bytes = 0;
   if (major == 1) len_bytes = 2;
   else if (major == 2 || major == 3) len_bytes = 4;
   else fail(path, "unsupported .npy format version " + std::to_string(major) + ".x (expected 1, 2 or 3)");
   unsigned char len[4] = {0, 0, 0, 0};
-  in.read(reinterpret_cast<char*>(len), static_cast<std::streamsize>(len_bytes));
+  if (!read_or_fail(reinterpret_cast<char*>(len), len_bytes, "its header length")) fail(path, "truncated header");
   for (std::size_t i = len_bytes; i-- > 0;) header_len = (header_len << 8) | len[i];
+  // numpy writes a few hundred bytes; a length past kMaxHeader is a damaged
+  // file, refused before a buffer of that size is asked for (a 4 GiB length
+  // was a bare std::bad_alloc).
+  constexpr std::size_t kMaxHeader = std::size_t{1} << 20;
+  if (header_len > kMaxHeader)
+    fail(path, "header length " + std::to_string(header_len) + " bytes: more than any .npy header (at most " +
+                   std::to_string(kMaxHeader) + " here): a damaged file?");
   std::string dict(header_len, '\0');
-  in.read(dict.data(), static_cast<std::streamsize>(header_len));
-  if (!in) fail(path, "truncated header");
+  if (!read_or_fail(dict.data(), header_len, "its header")) fail(path, "truncated header");
 
   NpyHeader h;
   const std::string descr = dict_value(dict, "descr"), fortran = dict_value(dict, "fortran_order"),

@@ -167,7 +167,7 @@ InputSpec read_manifest(const std::string& dir) {
   const auto& rs = rows.header.shape;
   if (rs.size() != 2 || rs[0] != in.intervals || rs[1] != static_cast<std::size_t>(in.lambda_t) + 1)
     mismatch("ninv_rows", "ninv_rows has shape " + shape_list(rs) + ", expected [" + std::to_string(in.intervals) +
-                              ", " + std::to_string(in.lambda_t + 1) + "] (intervals has " +
+                              ", " + std::to_string(static_cast<long long>(in.lambda_t) + 1) + "] (intervals has " +
                               std::to_string(in.intervals) + " rows, lambda_t = " + std::to_string(in.lambda_t) + ")");
   if (sky) {
     const auto& ss = sky->header.shape;

@@ -10,6 +10,7 @@
 #include "experiments/io/fits_maps.hpp"
 #include "experiments/io/tsv_table.hpp"
 #include "experiments/run/make_scan.hpp"
+#include "experiments/run/simulated_share.hpp"
 #include "plots/gnuplot.hpp"
 #include "plots/healpix_image.hpp"
 #include "sim/cmb_sky.hpp"
@@ -45,7 +46,7 @@ std::vector<std::string> write_inputs_figure(const ExperimentSpec& spec, const s
     // knee frequency listed in noise.fknee_hz, relative to the diagonal.
     if (run.index == 1)
       for (std::size_t f = 0; f < run.noise.fknee_list.size(); ++f) {
-        const sim::NoiseParams np{run.noise.sigma2_k2, run.noise.fknee_list[f], run.scan.sample_rate_hz};
+        const sim::NoiseParams np = noise_params(run, run.noise.fknee_list[f]);
         const auto row = inverse_noise_row([&](double x) { return np.psd(x); }, np.sample_rate_hz,
                                            scan.interval_begin[1] - scan.interval_begin[0],
                                            {static_cast<std::size_t>(run.solver.lambda_t), run.solver.apodize});

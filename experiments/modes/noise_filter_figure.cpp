@@ -10,6 +10,7 @@
 
 #include "experiments/io/tsv_table.hpp"
 #include "experiments/run/make_scan.hpp"
+#include "experiments/run/simulated_share.hpp"
 #include "plots/gnuplot.hpp"
 #include "sim/noise.hpp"
 #include "solver/inverse_noise.hpp"
@@ -51,7 +52,7 @@ std::vector<std::string> write_noise_filter_figure(const ExperimentSpec& spec, c
     const sim::ScanSize size = scan_size(run.scan);
     const std::size_t n = size.samples / std::max<std::size_t>(size.intervals, 1);
     const double rate = run.scan.sample_rate_hz, t_samp = 1.0 / rate;
-    const sim::NoiseParams np{run.noise.sigma2_k2, run.noise.fknee_list.front(), rate};
+    const sim::NoiseParams np = noise_params(run, run.noise.fknee_list.front());
     const auto row = inverse_noise_row([&](double f) { return np.psd(f); }, rate, n,
                                        {static_cast<std::size_t>(run.solver.lambda_t), run.solver.apodize});
     const std::string id = std::to_string(run.index);

@@ -1,5 +1,7 @@
 #include "experiments/run/problem.hpp"
 
+#include "experiments/run/map_products.hpp"
+
 #include <spdlog/fmt/fmt.h>
 
 #include <algorithm>
@@ -122,11 +124,15 @@ Problem assemble_problem(TimeDomain td, const SolverSpec& spec, const Communicat
                                   "{} keeps it (the default 1e-3 excludes such pixels)",
                                   td.origin.source, domain->sky_pixels()[p], td.nside, blocks.hits[p],
                                   blocks.rcond(p), spec.rcond_threshold));
+  pb.hits = blocks.hits;
+  pb.rcond.resize(blocks.n_pixels());
+  for (std::size_t p = 0; p < blocks.n_pixels(); ++p) pb.rcond[p] = blocks.rcond(p);
   pb.bd = std::make_unique<BlockDiagonal>(BlockDiagonal::from(blocks));
   pb.domain = std::move(domain);
   pb.a = std::make_unique<SystemMatrix>(*pb.pointing, *pb.noise, *pb.domain, spec.threads);
   pb.b.assign(pb.domain->size(), 0.0);
   pb.a->rhs(td.tod, pb.b);
+  pb.binned_b = binned_rhs(pb, td.tod);
   return pb;
 }
 

@@ -29,9 +29,13 @@ struct Problem {
   std::unique_ptr<BlockDiagonal> bd;
   std::unique_ptr<SystemMatrix> a;
   std::vector<double> b;          // (n_pixels × n_stokes) Pᵀ N⁻¹ d
+  std::vector<double> binned_b;   // (n_pixels × n_stokes) Pᵀ diag(N⁻¹) d, for the binned map (map_products.hpp)
   std::size_t observed_pixels = 0;  // before exclusion, over all processes
   std::size_t excluded_pixels = 0;  // never solved for: rcond below the threshold
   std::size_t flagged_samples = 0;  // pixel −1 in the data (kFlaggedPixel), over all processes
+  // Per solved pixel of this process, over all processes: samples that see
+  // it, and its I, Q, U block's reciprocal condition number (the map products).
+  std::vector<double> hits, rcond;
   std::size_t first_interval = 0;   // this process's share of the intervals starts here …
   std::size_t total_intervals = 0;  // … of this many in the whole scan
 };

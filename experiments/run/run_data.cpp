@@ -1,5 +1,7 @@
 #include "experiments/run/run_data.hpp"
 
+#include "experiments/run/map_products.hpp"
+
 #include <algorithm>
 #include <chrono>
 
@@ -31,6 +33,7 @@ RunData prepare_imported_run(const RunSpec& run, const Communicator& comm, Memor
   data.pb = assemble_problem(std::move(share->td), run.solver, comm);
   data.pb.total_intervals = data.intervals;
   data.bs.push_back(data.pb.b);
+  data.binned_bs.push_back(data.pb.binned_b);
   data.operators_s = seconds_since(t_setup);
   if (phases) phases->end_phase("operators");
   return data;
@@ -82,6 +85,7 @@ RunData prepare_run(const RunSpec& run, const sim::SkyMaps& sky, const Communica
   std::vector<double>().swap(share.sky_at_pixels);
   // Every right-hand side from one TOD buffer: take a realisation out, put the next in.
   data.bs.push_back(pb.b);
+  data.binned_bs.push_back(pb.binned_b);
   const auto& begin = share.scan.interval_begin;
   for (int k = 1; k < run.noise.realisations; ++k) {
     const uint64_t r = run.noise.realisation + static_cast<uint64_t>(k);
@@ -91,6 +95,7 @@ RunData prepare_run(const RunSpec& run, const sim::SkyMaps& sky, const Communica
     }
     data.bs.emplace_back(pb.domain->size());
     pb.a->rhs(share.tod, data.bs.back());
+    data.binned_bs.push_back(binned_rhs(pb, share.tod));
   }
   if (with_prior) {
     // The prior's noise-only TOD takes the signal's buffer: it is not needed again.

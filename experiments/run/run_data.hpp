@@ -24,6 +24,7 @@ constexpr uint64_t kPriorRealisation = uint64_t{1} << 40;
 struct RunData {
   Problem pb;
   std::vector<std::vector<double>> bs;  // (realisations) b = Pᵀ N⁻¹ d of each realisation
+  std::vector<std::vector<double>> binned_bs;  // (realisations) Pᵀ diag(N⁻¹) d, for the binned maps
   std::vector<double> prior_b;          // b of a noise-only realisation, when asked for
   std::size_t samples = 0, intervals = 0;  // of the whole scan, over all processes
   double sim_s = 0;        // scan, sky (unless cached) and TOD

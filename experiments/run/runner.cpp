@@ -22,6 +22,7 @@
 #include "experiments/io/tsv_table.hpp"
 #include "experiments/run/all_or_none.hpp"
 #include "experiments/run/build_commit.hpp"
+#include "experiments/run/map_products.hpp"
 #include "experiments/run/memory_estimate.hpp"
 #include "experiments/run/memory_guard.hpp"
 #include "experiments/run/memory_phases.hpp"
@@ -431,12 +432,20 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
       out.kappa = kap;
     }
     if (spec.output.maps) {  // collective: every process contributes its pixels
-      const auto maps = full_sky_maps(*pb.domain, res.x, run.scan.nside);
+      ProductColumns columns;
+      if (spec.output.products)
+        columns = product_columns(pb, res.x, map_products(pb, data.binned_bs[ks]), run.scan.nside);
+      else
+        columns.maps = full_sky_maps(*pb.domain, res.x, run.scan.nside);
+      const auto& maps = columns.maps;
       std::vector<const std::vector<double>*> cols;
       for (const auto& m3 : maps) cols.push_back(&m3);
       if (writer) {
         fs::create_directories(fs::path(cx.dir) / "journal");
-        write_healpix_fits(journal_map_path(cx.dir, hash, ks), {cols, "K_CMB"});
+        FitsColumns fits{cols, "K_CMB"};
+        fits.names = columns.names;
+        fits.column_units = columns.units;
+        write_healpix_fits(journal_map_path(cx.dir, hash, ks), fits);
         out.map_digest = file_digest(journal_map_path(cx.dir, hash, ks));
         // Drawn beside the journal's map, copied with it under the run's number.
         if (cx.draw_maps) draw_map_pngs(fs::path(cx.dir) / "journal", map_png_tag(hash, ks), maps[0], input_i, label);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "experiments/run/make_scan.hpp"
+#include "experiments/run/simulated_share.hpp"
 #include "experiments/spec/knee_frequencies.hpp"
 #include "sim/noise.hpp"
 #include "solver/block_diagonal.hpp"
@@ -34,7 +35,7 @@ class Diagonals {
     const double fknee = interval_fknee(run_, interval);
     const auto key = std::make_pair(fknee, length);
     if (auto it = cache_.find(key); it != cache_.end()) return it->second;
-    const sim::NoiseParams np{run_.noise.sigma2_k2, fknee, run_.scan.sample_rate_hz};
+    const sim::NoiseParams np = noise_params(run_, fknee);
     const InverseNoiseRowOptions opts{static_cast<std::size_t>(run_.solver.lambda_t), run_.solver.apodize};
     const double c0 = inverse_noise_row([&np](double f) { return np.psd(f); }, np.sample_rate_hz, length, opts)[0];
     return cache_[key] = c0;

@@ -10,11 +10,13 @@
 
 namespace mm::exp {
 
+sim::NoiseParams noise_params(const RunSpec& run, double fknee_hz) {
+  return {run.noise.sigma2_k2, fknee_hz, run.scan.sample_rate_hz, run.noise.alpha, run.noise.fmin_hz};
+}
+
 std::vector<sim::NoiseParams> noise_models(const RunSpec& run, std::size_t first_interval, std::size_t intervals) {
   std::vector<sim::NoiseParams> noises;
-  for (std::size_t j = 0; j < intervals; ++j)
-    noises.push_back({run.noise.sigma2_k2, interval_fknee(run, first_interval + j),
-                      run.scan.sample_rate_hz});
+  for (std::size_t j = 0; j < intervals; ++j) noises.push_back(noise_params(run, interval_fknee(run, first_interval + j)));
   return noises;
 }
 

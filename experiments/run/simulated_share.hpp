@@ -42,6 +42,10 @@ struct SimulatedShare {
 // input map x of the solved pixels, (pixels × n_stokes).
 std::vector<double> input_at(const SimulatedShare& share, std::span<const int64_t> pixels);
 
+// run.noise's model with the knee frequency f_knee, at the scan's rate: the
+// one place a run's sim::NoiseParams are made.
+sim::NoiseParams noise_params(const RunSpec& run, double fknee_hz);
+
 // The noise model of each interval of a share: f_knee from run.noise's list
 // by the interval's index in the whole scan (interval_fknee).
 std::vector<sim::NoiseParams> noise_models(const RunSpec& run, std::size_t first_interval, std::size_t intervals);

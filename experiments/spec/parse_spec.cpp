@@ -193,6 +193,9 @@ NoiseSpec parse_noise(YamlSection s) {
   NoiseSpec n;
   n.enabled = s.get<bool>("enabled", n.enabled);
   n.sigma2_k2 = s.positive("sigma2_k2", n.sigma2_k2);
+  n.alpha = s.positive("alpha", n.alpha);
+  if (n.alpha > 8) s.fail("alpha", "must be <= 8 (a slope of 1/f^alpha), got " + fmt_number(n.alpha));
+  n.fmin_hz = s.non_negative("fmin_hz", n.fmin_hz);
   n.fknee_list = s.number_list("fknee_hz", {n.fknee_hz});
   for (double f : n.fknee_list)
     if (!(f >= 0)) s.fail("fknee_hz", "must be >= 0, got " + fmt_number(f));  // 0: white noise
@@ -395,6 +398,8 @@ ExperimentSpec parse_experiment(YAML::Node root, const std::string& file, const 
   spec.output.plots = out.get<bool>("plots", spec.output.plots);
   spec.output.spectrum_steps = out.int_at_least("spectrum_steps", spec.output.spectrum_steps, 0);
   spec.output.maps = out.get<bool>("maps", spec.output.maps);
+  spec.output.products = out.get<bool>("products", spec.output.products);
+  if (spec.output.products) spec.output.maps = true;  // the products are columns of the map's file
   out.finish();
   InputSpec input;
   YamlSection in = top.section("input");

@@ -31,6 +31,8 @@ struct NoiseSpec {
   bool enabled = true;        // add noise to the TOD
   double sigma2_k2 = 8.8e-10; // white-noise variance per sample, K²
   double fknee_hz = 1.0;      // knee frequency, Hz; 0 gives white noise
+  double alpha = 2.0;         // slope of the 1/f part (sim/noise.hpp), the paper's 2 by default
+  double fmin_hz = 0.0;       // below it the 1/f part flattens; 0: never
   // Knee frequencies alternating over the stationary intervals (interval j
   // gets fknee_list[j mod size]); a single value when fknee_hz is a number.
   std::vector<double> fknee_list{1.0};
@@ -85,6 +87,7 @@ struct OutputSpec {
   bool plots = true;       // draw PNG plots with gnuplot
   int spectrum_steps = 0;  // > 0: Arnoldi steps on M A per run for its extreme eigenvalues (spectrum.tsv)
   bool maps = false;       // write each solved map as HEALPix FITS (run<k>_map.fits)
+  bool products = false;   // and its products as further columns of that file (map_products.hpp); implies maps
 };
 
 // input: a problem read from an export directory (docs/data_format.md)

@@ -61,6 +61,7 @@ std::string canonical_run_text(const RunSpec& run, const OutputSpec& output) {
         "scan.flags.chunk_samples", f.chunk_samples)("scan.flags.glitch_k", f.glitch_k);
   const NoiseSpec& n = run.noise;
   l("noise.enabled", n.enabled)("noise.sigma2_k2", n.sigma2_k2);
+  if (n.alpha != 2.0 || n.fmin_hz != 0.0) l("noise.alpha", n.alpha)("noise.fmin_hz", n.fmin_hz);  // older hashes hold
   for (double f : n.fknee_list) l("noise.fknee_hz", f);
   if (n.fknee_cycle != FkneeCycle::interval) l("noise.fknee_cycle", "circle_and_repetition");
   l("noise.realisation", n.realisation)("noise.realisations", n.realisations);
@@ -83,6 +84,7 @@ std::string canonical_run_text(const RunSpec& run, const OutputSpec& output) {
   l("solver.fft_block", v.fft_block)("solver.fft_planning", v.fft_planning)("solver.fft_wisdom", v.fft_wisdom);
   l("solver.threads", v.threads);
   l("output.spectrum_steps", output.spectrum_steps)("output.maps", output.maps);
+  if (output.products) l("output.products", true);  // older journals' hashes hold
   return l.str();
 }
 

@@ -104,6 +104,21 @@ TEST_F(BadData, TheUnchangedProblemSolves) {
   EXPECT_NE(r.output.find("converged"), std::string::npos) << r.output;
 }
 
+// A manifest's lambda_t of 2147483647 was said as "expected [k, -2147483648]"
+// (issue 31): the width it asks for is said as it is.
+TEST_F(BadData, TheLargestLambdaTIsSaidWithoutWrappingAround) {
+  write(Arrays());
+  const fs::path m = dir_ / "in" / "manifest.yaml";
+  std::string text = mm::test::slurp(m);
+  const std::string from = "lambda_t: " + std::to_string(kLambda);
+  text.replace(text.find(from), from.size(), "lambda_t: 2147483647");
+  std::ofstream(m) << text;
+  const auto r = mapmaker({"run", "imp.yaml", "--out", "out"}, dir_);
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find(", 2147483648] (intervals has"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("-2147483648"), std::string::npos) << r.output;
+}
+
 TEST_F(BadData, ANanInTheTodNamesItsIntervalAndSample) {
   Arrays a;
   a.tod[700] = std::nan("");

@@ -271,6 +271,57 @@ TEST_F(Cli, SolvedMapsAreWrittenAsHealpixFitsWithUnseenOutside) {
   EXPECT_EQ(unit, "K_CMB");
 }
 
+// output.products: the map's file gains HITS, RCOND, the white-noise
+// covariance and the binned map as columns. With white noise (f_knee 0) N⁻¹
+// is diagonal, so the GLS map is the binned map; the hits add up to the
+// samples that have a pixel; a pixel's II is 1/(c_0 hits) for I.
+TEST_F(Cli, MapProductsAreColumnsBesideTheMap) {
+  const auto r = mapmaker({"run", "tiny.yaml", "--out", "prod", "--set", "output.products=true", "--set",
+                           "sweep.noise.fknee_hz=[0.0]", "--set", "solver.tolerance=1e-12", "--set",
+                           "solver.max_iterations=3000"},
+                          dir_);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string path = (dir_ / "prod" / "run1_map.fits").string();
+  fitshandle f;
+  f.open(path);
+  f.goto_hdu(2);
+  ASSERT_EQ(f.ncols(), 14);
+  std::string name, unit;
+  f.get_key("TTYPE4", name);
+  EXPECT_EQ(name, "HITS");
+  f.get_key("TTYPE12", name);
+  EXPECT_EQ(name, "BINNED_I");
+  f.get_key("TUNIT6", unit);
+  EXPECT_EQ(unit, "K_CMB^2");
+  auto column = [&](int c) {
+    Healpix_Map<double> m;
+    read_Healpix_map_from_fits(path, m, c);
+    return m;
+  };
+  const Healpix_Map<double> i = column(1), q = column(2), hits = column(4), rcond = column(5), ii = column(6),
+                            bi = column(12), bq = column(13);
+  const auto runs = read_tsv(dir_ / "prod" / "runs.tsv");
+  auto at = [&](const std::string& c) {
+    return runs[1][static_cast<std::size_t>(std::find(runs[0].begin(), runs[0].end(), c) - runs[0].begin())];
+  };
+  double hit_sum = 0, worst = 0, scale = 0;
+  for (int p = 0; p < i.Npix(); ++p) {
+    if (!(i[p] > -1e30)) {
+      EXPECT_FALSE(hits[p] > -1e30) << p;  // every product is UNSEEN outside the solved pixels
+      continue;
+    }
+    hit_sum += hits[p];
+    EXPECT_GT(rcond[p], 0.0);
+    EXPECT_LE(rcond[p], 1.0);
+    EXPECT_GT(ii[p], 0.0);
+    worst = std::max({worst, std::abs(bi[p] - i[p]), std::abs(bq[p] - q[p])});
+    scale = std::max(scale, std::abs(i[p]));
+  }
+  EXPECT_LE(hit_sum, std::stod(at("samples")));
+  EXPECT_GT(hit_sum, 0.9 * std::stod(at("samples")));
+  EXPECT_LT(worst, 1e-8 * scale) << "the binned map is the GLS map under white noise";
+}
+
 TEST_F(Cli, SolvedMapsAreDrawnBesideTheInputAndTheResidualOnlyWithPlots) {
   const auto r = mapmaker({"run", "tiny.yaml", "--out", "maps", "--set", "output.maps=true", "--set",
                            "sweep.noise.fknee_hz=[1.0]"},

@@ -118,6 +118,17 @@ TEST_F(NpyFile, UnsupportedHeadersAreRefusedSayingWhy) {
   EXPECT_NE(error_of(path("none.npy")).find("no such file"), std::string::npos);
 }
 
+// A 4 GiB header length was a bare std::bad_alloc (issue 31): refused with
+// its number before any buffer is asked for.
+TEST_F(NpyFile, AnImpossibleHeaderLengthIsRefusedByItsNumber) {
+  std::ofstream f(path("huge.npy"), std::ios::binary);
+  f.write("\x93NUMPY\x02\x00\xff\xff\xff\xff", 12);
+  f << "{'descr': '<f8'}";
+  f.close();
+  const std::string e = error_of(path("huge.npy"));
+  EXPECT_NE(e.find("header length 4294967295 bytes: more than any .npy header"), std::string::npos) << e;
+}
+
 TEST_F(NpyFile, WriterRefusesAShapeThatDoesNotMatchTheValues) {
   const std::vector<double> v(6);
   EXPECT_THROW(write_npy(path("w.npy"), std::span<const double>(v), {4, 2}), NpyError);
