@@ -199,6 +199,17 @@ TridiagonalPairs tridiagonal_pairs(const std::vector<double>& alpha, const std::
   return out;
 }
 
+// A RitzSpace holding T_m's kept values and residuals and every Ritz value,
+// its Z_D still to be formed from pairs.y.
+RitzSpace space_of(TridiagonalPairs& pairs, std::size_t m) {
+  RitzSpace out;
+  out.krylov_dim = m;
+  out.values = std::move(pairs.values);
+  out.residuals = std::move(pairs.residuals);
+  out.all_values = std::move(pairs.all_values);
+  return out;
+}
+
 }  // namespace
 
 RitzSpace lanczos_ritz(const SolveResult& r, const PixelDomain& domain, const RitzSelection& select) {
@@ -206,11 +217,7 @@ RitzSpace lanczos_ritz(const SolveResult& r, const PixelDomain& domain, const Ri
   if (m == 0 || r.lanczos_vectors.size() < m || r.beta.size() < m)
     throw std::invalid_argument("lanczos_ritz: the PCG result holds no Lanczos information (keep_lanczos_vectors)");
   TridiagonalPairs pairs = tridiagonal_pairs(r.alpha, r.beta, select);
-  RitzSpace out;
-  out.krylov_dim = m;
-  out.values = std::move(pairs.values);
-  out.residuals = std::move(pairs.residuals);
-  out.all_values = std::move(pairs.all_values);
+  RitzSpace out = space_of(pairs, m);
   std::vector<Eigen::VectorXd> kept;
   for (Eigen::Index j = 0; j < pairs.y.cols(); ++j) kept.push_back(pairs.y.col(j));
   const bool with_products = r.lanczos_products.size() >= m;
@@ -227,11 +234,7 @@ RitzSpace regenerated_lanczos_ritz(const SolveResult& first, const LinearOperato
   if (steps == 0 || first.beta.size() < steps)
     throw std::invalid_argument("regenerated_lanczos_ritz: the first PCG solve made no iteration");
   TridiagonalPairs pairs = tridiagonal_pairs(first.alpha, first.beta, select);
-  RitzSpace out;
-  out.krylov_dim = steps;
-  out.values = std::move(pairs.values);
-  out.residuals = std::move(pairs.residuals);
-  out.all_values = std::move(pairs.all_values);
+  RitzSpace out = space_of(pairs, steps);
   out.a_products = static_cast<double>(first.iterations + 1);
   const std::size_t n = b.size(), k = static_cast<std::size_t>(pairs.y.cols());
   if (k == 0) {  // nothing kept: no second solve
