@@ -1,13 +1,13 @@
 #include "experiments/run/problem.hpp"
 
-#include "experiments/run/map_products.hpp"
-
 #include <spdlog/fmt/fmt.h>
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <array>
 
 #include "experiments/run/all_or_none.hpp"
+#include "experiments/run/map_products.hpp"
 
 namespace mm::exp {
 
@@ -59,6 +59,35 @@ TimeDomain simulated_time_domain(const sim::Observation& obs, const SolverSpec& 
   return td;
 }
 
+namespace {
+
+// A band-limited N⁻¹ row whose sum c_0 + 2 Σ c_k is negative has a negative
+// spectrum at f = 0: a long interval's block is then indefinite along slow
+// modes, and the I map's large scales are corrupted without any breakdown
+// (a fitted α of 2.28 cut to λ_T = 128 raised the I noise 50×, docs/python.md).
+// The paper's α = 2 leaves the sum slightly positive. Warned, not refused:
+// the solve may still be usable, and the cure (a longer λ_T, apodization) is
+// the user's choice.
+void warn_if_not_positive_at_zero(const std::vector<std::vector<double>>& rows, const SampleOrigin& where) {
+  std::size_t bad = 0, first = 0;
+  double worst = 0;
+  for (std::size_t j = 0; j < rows.size(); ++j) {
+    if (rows[j].empty() || !(rows[j][0] > 0)) continue;  // refused by the validation
+    double sum = rows[j][0];
+    for (std::size_t k = 1; k < rows[j].size(); ++k) sum += 2 * rows[j][k];
+    if (sum >= 0) continue;
+    if (bad++ == 0) first = j;
+    worst = std::min(worst, sum / rows[j][0]);
+  }
+  if (bad > 0)
+    spdlog::warn("{}: the N⁻¹ rows of {} interval(s) (the first: interval {}) sum to a negative value (down to {:.2g} "
+                 "c_0): the band-limited N⁻¹ is not positive at f = 0, which corrupts the I map's large scales; a "
+                 "longer solver.lambda_t or solver.apodize cures it (a noise slope above 2, noise.alpha?)",
+                 where.source, bad, where.first_interval + first, worst);
+}
+
+}  // namespace
+
 Problem assemble_problem(TimeDomain td, const SolverSpec& spec, const Communicator& comm) {
   // Each process checks its own share; they agree before the first reduction
   // below, so that a bad share fails every process alike instead of leaving
@@ -69,6 +98,7 @@ Problem assemble_problem(TimeDomain td, const SolverSpec& spec, const Communicat
     validate_samples(td.tod, td.qu_weights, td.interval_begin, td.origin);
     validate_angles(td.psi_rad, td.interval_begin, td.origin);
   });
+  warn_if_not_positive_at_zero(td.ninv_rows, td.origin);
   Problem pb;
   pb.first_interval = td.origin.first_interval;
   pb.total_intervals = td.origin.first_interval + td.ninv_rows.size();  // the caller sets the whole scan's count

@@ -156,6 +156,26 @@ TEST_F(Cli, FlaggedSamplesAndExcludedPixelsLeaveNoTraceInANoiseFreeMap) {
   }
 }
 
+// A noise slope above 2 cut to a short band gives N⁻¹ rows with a negative
+// sum, which corrupts the I map's large scales silently: warned, naming the
+// cure; the paper's slope 2 is not.
+TEST_F(Cli, AnNinvRowNegativeAtZeroFrequencyIsWarned) {
+  std::ofstream(dir_ / "steep.yaml") << "name: steep\nseed: 5\n"
+                                        "scan: {nside: 32, grid: {lines: 24, passes: 2}}\n"
+                                        "sky: {enabled: false}\n"
+                                        "solver: {lambda_t: 128, max_iterations: 50}\n"
+                                        "output: {plots: false}\n"
+                                        "sweep:\n  noise.alpha: [2.0, 2.5]\n";
+  const auto t = mapmaker({"run", "steep.yaml", "--out", "steep"}, dir_);
+  ASSERT_EQ(t.status == 0 || t.status == 3, true) << t.output;  // a short max_iterations may leave runs unconverged
+  const auto warned = t.output.find("sum to a negative value");
+  ASSERT_NE(warned, std::string::npos) << t.output;
+  EXPECT_NE(t.output.find("solver.lambda_t or solver.apodize"), std::string::npos) << t.output;
+  // Once, for the steep run only: the line names run 2's progress after it.
+  EXPECT_EQ(t.output.find("sum to a negative value", warned + 1), std::string::npos) << t.output;
+  EXPECT_LT(t.output.find("run 2/2"), warned) << t.output;
+}
+
 // A Monte-Carlo series restarted per solve: every solve harvests its own Z_D
 // from M_BD (the second used to start from the first one's spent
 // preconditioner, a null one: undefined behaviour, caught by the sanitized run).
