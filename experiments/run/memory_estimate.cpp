@@ -87,7 +87,8 @@ MemoryEstimate estimate_memory(const RunSpec& run, const OutputSpec& output, int
   const SolverSpec& sv = run.solver;
   const bool posterior = sv.coarse_space == "a_posteriori" || sv.coarse_space == "a_posteriori_cg";  // a prior b
   const bool cg_from_first = sv.coarse_space == "a_posteriori_cg" && run.noise.realisations > 1;
-  m.rhs_bytes = vec * (run.noise.realisations - 1 + (posterior && !cg_from_first ? 1 : 0));
+  // Beside each b its Pᵀ diag(N⁻¹) d for the binned map (map_products.hpp).
+  m.rhs_bytes = vec * (run.noise.realisations - 1 + (posterior && !cg_from_first ? 1 : 0) + run.noise.realisations);
   // a_posteriori: Arnoldi basis of krylov_steps + 1 vectors and the Hessenberg
   // matrix; a_posteriori_cg: PCG keeps one Lanczos vector per iteration of its
   // prior (or first) solve, at most max_iterations + 1.

@@ -18,7 +18,8 @@ struct MemoryEstimate {
   sim::ScanSize size;
   double simulation_bytes = 0;  // P and the TOD as the scan streams in, and the longest interval's noise generation
   double solver_bytes = 0;      // compressed pointing + N⁻¹'s FFTs (buffers, plans, spectra) + pixel-domain vectors
-  double rhs_bytes = 0;         // the right-hand sides beyond the first: Monte-Carlo series, prior solve
+  double rhs_bytes = 0;         // the right-hand sides beyond the first (Monte-Carlo series, prior solve), and
+                                // every realisation's binned Pᵀ diag(N⁻¹) d
   double krylov_bytes = 0;      // Arnoldi/Lanczos bases (a posteriori set-up, spectrum study), at their bound
   double coarse_bytes = 0;      // two-level: Z (when dense) and A Z, at most dim Z columns each
   double sky_bytes = 0;         // a_lm and maps at the sky's nside

@@ -23,10 +23,10 @@ MemoryEstimate estimate(const std::string& extra) {
 TEST(MemoryEstimate, CountsMonteCarloRightHandSides) {
   const auto one = estimate(""), ten = estimate("noise: {realisations: 10}\n"),
              many = estimate("noise: {realisations: 1000}\n");
-  EXPECT_EQ(one.rhs_bytes, 0.0);
-  EXPECT_GT(ten.rhs_bytes, 0.0);
-  // Nine more pixel vectors of I Q U doubles.
-  EXPECT_NEAR(ten.rhs_bytes, 9 * 3 * 8 * 1.1 * static_cast<double>(ten.size.pixels_estimate), 1.0);
+  // Each realisation's binned Pᵀ diag(N⁻¹) d, and nine more b: pixel vectors of I Q U doubles.
+  const double vec = 3 * 8 * 1.1 * static_cast<double>(ten.size.pixels_estimate);
+  EXPECT_NEAR(one.rhs_bytes, 1 * vec, 1.0);
+  EXPECT_NEAR(ten.rhs_bytes, (9 + 10) * vec, 1.0);
   // Ten fit beside the noise generation's peak; a thousand set the run's,
   // made while the TOD is still held (8 B a sample).
   const double n = static_cast<double>(many.size.samples);
