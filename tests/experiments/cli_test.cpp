@@ -167,7 +167,7 @@ TEST_F(Cli, AnNinvRowNegativeAtZeroFrequencyIsWarned) {
                                         "output: {plots: false}\n"
                                         "sweep:\n  noise.alpha: [2.0, 2.5]\n";
   const auto t = mapmaker({"run", "steep.yaml", "--out", "steep"}, dir_);
-  ASSERT_EQ(t.status == 0 || t.status == 3, true) << t.output;  // a short max_iterations may leave runs unconverged
+  ASSERT_EQ(t.status, 0) << t.output;  // unconverged runs (max_iterations 50) fail only with --strict
   const auto warned = t.output.find("sum to a negative value");
   ASSERT_NE(warned, std::string::npos) << t.output;
   EXPECT_NE(t.output.find("solver.lambda_t or solver.apodize"), std::string::npos) << t.output;
