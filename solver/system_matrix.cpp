@@ -42,21 +42,34 @@ void SystemMatrix::weighted_transpose(Gather&& gather, std::span<double> y, std:
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads_) if (threads_ > 1)
     for (int k = 0; k < slots; ++k)
       if (active.empty() || active[marginal_.interval(k)]) marginal_.solve(k, flagged_values_[static_cast<std::size_t>(k)]);
+    // Few flagged samples (an isolated glitch, the samples of a few excluded
+    // pixels): N⁻¹ ẑ summed directly around each, n_f (2λ + 1) terms, where a
+    // second band product would cost the whole interval again (3 flagged
+    // samples doubled a 128,000-sample grid's time per iteration).
     std::vector<char> flagged_active(noise_->n_intervals(), 0);
+    std::vector<int> direct;
     for (int k = 0; k < slots; ++k) {
       const std::size_t j = marginal_.interval(k);
-      flagged_active[j] = active.empty() || active[j];
+      if (!active.empty() && !active[j]) continue;
+      const double terms = static_cast<double>(marginal_.offsets(k).size()) *
+                           static_cast<double>(2 * noise_->block(j).lambda() + 1);
+      if (terms <= kDirectTermsPerSample * static_cast<double>(noise_->interval_end(j) - noise_->interval_begin(j)))
+        direct.push_back(k);
+      else
+        flagged_active[j] = 1;
     }
-    accumulate(
-        [&](std::size_t j, std::size_t i0, std::size_t i1, double* dst) {
-          std::fill(dst, dst + (i1 - i0), 0.0);
-          const int k = marginal_.slot_of(j);
-          const std::span<const std::size_t> off = marginal_.offsets(k);
-          const std::vector<double>& z = flagged_values_[static_cast<std::size_t>(k)];
-          for (auto at = std::lower_bound(off.begin(), off.end(), i0); at != off.end() && *at < i1; ++at)
-            dst[*at - i0] = -z[static_cast<std::size_t>(at - off.begin())];
-        },
-        y, flagged_active, false);
+    if (!direct.empty()) subtract_direct(direct, y);
+    if (std::find(flagged_active.begin(), flagged_active.end(), 1) != flagged_active.end())
+      accumulate(
+          [&](std::size_t j, std::size_t i0, std::size_t i1, double* dst) {
+            std::fill(dst, dst + (i1 - i0), 0.0);
+            const int k = marginal_.slot_of(j);
+            const std::span<const std::size_t> off = marginal_.offsets(k);
+            const std::vector<double>& z = flagged_values_[static_cast<std::size_t>(k)];
+            for (auto at = std::lower_bound(off.begin(), off.end(), i0); at != off.end() && *at < i1; ++at)
+              dst[*at - i0] = -z[static_cast<std::size_t>(at - off.begin())];
+          },
+          y, flagged_active, false);
   }
   // Sum the threads' partial maps in a fixed order; with the static schedule the
   // result is the same on every run with the same thread count.
@@ -67,6 +80,42 @@ void SystemMatrix::weighted_transpose(Gather&& gather, std::span<double> y, std:
   if (timing_) {
     timings_.reduce_s += now_s() - t0;
     ++timings_.products;
+  }
+}
+
+void SystemMatrix::subtract_direct(const std::vector<int>& slots, std::span<double> y) const {
+  const auto count = static_cast<int>(slots.size());
+#pragma omp parallel num_threads(threads_) if (threads_ > 1)
+  {
+    const auto tid = static_cast<std::size_t>(omp_get_thread_num());
+    std::span<double> acc = tid == 0 ? y : std::span<double>(partial_[tid - 1]);
+    std::vector<double> c;
+    // Static: the same slot on the same thread every product, so the partial
+    // maps add in a fixed order (the result does not depend on the run).
+#pragma omp for schedule(static, 1)
+    for (int i = 0; i < count; ++i) {
+      const int k = slots[static_cast<std::size_t>(i)];
+      const std::size_t j = marginal_.interval(k), begin = noise_->interval_begin(j);
+      const std::size_t n = noise_->interval_end(j) - begin;
+      const std::span<const double> row = noise_->block(j).row();
+      const std::size_t lambda = row.size() - 1;
+      const std::span<const std::size_t> off = marginal_.offsets(k);
+      const std::vector<double>& z = flagged_values_[static_cast<std::size_t>(k)];
+      // Windows [f − λ, f + λ] of consecutive flagged samples merged into runs.
+      for (std::size_t a = 0; a < off.size();) {
+        const std::size_t r0 = off[a] > lambda ? off[a] - lambda : 0;
+        std::size_t last = a;
+        while (last + 1 < off.size() && off[last + 1] <= off[last] + 2 * lambda + 1) ++last;
+        const std::size_t r1 = std::min(n, off[last] + lambda + 1);
+        c.assign(r1 - r0, 0.0);
+        for (std::size_t f = a; f <= last; ++f) {
+          const std::size_t t0 = off[f] > lambda ? off[f] - lambda : 0, t1 = std::min(n, off[f] + lambda + 1);
+          for (std::size_t t = t0; t < t1; ++t) c[t - r0] -= z[f] * row[t > off[f] ? t - off[f] : off[f] - t];
+        }
+        pointing_->point_add(c.data(), begin + r0, begin + r1, acc);
+        a = last + 1;
+      }
+    }
   }
 }
 

@@ -78,6 +78,12 @@ class SystemMatrix final : public LinearOperator {
   // active: (n_intervals) or empty for all.
   template <class Gather>
   void weighted_transpose(Gather&& gather, std::span<double> y, std::span<const char> active = {}) const;
+  // y −= Pᵀ N⁻¹ ẑ for the given slots of marginal_ (ẑ in flagged_values_), by
+  // direct sums over each flagged sample's band: into y and the partial maps.
+  void subtract_direct(const std::vector<int>& slots, std::span<double> y) const;
+  // A slot's correction is summed directly while n_f (2λ + 1) is at most this
+  // times its interval's samples; beyond, a second band product is cheaper.
+  static constexpr double kDirectTermsPerSample = 16;
   // Adds Pᵀ N⁻¹ s of the active intervals into y and the threads' partial
   // maps; record_flagged: also keeps (N⁻¹ s)_f in flagged_values_.
   template <class Gather>
