@@ -14,8 +14,9 @@
 // so for a TOD y that is zero at f (y = P x, or G d):
 //   Pᵀ N_gg⁻¹ y = Pᵀ N⁻¹ y − Pᵀ N⁻¹ ẑ,   ẑ: K⁻¹ (N⁻¹ y)_f put at f, zero elsewhere.
 // SystemMatrix records (N⁻¹ y)_f as its band product streams by, solves
-// with K (here), and subtracts a second band product of ẑ, only on the
-// intervals that hold flagged samples. Equivalent to solving for one extra
+// with K (here), and subtracts Pᵀ N⁻¹ ẑ, only on the intervals that hold
+// flagged samples: summed directly over their bands where they are few, a
+// second band product where they are many. Equivalent to solving for one extra
 // amplitude per flagged sample (their marginalisation), without the extra
 // unknowns. K is banded (|t − t'| ≤ λ) and sparse, factorised once per
 // interval (sparse LDLᵀ, AMD ordering): a contiguous cut of L samples costs

@@ -11,8 +11,9 @@
 // per product: de-pointing of n_samples·(1 + 2λ/B) samples, 2 FFTs of length L
 // per block, pointing of n_samples, 1 pixel-space reduction. Samples with no
 // pixel (flagged, or in an excluded pixel) are marginalised
-// (marginal_samples.hpp): each interval holding some costs a second band
-// product and a sparse solve.
+// (marginal_samples.hpp): each interval holding some costs a sparse solve
+// and a correction, summed directly over the flagged samples' bands where
+// they are few (kDirectTermsPerSample), else a second band product.
 #include <cstddef>
 #include <span>
 #include <vector>
