@@ -179,7 +179,9 @@ foreach(shard 0-10 11-21 22-32 33-43)
   add_test(NAME TwoLevelBatteryNeverLosesNorHangsOnRoundOff.${shard}
     COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/two_level/battery.py $<TARGET_FILE:mapmaker> --problems ${shard}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(TwoLevelBatteryNeverLosesNorHangsOnRoundOff.${shard} PROPERTIES LABELS battery TIMEOUT 1200)
+  # 1800 s: shard 11-21 holds p17 (M_BD 1778 iterations), 480 s alone on
+  # an idle 2-core machine (2026-12-25); 1200 s was hit with a build beside it.
+  set_tests_properties(TwoLevelBatteryNeverLosesNorHangsOnRoundOff.${shard} PROPERTIES LABELS battery TIMEOUT 1800)
 endforeach()
 add_test(NAME TwoLevelBatteryNeverLosesNorHangsOnRoundOff.fixed
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/two_level/battery.py $<TARGET_FILE:mapmaker> --problems "" --fixed
