@@ -31,6 +31,7 @@ add_library(mapmaker_experiments
   io/output_staging.cpp
   run/peak_memory.cpp
   run/run_data.cpp
+  run/make_scan.cpp
   run/map_products.cpp
   run/run_journal.cpp
   run/simulated_share.cpp

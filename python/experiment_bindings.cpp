@@ -108,6 +108,10 @@ py::dict simulate(const py::handle& spec_obj, int index, const std::vector<std::
     iv[2 * j + 1] = static_cast<int64_t>(first_sample + obs->scan.interval_begin[j + 1]);
   }
   d["intervals"] = array_of<int64_t>(iv, {sk, 2});
+  std::vector<int64_t> detector(k);  // (K) the scan.detectors entry each interval is from
+  for (std::size_t j = 0; j < k; ++j)
+    detector[j] = static_cast<int64_t>(exp::detector_of_interval(run.scan, obs->scan.first_interval + j));
+  d["detector"] = array_of<int64_t>(detector, {sk});
   const std::size_t width = static_cast<std::size_t>(run.solver.lambda_t) + 1;
   std::vector<double> padded(k * width, 0.0);  // (K × (λ_T + 1)), a short interval's row padded with zeros
   for (std::size_t j = 0; j < k; ++j)
@@ -130,15 +134,14 @@ py::dict simulate(const py::handle& spec_obj, int index, const std::vector<std::
   if (run.sky.enabled) {
     const sim::SkyMaps& sky = skies.get(run.sky, run.scan.nside);
     const std::size_t npix = sky.i.size();
-    std::vector<double> x(npix * ns);  // (n_pix × n_stokes) I [Q U], the export's sky.npy
-    for (std::size_t p = 0; p < npix; ++p) {
-      x[p * ns] = sky.i[p];
-      if (ns == 3) {
-        x[p * 3 + 1] = sky.q[p];
-        x[p * 3 + 2] = sky.u[p];
-      }
+    // (n_stokes × n_pix) I [Q U], healpy's layout and Result.map's (the
+    // export's sky.npy is its transpose).
+    std::vector<double> x(sky.i);
+    if (ns == 3) {
+      x.insert(x.end(), sky.q.begin(), sky.q.end());
+      x.insert(x.end(), sky.u.begin(), sky.u.end());
     }
-    d["sky"] = array_of<double>(x, {static_cast<py::ssize_t>(npix), static_cast<py::ssize_t>(ns)});
+    d["sky"] = array_of<double>(x, {static_cast<py::ssize_t>(ns), static_cast<py::ssize_t>(npix)});
   } else {
     d["sky"] = py::none();
   }

@@ -1,6 +1,7 @@
 add_library(mapmaker_sim
   circle_scan.cpp
   cmb_sky.cpp
+  detector.cpp
   grid_scan.cpp
   noise.cpp
   noise_fit.cpp

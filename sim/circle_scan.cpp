@@ -15,9 +15,10 @@ namespace mm::sim {
 namespace {
 constexpr double deg = std::numbers::pi / 180.0;
 
-// Calls f(direction, track position) for every sample of the circle passes
-// [first, last) (a pass: one circle in one repetition, all its revolutions),
-// in time order. The track is the circle; each revolution retraces it.
+// Calls f(direction, motion, track position) for every sample of the circle
+// passes [first, last) (a pass: one circle in one repetition, all its
+// revolutions), in time order; motion is the unit tangent the boresight moves
+// along. The track is the circle; each revolution retraces it.
 template <class F>
 void for_each_sample(const CircleScanParams& p, std::size_t first, std::size_t last, F&& f) {
   const std::size_t s = p.samples_per_revolution;
@@ -33,8 +34,9 @@ void for_each_sample(const CircleScanParams& p, std::size_t first, std::size_t l
     for (at.retrace = 0; at.retrace < revs; ++at.retrace)
       for (at.along = 0; at.along < s; ++at.along) {
         const double phi = 2 * std::numbers::pi * static_cast<double>(at.along) / static_cast<double>(s);
-        const vec3 dir = centre * std::cos(rho) + (e1 * std::cos(phi) + e2 * std::sin(phi)) * std::sin(rho);
-        f(dir, at);
+        const double cp = std::cos(phi), sp = std::sin(phi);
+        const vec3 dir = centre * std::cos(rho) + (e1 * cp + e2 * sp) * std::sin(rho);
+        f(dir, e2 * cp - e1 * sp, at);
       }
   }
 }
@@ -105,7 +107,8 @@ Scan circle_scan(const CircleScanParams& p, Polariser polariser) {
   return circle_scan(p, polariser, 0, circle_scan_size(p, polariser).intervals);
 }
 
-Scan circle_scan(const CircleScanParams& p, Polariser polariser, std::size_t first, std::size_t last) {
+Scan circle_scan(const CircleScanParams& p, Polariser polariser, std::size_t first, std::size_t last,
+                 const Detector& detector) {
   Scan scan;
   scan.nside = p.nside;
   scan.first_interval = first;
@@ -113,12 +116,12 @@ Scan circle_scan(const CircleScanParams& p, Polariser polariser, std::size_t fir
   const std::size_t n_pass = p.interval_per_circle ? last - first : (first < last ? passes(p, polariser) : 0);
   scan.pixels.reserve(n_pass * per_pass);
   scan.psi_rad.reserve(n_pass * per_pass);
-  scan.interval_begin = circle_scan_blocks(p, polariser, first, last, append_to(scan));
+  scan.interval_begin = circle_scan_blocks(p, polariser, first, last, append_to(scan), detector);
   return scan;
 }
 
 std::vector<std::size_t> circle_scan_blocks(const CircleScanParams& p, Polariser polariser, std::size_t first,
-                                            std::size_t last, const SampleSink& sink) {
+                                            std::size_t last, const SampleSink& sink, const Detector& detector) {
   const ScanSize size = circle_scan_size(p, polariser);
   if (first > last || last > size.intervals)
     throw std::invalid_argument("circle_scan: intervals [" + std::to_string(first) + ", " + std::to_string(last) +
@@ -130,8 +133,10 @@ std::vector<std::size_t> circle_scan_blocks(const CircleScanParams& p, Polariser
   const Healpix_Base hp(p.nside, RING, SET_NSIDE);
   const std::size_t per_pass = static_cast<std::size_t>(p.revolutions) * p.samples_per_revolution;
   SampleBlocks blocks(sink);
-  for_each_sample(p, pass_lo, pass_hi, [&](const vec3& dir, const TrackPosition& at) {
-    blocks.push(hp.vec2pix(dir), polariser_angle(polariser, at));
+  // The spinning focal plane's frame: x along the motion, y to its left.
+  for_each_sample(p, pass_lo, pass_hi, [&](const vec3& dir, const vec3& motion, const TrackPosition& at) {
+    const vec3 seen = detector.at_boresight() ? dir : detector_direction(detector, dir, motion, crossprod(dir, motion));
+    blocks.push(hp.vec2pix(seen), detector_psi(detector, polariser_angle(polariser, at)));
   });
   const std::size_t n = blocks.finish();
   std::vector<std::size_t> begin{0};
@@ -142,15 +147,18 @@ std::vector<std::size_t> circle_scan_blocks(const CircleScanParams& p, Polariser
   return begin;
 }
 
-std::size_t count_observed_pixels(const CircleScanParams& p) {
+std::size_t count_observed_pixels(const CircleScanParams& p, std::span<const Detector> detectors) {
   const Healpix_Base hp(p.nside, RING, SET_NSIDE);
   std::vector<bool> seen(static_cast<std::size_t>(hp.Npix()), false);
   // Repetitions and revolutions retrace the same directions: one of each suffices.
   CircleScanParams once = p;
   once.revolutions = 1;
-  for_each_sample(once, 0, static_cast<std::size_t>(once.circles), [&](const vec3& dir, const TrackPosition&) {
-    seen[static_cast<std::size_t>(hp.vec2pix(dir))] = true;
-  });
+  const Detector boresight;
+  for (const Detector& d : detectors.empty() ? std::span<const Detector>(&boresight, 1) : detectors)
+    for_each_sample(once, 0, static_cast<std::size_t>(once.circles),
+                    [&](const vec3& dir, const vec3& motion, const TrackPosition&) {
+                      seen[static_cast<std::size_t>(hp.vec2pix(detector_direction(d, dir, motion, crossprod(dir, motion))))] = true;
+                    });
   std::size_t n = 0;
   for (bool b : seen) n += b ? 1 : 0;
   return n;

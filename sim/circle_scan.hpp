@@ -12,8 +12,10 @@
 //     one stationary interval per circle (per circle and repetition with the
 //     slow polariser). big_circles() scales the circles and samples down.
 #include <cstddef>
+#include <span>
 #include <vector>
 
+#include "sim/detector.hpp"
 #include "sim/polariser.hpp"
 #include "sim/scan.hpp"
 
@@ -47,16 +49,19 @@ Scan circle_scan(const CircleScanParams& p, Polariser polariser);
 // Only the stationary intervals [first, last) of that scan, generated alone
 // (one process's share): the same samples, angles and noise keys as in the
 // whole scan (Scan::first_interval = first).
-Scan circle_scan(const CircleScanParams& p, Polariser polariser, std::size_t first, std::size_t last);
+// detector: whose samples (the boresight's by default).
+Scan circle_scan(const CircleScanParams& p, Polariser polariser, std::size_t first, std::size_t last,
+                 const Detector& detector = {});
 
 // The same samples streamed to a sink in blocks (scan.hpp) instead of held:
 // returns the intervals' (last − first + 1) offsets from 0.
 std::vector<std::size_t> circle_scan_blocks(const CircleScanParams& p, Polariser polariser, std::size_t first,
-                                            std::size_t last, const SampleSink& sink);
+                                            std::size_t last, const SampleSink& sink, const Detector& detector = {});
 
 // Distinct pixels the scan observes, computed by streaming the pointing into a
 // bitmap: no per-sample array is allocated (table 1 at case 3's full size).
-std::size_t count_observed_pixels(const CircleScanParams& p);
+// detectors: whose pixels are counted together (none: the boresight's).
+std::size_t count_observed_pixels(const CircleScanParams& p, std::span<const Detector> detectors = {});
 
 // Centre (longitude, degrees) of circle c: centres evenly spaced over the span.
 double circle_centre_lon_deg(const CircleScanParams& p, int c);

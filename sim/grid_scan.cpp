@@ -2,6 +2,7 @@
 
 #include <healpix_cxx/healpix_base.h>
 #include <healpix_cxx/pointing.h>
+#include <healpix_cxx/vec3.h>
 
 #include <cmath>
 #include <numbers>
@@ -31,17 +32,30 @@ ScanSize grid_scan_size(const GridScanParams& p, Polariser polariser) {
   return s;
 }
 
-Scan grid_scan(const GridScanParams& p, Polariser polariser) {
+Scan grid_scan(const GridScanParams& p, Polariser polariser, const Detector& detector) {
   Scan scan;
   scan.nside = p.nside;
   const std::size_t total = grid_scan_size(p, polariser).samples;
   scan.pixels.reserve(total);
   scan.psi_rad.reserve(total);
-  scan.interval_begin = grid_scan_blocks(p, polariser, append_to(scan));
+  scan.interval_begin = grid_scan_blocks(p, polariser, append_to(scan), detector);
   return scan;
 }
 
-std::vector<std::size_t> grid_scan_blocks(const GridScanParams& p, Polariser polariser, const SampleSink& sink) {
+namespace {
+// The pixel a detector sees while the boresight points at (lon, lat), in
+// the telescope's frame that does not turn with the scan: x east, y north.
+// The boresight keeps the angles' own pixel lookup.
+int64_t seen_pixel(const Healpix_Base& hp, const Detector& detector, double lon_rad, double lat_rad) {
+  if (detector.at_boresight()) return hp.ang2pix(pointing(std::numbers::pi / 2 - lat_rad, lon_rad));
+  const double cl = std::cos(lon_rad), sl = std::sin(lon_rad), cb = std::cos(lat_rad), sb = std::sin(lat_rad);
+  const vec3 b(cb * cl, cb * sl, sb), east(-sl, cl, 0.0), north(-sb * cl, -sb * sl, cb);
+  return hp.vec2pix(detector_direction(detector, b, east, north));
+}
+}  // namespace
+
+std::vector<std::size_t> grid_scan_blocks(const GridScanParams& p, Polariser polariser, const SampleSink& sink,
+                                          const Detector& detector) {
   const Healpix_Base hp(p.nside, RING, SET_NSIDE);
   const std::size_t per_line = samples_per_line(p);
   const int reps = scan_repetitions(polariser);
@@ -69,7 +83,7 @@ std::vector<std::size_t> grid_scan_blocks(const GridScanParams& p, Polariser pol
           const double lat = p.center_lat_deg + (rows ? across : along);
           double phi = lon * deg;
           if (phi < 0) phi += 2 * std::numbers::pi;
-          blocks.push(hp.ang2pix(pointing(std::numbers::pi / 2 - lat * deg, phi)), polariser_angle(polariser, at));
+          blocks.push(seen_pixel(hp, detector, phi, lat * deg), detector_psi(detector, polariser_angle(polariser, at)));
         }
       }
   return {0, blocks.finish()};

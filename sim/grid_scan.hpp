@@ -7,6 +7,7 @@
 // near 1e-3, the paper's regime (docs/method.md, "Scan speed and sampling").
 #include <vector>
 
+#include "sim/detector.hpp"
 #include "sim/polariser.hpp"
 #include "sim/scan.hpp"
 
@@ -26,10 +27,12 @@ struct GridScanParams {
 // round(patch / (speed / rate)), at least 1.
 std::size_t samples_per_line(const GridScanParams& p);
 ScanSize grid_scan_size(const GridScanParams& p, Polariser polariser);
-// One stationary interval covering the whole scan (paper case 1).
-Scan grid_scan(const GridScanParams& p, Polariser polariser);
+// One stationary interval covering the whole scan (paper case 1), as
+// `detector` sees it (the boresight by default).
+Scan grid_scan(const GridScanParams& p, Polariser polariser, const Detector& detector = {});
 // The same samples streamed to a sink in blocks (scan.hpp) instead of held:
 // returns the interval's offsets {0, n_samples}.
-std::vector<std::size_t> grid_scan_blocks(const GridScanParams& p, Polariser polariser, const SampleSink& sink);
+std::vector<std::size_t> grid_scan_blocks(const GridScanParams& p, Polariser polariser, const SampleSink& sink,
+                                          const Detector& detector = {});
 
 }  // namespace mm::sim

@@ -11,6 +11,7 @@ std::string to_string(Polariser p) {
     case Polariser::medium: return "medium";
     case Polariser::slow: return "slow";
     case Polariser::none: return "none";
+    case Polariser::fixed: return "fixed";
   }
   return "?";
 }
@@ -20,7 +21,8 @@ Polariser polariser_from_string(std::string_view s) {
   if (s == "medium") return Polariser::medium;
   if (s == "slow") return Polariser::slow;
   if (s == "none") return Polariser::none;
-  throw std::invalid_argument("expected fast | medium | slow | none");
+  if (s == "fixed") return Polariser::fixed;
+  throw std::invalid_argument("expected fast | medium | slow | none | fixed");
 }
 
 double polariser_angle(Polariser p, const TrackPosition& at) {
@@ -30,7 +32,8 @@ double polariser_angle(Polariser p, const TrackPosition& at) {
     case Polariser::fast: return step * quarter(at.along + at.retrace);
     case Polariser::medium: return step * quarter(at.first_segment + at.retrace);
     case Polariser::slow: return step * quarter(static_cast<std::size_t>(at.repetition));
-    case Polariser::none: return 0.0;
+    case Polariser::none:
+    case Polariser::fixed: return 0.0;
   }
   return 0.0;
 }

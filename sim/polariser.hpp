@@ -11,6 +11,7 @@ enum class Polariser {
   medium,  // +45° after each revolution of a circle, or each line (change of scan direction) of the grid
   slow,    // the whole scan repeated 4 times, +45° after each repetition
   none,    // total intensity only: no polarisation sensitivity
+  fixed,   // polarised, not modulated: each detector at its own angle (scan.detectors' psi_deg) throughout
 };
 
 std::string to_string(Polariser p);

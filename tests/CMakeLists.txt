@@ -53,6 +53,7 @@ mapmaker_test(sim_tests
   SOURCES
     sim/circle_scan_test.cpp
     sim/cmb_sky_test.cpp
+    sim/detector_test.cpp
     sim/grid_scan_test.cpp
     sim/noise_test.cpp
     sim/observation_test.cpp
@@ -73,6 +74,7 @@ mapmaker_test(experiments_tests
   SOURCES
     experiments/fits_maps_test.cpp
     experiments/knee_frequencies_test.cpp
+    experiments/make_scan_test.cpp
     experiments/import_counts_test.cpp
     experiments/input_file_test.cpp
     experiments/memory_estimate_test.cpp

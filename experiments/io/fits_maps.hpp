@@ -17,7 +17,7 @@ struct FitsColumns {
   std::string coordinates = "C";                 // COORDSYS: C (celestial), G, E
   // TTYPEn and TUNITn of each column (then `units` is unused); empty: HEALPix's
   // own names for 1 or 3 maps.
-  std::vector<std::string> names, column_units;
+  std::vector<std::string> names{}, column_units{};
 };
 
 // Replaces path through a temporary beside it (output_files.hpp); throws

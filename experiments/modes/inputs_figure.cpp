@@ -34,7 +34,7 @@ std::vector<std::string> write_inputs_figure(const ExperimentSpec& spec, const s
     for (int64_t p : scan.pixels) hits[static_cast<std::size_t>(p)] += 1;
     for (double& h : hits)
       if (h == 0) h = std::numeric_limits<double>::quiet_NaN();
-    write_healpix_fits((d / (tag + "_hits.fits")).string(), {{&hits}, "samples"});
+    write_healpix_fits((d / (tag + "_hits.fits")).string(), {.maps = {&hits}, .units = "samples"});
     written.push_back(tag + "_hits.fits");
     if (plots) {
       plots::render_healpix_map(hits, (d / (tag + "_hits.png")).string(),
@@ -58,7 +58,7 @@ std::vector<std::string> write_inputs_figure(const ExperimentSpec& spec, const s
 
     if (run.index == 1 && run.sky.enabled) {
       const auto sky = sim::simulate_cmb({run.sky.cl_file, run.sky.nside, run.sky.lmax, run.sky.fwhm_arcmin, run.sky.seed});
-      write_healpix_fits((d / "sky.fits").string(), {{&sky.i, &sky.q, &sky.u}, "K_CMB"});
+      write_healpix_fits((d / "sky.fits").string(), {.maps = {&sky.i, &sky.q, &sky.u}, .units = "K_CMB"});
       written.push_back("sky.fits");
       if (plots) {
         std::vector<double> uk(sky.i);

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <unordered_set>
+#include <vector>
 
 #include "experiments/io/tsv_table.hpp"
 #include "experiments/run/memory_estimate.hpp"
@@ -28,9 +29,17 @@ PaperSize paper_size(const std::string& c) {
 }
 
 std::size_t observed_pixels(const ScanSpec& s) {
-  if (s.type != "grid") return sim::count_observed_pixels(s.circles);
-  const sim::Scan scan = sim::grid_scan(s.grid, sim::Polariser::fast);  // ≈ 1e6 samples: small
-  return std::unordered_set<int64_t>(scan.pixels.begin(), scan.pixels.end()).size();
+  if (s.type != "grid") {
+    std::vector<sim::Detector> detectors;
+    for (const DetectorSpec& d : s.detectors) detectors.push_back(d.pointing);
+    return sim::count_observed_pixels(s.circles, detectors);
+  }
+  std::unordered_set<int64_t> seen;
+  for (const DetectorSpec& d : s.detectors) {
+    const sim::Scan scan = sim::grid_scan(s.grid, sim::Polariser::fast, d.pointing);  // ≈ 1e6 samples: small
+    seen.insert(scan.pixels.begin(), scan.pixels.end());
+  }
+  return seen.size();
 }
 
 }  // namespace

@@ -1,24 +1,33 @@
 #pragma once
 // The scan a ScanSpec describes, and its size known before generating it.
-#include <algorithm>
+// With several detectors (scan.detectors) the scan is each detector's scan
+// one after another: detector d's copy of the pattern's interval i is
+// interval d · K + i of the whole scan, K the pattern's intervals, so that
+// its noise, flags and MPI share are keyed as any interval's are.
+#include <cstddef>
 #include <utility>
 #include <vector>
 
 #include "experiments/spec/spec.hpp"
-#include "sim/circle_scan.hpp"
-#include "sim/grid_scan.hpp"
+#include "sim/scan.hpp"
 
 namespace mm::exp {
 
-inline sim::ScanSize scan_size(const ScanSpec& s) {
-  if (s.type == "grid") return sim::grid_scan_size(s.grid, s.polariser);
-  return sim::circle_scan_size(s.circles, s.polariser);
-}
+// The whole scan's size: the pattern's samples and intervals times the
+// detectors; observed pixels estimated from the area the focal plane covers.
+sim::ScanSize scan_size(const ScanSpec& s);
 
-inline sim::Scan make_scan(const ScanSpec& s) {
-  if (s.type == "grid") return sim::grid_scan(s.grid, s.polariser);
-  return sim::circle_scan(s.circles, s.polariser);
-}
+// The stationary intervals of the pattern one detector traces (K above).
+std::size_t pattern_intervals(const ScanSpec& s);
+
+// Which detector interval `interval` (of the whole scan) belongs to.
+std::size_t detector_of_interval(const ScanSpec& s, std::size_t interval);
+
+sim::Scan make_scan(const ScanSpec& s);
+
+// The intervals [first, last) of the whole scan, generated alone (what
+// scan_coverage walks one interval at a time).
+sim::Scan make_scan_intervals(const ScanSpec& s, std::size_t first, std::size_t last);
 
 // Where process `rank`'s share of a scan lies, and its shape: the scan with
 // its samples consumed (by stream_scan_share's sink) rather than held.
@@ -32,54 +41,21 @@ struct ScanShare {
 
 // The intervals [first, last) of process `rank`'s share among `size`,
 // balanced by samples (docs/method.md, "Parallel layout").
-inline std::pair<std::size_t, std::size_t> share_intervals(const ScanSpec& s, int rank, int size) {
-  const sim::ScanSize whole = scan_size(s);
-  if (size == 1) return {0, whole.intervals};
-  // The intervals of a scan are of equal length (one, or one per circle pass).
-  const std::size_t per_interval = whole.samples / std::max<std::size_t>(1, whole.intervals);
-  std::vector<std::size_t> begin(whole.intervals + 1);
-  for (std::size_t j = 0; j <= whole.intervals; ++j) begin[j] = j * per_interval;
-  const auto bounds = sim::split_intervals(begin, size);
-  return {bounds[static_cast<std::size_t>(rank)], bounds[static_cast<std::size_t>(rank) + 1]};
-}
+std::pair<std::size_t, std::size_t> share_intervals(const ScanSpec& s, int rank, int size);
 
 // The samples of process `rank`'s share, known before generating it.
-inline std::size_t share_samples(const ScanSpec& s, int rank, int size) {
-  const sim::ScanSize whole = scan_size(s);
-  const auto [first, last] = share_intervals(s, rank, size);
-  return (last - first) * (whole.samples / std::max<std::size_t>(1, whole.intervals));
-}
+std::size_t share_samples(const ScanSpec& s, int rank, int size);
 
 // The index in the whole scan of the first sample of process `rank`'s share
 // (what the simulated flags are keyed by: sim/sample_flags.hpp).
-inline std::size_t share_first_sample(const ScanSpec& s, int rank, int size) {
-  const sim::ScanSize whole = scan_size(s);
-  return share_intervals(s, rank, size).first * (whole.samples / std::max<std::size_t>(1, whole.intervals));
-}
+std::size_t share_first_sample(const ScanSpec& s, int rank, int size);
 
 // Process `rank`'s share of the scan among `size`, generated alone and
 // streamed to `sink` in blocks: no process generates the pointing of
 // intervals it does not hold, nor holds the pointing of its own whole.
-inline ScanShare stream_scan_share(const ScanSpec& s, int rank, int size, const sim::SampleSink& sink) {
-  const auto [first, last] = share_intervals(s, rank, size);
-  ScanShare share{s.nside, first, {0}};
-  if (s.type != "grid")
-    share.interval_begin = sim::circle_scan_blocks(s.circles, s.polariser, first, last, sink);
-  else if (first < last)  // the grid is one interval: all of it, or nothing
-    share.interval_begin = sim::grid_scan_blocks(s.grid, s.polariser, sink);
-  return share;
-}
+ScanShare stream_scan_share(const ScanSpec& s, int rank, int size, const sim::SampleSink& sink);
 
 // The same share held whole, as a Scan (what `export` writes).
-inline sim::Scan make_scan_share(const ScanSpec& s, int rank, int size) {
-  sim::Scan scan;
-  scan.pixels.reserve(share_samples(s, rank, size));
-  scan.psi_rad.reserve(scan.pixels.capacity());
-  const ScanShare share = stream_scan_share(s, rank, size, sim::append_to(scan));
-  scan.nside = share.nside;
-  scan.first_interval = share.first_interval;
-  scan.interval_begin = share.interval_begin;
-  return scan;
-}
+sim::Scan make_scan_share(const ScanSpec& s, int rank, int size);
 
 }  // namespace mm::exp

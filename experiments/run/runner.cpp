@@ -442,7 +442,7 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
       for (const auto& m3 : maps) cols.push_back(&m3);
       if (writer) {
         fs::create_directories(fs::path(cx.dir) / "journal");
-        FitsColumns fits{cols, "K_CMB"};
+        FitsColumns fits{.maps = cols, .units = "K_CMB"};
         fits.names = columns.names;
         fits.column_units = columns.units;
         write_healpix_fits(journal_map_path(cx.dir, hash, ks), fits);

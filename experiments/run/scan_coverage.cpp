@@ -4,13 +4,13 @@
 
 #include <array>
 #include <map>
+#include <tuple>
 #include <unordered_map>
 #include <utility>
 #include <vector>
 
 #include "experiments/run/make_scan.hpp"
 #include "experiments/run/simulated_share.hpp"
-#include "experiments/spec/knee_frequencies.hpp"
 #include "sim/noise.hpp"
 #include "solver/block_diagonal.hpp"
 #include "solver/inverse_noise.hpp"
@@ -27,15 +27,14 @@ struct Accumulator {
 };
 
 // N⁻¹_tt of an interval: the diagonal of its band-limited Toeplitz block, as
-// the solve builds it (one row per distinct knee frequency and length).
+// the solve builds it (one row per distinct noise model and length).
 class Diagonals {
  public:
   explicit Diagonals(const RunSpec& run) : run_(run) {}
   double of(std::size_t interval, std::size_t length) {
-    const double fknee = interval_fknee(run_, interval);
-    const auto key = std::make_pair(fknee, length);
+    const sim::NoiseParams np = interval_noise(run_, interval);
+    const auto key = std::make_tuple(np.sigma2_k2, np.fknee_hz, np.alpha, np.fmin_hz, length);
     if (auto it = cache_.find(key); it != cache_.end()) return it->second;
-    const sim::NoiseParams np = noise_params(run_, fknee);
     const InverseNoiseRowOptions opts{static_cast<std::size_t>(run_.solver.lambda_t), run_.solver.apodize};
     const double c0 = inverse_noise_row([&np](double f) { return np.psd(f); }, np.sample_rate_hz, length, opts)[0];
     return cache_[key] = c0;
@@ -43,7 +42,7 @@ class Diagonals {
 
  private:
   const RunSpec& run_;
-  std::map<std::pair<double, std::size_t>, double> cache_;
+  std::map<std::tuple<double, double, double, double, std::size_t>, double> cache_;
 };
 
 void accumulate(const sim::Scan& scan, Diagonals& diagonals, std::unordered_map<int64_t, Accumulator>& pixels) {
@@ -73,12 +72,7 @@ ScanCoverage scan_coverage(const RunSpec& run) {
   std::unordered_map<int64_t, Accumulator> pixels;
   pixels.reserve(size.pixels_estimate + size.pixels_estimate / 4);
   Diagonals diagonals(run);
-  if (run.scan.type == "grid") {
-    accumulate(make_scan(run.scan), diagonals, pixels);
-  } else {
-    for (std::size_t j = 0; j < size.intervals; ++j)
-      accumulate(sim::circle_scan(run.scan.circles, run.scan.polariser, j, j + 1), diagonals, pixels);
-  }
+  for (std::size_t j = 0; j < size.intervals; ++j) accumulate(make_scan_intervals(run.scan, j, j + 1), diagonals, pixels);
   c.observed = pixels.size();
   if (run.scan.polariser == sim::Polariser::none) return c;  // an I block is never singular once hit
   PixelBlocks blocks;
@@ -97,7 +91,8 @@ std::string excluded_pixels_warning(std::size_t excluded, std::size_t observed, 
   return fmt::format(
       "excluded {} of {} observed pixels ({:.1f} %, rcond < {}): they are seen at too few polariser angles for I, Q "
       "and U. Likely causes: tracks retraced fewer than 3 times under the medium polariser "
-      "(scan.circles.revolutions, scan.grid.passes), too few crossing scans, the pixels at a small scan's edge, or, "
+      "(scan.circles.revolutions, scan.grid.passes), too few crossing scans, the pixels at a small scan's edge, "
+      "fewer than 3 detector angles (scan.detectors' psi_deg) under the fixed polariser, or, "
       "for imported data, its own angles; solver.rcond_threshold sets the cut",
       excluded, observed, percent, rcond_threshold);
 }

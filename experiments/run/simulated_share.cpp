@@ -14,9 +14,20 @@ sim::NoiseParams noise_params(const RunSpec& run, double fknee_hz) {
   return {run.noise.sigma2_k2, fknee_hz, run.scan.sample_rate_hz, run.noise.alpha, run.noise.fmin_hz};
 }
 
+sim::NoiseParams interval_noise(const RunSpec& run, std::size_t interval) {
+  const std::size_t d = detector_of_interval(run.scan, interval);
+  const DetectorSpec& detector = run.scan.detectors.at(d);
+  const std::size_t in_pattern = interval - d * pattern_intervals(run.scan);
+  sim::NoiseParams np = noise_params(run, detector.fknee_hz.value_or(interval_fknee(run, in_pattern)));
+  np.sigma2_k2 = detector.sigma2_k2.value_or(np.sigma2_k2);
+  np.alpha = detector.alpha.value_or(np.alpha);
+  np.fmin_hz = detector.fmin_hz.value_or(np.fmin_hz);
+  return np;
+}
+
 std::vector<sim::NoiseParams> noise_models(const RunSpec& run, std::size_t first_interval, std::size_t intervals) {
   std::vector<sim::NoiseParams> noises;
-  for (std::size_t j = 0; j < intervals; ++j) noises.push_back(noise_params(run, interval_fknee(run, first_interval + j)));
+  for (std::size_t j = 0; j < intervals; ++j) noises.push_back(interval_noise(run, first_interval + j));
   return noises;
 }
 

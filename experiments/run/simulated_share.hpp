@@ -46,8 +46,13 @@ std::vector<double> input_at(const SimulatedShare& share, std::span<const int64_
 // one place a run's sim::NoiseParams are made.
 sim::NoiseParams noise_params(const RunSpec& run, double fknee_hz);
 
-// The noise model of each interval of a share: f_knee from run.noise's list
-// by the interval's index in the whole scan (interval_fknee).
+// The noise model of interval `interval` of the whole scan: its detector's
+// own values (scan.detectors) where given, run.noise's otherwise, f_knee
+// from run.noise's list by the interval's index in the pattern its detector
+// traces (interval_fknee), so every detector cycles the list alike.
+sim::NoiseParams interval_noise(const RunSpec& run, std::size_t interval);
+
+// The noise model of each interval of a share (interval_noise).
 std::vector<sim::NoiseParams> noise_models(const RunSpec& run, std::size_t first_interval, std::size_t intervals);
 
 // sky: at the scan's nside, held as `holders` says (sky_at_pixels.hpp:

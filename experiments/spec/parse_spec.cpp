@@ -101,6 +101,45 @@ sim::FlagParams parse_flags(YamlSection s) {
   return f;
 }
 
+// scan.detectors: a list of {offset_deg: [x, y], psi_deg, and any of the
+// noise keys sigma2_k2, fknee_hz, alpha, fmin_hz}, each in place of the noise
+// section's value for that detector (sim/detector.hpp; docs/experiments.md).
+std::vector<DetectorSpec> parse_detectors(YamlSection& s) {
+  const YAML::Node list = s.raw("detectors");
+  if (!list.IsDefined() || list.IsNull()) return {DetectorSpec{}};
+  if (!list.IsSequence() || list.size() == 0)
+    s.fail("detectors", "expected a non-empty list of detectors, e.g. [{offset_deg: [0, 0], psi_deg: 0}]");
+  constexpr std::size_t kMaxDetectors = 100000;
+  if (list.size() > kMaxDetectors)
+    s.fail("detectors", "has " + std::to_string(list.size()) + " detectors, more than " +
+                            std::to_string(kMaxDetectors));
+  std::vector<DetectorSpec> out;
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    YamlSection d(list[k], s.path_of("detectors[" + std::to_string(k) + "]"), s.file());
+    DetectorSpec det;
+    const std::vector<double> offset = d.number_list("offset_deg", {0.0, 0.0});
+    if (offset.size() != 2) d.fail("offset_deg", "expected [x, y] in degrees, got " + std::to_string(offset.size()) + " numbers");
+    // Up to 10°: the polariser angle is not transported to the detector's
+    // position (sim/detector.hpp), an error of order offset² in radians.
+    for (double o : offset)
+      if (!(std::abs(o) <= 10)) d.fail("offset_deg", "each offset must be within ±10 degrees, got " + fmt_number(o));
+    det.pointing.offset_x_deg = offset[0];
+    det.pointing.offset_y_deg = offset[1];
+    det.pointing.psi_deg = d.get<double>("psi_deg", 0.0);
+    if (!(std::abs(det.pointing.psi_deg) <= 360)) d.fail("psi_deg", "must be within ±360, got " + fmt_number(det.pointing.psi_deg));
+    if (d.has("sigma2_k2")) det.sigma2_k2 = d.positive("sigma2_k2", 0);
+    if (d.has("fknee_hz")) det.fknee_hz = d.non_negative("fknee_hz", 0);
+    if (d.has("alpha")) {
+      det.alpha = d.positive("alpha", 0);
+      if (*det.alpha > 8) d.fail("alpha", "must be <= 8 (a slope of 1/f^alpha), got " + fmt_number(*det.alpha));
+    }
+    if (d.has("fmin_hz")) det.fmin_hz = d.non_negative("fmin_hz", 0);
+    d.finish();
+    out.push_back(det);
+  }
+  return out;
+}
+
 ScanSpec parse_scan(YamlSection s) {
   ScanSpec scan;
   scan.type = s.one_of("type", scan.type, {"grid", "small_circles", "big_circles"});
@@ -172,6 +211,7 @@ ScanSpec parse_scan(YamlSection s) {
   c.interval_per_circle = cs.get<bool>("interval_per_circle", c.interval_per_circle);
   cs.finish();
   scan.flags = parse_flags(s.section("flags"));
+  scan.detectors = parse_detectors(s);
   // The size in doubles, before any size_t product can wrap or a plan loop
   // over it can run for hours: above kMaxSamples no machine holds the TOD.
   const double reps = sim::scan_repetitions(scan.polariser);
@@ -179,10 +219,11 @@ ScanSpec parse_scan(YamlSection s) {
       scan.type == "grid"
           ? reps * g.passes * g.lines * std::max(1.0, std::round(g.patch_deg * g.sample_rate_hz / g.scan_speed_deg_s))
           : reps * c.circles * c.revolutions * static_cast<double>(c.samples_per_revolution);
-  if (samples > kMaxSamples) {
+  const double all_detectors = samples * static_cast<double>(scan.detectors.size());
+  if (all_detectors > kMaxSamples) {
     char text[64];
-    std::snprintf(text, sizeof text, "%.3g samples (%.3g TB of TOD alone)", samples, samples * 8 / 1e12);
-    s.fail(scan.type == "grid" ? "grid" : "circles",
+    std::snprintf(text, sizeof text, "%.3g samples (%.3g TB of TOD alone)", all_detectors, all_detectors * 8 / 1e12);
+    s.fail(samples <= kMaxSamples ? "detectors" : scan.type == "grid" ? "grid" : "circles",
            "gives " + std::string(text) + ", more than the 1e13 an experiment may have: shrink the scan");
   }
   s.finish();

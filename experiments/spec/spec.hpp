@@ -3,15 +3,27 @@
 // defaults and units in the member comments). docs/experiments.md documents
 // every key; parse_spec.hpp turns YAML into these structs.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "sim/circle_scan.hpp"
+#include "sim/detector.hpp"
 #include "sim/grid_scan.hpp"
 #include "sim/polariser.hpp"
 #include "sim/sample_flags.hpp"
 
 namespace mm::exp {
+
+// One entry of scan.detectors: where the detector looks and, where given,
+// its own noise (the noise section's value otherwise).
+struct DetectorSpec {
+  sim::Detector pointing;                // offset from the boresight and polariser angle
+  std::optional<double> sigma2_k2;       // white-noise variance per sample, K²
+  std::optional<double> fknee_hz;        // knee frequency, Hz (in place of noise.fknee_hz's list)
+  std::optional<double> alpha;           // slope of the 1/f part
+  std::optional<double> fmin_hz;         // flattening frequency, Hz
+};
 
 struct ScanSpec {
   std::string type = "grid";                   // grid (case 1) | small_circles (case 2) | big_circles (case 3)
@@ -21,6 +33,9 @@ struct ScanSpec {
   sim::GridScanParams grid;                    // type grid; its nside and rate mirror the two above
   sim::CircleScanParams circles;               // the circle types; its nside mirrors the one above
   sim::FlagParams flags;                       // scan.flags: simulated glitches and cuts (none by default)
+  // scan.detectors: the focal plane, one detector after another in the TOD
+  // (experiments/run/make_scan.hpp); by default one detector at the boresight.
+  std::vector<DetectorSpec> detectors{DetectorSpec{}};
 };
 
 // How the knee frequencies of noise.fknee_hz are given out to the

@@ -156,6 +156,38 @@ TEST_F(Cli, FlaggedSamplesAndExcludedPixelsLeaveNoTraceInANoiseFreeMap) {
   }
 }
 
+// A focal plane without a modulated polariser (scan.polariser: fixed): one
+// detector sees each pixel at one angle, so Q and U cannot be told apart and
+// every pixel is cut; four detectors at 0°, 45°, 90° and 135°, each offset
+// from the boresight, recover the noise-free sky to round-off.
+TEST_F(Cli, AFocalPlaneOfFourAnglesSolvesIQUWithoutModulation) {
+  std::ofstream(dir_ / "fp.yaml")
+      << "name: fp\nseed: 3\n"
+         "scan:\n  type: grid\n  polariser: fixed\n  nside: 64\n  grid: {patch_deg: 10, lines: 32, passes: 2}\n"
+         "  detectors:\n"
+         "    - {offset_deg: [-0.3, -0.3], psi_deg: 0}\n    - {offset_deg: [0.3, -0.3], psi_deg: 45}\n"
+         "    - {offset_deg: [-0.3, 0.3], psi_deg: 90}\n    - {offset_deg: [0.3, 0.3], psi_deg: 135}\n"
+         "sky: {nside: 64, cl_file: " MAPMAKER_SOURCE_ROOT "/data/FFP10_wdipole_lensedCls.dat}\n"
+         "noise: {enabled: false}\n"
+         "solver: {lambda_t: 256, tolerance: 1.0e-12, max_iterations: 2000}\n"
+         "output: {plots: false}\n";
+  const auto t = mapmaker({"run", "fp.yaml", "--out", "fp"}, dir_);
+  ASSERT_EQ(t.status, 0) << t.output;
+  const auto rows = read_tsv(dir_ / "fp" / "runs.tsv");
+  ASSERT_EQ(rows.size(), 2u);
+  auto at = [&](const std::string& c) {
+    return rows[1][static_cast<std::size_t>(std::find(rows[0].begin(), rows[0].end(), c) - rows[0].begin())];
+  };
+  EXPECT_EQ(at("intervals"), "4");  // one per detector
+  EXPECT_EQ(at("samples"), "128000");
+  EXPECT_EQ(at("converged"), "true");
+  EXPECT_LT(std::stod(at("map_err_i_uk")), 1e-6);  // the sky is ~100 µK
+  EXPECT_LT(std::stod(at("map_err_qu_uk")), 1e-6);
+  const auto one = mapmaker({"run", "fp.yaml", "--out", "one", "--set", "scan.detectors=[{psi_deg: 0}]"}, dir_);
+  EXPECT_EQ(one.status, 4) << one.output;  // a run failed (docs/experiments.md, "Exit status")
+  EXPECT_NE(one.output.find("no pixel left to solve for"), std::string::npos) << one.output;
+}
+
 // A noise slope above 2 cut to a short band gives N⁻¹ rows with a negative
 // sum, which corrupts the I map's large scales silently: warned, naming the
 // cure; the paper's slope 2 is not.

@@ -74,7 +74,11 @@ void expect_share_is_the_observation(const std::string& scan, int rank, int size
   EXPECT_EQ(got.scan.interval_begin, want.scan.interval_begin);
   EXPECT_EQ(got.n_stokes, want.n_stokes);
   ASSERT_EQ(got.noise.size(), want.noise.size());
-  for (std::size_t j = 0; j < got.noise.size(); ++j) EXPECT_EQ(got.noise[j].fknee_hz, want.noise[j].fknee_hz);
+  for (std::size_t j = 0; j < got.noise.size(); ++j) {
+    EXPECT_EQ(got.noise[j].fknee_hz, want.noise[j].fknee_hz);
+    EXPECT_EQ(got.noise[j].sigma2_k2, want.noise[j].sigma2_k2);
+    EXPECT_EQ(got.noise[j].alpha, want.noise[j].alpha);
+  }
   ASSERT_EQ(got.tod.size(), want.tod.size());
   for (std::size_t t = 0; t < got.tod.size(); ++t)
     ASSERT_TRUE(same_bits(got.tod[t], want.tod[t])) << "sample " << t << ": " << got.tod[t] << " " << want.tod[t];
@@ -95,7 +99,15 @@ TEST(SimulatedShare, IsBitForBitTheHeldObservationsPointingAndTod) {
   const std::string intensity =
       "{type: big_circles, polariser: none, nside: 32, circles: {count: 4, revolutions: 2, "
       "samples_per_revolution: 9000}}";
-  for (const auto& scan : {grid, circles, slow, intensity})
+  // Focal planes: the grid's detectors one per interval, shared out whole;
+  // circles' detectors each several intervals, split across processes.
+  const std::string grid_pair =
+      "{type: grid, polariser: fixed, nside: 64, grid: {patch_deg: 10, lines: 32, passes: 2}, detectors: "
+      "[{offset_deg: [0.5, 0], psi_deg: 0}, {offset_deg: [-0.5, 0.2], psi_deg: 45, sigma2_k2: 2.0e-9}]}";
+  const std::string focal_circles =
+      "{type: big_circles, polariser: medium, nside: 32, circles: {count: 3, revolutions: 2, "
+      "samples_per_revolution: 20000}, detectors: [{}, {offset_deg: [0, 1]}, {offset_deg: [1, 0], fknee_hz: 0.1}]}";
+  for (const auto& scan : {grid, circles, slow, intensity, grid_pair, focal_circles})
     for (const auto& [rank, size] : {std::pair{0, 1}, {0, 2}, {1, 2}, {2, 3}}) expect_share_is_the_observation(scan, rank, size);
 }
 

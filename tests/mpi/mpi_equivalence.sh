@@ -4,6 +4,7 @@
 #     1, 2 and 3 processes (3 oversubscribed), within 1e-9 relative, for BD and
 #     the two-level preconditioners (6 intervals shared out);
 #  2. flagged samples change nothing in that either;
+#  2a. nor do several detectors (scan.detectors);
 #  2b. more processes than intervals (a one-interval scan on 3 processes: two hold
 #     no data and still take part in every reduction) changes nothing;
 #  3. an export of the 6-interval problem, imported on 1 and 3 processes (each
@@ -64,6 +65,12 @@ flags=(--set scan.flags.random_fraction=0.05 --set scan.flags.chunk_fraction=0.0
   --set scan.flags.glitch_k=1)
 for np in 1 3; do run "$np" "flag$np" "$src/tests/mpi/tiny_circles.yaml" "${flags[@]}"; done
 same flag1 flag3
+
+# A focal plane of 3 detectors (18 intervals, one detector with its own
+# white noise, one with its own knee): the same on 1 and 3 processes.
+detectors=(--set 'scan.detectors=[{}, {offset_deg: [0.5, 0], psi_deg: 30, sigma2_k2: 2.0e-9}, {offset_deg: [0, -0.5], fknee_hz: 0.3}]')
+for np in 1 3; do run "$np" "det$np" "$src/tests/mpi/tiny_circles.yaml" "${detectors[@]}"; done
+same det1 det3
 
 timeout 120 "$mapmaker" --log-level warn export "$src/tests/mpi/tiny_circles.yaml" --set sweep= --set solver.lambda_t=128 --out "$work/exp" >/dev/null
 printf 'name: imp\ninput: {dir: %s}\noutput: {plots: false}\nsweep:\n  solver:\n    - {preconditioner: bd, tolerance: 1.0e-8}\n    - {preconditioner: two_level, coarse_space: a_priori, tolerance: 1.0e-8}\n' \
