@@ -30,7 +30,7 @@ def map_errors_uk(solved, sky, seen):
     """runs.tsv's map_err_i_uk and map_err_qu_uk: the RMS over the solved
     pixels of solved − input, μK; I after removing its mean (1/f noise leaves
     the monopole unconstrained), Q and U as sqrt((ΔQ² + ΔU²) / 2)."""
-    d = solved[:, seen] - sky.T[:, seen]
+    d = solved[:, seen] - sky[:, seen]
     di = d[0] - d[0].mean()
     return 1e6 * np.sqrt(np.mean(di**2)), 1e6 * np.sqrt(0.5 * np.mean(d[1] ** 2 + d[2] ** 2))
 
@@ -55,8 +55,8 @@ def main():
 
     # The three views of the tutorial, in μK, the I mean offset taken out of the
     # solved map (the monopole the data cannot see); grey outside the solved pixels.
-    offset = np.mean(result.map[0, seen] - sim["sky"][seen, 0])
-    views = {"input": sim["sky"][:, 0], "map": result.map[0] - offset}
+    offset = np.mean(result.map[0, seen] - sim["sky"][0, seen])
+    views = {"input": sim["sky"][0], "map": result.map[0] - offset}
     views["residual"] = views["map"] - views["input"]
     os.makedirs(args.out, exist_ok=True)
     # The patch's centre: the mean direction of its pixels (longitudes wrap at 0°).
