@@ -9,6 +9,12 @@ namespace mm::exp {
 
 namespace {
 
+std::string fmt17(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
 class Lines {
  public:
   Lines& operator()(const char* key, const std::string& v) {
@@ -17,9 +23,7 @@ class Lines {
   }
   Lines& operator()(const char* key, const char* v) { return (*this)(key, std::string(v)); }
   Lines& operator()(const char* key, double v) {
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    return (*this)(key, std::string(buf));
+    return (*this)(key, fmt17(v));
   }
   Lines& operator()(const char* key, bool v) { return (*this)(key, v ? "true" : "false"); }
   template <std::integral T>
@@ -59,6 +63,20 @@ std::string canonical_run_text(const RunSpec& run, const OutputSpec& output) {
   if (const sim::FlagParams& f = run.scan.flags; f.any() || f.glitch_k != 0)  // older journals' hashes hold
     l("scan.flags.random_fraction", f.random_fraction)("scan.flags.chunk_fraction", f.chunk_fraction)(
         "scan.flags.chunk_samples", f.chunk_samples)("scan.flags.glitch_k", f.glitch_k);
+  // One detector at the boresight with the noise section's model is the
+  // scan without detectors: older journals' hashes hold.
+  const auto& dets = run.scan.detectors;
+  const bool plain = dets.size() == 1 && dets[0].pointing.at_boresight() && dets[0].pointing.psi_deg == 0 &&
+                     !dets[0].sigma2_k2 && !dets[0].fknee_hz && !dets[0].alpha && !dets[0].fmin_hz;
+  for (std::size_t d = 0; !plain && d < dets.size(); ++d) {
+    const DetectorSpec& e = dets[d];
+    l("scan.detectors.offset_x_deg", e.pointing.offset_x_deg)("scan.detectors.offset_y_deg", e.pointing.offset_y_deg);
+    l("scan.detectors.psi_deg", e.pointing.psi_deg);
+    // An absent value is the noise section's, itself in the text below.
+    l("scan.detectors.sigma2_k2", e.sigma2_k2 ? fmt17(*e.sigma2_k2) : "-");
+    l("scan.detectors.fknee_hz", e.fknee_hz ? fmt17(*e.fknee_hz) : "-");
+    l("scan.detectors.alpha", e.alpha ? fmt17(*e.alpha) : "-")("scan.detectors.fmin_hz", e.fmin_hz ? fmt17(*e.fmin_hz) : "-");
+  }
   const NoiseSpec& n = run.noise;
   l("noise.enabled", n.enabled)("noise.sigma2_k2", n.sigma2_k2);
   if (n.alpha != 2.0 || n.fmin_hz != 0.0) l("noise.alpha", n.alpha)("noise.fmin_hz", n.fmin_hz);  // older hashes hold
