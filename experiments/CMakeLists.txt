@@ -27,6 +27,7 @@ add_library(mapmaker_experiments
   io/folder_lock.cpp
   modes/inputs_figure.cpp
   modes/noise_filter_figure.cpp
+  modes/noise_fit_table.cpp
   io/output_files.cpp
   io/output_staging.cpp
   run/peak_memory.cpp

@@ -19,6 +19,7 @@
 #include "experiments/io/problem_export.hpp"
 #include "experiments/modes/inputs_figure.hpp"
 #include "experiments/modes/noise_filter_figure.hpp"
+#include "experiments/modes/noise_fit_table.hpp"
 #include "experiments/modes/sizes_table.hpp"
 #include "experiments/run/memory_estimate.hpp"
 #include "experiments/run/memory_guard.hpp"
@@ -50,6 +51,8 @@ commands:
   check FILE.yaml   validate an experiment, list its runs and their memory; run nothing
   export FILE.yaml --out DIR
                     write each run's simulated problem as .npy arrays + manifest.yaml
+  fit-noise DIR --out FILE.tsv
+                    fit a noise model (sigma2, f_knee, alpha) to each interval of an export
 
 global options:
   --log-level LEVEL  trace | debug | info | warn | error | off (default info)
@@ -138,6 +141,28 @@ options:
   --memory-limit GiB      the limit for the memory check (default: MemAvailable)
   --force                 no memory check
   --help, -h              this text
+)";
+
+const char* kFitNoiseHelp = R"(usage: mapmaker fit-noise DIR --out FILE.tsv [--map MAP.fits] [--fmax-hz F]
+
+Fits P(f) = sigma2 t_samp (f^alpha + f_knee^alpha) / f^alpha to each stationary
+interval of the export in DIR (Whittle likelihood on the tapered periodogram of
+the first differences, with Fisher errors) and writes one row per interval:
+interval, begin, end, sigma2_k2, sigma2_k2_err, fknee_hz, fknee_hz_err, alpha,
+alpha_err, filled_samples, converged. An experiment builds N^-1 from it with
+`input: {dir: DIR, noise_fit: FILE.tsv}` (at its solver.lambda_t), in place of
+the export's ninv_rows.npy. Runs on one process. See docs/experiments.md,
+"Noise from the data".
+
+options:
+  --out FILE.tsv   the table to write (required)
+  --map MAP.fits   fit the residual d - P m against this HEALPix map (I, or I Q U
+                   as run<k>_map.fits holds it) instead of the TOD: where the sky
+                   is bright its signal would add to the periodogram. Samples the
+                   map cannot predict (pixel -1, a pixel it does not hold) are
+                   filled by linear interpolation of the residual
+  --fmax-hz F      highest frequency fitted, Hz (default: Nyquist)
+  --help, -h       this text
 )";
 
 struct Parsed {
@@ -330,6 +355,45 @@ int cmd_export(const Parsed& p, const Communicator& comm) {
   return 0;
 }
 
+int cmd_fit_noise(const std::vector<std::string>& a, std::size_t i, const Communicator& comm) {
+  NoiseFitRequest r;
+  for (; i < a.size(); ++i) {
+    const std::string& s = a[i];
+    auto value = [&](const std::string& opt) -> std::string {
+      if (i + 1 >= a.size()) throw UsageError(opt + " needs a value");
+      return a[++i];
+    };
+    if (s == "--help" || s == "-h") {
+      if (comm.rank() == 0) std::fputs(kFitNoiseHelp, stdout);
+      return 0;
+    }
+    if (s == "--out") r.out = value(s);
+    else if (s == "--map") r.map = value(s);
+    else if (s == "--fmax-hz") {
+      const std::string v = value(s);
+      std::size_t used = 0;
+      try {
+        r.fmax_hz = std::stod(v, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != v.size() || !(r.fmax_hz > 0) || !std::isfinite(r.fmax_hz))
+        throw UsageError("--fmax-hz = " + v + ": expected a positive number of Hz");
+    } else if (!s.empty() && s[0] == '-') throw UsageError("unknown option " + s);
+    else if (r.dir.empty()) r.dir = s;
+    else throw UsageError("unexpected argument " + s + " (one export folder per call)");
+  }
+  if (r.dir.empty()) throw UsageError("fit-noise needs the export's folder (DIR, holding manifest.yaml)");
+  if (r.out.empty()) throw UsageError("fit-noise needs --out FILE.tsv");
+  if (std::filesystem::is_directory(r.out)) throw UsageError("--out " + r.out + ": is a folder, not a file");
+  if (comm.size() > 1)
+    throw UsageError("fit-noise runs on one process, not under mpirun -np " + std::to_string(comm.size()));
+  if (!std::filesystem::is_directory(r.dir)) throw UsageError(r.dir + ": not a folder (an export's, holding manifest.yaml)");
+  const std::size_t n = write_noise_fit(r);
+  std::printf("wrote: %s (%zu intervals)\n", r.out.c_str(), n);
+  return 0;
+}
+
 int cmd_run(const Parsed& p, const Communicator& comm) {
   const ExperimentSpec spec = load_for_this_process(p, comm);
   guard_memory(spec, p, comm);
@@ -431,7 +495,7 @@ int cli_main(const std::vector<std::string>& args, const Communicator& comm) {
       break;
     }
     if (!first) spdlog::set_level(spdlog::level::off);
-    if (i >= args.size()) throw UsageError("missing a command (run, check or export)");
+    if (i >= args.size()) throw UsageError("missing a command (run, check, export or fit-noise)");
     cmd = args[i];
     if (cmd == "run") {
       const Parsed p = parse_command_args(args, i + 1, true);
@@ -448,8 +512,9 @@ int cli_main(const std::vector<std::string>& args, const Communicator& comm) {
       if (p.help) return first ? std::fputs(kExportHelp, stdout), 0 : 0;
       return cmd_export(p, comm);
     }
+    if (cmd == "fit-noise") return cmd_fit_noise(args, i + 1, comm);
     if (cmd == "help") return first ? std::fputs(kMainHelp, stdout), 0 : 0;
-    throw UsageError("unknown command " + cmd + " (expected run, check or export)");
+    throw UsageError("unknown command " + cmd + " (expected run, check, export or fit-noise)");
   } catch (const UsageError& e) {  // every process sees the same arguments
     if (first) std::fprintf(stderr, "mapmaker: %s\nTry 'mapmaker --help'.\n", e.what());
     return 2;

@@ -110,6 +110,7 @@ mapmaker_test(cli_tests
     experiments/crash_safety_test.cpp
     experiments/fault_injection_test.cpp
     experiments/problem_export_test.cpp
+    experiments/real_data_test.cpp
     experiments/sky_release_test.cpp
   LIBS mapmaker_experiments
   LABELS cli)

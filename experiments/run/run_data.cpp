@@ -24,7 +24,19 @@ RunData prepare_imported_run(const RunSpec& run, const Communicator& comm, Memor
   validate_not_empty(run.input.samples, {"input " + run.input.dir});
   // A block of a file can fail on one process only: all of them stop alike.
   decltype(read_input_share(run.input, 0, 1)) share;
-  all_fail_alike(comm, [&] { share = read_input_share(run.input, comm.rank(), comm.size()); });
+  all_fail_alike(comm, [&] {
+    share = read_input_share(run.input, comm.rank(), comm.size());
+    if (!run.input.noise_models.empty()) {
+      // N⁻¹ from the fitted models (input.noise_fit), at the run's λ_T.
+      TimeDomain& td = share->td;
+      const std::size_t first = td.origin.first_interval;
+      const std::vector<sim::NoiseParams> models(run.input.noise_models.begin() + static_cast<long>(first),
+                                                 run.input.noise_models.begin() +
+                                                     static_cast<long>(first + td.interval_begin.size() - 1));
+      td.ninv_rows = inverse_noise_rows(td.interval_begin, models, run.solver, first);
+      td.lambda_t = static_cast<std::size_t>(run.solver.lambda_t);
+    }
+  });
   data.samples = share->total_samples;
   data.intervals = share->total_intervals;
   data.sim_s = seconds_since(t_read);

@@ -8,6 +8,7 @@
 
 #include "experiments/io/input_file.hpp"
 #include "experiments/io/problem_import.hpp"
+#include "experiments/modes/noise_fit_table.hpp"
 #include "experiments/spec/yaml_section.hpp"
 
 namespace mm::exp {
@@ -353,12 +354,15 @@ void apply_input(RunSpec& r, const InputSpec& in, const std::string& file) {
   r.input = in;
   r.scan.nside = in.nside;
   r.scan.sample_rate_hz = in.sample_rate_hz > 0 ? in.sample_rate_hz : r.scan.sample_rate_hz;
-  r.solver.lambda_t = in.lambda_t;  // the rows are what they are
+  // The export's rows are what they are; rows built from a fitted model
+  // (input.noise_fit) take the run's own solver.lambda_t.
+  if (in.noise_models.empty()) r.solver.lambda_t = in.lambda_t;
   const int fb = r.solver.fft_block;
-  if (fb != 0 && fb <= 2 * in.lambda_t)
+  if (fb != 0 && fb <= 2 * r.solver.lambda_t)
     throw SpecError(file, "solver.fft_block", "must be 0 (automatic) or a power of two above 2·lambda_t = " +
-                                                  std::to_string(2 * in.lambda_t) + " (lambda_t of " + in.manifest +
-                                                  "), got " + std::to_string(fb));
+                                                  std::to_string(2 * r.solver.lambda_t) +
+                                                  (in.noise_models.empty() ? " (lambda_t of " + in.manifest + ")" : "") +
+                                                  ", got " + std::to_string(fb));
 }
 
 std::string scalar_text(const YAML::Node& n) {
@@ -449,6 +453,8 @@ ExperimentSpec parse_experiment(YAML::Node root, const std::string& file, const 
     if (dir.empty()) in.fail("dir", "missing: the directory of an export (holding manifest.yaml)");
     if (!fs::is_directory(dir)) in.fail("dir", "not a directory: " + dir);
     input = read_manifest(dir);
+    if (in.has("noise_fit"))
+      read_noise_fit(input, in.get<std::string>("noise_fit", ""), file, in.path_of("noise_fit"));
     if (spec.mode != "solve")
       top.fail("mode", "must be solve with input.dir (sizes and inputs describe a simulated scan), got " + spec.mode);
   }

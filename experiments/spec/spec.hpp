@@ -10,6 +10,7 @@
 #include "sim/circle_scan.hpp"
 #include "sim/detector.hpp"
 #include "sim/grid_scan.hpp"
+#include "sim/noise.hpp"
 #include "sim/polariser.hpp"
 #include "sim/sample_flags.hpp"
 
@@ -121,6 +122,11 @@ struct InputSpec {
   std::size_t intervals = 0;    // stationary intervals
   // The arrays' paths (dir joined); sky is empty when the manifest has none.
   std::string pixels, weights, tod, interval_file, ninv_rows, sky;
+  // input.noise_fit: a table of `mapmaker fit-noise` (experiments/modes/noise_fit_table.hpp).
+  // Given, N⁻¹ is built from these models with solver.lambda_t and apodize,
+  // in place of ninv_rows.npy; noise_fit_text is the table as read.
+  std::string noise_fit, noise_fit_text;
+  std::vector<sim::NoiseParams> noise_models;  // (intervals)
 
   bool enabled() const { return !dir.empty(); }
 };

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "experiments/io/file_digest.hpp"
+
 namespace mm::exp {
 
 namespace {
@@ -89,6 +91,9 @@ std::string canonical_run_text(const RunSpec& run, const OutputSpec& output) {
     l("sky.cl_file", k.cl_file)("sky.nside", k.nside)("sky.lmax", k.lmax)("sky.fwhm_arcmin", k.fwhm_arcmin);
     l("sky.seed", k.seed);
   }
+  // N⁻¹ from a fitted model: the table's text is the model (the export
+  // itself is the same whatever the noise model, as it was before).
+  if (!run.input.noise_fit.empty()) l("input.noise_fit", text_digest(run.input.noise_fit_text));
   const SolverSpec& v = run.solver;
   l("solver.preconditioner", v.preconditioner)("solver.coarse_space", v.coarse_space)("solver.rank", v.rank);
   l("solver.eps_tol", v.eps_tol)("solver.variant", v.variant)("solver.coarse_storage", v.coarse_storage)("solver.krylov_steps", v.krylov_steps);

@@ -275,7 +275,7 @@ TEST_F(Export, ImportRefusesWhatOnlyASimulationHas) {
   EXPECT_NE(error_of({"sweep.noise.fknee_hz=[1, 2]"}).find("sweep.noise.fknee_hz: with input.dir"), std::string::npos);
   EXPECT_NE(error_of({"mode=sizes"}).find("mode: must be solve with input.dir"), std::string::npos);
   EXPECT_NE(error_of({"input.dir=nowhere"}).find("input.dir: not a directory: nowhere"), std::string::npos);
-  EXPECT_NE(error_of({"input.path=exp"}).find("input.path: unknown key (this section accepts: dir)"),
+  EXPECT_NE(error_of({"input.path=exp"}).find("input.path: unknown key (this section accepts: dir, noise_fit)"),
             std::string::npos);
   // And a check that passes lists the imported samples.
   const auto ok = mapmaker({"check", "imp.yaml"}, dir_);
