@@ -390,7 +390,7 @@ int cmd_fit_noise(const std::vector<std::string>& a, std::size_t i, const Commun
     throw UsageError("fit-noise runs on one process, not under mpirun -np " + std::to_string(comm.size()));
   if (!std::filesystem::is_directory(r.dir)) throw UsageError(r.dir + ": not a folder (an export's, holding manifest.yaml)");
   const std::size_t n = write_noise_fit(r);
-  std::printf("wrote: %s (%zu intervals)\n", r.out.c_str(), n);
+  std::printf("wrote: %s (%zu interval%s)\n", r.out.c_str(), n, n == 1 ? "" : "s");
   return 0;
 }
 
