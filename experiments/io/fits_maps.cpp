@@ -5,10 +5,12 @@
 #include <healpix_cxx/healpix_map.h>
 #include <healpix_cxx/healpix_map_fitsio.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <filesystem>
 #include <limits>
 #include <stdexcept>
@@ -18,55 +20,35 @@
 
 namespace mm::exp {
 
-void write_healpix_fits(const std::string& path, const FitsColumns& columns) {
-  const bool named = !columns.names.empty();
-  if (named ? columns.names.size() != columns.maps.size() || columns.column_units.size() != columns.maps.size()
-            : columns.maps.size() != 1 && columns.maps.size() != 3)
-    throw std::invalid_argument("write_healpix_fits: 1 or 3 maps, or a name and unit for each, got " +
-                                std::to_string(columns.maps.size()) + " maps");
-  std::vector<Healpix_Map<double>> maps;
-  for (const auto* c : columns.maps) {
-    arr<double> a(c->size());
-    for (std::size_t i = 0; i < c->size(); ++i) a[i] = std::isfinite((*c)[i]) ? (*c)[i] : Healpix_undef;
-    maps.emplace_back(a, RING);
-  }
-  // Written beside path and renamed over it: a reader, or a kill, sees the
-  // previous map or the new one, never a part of it.
-  const std::string tmp = temporary_path(path);
-  std::error_code ignored;
-  std::filesystem::remove(tmp, ignored);  // CFITSIO does not overwrite
-  if (const int injected = fault_point("write", tmp); injected != 0) fail_output("write the FITS map", path, injected);
+namespace {
+
+// Pixels per chunk of a streamed file: (columns + 1) × 16384 doubles, 1.9 MB
+// for the 14 columns of a map with its products.
+constexpr std::size_t kChunkPixels = 16384;
+
+std::vector<std::string> column_names(const FitsHeader& h) {
+  if (!h.names.empty()) return h.names;
+  if (h.columns == 1) return {"TEMPERATURE"};
+  if (h.columns == 3) return {"TEMPERATURE", "Q_POLARISATION", "U_POLARISATION"};
+  throw std::invalid_argument("HealpixFitsWriter: 1 or 3 maps, or a name and unit for each, got " +
+                              std::to_string(h.columns) + " maps");
+}
+
+}  // namespace
+
+struct HealpixFitsWriter::State {
+  std::string path, tmp;
+  fitshandle* out = nullptr;
+  std::size_t columns = 0, npix = 0, next = 0;
+  std::vector<double> buffer;  // one column of a chunk, NaN as UNSEEN
+
   // HEALPix reports CFITSIO's errors (a full disk, a folder without write
   // permission) as PlanckError, which is no std::exception. A failed close
   // has already freed CFITSIO's handle while fitshandle still holds it, and
   // its destructor would close it again (a double free: SIGABRT): such a
   // handle is abandoned, reachable, never destroyed.
-  static std::vector<fitshandle*> abandoned;
-  auto* out = new fitshandle;
-  bool closing = false;
-  errno = 0;
-  try {
-    out->create(tmp);
-    if (named) {
-      arr<std::string> names(columns.names.size());
-      for (std::size_t k = 0; k < columns.names.size(); ++k) names[k] = columns.names[k];
-      prepare_Healpix_fitsmap(*out, maps[0], PLANCK_FLOAT64, names);
-      for (std::size_t k = 0; k < maps.size(); ++k) out->write_column(static_cast<int>(k) + 1, maps[k].Map());
-    } else if (maps.size() == 1) {
-      write_Healpix_map_to_fits(*out, maps[0], PLANCK_FLOAT64);
-    } else {
-      write_Healpix_map_to_fits(*out, maps[0], maps[1], maps[2], PLANCK_FLOAT64);
-    }
-    out->set_key("COORDSYS", columns.coordinates, "pixelisation coordinate system");
-    for (std::size_t k = 0; k < maps.size(); ++k) {
-      const std::string& unit = named ? columns.column_units[k] : columns.units;
-      if (!unit.empty()) out->set_key("TUNIT" + std::to_string(k + 1), unit, "physical unit");
-    }
-    closing = true;
-    out->close();  // flushes: a full disk shows here, as an exception, not in a destructor
-    delete out;
-  } catch (const PlanckError& e) {
-    const int err = errno;
+  [[noreturn]] void fail(const PlanckError& e, int err, bool closing) {
+    static std::vector<fitshandle*> abandoned;
     bool closed = false;  // a write failed before the close: close it once (its descriptor)
     if (!closing) try {
         out->close();
@@ -75,15 +57,181 @@ void write_healpix_fits(const std::string& path, const FitsColumns& columns) {
       }
     if (closed) delete out;
     else abandoned.push_back(out);
+    out = nullptr;
+    std::error_code ignored;
     std::filesystem::remove(tmp, ignored);  // no partial map left behind
     throw OutputError(path + ": cannot write the FITS map: " + (err != 0 ? std::string(std::strerror(err)) + " (" : "") +
                       "HEALPix: " + e.what() + (err != 0 ? ")" : ""));
   }
-  if (const int injected = fault_point("rename", path); injected != 0 || ::rename(tmp.c_str(), path.c_str()) != 0) {
+};
+
+HealpixFitsWriter::HealpixFitsWriter(const std::string& path, const FitsHeader& header) : s_(std::make_unique<State>()) {
+  const std::vector<std::string> names = column_names(header);
+  if (!header.column_units.empty() && header.column_units.size() != names.size())
+    throw std::invalid_argument("HealpixFitsWriter: " + std::to_string(names.size()) + " columns, " +
+                                std::to_string(header.column_units.size()) + " units");
+  s_->path = path;
+  s_->tmp = temporary_path(path);
+  s_->columns = names.size();
+  s_->npix = static_cast<std::size_t>(12) * static_cast<std::size_t>(header.nside) * static_cast<std::size_t>(header.nside);
+  // Written beside path and renamed over it: a reader, or a kill, sees the
+  // previous map or the new one, never a part of it.
+  std::error_code ignored;
+  std::filesystem::remove(s_->tmp, ignored);  // CFITSIO does not overwrite
+  if (const int injected = fault_point("write", s_->tmp); injected != 0) fail_output("write the FITS map", path, injected);
+  s_->out = new fitshandle;
+  errno = 0;
+  try {
+    s_->out->create(s_->tmp);
+    arr<std::string> cols(names.size());
+    for (std::size_t k = 0; k < names.size(); ++k) cols[k] = names[k];
+    prepare_Healpix_fitsmap(*s_->out, Healpix_Base(header.nside, RING, SET_NSIDE), PLANCK_FLOAT64, cols);
+    // HEALPix's own I, Q, U file names its polarisation convention.
+    if (header.names.empty() && names.size() == 3) s_->out->set_key("POLCCONV", std::string("COSMO"));
+    s_->out->set_key("COORDSYS", header.coordinates, "pixelisation coordinate system");
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      const std::string& unit = header.column_units.empty() ? header.units : header.column_units[k];
+      if (!unit.empty()) s_->out->set_key("TUNIT" + std::to_string(k + 1), unit, "physical unit");
+    }
+  } catch (const PlanckError& e) {
+    s_->fail(e, errno, false);
+  }
+}
+
+HealpixFitsWriter::~HealpixFitsWriter() {
+  if (!s_ || !s_->out) return;
+  try {
+    s_->out->close();
+    delete s_->out;
+  } catch (const PlanckError&) {  // abandoned, as in fail()
+  }
+  std::error_code ignored;
+  std::filesystem::remove(s_->tmp, ignored);
+}
+
+std::size_t HealpixFitsWriter::columns() const { return s_->columns; }
+
+void HealpixFitsWriter::write(std::size_t first, std::size_t count, std::span<const double> values) {
+  if (!s_->out) throw std::logic_error("HealpixFitsWriter::write after a failure or commit");
+  if (first != s_->next || first + count > s_->npix || values.size() != s_->columns * count)
+    throw std::invalid_argument("HealpixFitsWriter::write: pixels [" + std::to_string(first) + ", +" +
+                                std::to_string(count) + ") with " + std::to_string(values.size()) +
+                                " values, expected pixel " + std::to_string(s_->next) + " on and " +
+                                std::to_string(s_->columns) + " values a pixel");
+  s_->buffer.resize(count);
+  errno = 0;
+  try {
+    for (std::size_t k = 0; k < s_->columns; ++k) {
+      for (std::size_t i = 0; i < count; ++i) {
+        const double v = values[k * count + i];
+        s_->buffer[i] = std::isfinite(v) ? v : Healpix_undef;
+      }
+      s_->out->write_column_raw(static_cast<int>(k) + 1, s_->buffer.data(), static_cast<int64>(count),
+                                static_cast<int64>(first));
+    }
+  } catch (const PlanckError& e) {
+    s_->fail(e, errno, false);
+  }
+  s_->next += count;
+}
+
+void HealpixFitsWriter::commit() {
+  if (!s_->out) throw std::logic_error("HealpixFitsWriter::commit after a failure or commit");
+  if (s_->next != s_->npix)
+    throw std::logic_error("HealpixFitsWriter::commit after " + std::to_string(s_->next) + " of " +
+                           std::to_string(s_->npix) + " pixels");
+  errno = 0;
+  try {
+    s_->out->close();  // flushes: a full disk shows here, as an exception, not in a destructor
+  } catch (const PlanckError& e) {
+    s_->fail(e, errno, true);
+  }
+  delete s_->out;
+  s_->out = nullptr;
+  const std::string& path = s_->path;
+  if (const int injected = fault_point("rename", path); injected != 0 || ::rename(s_->tmp.c_str(), path.c_str()) != 0) {
     const int err = injected != 0 ? injected : errno;
-    std::filesystem::remove(tmp, ignored);
+    std::error_code ignored;
+    std::filesystem::remove(s_->tmp, ignored);
     fail_output("replace the FITS map", path, err);
   }
+}
+
+void write_healpix_fits(const std::string& path, const FitsColumns& columns) {
+  if (!columns.names.empty() && (columns.names.size() != columns.maps.size() ||
+                                 columns.column_units.size() != columns.maps.size()))
+    throw std::invalid_argument("write_healpix_fits: a name and unit for each of the " +
+                                std::to_string(columns.maps.size()) + " maps");
+  if (columns.maps.empty()) throw std::invalid_argument("write_healpix_fits: no map");
+  const std::size_t npix = columns.maps[0]->size();
+  const auto nside = static_cast<int>(std::lround(std::sqrt(static_cast<double>(npix) / 12.0)));
+  HealpixFitsWriter w(path, {.nside = nside, .names = columns.names, .column_units = columns.column_units,
+                             .units = columns.units, .coordinates = columns.coordinates, .columns = columns.maps.size()});
+  std::vector<double> chunk;
+  for (std::size_t first = 0; first < npix; first += kChunkPixels) {
+    const std::size_t n = std::min(kChunkPixels, npix - first);
+    chunk.clear();
+    for (const auto* m : columns.maps) chunk.insert(chunk.end(), m->begin() + static_cast<long>(first),
+                                                    m->begin() + static_cast<long>(first + n));
+    w.write(first, n, chunk);
+  }
+  w.commit();
+}
+
+void write_solved_pixels_fits(const std::string& path, const FitsHeader& header, const PixelDomain& domain,
+                              std::span<const PixelColumns> sources, bool writer, std::vector<double>* first_column) {
+  std::size_t c = 0;
+  for (const PixelColumns& src : sources) c += src.width;
+  const std::size_t npix =
+      static_cast<std::size_t>(12) * static_cast<std::size_t>(header.nside) * static_cast<std::size_t>(header.nside);
+  const auto pix = domain.sky_pixels();  // ascending
+  // A failure on the writer (a full disk) is kept until the last chunk's
+  // reduction, which the other processes are in too, and thrown then.
+  std::exception_ptr failed;
+  std::unique_ptr<HealpixFitsWriter> w;
+  if (writer) try {
+      w = std::make_unique<HealpixFitsWriter>(path, header);
+      if (w->columns() != c)
+        throw std::invalid_argument("write_solved_pixels_fits: " + std::to_string(c) + " columns of values for " +
+                                    std::to_string(w->columns()) + " in the header");
+    } catch (...) {
+      failed = std::current_exception();
+      w.reset();
+    }
+  if (first_column) first_column->assign(npix, std::numeric_limits<double>::quiet_NaN());
+  std::vector<double> sum;  // ((c + 1) × n): the weighted sums of each column, then the coverage
+  std::size_t next = 0;     // the first local pixel not yet added
+  for (std::size_t first = 0; first < npix; first += kChunkPixels) {
+    const std::size_t n = std::min(kChunkPixels, npix - first);
+    sum.assign((c + 1) * n, 0.0);
+    for (; next < pix.size() && static_cast<std::size_t>(pix[next]) < first + n; ++next) {
+      const std::size_t s = static_cast<std::size_t>(pix[next]) - first;
+      const double weight = domain.weight(next);
+      std::size_t col = 0;
+      for (const PixelColumns& src : sources) {
+        for (std::size_t k = 0; k < src.width; ++k) sum[(col + k) * n + s] += weight * src.values[next * src.width + k];
+        col += src.width;
+      }
+      sum[c * n + s] += weight;
+    }
+    domain.comm().allreduce_sum(sum);
+    for (std::size_t s = 0; s < n; ++s)
+      if (!(sum[c * n + s] > 0))
+        for (std::size_t k = 0; k < c; ++k) sum[k * n + s] = std::numeric_limits<double>::quiet_NaN();
+    if (first_column) std::copy_n(sum.begin(), n, first_column->begin() + static_cast<long>(first));
+    if (w) try {
+        w->write(first, n, std::span<const double>(sum.data(), c * n));
+      } catch (...) {
+        failed = std::current_exception();
+        w.reset();
+      }
+  }
+  if (w) try {
+      w->commit();
+    } catch (...) {
+      failed = std::current_exception();
+    }
+  if (failed) std::rethrow_exception(failed);
 }
 
 std::vector<std::vector<double>> full_sky_maps(const PixelDomain& domain, const std::vector<double>& x, int nside) {

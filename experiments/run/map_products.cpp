@@ -36,29 +36,39 @@ MapProducts map_products(const Problem& pb, std::span<const double> binned_b) {
   return out;
 }
 
-ProductColumns product_columns(const Problem& pb, const std::vector<double>& x, const MapProducts& products,
-                               int nside) {
+ProductFile product_file(const Problem& pb, std::span<const double> x, const MapProducts& products, int nside) {
   const PixelDomain& d = *pb.domain;
   const bool iqu = d.n_stokes() == 3;
-  ProductColumns out;
-  auto add = [&](std::vector<std::vector<double>> maps, std::vector<std::string> names, const std::string& unit) {
-    for (std::size_t k = 0; k < maps.size(); ++k) {
-      out.maps.push_back(std::move(maps[k]));
-      out.names.push_back(names[k]);
-      out.units.push_back(unit);
+  const auto ns = static_cast<std::size_t>(d.n_stokes());
+  ProductFile f;
+  f.header.nside = nside;
+  auto add = [&](std::span<const double> values, std::size_t width, std::vector<std::string> names,
+                 const std::string& unit) {
+    f.sources.push_back({values, width});
+    for (auto& n : names) {
+      f.header.names.push_back(std::move(n));
+      f.header.column_units.push_back(unit);
     }
   };
-  const std::vector<std::string> stokes = iqu ? std::vector<std::string>{"I_STOKES", "Q_STOKES", "U_STOKES"}
-                                              : std::vector<std::string>{"I_STOKES"};
-  add(full_sky_maps(d, x, nside), stokes, "K_CMB");
-  add(full_sky_columns(d, products.hits, 1, nside), {"HITS"}, "");
-  add(full_sky_columns(d, products.rcond, 1, nside), {"RCOND"}, "");
-  add(full_sky_columns(d, products.covariance, products.covariance_width, nside),
-      iqu ? std::vector<std::string>{"II", "IQ", "IU", "QQ", "QU", "UU"} : std::vector<std::string>{"II"},
-      "K_CMB^2");
-  add(full_sky_columns(d, products.binned, static_cast<std::size_t>(d.n_stokes()), nside),
+  add(x, ns, iqu ? std::vector<std::string>{"I_STOKES", "Q_STOKES", "U_STOKES"} : std::vector<std::string>{"I_STOKES"},
+      "K_CMB");
+  add(products.hits, 1, {"HITS"}, "");
+  add(products.rcond, 1, {"RCOND"}, "");
+  add(products.covariance, products.covariance_width,
+      iqu ? std::vector<std::string>{"II", "IQ", "IU", "QQ", "QU", "UU"} : std::vector<std::string>{"II"}, "K_CMB^2");
+  add(products.binned, ns,
       iqu ? std::vector<std::string>{"BINNED_I", "BINNED_Q", "BINNED_U"} : std::vector<std::string>{"BINNED_I"},
       "K_CMB");
+  f.header.columns = f.header.names.size();
+  return f;
+}
+
+ProductColumns product_columns(const Problem& pb, const std::vector<double>& x, const MapProducts& products,
+                               int nside) {
+  const ProductFile f = product_file(pb, x, products, nside);
+  ProductColumns out{{}, f.header.names, f.header.column_units};
+  for (const PixelColumns& src : f.sources)
+    for (auto& m : full_sky_columns(*pb.domain, src.values, src.width, nside)) out.maps.push_back(std::move(m));
   return out;
 }
 

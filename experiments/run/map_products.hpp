@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "experiments/io/fits_maps.hpp"
 #include "experiments/run/problem.hpp"
 
 namespace mm::exp {
@@ -29,10 +30,18 @@ struct MapProducts {
 // solve's TOD.
 MapProducts map_products(const Problem& pb, std::span<const double> binned_b);
 
-// Full-sky columns (NaN outside the solved pixels) of the map x and its
-// products, with their FITS names and units, in this order: the map (I or
-// I Q U, K_CMB), HITS, RCOND, the covariance (II … UU, K_CMB²), the binned
-// map (BINNED_I …, K_CMB). Collective.
+// The map x and its products as the columns of one file, with their FITS
+// names and units, in this order: the map (I or I Q U, K_CMB), HITS, RCOND,
+// the covariance (II … UU, K_CMB²), the binned map (BINNED_I …, K_CMB). The
+// sources point into x and products, which must outlive them.
+struct ProductFile {
+  FitsHeader header;
+  std::vector<PixelColumns> sources;
+};
+ProductFile product_file(const Problem& pb, std::span<const double> x, const MapProducts& products, int nside);
+
+// The same columns full-sky (NaN outside the solved pixels), held whole (the
+// Python Result's arrays). Collective.
 struct ProductColumns {
   std::vector<std::vector<double>> maps;
   std::vector<std::string> names, units;

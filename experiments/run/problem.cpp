@@ -125,7 +125,7 @@ Problem assemble_problem(TimeDomain td, const SolverSpec& spec, const Communicat
   };
   // Before the exclusion gives more samples pixel −1.
   const std::span<const int32_t> pixel = pb.pointing->pixel_index();
-  std::array<double, 1> flagged{static_cast<double>(std::count(pixel.begin(), pixel.end(), -1))};
+  std::array<double, 1> flagged{static_cast<double>(std::count(pixel.begin(), pixel.end(), kFlaggedPixel))};
   comm.allreduce_sum(flagged);
   pb.flagged_samples = static_cast<std::size_t>(flagged[0]);
   auto domain = std::make_unique<PixelDomain>(PixelDomain::distributed(pb.pointing->sky_pixels(), td.n_stokes, comm));

@@ -279,6 +279,31 @@ std::vector<std::string> regime_cells(const RunSpec& run, bool imported) {
 // already written, beside its journal entry, by process 0). imported: for an
 // import, what its arrays turned out to hold (for the memory estimate), set
 // once its problem is assembled.
+// Solve x's map, with its products under output.products, into the journal
+// as `path`, and its plots beside it (tag) where drawn; returns the file's
+// digest on the writer, "" elsewhere. Collective: every process contributes
+// its pixels, a chunk at a time (fits_maps.hpp), so no full-sky copy is made
+// but the I map the plots need.
+std::string write_run_map(const RunContext& cx, const RunSpec& run, const Problem& pb, std::span<const double> x,
+                          std::span<const double> binned_b, const std::string& path, const std::string& tag,
+                          const std::vector<double>& input_i, const std::string& label) {
+  const bool writer = cx.comm.rank() == 0;
+  const auto ns = static_cast<std::size_t>(pb.domain->n_stokes());
+  MapProducts extras;
+  ProductFile file{{.nside = run.scan.nside, .units = "K_CMB", .columns = ns}, {{x, ns}}};
+  if (cx.spec.output.products) {
+    extras = map_products(pb, binned_b);
+    file = product_file(pb, x, extras, run.scan.nside);
+  }
+  if (writer) fs::create_directories(fs::path(path).parent_path());
+  std::vector<double> map_i;  // the full-sky I, for the map plots only
+  write_solved_pixels_fits(path, file.header, *pb.domain, file.sources, writer, cx.draw_maps ? &map_i : nullptr);
+  if (!writer) return "";
+  // Drawn beside the journal's map, copied with it under the run's number.
+  if (cx.draw_maps) draw_map_pngs(fs::path(path).parent_path(), tag, map_i, input_i, label);
+  return file_digest(path);
+}
+
 RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string& hash, MemoryPhases& phases,
                     std::optional<ImportCounts>& imported_counts) {
   const ExperimentSpec& spec = cx.spec;
@@ -431,26 +456,9 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
       std::snprintf(kap, sizeof kap, "%.3g", kappa);
       out.kappa = kap;
     }
-    if (spec.output.maps) {  // collective: every process contributes its pixels
-      ProductColumns columns;
-      if (spec.output.products)
-        columns = product_columns(pb, res.x, map_products(pb, data.binned_bs[ks]), run.scan.nside);
-      else
-        columns.maps = full_sky_maps(*pb.domain, res.x, run.scan.nside);
-      const auto& maps = columns.maps;
-      std::vector<const std::vector<double>*> cols;
-      for (const auto& m3 : maps) cols.push_back(&m3);
-      if (writer) {
-        fs::create_directories(fs::path(cx.dir) / "journal");
-        FitsColumns fits{.maps = cols, .units = "K_CMB"};
-        fits.names = columns.names;
-        fits.column_units = columns.units;
-        write_healpix_fits(journal_map_path(cx.dir, hash, ks), fits);
-        out.map_digest = file_digest(journal_map_path(cx.dir, hash, ks));
-        // Drawn beside the journal's map, copied with it under the run's number.
-        if (cx.draw_maps) draw_map_pngs(fs::path(cx.dir) / "journal", map_png_tag(hash, ks), maps[0], input_i, label);
-      }
-    }
+    if (spec.output.maps)
+      out.map_digest = write_run_map(cx, run, pb, res.x, data.binned_bs[ks], journal_map_path(cx.dir, hash, ks),
+                                     map_png_tag(hash, ks), input_i, label);
     const auto [err_i, err_qu] = rms_difference_uk(*pb.domain, res.x, truth);
     const double iter_s = res.iterations > 0 ? solve_s / (res.iterations + 1) : 0.0;  // +1: the final true residual
     spdlog::info("run {}: {} after {} iterations, residual {:.3e} (true {:.3e}), {:.2f} s, map error I {:.3f} uK",
