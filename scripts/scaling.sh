@@ -5,7 +5,7 @@
 # draws time per iteration (with its breakdown) and solve time against processes.
 #
 # usage: scripts/scaling.sh [--weak CIRCLES_PER_PROCESS] [--mpirun "CMD"] [--resume] [--reuse DIR] [--repeats R]
-#                          FILE.yaml "1 2 4 ..." [OUT]
+#                          [--groups G] FILE.yaml "1 2 4 ..." [OUT]
 #   --weak K   grow the problem with the processes: scan.circles.count = K × N
 #   --mpirun   the launcher; {n} in it stands for the process count, else "-np N" is
 #              appended (default: mpirun --oversubscribe; on Slurm: "srun -n {n}",
@@ -16,13 +16,15 @@
 #              problem that is the strong study's
 #   --repeats R  run each process count R times (OUT/npN/, then OUT/npN_rep2/ …), so
 #              that timings can be quoted as medians with their spread (default 1)
+#   --groups G split each count's N processes into min(G, N) groups, each solving its
+#              share of the sweep's runs (mpi.groups; docs/experiments.md)
 #   OUT        default results/scaling_<name of FILE>
 # Writes OUT/npN/ per count, OUT/scaling.tsv (a row per run and repeat), OUT/speedup.tsv (two-level over BD
 # per process count), OUT/scaling_time.png, OUT/scaling_breakdown.png and
 # OUT/scaling_speedup.png.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-weak="" launcher="mpirun --oversubscribe" resume=() reuse="" repeats=1
+weak="" launcher="mpirun --oversubscribe" resume=() reuse="" repeats=1 groups=1
 while [ $# -gt 0 ]; do
   case "$1" in
     --weak) weak=$2; shift 2 ;;
@@ -30,12 +32,14 @@ while [ $# -gt 0 ]; do
     --resume) resume=(--resume); shift ;;
     --reuse) reuse=$2; shift 2 ;;
     --repeats) repeats=$2; shift 2 ;;
-    -h|--help) sed -n 2,23p "$0"; exit 0 ;;
+    --groups) groups=$2; shift 2 ;;
+    -h|--help) sed -n 2,25p "$0"; exit 0 ;;
     *) break ;;
   esac
 done
-[ $# -ge 2 ] || { sed -n 2,23p "$0"; exit 2; }
+[ $# -ge 2 ] || { sed -n 2,25p "$0"; exit 2; }
 [[ $repeats =~ ^[1-9][0-9]*$ ]] || { echo "scaling: --repeats needs a count >= 1, got '$repeats'" >&2; exit 2; }
+[[ $groups =~ ^[1-9][0-9]*$ ]] || { echo "scaling: --groups needs a count >= 1, got '$groups'" >&2; exit 2; }
 file=$1 counts=$2
 out=${3:-results/scaling_$(basename "$file" .yaml)}
 mkdir -p "$out"
@@ -48,6 +52,7 @@ for n in $counts; do
     [ "$rep" -gt 1 ] && dir=$out/np${n}_rep$rep
     extra=()
     [ -n "$weak" ] && extra=(--set "scan.circles.count=$((weak * n))")
+    [ "$groups" -gt 1 ] && extra+=(--set "mpi.groups=$((groups < n ? groups : n))")
     # Repeat k takes the runs of the other study's repeat k (the same problem, measured once).
     [ -n "$reuse" ] && [ -d "$reuse/$(basename "$dir")/journal" ] && extra+=(--reuse "$reuse/$(basename "$dir")")
     echo "scaling: $n process(es), repeat $rep of $repeats" >&2

@@ -21,15 +21,22 @@
 # is killed or times out resumes where it stopped when submitted again with
 # the same arguments (every run goes through mapmaker run --resume).
 #
-# usage: sbatch [sbatch options] scripts/scaling_slurm.sh [--weak K] FILE.yaml ["COUNTS"] [OUT]
+# usage: sbatch [sbatch options] scripts/scaling_slurm.sh [--weak K] [--groups G] FILE.yaml ["COUNTS"] [OUT]
 #   --weak K  weak scaling, K circles per process (as scripts/scaling.sh)
+#   --groups G  the processes in G groups sharing the sweep's runs (as scripts/scaling.sh)
 #   COUNTS    process counts (default: 1 2 4 … up to the job's SLURM_NTASKS)
 #   OUT       default results/scaling_<name of FILE>
 set -euo pipefail
 cd "${SLURM_SUBMIT_DIR:-$(dirname "$0")/..}"
-weak=()
-if [ "${1:-}" = --weak ]; then weak=(--weak "$2"); shift 2; fi
-case "${1:-}" in ''|-h|--help) sed -n 6,27p "$0"; exit 2 ;; esac
+weak=() groups=()
+while true; do
+  case "${1:-}" in
+    --weak) weak=(--weak "$2"); shift 2 ;;
+    --groups) groups=(--groups "$2"); shift 2 ;;
+    *) break ;;
+  esac
+done
+case "${1:-}" in ''|-h|--help) sed -n 6,28p "$0"; exit 2 ;; esac
 file=$1
 tasks=${SLURM_NTASKS:-1}
 if [ -n "${2:-}" ]; then
@@ -41,5 +48,5 @@ fi
 out=${3:-results/scaling_$(basename "$file" .yaml)}
 export OMP_NUM_THREADS=${SLURM_CPUS_PER_TASK:-${OMP_NUM_THREADS:-1}}
 echo "scaling_slurm: $file over \"$counts\" processes × $OMP_NUM_THREADS threads into $out (job ${SLURM_JOB_ID:-none})"
-bash scripts/scaling.sh "${weak[@]}" --resume --mpirun "srun --ntasks={n} --cpus-per-task=$OMP_NUM_THREADS --cpu-bind=cores" \
+bash scripts/scaling.sh "${weak[@]}" "${groups[@]}" --resume --mpirun "srun --ntasks={n} --cpus-per-task=$OMP_NUM_THREADS --cpu-bind=cores" \
   "$file" "$counts" "$out"

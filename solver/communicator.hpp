@@ -4,7 +4,9 @@
 // runs, the MPI implementation (docs/method.md, "Parallel layout") slots in behind the same
 // interface.
 #include <cstdint>
+#include <memory>
 #include <span>
+#include <stdexcept>
 #include <vector>
 
 namespace mm {
@@ -26,6 +28,9 @@ class Communicator {
   // Ends every process after an error that only some of them met (the others
   // would wait in a reduction for ever). Returns only in serial.
   virtual void abort(int code) const = 0;
+  // The processes of the same `color` as a communicator of their own, ranked
+  // as in this one (collective). A single process is its own group.
+  virtual std::unique_ptr<Communicator> split(int color) const;
 };
 
 class SerialCommunicator final : public Communicator {
@@ -41,5 +46,10 @@ class SerialCommunicator final : public Communicator {
   void broadcast(std::span<int64_t>, int) const override {}
   void abort(int) const override {}
 };
+
+inline std::unique_ptr<Communicator> Communicator::split(int) const {
+  if (size() == 1) return std::make_unique<SerialCommunicator>();
+  throw std::logic_error("Communicator::split: not supported by this communicator");
+}
 
 }  // namespace mm

@@ -28,6 +28,18 @@ MpiCommunicator::MpiCommunicator(MPI_Comm comm) : comm_(comm) {
   check_mpi(MPI_Comm_free(&node), "MPI_Comm_free");
 }
 
+MpiCommunicator::~MpiCommunicator() {
+  if (owned_) MPI_Comm_free(&comm_);
+}
+
+std::unique_ptr<Communicator> MpiCommunicator::split(int color) const {
+  MPI_Comm part = MPI_COMM_NULL;
+  check_mpi(MPI_Comm_split(comm_, color, rank_, &part), "MPI_Comm_split");
+  auto c = std::make_unique<MpiCommunicator>(part);
+  c->owned_ = true;
+  return c;
+}
+
 void MpiCommunicator::allreduce_sum(std::span<double> values) const {
   if (size_ == 1) return;
   if (values.size() > static_cast<std::size_t>(INT32_MAX)) throw std::length_error("allreduce_sum: vector too long");

@@ -23,6 +23,9 @@ void check_mpi(int rc, const char* call);
 class MpiCommunicator final : public Communicator {
  public:
   explicit MpiCommunicator(MPI_Comm comm = MPI_COMM_WORLD);
+  ~MpiCommunicator() override;  // frees a communicator split() made
+  MpiCommunicator(const MpiCommunicator&) = delete;
+  MpiCommunicator& operator=(const MpiCommunicator&) = delete;
   int rank() const override { return rank_; }
   int size() const override { return size_; }
   int ranks_on_this_node() const override { return node_size_; }
@@ -31,9 +34,11 @@ class MpiCommunicator final : public Communicator {
   void broadcast(std::span<double> values, int root) const override;
   void broadcast(std::span<int64_t> values, int root) const override;
   void abort(int code) const override { MPI_Abort(comm_, code); }
+  std::unique_ptr<Communicator> split(int color) const override;
 
  private:
   MPI_Comm comm_;
+  bool owned_ = false;  // made by split(): freed with this object
   int rank_ = 0, size_ = 1, node_size_ = 1;
 };
 

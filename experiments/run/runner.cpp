@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <span>
 
@@ -36,6 +37,7 @@
 #include "experiments/run/sky_cache.hpp"
 #include "experiments/run/timed_preconditioner.hpp"
 #include "experiments/spec/parse_spec.hpp"
+#include "experiments/spec/spec_error.hpp"
 #include "experiments/spec/spec_hash.hpp"
 #include "plots/gnuplot.hpp"
 #include "plots/healpix_image.hpp"
@@ -663,6 +665,56 @@ const std::vector<std::string>& run_table_columns() {
   return c;
 }
 
+// Every process reaches this point before any goes on.
+void world_barrier(const Communicator& comm) {
+  double token = 0;
+  comm.allreduce_sum(std::span<double>(&token, 1));
+}
+
+// Solves one run on cx.comm and records its outcome, a failure included,
+// with its memory (largest process) and identity.
+RunRecord solve_and_record(const RunSpec& run, const RunContext& cx, const std::string& hash,
+                           const std::string& text) {
+  const Communicator& comm = cx.comm;
+  const int n_runs = static_cast<int>(cx.spec.runs.size());
+  spdlog::info("run {}/{}: {}", run.index, n_runs, run.label);
+  // This process's: runs.tsv compares it with the largest process's peak.
+  auto mem = estimate_memory(run, cx.spec.output, comm.size());
+  spdlog::debug("run {}: {} samples, about {} at peak", run.index, mem.size.samples, human_bytes(mem.peak_bytes));
+  MemoryPhases phases;  // resets the high-water mark: the run's peak is its own
+  std::optional<ImportCounts> imported_counts;
+  std::optional<RunRecord> rec;
+  try {
+    rec = solve_run(run, cx, hash, phases, imported_counts);
+  } catch (const Interrupted&) {
+    throw;  // asked to stop: no outcome of this run, the sweep ends
+  } catch (const OutputError&) {
+    throw;  // the output folder cannot be written: no run could be recorded, stop
+  } catch (const CollectiveFailure& e) {  // every process failed alike: recorded as alone
+    spdlog::error("run {}/{} ({}) failed: {}", run.index, n_runs, run.label, e.what());
+    rec = failure_record(run, e.what());
+  } catch (const std::exception& e) {
+    if (comm.size() > 1) throw;  // see runner.hpp: every process stops
+    spdlog::error("run {}/{} ({}) failed: {}", run.index, n_runs, run.label, e.what());
+    rec = failure_record(run, e.what());
+  }
+  // An import's estimate from what it held, not from its manifest's bounds
+  // (import_counts.hpp), as `check` counts it from the arrays.
+  if (imported_counts) mem = estimate_memory(run, cx.spec.output, comm.size(), &*imported_counts);
+  // A failed run's last phase never ended: the mark since its start counts too.
+  const double peak = phases.known() ? std::max(phases.peak(), peak_rss_bytes()) : 0.0;
+  const bool failed = records_failure(*rec);  // alike on every process (see above), as the gather needs
+  const std::string by_phase = phases.known() && !failed ? phases.summary(comm) : "-";
+  const double private_peak = phases.known() && !failed ? phases.private_peak() : 0.0;
+  record_memory(*rec, peak > 0 ? largest_over_processes(peak, comm) : 0.0,
+                largest_over_processes(private_peak, comm), mem.peak_bytes, by_phase);
+  if (comm.rank() == 0 && by_phase != "-")
+    spdlog::info("run {}/{}: peak memory by phase (MiB, largest process): {}", run.index, n_runs, by_phase);
+  rec->spec_hash = hash;
+  rec->spec_text = text;
+  return std::move(*rec);
+}
+
 ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions& options) {
   ExperimentOutputs out;
   const SerialCommunicator serial;
@@ -707,76 +759,37 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
   const int n_runs = static_cast<int>(spec.runs.size());
   std::vector<std::pair<int, std::string>> legend;
   int solve_id = 0;
+  // mpi.groups: the processes split into groups, each solving the runs
+  // i ≡ its number (mod groups) on its own communicator; each group's process
+  // 0 writes the journal entries and maps of its runs, and process 0 of all
+  // builds the tables from the journal once every group is done.
+  const int groups = spec.mpi_groups;
+  if (groups > comm.size())
+    throw SpecError(spec.source_file, "mpi.groups",
+                    std::to_string(groups) + " groups on " + std::to_string(comm.size()) +
+                        " process(es): at most one group per process (mpirun -np N with N >= mpi.groups)");
+  const int my_group = comm.rank() * groups / comm.size();
+  const std::unique_ptr<Communicator> group_comm = groups > 1 ? comm.split(my_group) : nullptr;
+  const Communicator& gcomm = group_comm ? *group_comm : comm;
+  const bool group_writer = gcomm.rank() == 0;
+  if (groups > 1) world_barrier(comm);  // the journal folder exists before any group writes into it
   // The map PNGs are drawn as each solve ends (its map is not kept): ask for gnuplot once.
-  bool draw_maps = writer && spec.output.maps && spec.output.plots;
+  bool draw_maps = group_writer && spec.output.maps && spec.output.plots;
   if (draw_maps && !plots::gnuplot_available()) {
     spdlog::warn("gnuplot not found: no map plots drawn");
     draw_maps = false;
   }
-  const RunContext cx{spec, options, comm, out.dir, skies, draw_maps};
+  const RunContext cx{spec, options, gcomm, out.dir, skies, draw_maps};
   const std::size_t converged_col = column_of("converged"), reason_col = column_of("reason"),
                     label_col = column_of("label"), detail_col = column_of("detail");
   // (journal file, its name in the result): the maps and map plots the result copies.
   std::vector<std::pair<std::string, std::string>> from_journal;
 
-  for (const RunSpec& run : spec.runs) {
-    if (options.check_interrupt) options.check_interrupt();
-    const std::string text = canonical_run_text(run, spec.output);
-    const std::string hash = spec_hash(run, spec.output);
-    std::optional<RunRecord> rec;
-    if (options.resume || !options.reuse_dirs.empty()) rec = resumable(run, cx, hash, text);
-    if (rec) {
-      if (writer && records_failure(*rec))
-        spdlog::warn("run {}/{}: {}: its recorded failure is taken from journal/{}.tsv (--retry-failed solves it "
-                     "again)", run.index, n_runs, run.label, hash);
-      else
-        spdlog::info("run {}/{}: {}: resumed from journal/{}.tsv, skipped", run.index, n_runs, run.label, hash);
-      ++out.resumed_runs;
-    } else {
-      spdlog::info("run {}/{}: {}", run.index, n_runs, run.label);
-      // This process's: runs.tsv compares it with the largest process's peak.
-      auto mem = estimate_memory(run, spec.output, comm.size());
-      spdlog::debug("run {}: {} samples, about {} at peak", run.index, mem.size.samples, human_bytes(mem.peak_bytes));
-      MemoryPhases phases;  // resets the high-water mark: the run's peak is its own
-      std::optional<ImportCounts> imported_counts;
-      try {
-        rec = solve_run(run, cx, hash, phases, imported_counts);
-      } catch (const Interrupted&) {
-        throw;  // asked to stop: no outcome of this run, the sweep ends
-      } catch (const OutputError&) {
-        throw;  // the output folder cannot be written: no run could be recorded, stop
-      } catch (const CollectiveFailure& e) {  // every process failed alike: recorded as alone
-        spdlog::error("run {}/{} ({}) failed: {}", run.index, n_runs, run.label, e.what());
-        rec = failure_record(run, e.what());
-      } catch (const std::exception& e) {
-        if (comm.size() > 1) throw;  // see runner.hpp: every process stops
-        spdlog::error("run {}/{} ({}) failed: {}", run.index, n_runs, run.label, e.what());
-        rec = failure_record(run, e.what());
-      }
-      // An import's estimate from what it held, not from its manifest's bounds
-      // (import_counts.hpp), as `check` counts it from the arrays.
-      if (imported_counts) mem = estimate_memory(run, spec.output, comm.size(), &*imported_counts);
-      // A failed run's last phase never ended: the mark since its start counts too.
-      const double peak = phases.known() ? std::max(phases.peak(), peak_rss_bytes()) : 0.0;
-      const bool failed = records_failure(*rec);  // alike on every process (see above), as the gather needs
-      const std::string by_phase = phases.known() && !failed ? phases.summary(comm) : "-";
-      const double private_peak = phases.known() && !failed ? phases.private_peak() : 0.0;
-      record_memory(*rec, peak > 0 ? largest_over_processes(peak, comm) : 0.0,
-                    largest_over_processes(private_peak, comm), mem.peak_bytes, by_phase);
-      if (writer && by_phase != "-")
-        spdlog::info("run {}/{}: peak memory by phase (MiB, largest process): {}", run.index, n_runs, by_phase);
-      rec->spec_hash = hash;
-      rec->spec_text = text;
-      if (writer) write_journal_entry(out.dir, *rec);  // the run is complete: --resume may skip it from now on
-    }
-    if (!writer) {
-      solve_id += run.noise.realisations;
-      continue;
-    }
-    // Into the tables, numbered by their place in this sweep.
-    for (std::size_t k = 0; k < rec->solves.size(); ++k) {
+  // Into the tables (process 0 of all), numbered by their place in this sweep.
+  auto tabulate = [&](const RunSpec& run, const RunRecord& rec, const std::string& hash) {
+    for (std::size_t k = 0; k < rec.solves.size(); ++k) {
       ++solve_id;
-      const SolveRecord& s = rec->solves[k];
+      const SolveRecord& s = rec.solves[k];
       const std::string label = solve_label(run, k);
       std::vector<std::string> row = s.row;
       row[0] = std::to_string(solve_id);
@@ -800,7 +813,7 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
         from_journal.emplace_back(journal_map_path(out.dir, hash, k), fits);
         out.map_fits.push_back((dir / fits).string());
       }
-      if (draw_maps)
+      if (spec.output.maps && spec.output.plots)
         for (const char* view : {"_input_i.png", "_map_i.png", "_residual_i.png"}) {
           const fs::path from = dir / "journal" / (map_png_tag(hash, k) + view);
           const std::string to = "run" + std::to_string(solve_id) + view;
@@ -811,6 +824,46 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
     }
     runs.write(out.runs_tsv + ".partial");
     history.write(out.history_tsv + ".partial");
+  };
+
+  std::vector<std::optional<RunRecord>> records(spec.runs.size());  // the runs this process's group solved
+  for (std::size_t i = 0; i < spec.runs.size(); ++i) {
+    const RunSpec& run = spec.runs[i];
+    if (static_cast<int>(i % static_cast<std::size_t>(groups)) != my_group) continue;
+    if (options.check_interrupt) options.check_interrupt();
+    const std::string text = canonical_run_text(run, spec.output);
+    const std::string hash = spec_hash(run, spec.output);
+    std::optional<RunRecord>& rec = records[i];
+    if (options.resume || !options.reuse_dirs.empty()) rec = resumable(run, cx, hash, text);
+    if (rec) {
+      if (group_writer && records_failure(*rec))
+        spdlog::warn("run {}/{}: {}: its recorded failure is taken from journal/{}.tsv (--retry-failed solves it "
+                     "again)", run.index, n_runs, run.label, hash);
+      else
+        spdlog::info("run {}/{}: {}: resumed from journal/{}.tsv, skipped", run.index, n_runs, run.label, hash);
+      ++out.resumed_runs;
+    } else {
+      rec = solve_and_record(run, cx, hash, text);
+      if (group_writer) write_journal_entry(out.dir, *rec);  // the run is complete: --resume may skip it from now on
+    }
+    if (writer && groups == 1) tabulate(run, *rec, hash);
+  }
+  if (groups > 1) {
+    world_barrier(comm);  // every group's entries are in the journal
+    for (std::size_t i = 0; writer && i < spec.runs.size(); ++i) {
+      const RunSpec& run = spec.runs[i];
+      const std::string text = canonical_run_text(run, spec.output), hash = spec_hash(run, spec.output);
+      if (!records[i]) {
+        spdlog::info("run {}/{}: {}: solved by group {} of {}", run.index, n_runs, run.label,
+                     i % static_cast<std::size_t>(groups), groups);
+        std::string why;
+        records[i] = usable_entry(out.dir, cx, hash, text, why);
+        if (!records[i])
+          throw std::runtime_error("run " + std::to_string(run.index) + ": the entry its group wrote cannot be read (" +
+                                   why + ")");
+      }
+      tabulate(run, *records[i], hash);
+    }
   }
   if ((options.resume || !options.reuse_dirs.empty()) && writer)
     spdlog::info("resume: {} of {} runs taken from the journal, {} solved", out.resumed_runs, n_runs,

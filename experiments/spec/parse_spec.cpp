@@ -446,6 +446,9 @@ ExperimentSpec parse_experiment(YAML::Node root, const std::string& file, const 
   spec.output.products = out.get<bool>("products", spec.output.products);
   if (spec.output.products) spec.output.maps = true;  // the products are columns of the map's file
   out.finish();
+  YamlSection mpi = top.section("mpi");
+  spec.mpi_groups = mpi.int_at_least("groups", spec.mpi_groups, 1);
+  mpi.finish();
   InputSpec input;
   YamlSection in = top.section("input");
   if (top.has("input")) {
@@ -466,6 +469,7 @@ ExperimentSpec parse_experiment(YAML::Node root, const std::string& file, const 
   base.remove("name");
   base.remove("description");
   base.remove("output");
+  base.remove("mpi");
   base.remove("input");
   top.get<uint64_t>("seed", 1);  // marks the run-level keys as known to this section
   for (const char* s : {"scan", "noise", "sky", "solver"}) top.section(s);

@@ -4,7 +4,8 @@
 #     1, 2 and 3 processes (3 oversubscribed), within 1e-9 relative, for BD and
 #     the two-level preconditioners (6 intervals shared out);
 #  2. flagged samples change nothing in that either;
-#  2a. nor do several detectors (scan.detectors);
+#  2a. nor do several detectors (scan.detectors), nor mpi.groups (the runs
+#      shared out over process groups);
 #  2b. more processes than intervals (a one-interval scan on 3 processes: two hold
 #     no data and still take part in every reduction) changes nothing;
 #  3. an export of the 6-interval problem, imported on 1 and 3 processes (each
@@ -65,6 +66,41 @@ flags=(--set scan.flags.random_fraction=0.05 --set scan.flags.chunk_fraction=0.0
   --set scan.flags.glitch_k=1)
 for np in 1 3; do run "$np" "flag$np" "$src/tests/mpi/tiny_circles.yaml" "${flags[@]}"; done
 same flag1 flag3
+
+# mpi.groups: 3 processes in 2 groups (of 2 and 1), the sweep's runs shared
+# out between them, give the runs of one process; their maps agree to 1e-9
+# (read with healpy where Debian's python3 has it).
+log=$(timeout 300 "$mpiexec" --oversubscribe --mca pml ob1 --mca btl self,vader -np 3 "$mapmaker" run \
+  "$src/tests/mpi/tiny_circles.yaml" --set mpi.groups=2 --set output.maps=true --out "$work/grp3" 2>&1 >/dev/null)
+# Group 1 solved runs 2 and 4: process 0 took them from the journal.
+for r in 2 4; do
+  grep -q "run $r/5: .*: solved by group 1 of 2" <<<"$log" || { echo "FAIL: run $r was not solved by group 1: $log"; exit 1; }
+done
+run 1 map1 "$src/tests/mpi/tiny_circles.yaml" --set output.maps=true
+same np1 grp3
+if /usr/bin/python3 -c 'import healpy' 2>/dev/null; then
+  /usr/bin/python3 - "$work/map1" "$work/grp3" <<'PY'
+import sys, healpy as hp, numpy as np
+a, b = sys.argv[1:]
+worst = 0
+for k in range(1, 6):
+    x = hp.read_map(f"{a}/run{k}_map.fits", field=None, dtype=None)
+    y = hp.read_map(f"{b}/run{k}_map.fits", field=None, dtype=None)
+    seen = x[0] != hp.UNSEEN
+    assert np.array_equal(seen, y[0] != hp.UNSEEN), k
+    worst = max(worst, np.max(np.abs(x[:, seen] - y[:, seen])) / np.max(np.abs(x[:, seen])))
+assert worst < 1e-9, worst
+print("ok: mpi.groups=2 maps against one process, largest relative difference %.3e" % worst)
+PY
+fi
+set +e
+msg=$(timeout 120 "$mpiexec" --oversubscribe --mca pml ob1 --mca btl self,vader -np 2 "$mapmaker" run \
+  "$src/tests/mpi/tiny_circles.yaml" --set mpi.groups=3 --out "$work/toomany" 2>&1)
+rc=$?
+set -e
+[ "$rc" = 2 ] && grep -q "mpi.groups: 3 groups on 2 process(es)" <<<"$msg" ||
+  { echo "FAIL: 3 groups on 2 processes: exit $rc: $msg"; exit 1; }
+echo "ok: more groups than processes is refused by name"
 
 # A focal plane of 3 detectors (18 intervals, one detector with its own
 # white noise, one with its own knee): the same on 1 and 3 processes.
