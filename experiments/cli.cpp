@@ -180,7 +180,9 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-double parse_gib(const std::string& opt, const std::string& v) {
+// An option's value that must be a finite number > 0; `expected` says what,
+// e.g. "a positive number of GiB, e.g. --memory-limit 2.5".
+double parse_positive(const std::string& opt, const std::string& v, const std::string& expected) {
   std::size_t used = 0;
   double x = 0;
   try {
@@ -188,9 +190,12 @@ double parse_gib(const std::string& opt, const std::string& v) {
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used != v.size() || !(x > 0) || !std::isfinite(x))
-    throw UsageError(opt + " = " + v + ": expected a positive number of GiB, e.g. --memory-limit 2.5");
+  if (used != v.size() || !(x > 0) || !std::isfinite(x)) throw UsageError(opt + " = " + v + ": expected " + expected);
   return x;
+}
+
+double parse_gib(const std::string& opt, const std::string& v) {
+  return parse_positive(opt, v, "a positive number of GiB, e.g. --memory-limit 2.5");
 }
 
 // --out's folder: refused when empty, which would quietly mean results/NAME.
@@ -369,17 +374,8 @@ int cmd_fit_noise(const std::vector<std::string>& a, std::size_t i, const Commun
     }
     if (s == "--out") r.out = value(s);
     else if (s == "--map") r.map = value(s);
-    else if (s == "--fmax-hz") {
-      const std::string v = value(s);
-      std::size_t used = 0;
-      try {
-        r.fmax_hz = std::stod(v, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != v.size() || !(r.fmax_hz > 0) || !std::isfinite(r.fmax_hz))
-        throw UsageError("--fmax-hz = " + v + ": expected a positive number of Hz");
-    } else if (!s.empty() && s[0] == '-') throw UsageError("unknown option " + s);
+    else if (s == "--fmax-hz") r.fmax_hz = parse_positive(s, value(s), "a positive number of Hz");
+    else if (!s.empty() && s[0] == '-') throw UsageError("unknown option " + s);
     else if (r.dir.empty()) r.dir = s;
     else throw UsageError("unexpected argument " + s + " (one export folder per call)");
   }

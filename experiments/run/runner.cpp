@@ -277,10 +277,6 @@ std::vector<std::string> regime_cells(const RunSpec& run, bool imported) {
   return {fmt_double(sc.sample_rate_hz), fmt_double(speed), layout, build_commit()};
 }
 
-// Simulates and solves one run; returns what it adds to the outputs (maps
-// already written, beside its journal entry, by process 0). imported: for an
-// import, what its arrays turned out to hold (for the memory estimate), set
-// once its problem is assembled.
 // Solve x's map, with its products under output.products, into the journal
 // as `path`, and its plots beside it (tag) where drawn; returns the file's
 // digest on the writer, "" elsewhere. Collective: every process contributes
@@ -306,6 +302,10 @@ std::string write_run_map(const RunContext& cx, const RunSpec& run, const Proble
   return file_digest(path);
 }
 
+// Simulates and solves one run; returns what it adds to the outputs (maps
+// already written, beside its journal entry, by each group's process 0). imported: for an
+// import, what its arrays turned out to hold (for the memory estimate), set
+// once its problem is assembled.
 RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string& hash, MemoryPhases& phases,
                     std::optional<ImportCounts>& imported_counts) {
   const ExperimentSpec& spec = cx.spec;
@@ -846,7 +846,10 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
       rec = solve_and_record(run, cx, hash, text);
       if (group_writer) write_journal_entry(out.dir, *rec);  // the run is complete: --resume may skip it from now on
     }
-    if (writer && groups == 1) tabulate(run, *rec, hash);
+    if (groups == 1) {  // into the tables now: a long sweep's runs.tsv.partial shows its progress
+      if (writer) tabulate(run, *rec, hash);
+      rec.reset();
+    }
   }
   if (groups > 1) {
     world_barrier(comm);  // every group's entries are in the journal

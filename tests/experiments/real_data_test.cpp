@@ -52,15 +52,11 @@ TEST_F(RealData, FlaggedSamplesAndExcludedPixelsLeaveNoTraceInANoiseFreeMap) {
   EXPECT_NE(t.output.find("samples flagged"), std::string::npos) << t.output;
   const auto rows = read_tsv(dir_ / "nf" / "runs.tsv");
   ASSERT_EQ(rows.size(), 3u);
-  const auto& h = rows[0];
-  auto at = [&](std::size_t row, const std::string& c) {
-    return rows[row][static_cast<std::size_t>(std::find(h.begin(), h.end(), c) - h.begin())];
-  };
   for (std::size_t r = 1; r <= 2; ++r) {
-    EXPECT_EQ(at(r, "converged"), "true") << r;
-    EXPECT_GT(std::stoi(at(r, "excluded_pixels")), 0) << r;
-    EXPECT_LT(std::stod(at(r, "map_err_i_uk")), 1e-6) << r;  // the sky is ~100 µK
-    EXPECT_LT(std::stod(at(r, "map_err_qu_uk")), 1e-6) << r;
+    EXPECT_EQ(cell(rows, r, "converged"), "true") << r;
+    EXPECT_GT(std::stoi(cell(rows, r, "excluded_pixels")), 0) << r;
+    EXPECT_LT(std::stod(cell(rows, r, "map_err_i_uk")), 1e-6) << r;  // the sky is ~100 µK
+    EXPECT_LT(std::stod(cell(rows, r, "map_err_qu_uk")), 1e-6) << r;
   }
 }
 
@@ -83,9 +79,7 @@ TEST_F(RealData, AFocalPlaneOfFourAnglesSolvesIQUWithoutModulation) {
   ASSERT_EQ(t.status, 0) << t.output;
   const auto rows = read_tsv(dir_ / "fp" / "runs.tsv");
   ASSERT_EQ(rows.size(), 2u);
-  auto at = [&](const std::string& c) {
-    return rows[1][static_cast<std::size_t>(std::find(rows[0].begin(), rows[0].end(), c) - rows[0].begin())];
-  };
+  auto at = [&](const std::string& c) { return cell(rows, 1, c); };
   EXPECT_EQ(at("intervals"), "4");  // one per detector
   EXPECT_EQ(at("samples"), "128000");
   EXPECT_EQ(at("converged"), "true");
