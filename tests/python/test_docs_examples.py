@@ -35,6 +35,10 @@ def test_the_example_runs_as_written(index, tmp_path):
         for f in ("demo1_map.fits", "demo1_i.png", "demo1_hits.png"):
             assert (tmp_path / f).stat().st_size > 1000, f
         assert "converged" in done.stdout
+    elif "detectors" in code:  # "Several detectors": each interval's detector, its σ², a converged solve
+        first, second = done.stdout.splitlines()[:2]
+        assert first.startswith("[0 0 0 0 1 1 1 1] [8.8e-10"), done.stdout
+        assert second.startswith("True "), done.stdout
     else:
         lines = [l.split() for l in done.stdout.splitlines() if l[:1].isdigit()]
         assert [l[1] for l in lines] == ["bd", "two_level", "two_level"], done.stdout
