@@ -36,6 +36,19 @@ bool YamlSection::has(const std::string& key) const {
   return node_.IsMap() && node_[key].IsDefined() && !node_[key].IsNull();
 }
 
+namespace {
+// Whether t is an integer as YAML 1.2 writes one: decimal, or hexadecimal
+// (0x…) and octal (0o…), with an optional sign, whatever its size.
+bool integer_text(const std::string& t) {
+  const std::size_t digits_from = !t.empty() && (t[0] == '-' || t[0] == '+') ? 1 : 0;
+  const bool prefixed = t.size() > digits_from + 2 && t[digits_from] == '0' &&
+                        (t[digits_from + 1] == 'x' || t[digits_from + 1] == 'o');
+  const char* digits = prefixed ? (t[digits_from + 1] == 'x' ? "0123456789abcdefABCDEF" : "01234567") : "0123456789";
+  const std::size_t body = digits_from + (prefixed ? 2 : 0);
+  return t.size() > body && t.find_first_not_of(digits, body) == std::string::npos;
+}
+}  // namespace
+
 template <class T>
 T YamlSection::get(const std::string& key, T fallback) {
   if (!has(key)) return fallback;
@@ -59,13 +72,7 @@ T YamlSection::get(const std::string& key, T fallback) {
     if constexpr (std::is_same_v<T, int> || std::is_same_v<T, uint64_t>) {
       // An integer that does not fit is out of range, not "not an integer".
       const std::string& t = v.Scalar();
-      const std::size_t digits_from = !t.empty() && (t[0] == '-' || t[0] == '+') ? 1 : 0;
-      // Hexadecimal and octal integers as YAML 1.2 writes them are integers too.
-      const bool prefixed = t.size() > digits_from + 2 && t[digits_from] == '0' &&
-                            (t[digits_from + 1] == 'x' || t[digits_from + 1] == 'o');
-      const char* digits = prefixed ? (t[digits_from + 1] == 'x' ? "0123456789abcdefABCDEF" : "01234567") : "0123456789";
-      const std::size_t body = digits_from + (prefixed ? 2 : 0);
-      if (t.size() > body && t.find_first_not_of(digits, body) == std::string::npos) {
+      if (integer_text(t)) {
         if (std::is_same_v<T, uint64_t> && t[0] == '-') fail(key, "must be >= 0, got " + t);
         fail(key, "out of range: at most " + std::to_string(std::numeric_limits<T>::max()) +
                       (std::is_same_v<T, int> ? ", at least " + std::to_string(std::numeric_limits<int>::min()) : "") +
@@ -132,7 +139,16 @@ double YamlSection::non_negative(const std::string& key, double fallback) {
 }
 
 int YamlSection::int_at_least(const std::string& key, int fallback, int minimum) {
-  const int v = get<int>(key, fallback);
+  int v = fallback;
+  try {
+    v = get<int>(key, fallback);
+  } catch (const SpecError&) {
+    // An integer beyond an int: the key's own range, not the int's.
+    if (const std::string t = node_[key].Scalar(); integer_text(t))
+      fail(key, "must be an integer from " + std::to_string(minimum) + " to " +
+                    std::to_string(std::numeric_limits<int>::max()) + ", got " + t);
+    throw;
+  }
   if (v < minimum) fail(key, "must be >= " + std::to_string(minimum) + ", got " + std::to_string(v));
   return v;
 }

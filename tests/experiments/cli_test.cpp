@@ -472,7 +472,9 @@ TEST_F(Cli, AnEmptyOutAnUnusableClTableAndAnOutOfRangeIntegerAreNamed) {
   }
   r = mapmaker({"check", "tiny.yaml", "--set", "solver.max_iterations=99999999999"}, dir_);
   EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find("solver.max_iterations: out of range: at most 2147483647"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("solver.max_iterations: must be an integer from 1 to 2147483647, got 99999999999"),
+            std::string::npos)
+      << r.output;
 }
 
 TEST_F(Cli, AnErrorOnOneProcessEndsWithItsMessageAndNoMpiAbortBanner) {

@@ -283,7 +283,7 @@ TEST(ParseSpec, ANumberBeyondItsTypesRangeIsSaidToBeOutOfRange) {
             "t.yaml: noise.sigma2_k2: out of range of a double (magnitudes from about 2.2e-308 to 1.8e308, or 0), got "
             "1e400");
   EXPECT_NE(error_of("name: x\nsolver: {max_iterations: 0xFFFFFFFFFF}\n")
-                .find("solver.max_iterations: out of range: at most 2147483647"),
+                .find("solver.max_iterations: must be an integer from 1 to 2147483647, got 0xFFFFFFFFFF"),
             std::string::npos)
       << error_of("name: x\nsolver: {max_iterations: 0xFFFFFFFFFF}\n");
   EXPECT_EQ(parse("name: x\nsolver: {max_iterations: 0x10}\n").runs.at(0).solver.max_iterations, 16);
