@@ -38,6 +38,7 @@ add_library(mapmaker_experiments
   run/simulated_share.cpp
   run/sky_at_pixels.cpp
   run/runner.cpp
+  run/solve_run.cpp
   run/scan_coverage.cpp
   modes/sizes_table.cpp
   run/sky_cache.cpp
