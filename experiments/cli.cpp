@@ -131,8 +131,9 @@ const char* kCheckHelp = R"(usage: mapmaker check FILE.yaml [--set key.path=valu
 Validates the experiment (every key, type, range and file), prints the expanded
 list of runs with their sizes, the observed pixels and those the solve will
 exclude (from the scan alone, by the solver's rcond rule; a few seconds per 10⁷
-samples, shared by runs with the same scan and noise), and an estimate of their
-peak memory, and runs nothing. Warns when a run would exclude more than 0.5 %.
+samples, shared by runs with the same scan and noise; above 1e9 samples, or 1e8
+in one interval, "not counted" and said why), and an estimate of their peak
+memory, and runs nothing. Warns when a run would exclude more than 0.5 %.
 Exits 2 naming the bad key if the description is invalid, 1 if a run's memory
 estimate exceeds the limit (as `mapmaker run` would refuse it).
 
@@ -303,7 +304,7 @@ void print_check_table(const Parsed& p, const ExperimentSpec& spec) {
               "excluded", "peak mem", "label");
   double worst = 0;
   std::map<std::string, ScanCoverage> coverages;
-  std::vector<std::string> warnings;
+  std::vector<std::string> warnings, notes;
   for (const auto& r : spec.runs) {
     const bool imported = r.input.enabled();
     // An import's pixels and weight pairs counted from its arrays: its estimate is then that of its data.
@@ -317,11 +318,17 @@ void print_check_table(const Parsed& p, const ExperimentSpec& spec) {
       auto it = coverages.find(key);
       if (it == coverages.end()) it = coverages.emplace(key, scan_coverage(r)).first;
       const ScanCoverage& c = it->second;
-      char buf[48];
-      std::snprintf(buf, sizeof buf, "%zu (%.2f %%)", c.excluded, c.excluded_percent());
-      pixels = std::to_string(c.observed);
-      excluded = buf;
-      if (c.excluded_percent() > kExcludedWarnPercent)
+      if (!c.counted) {
+        excluded = "not counted";
+        notes.push_back("run " + std::to_string(r.index) + ": pixels estimated, exclusions not counted: " + c.why_not +
+                        "; the run counts its own");
+      } else {
+        char buf[48];
+        std::snprintf(buf, sizeof buf, "%zu (%.2f %%)", c.excluded, c.excluded_percent());
+        pixels = std::to_string(c.observed);
+        excluded = buf;
+      }
+      if (c.counted && c.excluded_percent() > kExcludedWarnPercent)
         warnings.push_back("run " + std::to_string(r.index) + ": " +
                            excluded_pixels_warning(c.excluded, c.observed, r.solver.rcond_threshold));
     }
@@ -334,6 +341,7 @@ void print_check_table(const Parsed& p, const ExperimentSpec& spec) {
                 human_bytes(worst).c_str());
   else
     std::printf("runs execute one after another: peak memory about %s\n", human_bytes(worst).c_str());
+  for (const auto& n : notes) std::printf("%s\n", n.c_str());
   std::fflush(stdout);  // the table before a refusal's message on stderr
   for (const auto& w : warnings) spdlog::warn("{}", w);
 }

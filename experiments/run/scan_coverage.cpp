@@ -2,6 +2,7 @@
 
 #include <spdlog/fmt/fmt.h>
 
+#include <algorithm>
 #include <array>
 #include <map>
 #include <tuple>
@@ -69,6 +70,15 @@ void accumulate(const sim::Scan& scan, Diagonals& diagonals, std::unordered_map<
 ScanCoverage scan_coverage(const RunSpec& run) {
   ScanCoverage c;
   const sim::ScanSize size = scan_size(run.scan);
+  const double samples = static_cast<double>(size.samples);
+  const double per_interval = samples / static_cast<double>(std::max<std::size_t>(1, size.intervals));
+  if (samples > kMostCountedSamples || per_interval > kMostIntervalSamples) {
+    c.counted = false;
+    c.why_not = fmt::format("{:.3g} samples{}: more than check walks ({:.0e} in all, {:.0e} an interval)", samples,
+                            size.intervals > 1 ? fmt::format(", {:.3g} an interval", per_interval) : std::string(),
+                            kMostCountedSamples, kMostIntervalSamples);
+    return c;
+  }
   std::unordered_map<int64_t, Accumulator> pixels;
   pixels.reserve(size.pixels_estimate + size.pixels_estimate / 4);
   Diagonals diagonals(run);

@@ -15,8 +15,19 @@ namespace mm::exp {
 struct ScanCoverage {
   std::size_t observed = 0;  // pixels hit at least once
   std::size_t excluded = 0;  // of those, the ones the solve will drop
+  // False for a scan too large to walk here (kMostCountedSamples in all, or
+  // an interval of more than kMostIntervalSamples, whose pointing is held):
+  // why_not says which; the run counts its own pixels exactly.
+  bool counted = true;
+  std::string why_not;
   double excluded_percent() const { return observed > 0 ? 100.0 * static_cast<double>(excluded) / static_cast<double>(observed) : 0.0; }
 };
+
+// The largest scans scan_coverage walks: about 3 minutes of `check` on
+// this project's 2-core VM at 1e9 samples (2 s per 1e7), and 1.6 GB of one
+// interval's pointing at 1e8.
+inline constexpr double kMostCountedSamples = 1e9;
+inline constexpr double kMostIntervalSamples = 1e8;
 
 // For a simulated run (not input.dir); total intensity excludes nothing.
 ScanCoverage scan_coverage(const RunSpec& run);

@@ -511,6 +511,19 @@ TEST_F(Cli, ASingularBlockKeptByRcondThresholdZeroIsNamedByItsHealpixIndexAndThe
   EXPECT_NE(r.output.find("solver.rcond_threshold = 0 keeps it"), std::string::npos) << r.output;
 }
 
+// A scan too large to walk (issue 31: a 4e10-sample grid ran out of memory
+// generating its one interval's pointing) is listed at once, its exclusions
+// "not counted" and said why; the memory guard then refuses it as usual.
+TEST_F(Cli, CheckListsAScanTooLargeToWalkWithoutCountingIt) {
+  const auto r = mapmaker({"check", "tiny.yaml", "--set", "sweep=", "--set", "scan.grid.passes=100000",
+                           "--set", "scan.grid.lines=400"},
+                          dir_);
+  EXPECT_EQ(r.status, 1) << r.output;  // the memory guard's refusal, after the table
+  EXPECT_NE(r.output.find("not counted"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("exclusions not counted: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("more than check walks (1e+09 in all, 1e+08 an interval)"), std::string::npos) << r.output;
+}
+
 TEST_F(Cli, CheckCountsTheExcludedPixelsAsTheRunDoes) {
   const std::vector<std::string> sets{"--set", "scan.polariser=medium", "--set", "sweep.noise.fknee_hz=[1.0]",
                                       "--set", "output.plots=false"};
