@@ -159,9 +159,10 @@ options:
   --out FILE.tsv   the table to write (required)
   --map MAP.fits   fit the residual d - P m against this HEALPix map (I, or I Q U
                    as run<k>_map.fits holds it) instead of the TOD: where the sky
-                   is bright its signal would add to the periodogram. Samples the
-                   map cannot predict (pixel -1, a pixel it does not hold) are
-                   filled by linear interpolation of the residual
+                   is bright its signal would add to the periodogram. Flagged
+                   samples (pixel -1), with or without a map, and samples of a
+                   pixel the map does not hold are filled by linear
+                   interpolation and left out of the white level
   --fmax-hz F      highest frequency fitted, Hz (default: Nyquist)
   --help, -h       this text
 )";

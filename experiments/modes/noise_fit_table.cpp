@@ -4,6 +4,7 @@
 #include <healpix_cxx/healpix_map_fitsio.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iterator>
@@ -83,10 +84,10 @@ std::size_t write_noise_fit(const NoiseFitRequest& request) {
   const auto bounds = read_npy_int(in.interval_file, read_npy_header(in.interval_file), 0, in.intervals);  // (K × 2)
   const NpyHeader th = read_npy_header(in.tod);
   std::vector<Healpix_Map<double>> maps;
-  NpyHeader ph, wh;
+  const NpyHeader ph = read_npy_header(in.pixels);  // flagged samples are gaps, with or without a map
+  NpyHeader wh;
   if (!request.map.empty()) {
     maps = read_map(request.map, in);
-    ph = read_npy_header(in.pixels);
     wh = read_npy_header(in.weights);
   }
   const auto ns = static_cast<std::size_t>(in.n_stokes);
@@ -94,31 +95,27 @@ std::size_t write_noise_fit(const NoiseFitRequest& request) {
   for (std::size_t j = 0; j < in.intervals; ++j) {
     const auto b = static_cast<std::size_t>(bounds[2 * j]), e = static_cast<std::size_t>(bounds[2 * j + 1]);
     std::vector<double> r = read_npy_f8(in.tod, th, b, e);
-    std::size_t filled = 0;
-    if (!maps.empty()) {
-      // r = d − P m, with the export's own weights (1, cos 2ψ, sin 2ψ).
-      const auto pixels = read_npy_int(in.pixels, ph, b, e);
-      const auto w = read_npy_f8(in.weights, wh, b, e);  // ((e − b) × n_stokes)
-      std::vector<char> gap(r.size(), 0);
-      for (std::size_t t = 0; t < r.size(); ++t) {
-        if (pixels[t] == kFlaggedPixel) {
-          gap[t] = 1;
-          continue;
-        }
-        double s = 0;
-        for (std::size_t k = 0; k < ns; ++k) {
-          const double m = maps[k][static_cast<int>(pixels[t])];
-          if (!std::isfinite(m) || m == Healpix_undef) {
-            gap[t] = 1;
-            break;
-          }
-          s += w[t * ns + k] * m;
-        }
-        if (!gap[t]) r[t] -= s;
-        filled += gap[t] ? 1 : 0;
+    const auto pixels = read_npy_int(in.pixels, ph, b, e);
+    // With a map, r = d − P m with the export's own weights (1, cos 2ψ, sin 2ψ).
+    std::vector<double> w;
+    if (!maps.empty()) w = read_npy_f8(in.weights, wh, b, e);  // ((e − b) × n_stokes)
+    std::vector<char> gap(r.size(), 0);
+    for (std::size_t t = 0; t < r.size(); ++t) {
+      if (pixels[t] == kFlaggedPixel) {  // a glitch or a cut: not noise
+        gap[t] = 1;
+        continue;
       }
-      fill_gaps(r, gap, j);
+      if (maps.empty()) continue;
+      double s = 0;
+      for (std::size_t k = 0; k < ns && !gap[t]; ++k) {
+        const double m = maps[k][static_cast<int>(pixels[t])];
+        if (!std::isfinite(m) || m == Healpix_undef) gap[t] = 1;
+        else s += w[t * ns + k] * m;
+      }
+      if (!gap[t]) r[t] -= s;
     }
+    const auto filled = static_cast<std::size_t>(std::count(gap.begin(), gap.end(), 1));
+    if (filled > 0) fill_gaps(r, gap, j);
     sim::NoiseFit fit;
     try {
       fit = sim::fit_noise(r, in.sample_rate_hz, request.fmax_hz);
@@ -126,6 +123,16 @@ std::size_t write_noise_fit(const NoiseFitRequest& request) {
       throw DataError("interval " + std::to_string(j) + " [" + std::to_string(b) + ", " + std::to_string(e) +
                       "): " + ex.what());
     }
+    // The filled samples carry no white noise: the white level the fit sees is
+    // σ² (1 − f) for a filled share f, while the 1/f level σ² f_knee^α is the
+    // noise's own. Scaled back, σ² and f_knee are the unfilled data's (a
+    // noise-only export with 1.5 % flagged: σ² pulls from −3.8 to −2.4).
+    const double kept = 1.0 - static_cast<double>(filled) / static_cast<double>(r.size());
+    fit.params.sigma2_k2 /= kept;
+    fit.sigma2_error /= kept;
+    const double knee_scale = std::pow(kept, 1.0 / fit.params.alpha);
+    fit.params.fknee_hz *= knee_scale;
+    fit.fknee_error *= knee_scale;
     table.add({std::to_string(j), std::to_string(b), std::to_string(e), fmt_double(fit.params.sigma2_k2),
                fmt_double(fit.sigma2_error), fmt_double(fit.params.fknee_hz), fmt_double(fit.fknee_error),
                fmt_double(fit.params.alpha), fmt_double(fit.alpha_error), std::to_string(filled),

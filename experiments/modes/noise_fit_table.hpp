@@ -7,9 +7,11 @@
 // Each interval is fitted by sim::fit_noise (a Whittle fit of σ², f_knee and
 // α to the tapered first-difference periodogram, with Fisher errors) to the
 // TOD, or to its residual d − P m against a first map m where the sky would
-// otherwise dominate the periodogram. Samples the map cannot predict (pixel
-// −1, or a pixel the map does not hold) are filled by linear interpolation of
-// the residual between their neighbours, so the interval stays contiguous.
+// otherwise dominate the periodogram. Flagged samples (pixel −1: a glitch or
+// a cut is not noise) and, with a map, samples of a pixel it does not hold
+// are filled by linear interpolation between their neighbours, so the
+// interval stays contiguous. The filled samples lack the white noise, which
+// the fit's σ² and f_knee are corrected for (by their share of the interval).
 #include <cstddef>
 #include <string>
 #include <vector>

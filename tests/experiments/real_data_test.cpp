@@ -152,6 +152,34 @@ TEST_F(RealData, ANoiseModelFittedToTheDataGivesTheTrueModelsMapWithinTheNoise) 
   EXPECT_LT(fitted.second, 1.10 * truth.second);
 }
 
+// Flagged samples are not noise: a 1 K glitch in each of them (1 % at random
+// and 1 % in cuts of 100 samples) is left out of the fit, the gaps filled and
+// the white level scaled back, and the simulated model is still found within
+// 3 of its standard errors in every interval.
+TEST_F(RealData, FlaggedSamplesAreLeftOutOfTheNoiseFit) {
+  std::ofstream(dir_ / "sim.yaml")
+      << "name: sim\nseed: 21\n"
+         "scan: {type: big_circles, nside: 64, polariser: medium, circles: {count: 8, revolutions: 4, "
+         "samples_per_revolution: 4096},\n"
+         "       flags: {random_fraction: 0.005, chunk_fraction: 0.01, chunk_samples: 100, glitch_k: 1.0}}\n"
+         "sky: {enabled: false}\nnoise: {fknee_hz: [0.3, 0.6], alpha: 1.7}\nsolver: {lambda_t: 2048}\n";
+  ASSERT_EQ(mapmaker({"export", "sim.yaml", "--out", "exp"}, dir_).status, 0);
+  const auto f = mapmaker({"fit-noise", "exp", "--out", "noise.tsv"}, dir_);
+  ASSERT_EQ(f.status, 0) << f.output;
+  const auto fit = read_tsv(dir_ / "noise.tsv");
+  ASSERT_EQ(fit.size(), 9u);
+  for (std::size_t r = 1; r < fit.size(); ++r) {
+    const double fknee = r % 2 == 1 ? 0.3 : 0.6;
+    auto pull = [&](const char* key, double truth) {
+      return std::abs(std::stod(cell(fit, r, key)) - truth) / std::stod(cell(fit, r, std::string(key) + "_err"));
+    };
+    EXPECT_GT(std::stoi(cell(fit, r, "filled_samples")), 100) << "interval " << r - 1;
+    EXPECT_LT(pull("sigma2_k2", 8.8e-10), 3.0) << "interval " << r - 1;  // measured: at most 2.3
+    EXPECT_LT(pull("fknee_hz", fknee), 3.0) << "interval " << r - 1;     // at most 2.7
+    EXPECT_LT(pull("alpha", 1.7), 3.0) << "interval " << r - 1;
+  }
+}
+
 TEST_F(RealData, NoiseFitsAreRefusedByName) {
   std::ofstream(dir_ / "sim.yaml") << "name: sim\nseed: 2\nscan: {nside: 32, grid: {lines: 24, passes: 2}}\n"
                                       "sky: {enabled: false}\nsolver: {lambda_t: 128}\n";
