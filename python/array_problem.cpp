@@ -97,16 +97,8 @@ std::unique_ptr<ArrayShare> array_share(const ArrayArguments& args, const exp::S
                             ": expected a 1-d array (n_samples)");
     n = share->pixels.shape()[0];
     if (!args.flags.is_none()) {
-      const py::array given = py::array::ensure(args.flags);
-      const char kind = given ? given.dtype().kind() : '?';
-      if (!given || (kind != 'b' && kind != 'i' && kind != 'u'))
-        throw py::type_error("flags: expected a bool or integer array (n_samples), nonzero where a sample is "
-                             "flagged, got " + py::repr(args.flags.get_type()).cast<std::string>() +
-                             (given ? " of dtype " + py::str(given.dtype()).cast<std::string>() : std::string()));
-      const auto flags = py::array_t<bool, py::array::c_style | py::array::forcecast>::ensure(given);
-      std::vector<std::size_t> shape(flags.shape(), flags.shape() + flags.ndim());
-      expect_shape("flags", shape, {n}, "pixels has " + std::to_string(n) + " samples");
-      share->pixels.flag({flags.data(), n});
+      const std::vector<char> flags = flag_bytes(args.flags, n, "flags", "pixels has " + std::to_string(n) + " samples");
+      share->pixels.flag(flags);
     }
     bounds = IndexArray::from(args.intervals, "intervals");
     if (bounds.shape().size() != 2 || bounds.shape()[1] != 2)

@@ -85,7 +85,7 @@ void IndexArray::nest_to_ring(int nside) {
   data_ = widened_.data();
 }
 
-void IndexArray::flag(std::span<const bool> flagged) {
+void IndexArray::flag(std::span<const char> flagged) {
   std::vector<int64_t> own(data_, data_ + size_);
   for (std::size_t t = 0; t < own.size() && t < flagged.size(); ++t)
     if (flagged[t]) own[t] = kFlaggedPixel;
@@ -99,6 +99,21 @@ void expect_shape(const std::string& name, const std::vector<std::size_t>& shape
   if (shape != want)
     throw py::value_error(name + " has shape " + shape_text(shape) + ": expected " + shape_text(want) +
                           (why.empty() ? "" : " (" + why + ")"));
+}
+
+std::vector<char> flag_bytes(const pybind11::handle& flags, std::size_t n, const std::string& name,
+                             const std::string& n_from) {
+  namespace py = pybind11;
+  const py::array given = py::array::ensure(flags);
+  const char kind = given ? given.dtype().kind() : '?';
+  if (!given || (kind != 'b' && kind != 'i' && kind != 'u'))
+    throw py::type_error(name + ": expected a bool or integer array (n_samples), nonzero where a sample is flagged, got " +
+                         py::repr(py::type::of(flags)).cast<std::string>() +
+                         (given ? " of dtype " + py::str(given.dtype()).cast<std::string>() : std::string()));
+  const auto b = py::array_t<bool, py::array::c_style | py::array::forcecast>::ensure(given);
+  std::vector<std::size_t> shape(b.shape(), b.shape() + b.ndim());
+  expect_shape(name, shape, {n}, n_from);
+  return std::vector<char>(b.data(), b.data() + n);
 }
 
 }  // namespace mm::py_api

@@ -45,7 +45,7 @@ class IndexArray {
   // outside [0, 12 nside²) are kept, for the checks to name them.
   void nest_to_ring(int nside);
   // kFlaggedPixel (−1) where flagged[t], in a copy of their own.
-  void flag(std::span<const bool> flagged);
+  void flag(std::span<const char> flagged);
   const std::vector<std::size_t>& shape() const { return shape_; }
 
  private:
@@ -59,5 +59,11 @@ class IndexArray {
 // A ValueError unless shape is want: "NAME has shape [..]: expected [..] (why)".
 void expect_shape(const std::string& name, const std::vector<std::size_t>& shape, const std::vector<std::size_t>& want,
                   const std::string& why);
+
+// A flags argument (bool or integer, nonzero where a sample is flagged) of n
+// samples, as bytes; a TypeError or ValueError naming `name` otherwise.
+// n_from: what gave n, for the message ("pixels has 1200 samples").
+std::vector<char> flag_bytes(const pybind11::handle& flags, std::size_t n, const std::string& name,
+                             const std::string& n_from);
 
 }  // namespace mm::py_api

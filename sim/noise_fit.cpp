@@ -8,6 +8,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace mm::sim {
 
@@ -159,6 +160,38 @@ NoiseFit fit_noise(std::span<const double> tod, double sample_rate_hz, double fm
   out.alpha_error = std::sqrt(cov(2, 2));
   out.frequencies = p.f.size();
   return out;
+}
+
+NoiseFit fit_noise_with_gaps(std::span<const double> tod, std::span<const char> gap, double sample_rate_hz,
+                             double fmax_hz, std::size_t* filled) {
+  if (gap.size() != tod.size())
+    throw std::invalid_argument("fit_noise_with_gaps: " + std::to_string(gap.size()) + " gap flags for " +
+                                std::to_string(tod.size()) + " samples");
+  std::vector<double> r(tod.begin(), tod.end());
+  const std::size_t n = r.size();
+  std::size_t gaps = 0;
+  for (std::size_t t = 0; t < n;) {
+    if (!gap[t]) {
+      ++t;
+      continue;
+    }
+    const std::size_t b = t;
+    while (t < n && gap[t]) ++t;
+    if (b == 0 && t == n) throw std::invalid_argument("every sample is flagged or unpredicted: nothing to fit");
+    const double lo = b > 0 ? r[b - 1] : r[t], hi = t < n ? r[t] : r[b - 1];
+    for (std::size_t k = b; k < t; ++k)
+      r[k] = lo + static_cast<double>(k - b + 1) / static_cast<double>(t - b + 1) * (hi - lo);
+    gaps += t - b;
+  }
+  NoiseFit fit = fit_noise(r, sample_rate_hz, fmax_hz);
+  const double kept = 1.0 - static_cast<double>(gaps) / static_cast<double>(n);
+  fit.params.sigma2_k2 /= kept;
+  fit.sigma2_error /= kept;
+  const double knee_scale = std::pow(kept, 1.0 / fit.params.alpha);
+  fit.params.fknee_hz *= knee_scale;
+  fit.fknee_error *= knee_scale;
+  if (filled) *filled = gaps;
+  return fit;
 }
 
 }  // namespace mm::sim

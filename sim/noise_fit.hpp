@@ -32,4 +32,15 @@ struct NoiseFit {
 // naming what is wrong.
 NoiseFit fit_noise(std::span<const double> tod, double sample_rate_hz, double fmax_hz = 0);
 
+// The same for an interval with samples that are not noise (gap[t] != 0: a
+// flagged glitch or cut, a sample a map cannot predict): they are filled by
+// linear interpolation between their neighbours (the nearest one's value at
+// an end), and since the filled samples carry no white noise, σ² and f_knee
+// are scaled back by the filled share f: σ² / (1 − f), f_knee (1 − f)^(1/α)
+// (the white level seen is σ² (1 − f), the 1/f level σ² f_knee^α the
+// noise's own). filled: where given, set to the samples filled. Throws
+// std::invalid_argument when every sample is a gap.  tod, gap: (n).
+NoiseFit fit_noise_with_gaps(std::span<const double> tod, std::span<const char> gap, double sample_rate_hz,
+                             double fmax_hz = 0, std::size_t* filled = nullptr);
+
 }  // namespace mm::sim

@@ -45,29 +45,6 @@ std::vector<Healpix_Map<double>> read_map(const std::string& path, const InputSp
   return maps;
 }
 
-// Fills the samples marked in `gap` by linear interpolation between the
-// nearest good samples on either side (the nearest one's value at an end).
-void fill_gaps(std::vector<double>& r, const std::vector<char>& gap, std::size_t interval) {
-  const std::size_t n = r.size();
-  std::size_t t = 0;
-  while (t < n) {
-    if (!gap[t]) {
-      ++t;
-      continue;
-    }
-    const std::size_t b = t;
-    while (t < n && gap[t]) ++t;
-    if (b == 0 && t == n)
-      throw DataError("interval " + std::to_string(interval) + ": no sample the map predicts (every pixel −1 or not "
-                      "in the map): nothing to fit");
-    const double lo = b > 0 ? r[b - 1] : r[t], hi = t < n ? r[t] : r[b - 1];
-    for (std::size_t k = b; k < t; ++k) {
-      const double f = static_cast<double>(k - b + 1) / static_cast<double>(t - b + 1);
-      r[k] = lo + f * (hi - lo);
-    }
-  }
-}
-
 }  // namespace
 
 const std::vector<std::string>& noise_fit_columns() {
@@ -114,25 +91,14 @@ std::size_t write_noise_fit(const NoiseFitRequest& request) {
       }
       if (!gap[t]) r[t] -= s;
     }
-    const auto filled = static_cast<std::size_t>(std::count(gap.begin(), gap.end(), 1));
-    if (filled > 0) fill_gaps(r, gap, j);
     sim::NoiseFit fit;
+    std::size_t filled = 0;
     try {
-      fit = sim::fit_noise(r, in.sample_rate_hz, request.fmax_hz);
+      fit = sim::fit_noise_with_gaps(r, gap, in.sample_rate_hz, request.fmax_hz, &filled);
     } catch (const std::invalid_argument& ex) {
       throw DataError("interval " + std::to_string(j) + " [" + std::to_string(b) + ", " + std::to_string(e) +
                       "): " + ex.what());
     }
-    // The filled samples carry no white noise: the white level the fit sees is
-    // σ² (1 − f) for a filled share f, while the 1/f level σ² f_knee^α is the
-    // noise's own. Scaled back, σ² and f_knee are the unfilled data's (a
-    // noise-only export with 1.5 % flagged: σ² pulls from −3.8 to −2.4).
-    const double kept = 1.0 - static_cast<double>(filled) / static_cast<double>(r.size());
-    fit.params.sigma2_k2 /= kept;
-    fit.sigma2_error /= kept;
-    const double knee_scale = std::pow(kept, 1.0 / fit.params.alpha);
-    fit.params.fknee_hz *= knee_scale;
-    fit.fknee_error *= knee_scale;
     table.add({std::to_string(j), std::to_string(b), std::to_string(e), fmt_double(fit.params.sigma2_k2),
                fmt_double(fit.sigma2_error), fmt_double(fit.params.fknee_hz), fmt_double(fit.fknee_error),
                fmt_double(fit.params.alpha), fmt_double(fit.alpha_error), std::to_string(filled),

@@ -47,3 +47,20 @@ def test_fit_noise_names_a_bad_interval():
     import pytest
     with pytest.raises(ValueError, match="interval 0"):
         mapmaker.fit_noise(np.zeros(10), np.array([[0, 10]]), sample_rate_hz=50.0)
+
+
+def test_flagged_samples_are_left_out_of_the_fit():
+    """A 1 K glitch in 2 % of the samples wrecks the fit unless flags= says
+    they are not noise; with it the simulated model is found within 3 of its
+    errors in every interval."""
+    sim = noise_only(1.6, 0)
+    tod = sim["tod"].copy()
+    flags = np.random.default_rng(1).random(tod.size) < 0.02
+    tod[flags] += 1.0
+    rate = sim["noise"]["sample_rate_hz"]
+    wrecked, _ = mapmaker.fit_noise(tod, sim["intervals"], sample_rate_hz=rate)
+    fitted, errors = mapmaker.fit_noise(tod, sim["intervals"], sample_rate_hz=rate, flags=flags)
+    assert np.all(wrecked["sigma2_k2"] > 100 * sim["noise"]["sigma2_k2"]), wrecked
+    for key in ("sigma2_k2", "fknee_hz", "alpha"):
+        pulls = np.abs(fitted[key] - sim["noise"][key]) / errors[key]
+        assert np.all(pulls < 3), (key, pulls)
