@@ -111,6 +111,7 @@ mapmaker_test(cli_tests
     experiments/fault_injection_test.cpp
     experiments/problem_export_test.cpp
     experiments/real_data_test.cpp
+    experiments/resume_test.cpp
     experiments/sky_release_test.cpp
   LIBS mapmaker_experiments
   LABELS cli)
