@@ -83,9 +83,7 @@ py::dict simulate(const py::handle& spec_obj, int index, const std::vector<std::
     py::gil_scoped_release release;
     const sim::SkyMaps& sky = skies.get(run.sky, run.scan.nside);
     obs = exp::simulate_observation(run, sky, *comm);
-    // The intervals of a simulated scan are of equal length (make_scan.hpp), as in run_data.cpp.
-    const sim::ScanSize whole = exp::scan_size(run.scan);
-    first_sample = obs->scan.first_interval * (whole.samples / std::max<std::size_t>(1, whole.intervals));
+    first_sample = exp::share_first_sample(run.scan, comm->rank(), comm->size());
     rows = exp::inverse_noise_rows(*obs, run.solver);
     if (obs->n_stokes == 3) qu = Pointing::polariser_weights(obs->scan.psi_rad);
   }

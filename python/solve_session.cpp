@@ -33,16 +33,8 @@ SolveOutcome SolveSession::solve(std::span<const double> b, IterationObserver* o
   const bool bd_first = coarse_from_first_;
   const StoppingCriterion stop{spec_.tolerance, spec_.max_iterations, spec_.stagnation_window};
   SolveOutcome out;
-  PcgOptions popt;
-  const bool keep_vectors = bd_first && spec_.prior_vectors == "kept";  // else regenerated in the set-up
-  popt.keep_lanczos_vectors = keep_vectors;
-  popt.keep_lanczos_products = keep_vectors && spec_.az_from_krylov;
   std::vector<double> x0;  // the deflated start: Zᵀ r₀ = 0 (docs/two_level.md)
-  if (!bd_first && pre_.two_level && spec_.start == "deflated") {
-    x0 = pre_.two_level->deflated_start(b);
-    popt.x0 = x0;
-    popt.invariant = pre_.guard.get();  // A-DEF2: Zᵀ r = 0 held to round-off
-  }
+  const PcgOptions popt = exp::solve_options(spec_, pre_, bd_first, b, x0);
   const Preconditioner& m = bd_first || restart_ ? static_cast<const Preconditioner&>(*pb_.bd) : *pre_.m;
   const exp::TimedPreconditioner timed(m);
   const auto t_solve = std::chrono::steady_clock::now();
@@ -54,11 +46,7 @@ SolveOutcome SolveSession::solve(std::span<const double> b, IterationObserver* o
   const ProductTimings before = pb_.a->timings();
   exp::PreconditionerSetup restart_pre;  // what a restarted solve harvested
   if (restart_) {
-    const RestartOptions ro{spec_.harvest_iterations,
-                            {spec_.eps_tol, static_cast<std::size_t>(spec_.rank)},
-                            spec_.variant == "adef1" ? DeflationVariant::adef1 : DeflationVariant::adef2,
-                            coarse_storage_from_string(spec_.coarse_storage)};
-    RestartResult rr = deflated_restart_pcg(*pb_.a, *pb_.bd, b, stop, ro, observer);
+    RestartResult rr = deflated_restart_pcg(*pb_.a, *pb_.bd, b, stop, exp::restart_options(spec_), observer);
     out.result = std::move(rr.solve);
     restart_pre = exp::restart_setup(rr);
   } else {

@@ -48,6 +48,27 @@ CoarseSpace a_priori_space(const Problem& pb, const SolverSpec& spec, std::strin
   return z;
 }
 
+PcgOptions solve_options(const SolverSpec& spec, const PreconditionerSetup& pre, bool bd_first,
+                         std::span<const double> b, std::vector<double>& x0) {
+  PcgOptions popt;
+  const bool keep_vectors = bd_first && spec.prior_vectors == "kept";  // else regenerated in the set-up
+  popt.keep_lanczos_vectors = keep_vectors;
+  popt.keep_lanczos_products = keep_vectors && spec.az_from_krylov;
+  if (!bd_first && pre.two_level && spec.start == "deflated") {
+    x0 = pre.two_level->deflated_start(b);
+    popt.x0 = x0;
+    popt.invariant = pre.guard.get();  // A-DEF2: Zᵀ r = 0 held to round-off
+  }
+  return popt;
+}
+
+RestartOptions restart_options(const SolverSpec& spec) {
+  return {spec.harvest_iterations,
+          {spec.eps_tol, static_cast<std::size_t>(spec.rank)},
+          spec.variant == "adef1" ? DeflationVariant::adef1 : DeflationVariant::adef2,
+          coarse_storage_from_string(spec.coarse_storage)};
+}
+
 double prior_pcg_tolerance(const SolverSpec& spec) {
   return spec.prior_tolerance > 0 ? spec.prior_tolerance : spec.tolerance / 3;
 }

@@ -58,6 +58,20 @@ struct PreconditionerSetup {
 PreconditionerSetup setup_preconditioner(const Problem& pb, const SolverSpec& spec, std::span<const double> prior_b,
                                          const SolveResult* lanczos = nullptr);
 
+// The PCG options of a solve of b with `pre`, the same for the CLI and the
+// Python module. bd_first: a_posteriori_cg's first solve of a series, with
+// M_BD, whose Lanczos vectors (and their products with az_from_krylov) are
+// kept for the set-up unless solver.prior_vectors regenerates them. A
+// two-level solve with solver.start deflated starts from x₀ = Z E⁻¹ Zᵀ b
+// (written into x0, which must outlive the options) and holds Zᵀ r = 0
+// through the solve (A-DEF2; docs/two_level.md).
+PcgOptions solve_options(const SolverSpec& spec, const PreconditionerSetup& pre, bool bd_first,
+                         std::span<const double> b, std::vector<double>& x0);
+
+// a_posteriori_restart's options, from solver.harvest_iterations, eps_tol,
+// rank, variant and coarse_storage.
+RestartOptions restart_options(const SolverSpec& spec);
+
 // Where the prior PCG solve of a_posteriori_cg stops: solver.prior_tolerance,
 // or a third of solver.tolerance when it is 0. Why deeper than the solves it
 // serves: its last iterations are those that resolve the smallest

@@ -355,16 +355,8 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
     ProgressLine line(writer ? cx.options.progress : ProgressMode::off, run.index, n_runs, label, sv.tolerance,
                       sv.max_iterations);
     InterruptibleProgress progress(line, cx.options.check_interrupt);
-    PcgOptions popt;
-    const bool keep_vectors = bd_first && sv.prior_vectors == "kept";  // else regenerated in the set-up
-    popt.keep_lanczos_vectors = keep_vectors;
-    popt.keep_lanczos_products = keep_vectors && sv.az_from_krylov;
     std::vector<double> x0;  // the deflated start: Zᵀ r₀ = 0 (docs/two_level.md)
-    if (!bd_first && pre.two_level && sv.start == "deflated") {
-      x0 = pre.two_level->deflated_start(data.bs[ks]);
-      popt.x0 = x0;
-      popt.invariant = pre.guard.get();  // A-DEF2: Zᵀ r = 0 held to round-off
-    }
+    const PcgOptions popt = solve_options(sv, pre, bd_first, data.bs[ks], x0);
     // A restarted solve starts from M_BD each time (pre then only reports
     // the previous restart's harvest and holds no preconditioner).
     const Preconditioner& m = bd_first || restart ? static_cast<const Preconditioner&>(*pb.bd) : *pre.m;
@@ -374,10 +366,7 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
     const ProductTimings before = pb.a->timings();
     SolveResult res;
     if (restart) {
-      const RestartOptions ro{sv.harvest_iterations, {sv.eps_tol, static_cast<std::size_t>(sv.rank)},
-                              sv.variant == "adef1" ? DeflationVariant::adef1 : DeflationVariant::adef2,
-                              coarse_storage_from_string(sv.coarse_storage)};
-      RestartResult rr = deflated_restart_pcg(*pb.a, *pb.bd, data.bs[ks], stop, ro, &progress);
+      RestartResult rr = deflated_restart_pcg(*pb.a, *pb.bd, data.bs[ks], stop, restart_options(sv), &progress);
       res = std::move(rr.solve);
       pre = restart_setup(rr);
       if (rr.restarted)
