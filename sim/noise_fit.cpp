@@ -167,6 +167,10 @@ NoiseFit fit_noise_with_gaps(std::span<const double> tod, std::span<const char> 
   if (gap.size() != tod.size())
     throw std::invalid_argument("fit_noise_with_gaps: " + std::to_string(gap.size()) + " gap flags for " +
                                 std::to_string(tod.size()) + " samples");
+  if (std::all_of(gap.begin(), gap.end(), [](char g) { return g == 0; })) {  // nothing to fill: no copy
+    if (filled) *filled = 0;
+    return fit_noise(tod, sample_rate_hz, fmax_hz);
+  }
   std::vector<double> r(tod.begin(), tod.end());
   const std::size_t n = r.size();
   std::size_t gaps = 0;

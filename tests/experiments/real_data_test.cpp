@@ -32,6 +32,21 @@ std::string cell(const std::vector<std::vector<std::string>>& rows, std::size_t 
   return rows.at(row).at(static_cast<std::size_t>(at - h.begin()));
 }
 
+// Every interval of a fit-noise table finds the simulated model of these
+// tests (σ² 8.8e-10 K², f_knee 0.3 and 0.6 Hz by turns, α 1.7) within 3 of
+// its standard errors.
+void expect_simulated_model(const std::vector<std::vector<std::string>>& fit) {
+  for (std::size_t r = 1; r < fit.size(); ++r) {
+    const double fknee = r % 2 == 1 ? 0.3 : 0.6;  // interval r − 1 takes the list's (r − 1) mod 2
+    auto pull = [&](const char* key, double truth) {
+      return std::abs(std::stod(cell(fit, r, key)) - truth) / std::stod(cell(fit, r, std::string(key) + "_err"));
+    };
+    EXPECT_LT(pull("sigma2_k2", 8.8e-10), 3.0) << "interval " << r - 1;
+    EXPECT_LT(pull("fknee_hz", fknee), 3.0) << "interval " << r - 1;
+    EXPECT_LT(pull("alpha", 1.7), 3.0) << "interval " << r - 1;
+  }
+}
+
 // Noise-free data with 10 % of the samples flagged at random and 10 % in
 // chunks, each flagged sample holding a 1 K glitch, and with the pixels the
 // rcond cut excludes: the map is the input sky at every solved pixel, to
@@ -111,16 +126,8 @@ TEST_F(RealData, ANoiseModelFittedToTheDataGivesTheTrueModelsMapWithinTheNoise) 
   ASSERT_EQ(f.status, 0) << f.output;
   const auto fit = read_tsv(dir_ / "noise.tsv");
   ASSERT_EQ(fit.size(), 9u);
-  for (std::size_t r = 1; r < fit.size(); ++r) {
-    const double fknee = r % 2 == 1 ? 0.3 : 0.6;  // interval r − 1 takes the list's (r − 1) mod 2
-    auto within = [&](const char* key, double truth) {
-      return std::abs(std::stod(cell(fit, r, key)) - truth) / std::stod(cell(fit, r, std::string(key) + "_err"));
-    };
-    EXPECT_LT(within("sigma2_k2", 8.8e-10), 3.0) << "interval " << r - 1;
-    EXPECT_LT(within("fknee_hz", fknee), 3.0) << "interval " << r - 1;
-    EXPECT_LT(within("alpha", 1.7), 3.0) << "interval " << r - 1;
-    EXPECT_EQ(cell(fit, r, "converged"), "true");
-  }
+  expect_simulated_model(fit);
+  for (std::size_t r = 1; r < fit.size(); ++r) EXPECT_EQ(cell(fit, r, "converged"), "true");
 
   // The guess: the fitted table with every model replaced by f_knee 0.1, α 2.
   {
@@ -168,16 +175,9 @@ TEST_F(RealData, FlaggedSamplesAreLeftOutOfTheNoiseFit) {
   ASSERT_EQ(f.status, 0) << f.output;
   const auto fit = read_tsv(dir_ / "noise.tsv");
   ASSERT_EQ(fit.size(), 9u);
-  for (std::size_t r = 1; r < fit.size(); ++r) {
-    const double fknee = r % 2 == 1 ? 0.3 : 0.6;
-    auto pull = [&](const char* key, double truth) {
-      return std::abs(std::stod(cell(fit, r, key)) - truth) / std::stod(cell(fit, r, std::string(key) + "_err"));
-    };
+  for (std::size_t r = 1; r < fit.size(); ++r)
     EXPECT_GT(std::stoi(cell(fit, r, "filled_samples")), 100) << "interval " << r - 1;
-    EXPECT_LT(pull("sigma2_k2", 8.8e-10), 3.0) << "interval " << r - 1;  // measured: at most 2.3
-    EXPECT_LT(pull("fknee_hz", fknee), 3.0) << "interval " << r - 1;     // at most 2.7
-    EXPECT_LT(pull("alpha", 1.7), 3.0) << "interval " << r - 1;
-  }
+  expect_simulated_model(fit);  // measured: σ² at most 2.3 of its errors, f_knee 2.7
 }
 
 TEST_F(RealData, NoiseFitsAreRefusedByName) {
