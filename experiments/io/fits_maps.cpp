@@ -34,6 +34,31 @@ std::vector<std::string> column_names(const FitsHeader& h) {
                               std::to_string(h.columns) + " maps");
 }
 
+// Pixels [first, first + n) of the sources' columns (c in all), summed over
+// the processes with weights 1 / holders: sum ((c + 1) × n, column after
+// column, then the coverage), NaN in the columns where no process holds the
+// pixel. next: the first local pixel not yet added (PixelDomain's pixels are
+// ascending), moved past the chunk. Collective.
+void reduce_chunk(const PixelDomain& domain, std::span<const PixelColumns> sources, std::size_t c, std::size_t first,
+                  std::size_t n, std::size_t& next, std::vector<double>& sum) {
+  const auto pix = domain.sky_pixels();
+  sum.assign((c + 1) * n, 0.0);
+  for (; next < pix.size() && static_cast<std::size_t>(pix[next]) < first + n; ++next) {
+    const std::size_t s = static_cast<std::size_t>(pix[next]) - first;
+    const double weight = domain.weight(next);
+    std::size_t col = 0;
+    for (const PixelColumns& src : sources) {
+      for (std::size_t k = 0; k < src.width; ++k) sum[(col + k) * n + s] += weight * src.values[next * src.width + k];
+      col += src.width;
+    }
+    sum[c * n + s] += weight;
+  }
+  domain.comm().allreduce_sum(sum);
+  for (std::size_t s = 0; s < n; ++s)
+    if (!(sum[c * n + s] > 0))
+      for (std::size_t k = 0; k < c; ++k) sum[k * n + s] = std::numeric_limits<double>::quiet_NaN();
+}
+
 }  // namespace
 
 struct HealpixFitsWriter::State {
@@ -184,7 +209,6 @@ void write_solved_pixels_fits(const std::string& path, const FitsHeader& header,
   for (const PixelColumns& src : sources) c += src.width;
   const std::size_t npix =
       static_cast<std::size_t>(12) * static_cast<std::size_t>(header.nside) * static_cast<std::size_t>(header.nside);
-  const auto pix = domain.sky_pixels();  // ascending
   // A failure on the writer (a full disk) is kept until the last chunk's
   // reduction, which the other processes are in too, and thrown then.
   std::exception_ptr failed;
@@ -199,25 +223,11 @@ void write_solved_pixels_fits(const std::string& path, const FitsHeader& header,
       w.reset();
     }
   if (first_column) first_column->assign(npix, std::numeric_limits<double>::quiet_NaN());
-  std::vector<double> sum;  // ((c + 1) × n): the weighted sums of each column, then the coverage
+  std::vector<double> sum;  // ((c + 1) × n): each column's sums, then the coverage
   std::size_t next = 0;     // the first local pixel not yet added
   for (std::size_t first = 0; first < npix; first += kChunkPixels) {
     const std::size_t n = std::min(kChunkPixels, npix - first);
-    sum.assign((c + 1) * n, 0.0);
-    for (; next < pix.size() && static_cast<std::size_t>(pix[next]) < first + n; ++next) {
-      const std::size_t s = static_cast<std::size_t>(pix[next]) - first;
-      const double weight = domain.weight(next);
-      std::size_t col = 0;
-      for (const PixelColumns& src : sources) {
-        for (std::size_t k = 0; k < src.width; ++k) sum[(col + k) * n + s] += weight * src.values[next * src.width + k];
-        col += src.width;
-      }
-      sum[c * n + s] += weight;
-    }
-    domain.comm().allreduce_sum(sum);
-    for (std::size_t s = 0; s < n; ++s)
-      if (!(sum[c * n + s] > 0))
-        for (std::size_t k = 0; k < c; ++k) sum[k * n + s] = std::numeric_limits<double>::quiet_NaN();
+    reduce_chunk(domain, sources, c, first, n, next, sum);
     if (first_column) std::copy_n(sum.begin(), n, first_column->begin() + static_cast<long>(first));
     if (w) try {
         w->write(first, n, std::span<const double>(sum.data(), c * n));
@@ -234,27 +244,16 @@ void write_solved_pixels_fits(const std::string& path, const FitsHeader& header,
   if (failed) std::rethrow_exception(failed);
 }
 
-std::vector<std::vector<double>> full_sky_maps(const PixelDomain& domain, const std::vector<double>& x, int nside) {
-  return full_sky_columns(domain, x, static_cast<std::size_t>(domain.n_stokes()), nside);
-}
-
 std::vector<std::vector<double>> full_sky_columns(const PixelDomain& domain, std::span<const double> x,
                                                   std::size_t ns, int nside) {
   const auto npix = static_cast<std::size_t>(12) * static_cast<std::size_t>(nside) * static_cast<std::size_t>(nside);
-  // Weighted sums over the processes (weights 1 / holders), and a coverage map
-  // to tell solved pixels from the rest.
-  std::vector<double> sum(npix * (ns + 1), 0.0);
-  const auto pix = domain.sky_pixels();
-  for (std::size_t p = 0; p < pix.size(); ++p) {
-    const auto s = static_cast<std::size_t>(pix[p]);
-    for (std::size_t k = 0; k < ns; ++k) sum[k * npix + s] += domain.weight(p) * x[p * ns + k];
-    sum[ns * npix + s] += domain.weight(p);
-  }
-  domain.comm().allreduce_sum(sum);
-  std::vector<std::vector<double>> maps(ns, std::vector<double>(npix, std::numeric_limits<double>::quiet_NaN()));
-  for (std::size_t s = 0; s < npix; ++s)
-    if (sum[ns * npix + s] > 0)
-      for (std::size_t k = 0; k < ns; ++k) maps[k][s] = sum[k * npix + s];
+  const PixelColumns source{x, ns};
+  std::vector<double> sum;
+  std::size_t next = 0;
+  reduce_chunk(domain, std::span<const PixelColumns>(&source, 1), ns, 0, npix, next, sum);  // the sky as one chunk
+  std::vector<std::vector<double>> maps(ns);
+  for (std::size_t k = 0; k < ns; ++k) maps[k].assign(sum.begin() + static_cast<long>(k * npix),
+                                                      sum.begin() + static_cast<long>((k + 1) * npix));
   return maps;
 }
 

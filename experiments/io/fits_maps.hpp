@@ -77,11 +77,9 @@ void write_solved_pixels_fits(const std::string& path, const FitsHeader& header,
                               std::span<const PixelColumns> sources, bool writer,
                               std::vector<double>* first_column = nullptr);
 
-// The solution x (this process's pixels) as full-sky maps, NaN outside the
-// solved pixels, summed over the processes (each pixel once): the same maps on
-// every process.  x: (n_pixels × n_stokes).
-std::vector<std::vector<double>> full_sky_maps(const PixelDomain& domain, const std::vector<double>& x, int nside);
-// The same for `width` values per pixel (values: n_pixels × width): width maps.
+// `width` values per solved pixel of this process (values: n_pixels × width)
+// as `width` full-sky maps, NaN outside the solved pixels, summed over the
+// processes (each pixel once): the same maps on every process.
 std::vector<std::vector<double>> full_sky_columns(const PixelDomain& domain, std::span<const double> values,
                                                   std::size_t width, int nside);
 
