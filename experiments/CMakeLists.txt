@@ -48,7 +48,8 @@ add_library(mapmaker_experiments
   spec/knee_frequencies.cpp
   io/tsv_table.cpp
   run/validate_problem.cpp
-  spec/yaml_section.cpp)
+  spec/yaml_section.cpp
+  spec/yaml_tree.cpp)
 target_include_directories(mapmaker_experiments PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(mapmaker_experiments PRIVATE ${CMAKE_BINARY_DIR}/generated)
 add_dependencies(mapmaker_experiments mapmaker_commit_header)

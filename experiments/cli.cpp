@@ -226,28 +226,51 @@ std::string result_folder(const std::string& opt, const std::string& dir) {
   return dir;
 }
 
-// allow_out: the options of `run` (--out, --resume, --strict, --reuse) are accepted.
-Parsed parse_command_args(const std::vector<std::string>& a, std::size_t i, bool allow_out) {
+// Which options a command takes beyond --set, --force and --memory-limit:
+// an option another command has is refused by name, not silently ignored
+// (issue 31: export took --resume, --strict and --reuse and did nothing).
+enum class Takes { check, run, export_ };
+
+// A value option given twice is refused: which one wins would be a guess.
+void set_once(std::string& slot, const std::string& opt, const std::string& v) {
+  if (!slot.empty()) throw UsageError(opt + " given twice (" + slot + " and " + v + "): give it once");
+  slot = v;
+}
+
+Parsed parse_command_args(const std::vector<std::string>& a, std::size_t i, Takes takes) {
   Parsed p;
+  const char* command = takes == Takes::run ? "run" : takes == Takes::check ? "check" : "export";
+  const bool out_ok = takes != Takes::check, run_ok = takes == Takes::run;
+  bool memory_limit_seen = false;
   for (; i < a.size(); ++i) {
     const std::string& s = a[i];
     auto value = [&](const std::string& opt) -> std::string {
       if (i + 1 >= a.size()) throw UsageError(opt + " needs a value");
       return a[++i];
     };
+    auto not_here = [&](const std::string& opt) {
+      return UsageError(std::string(command) + " does not take " + opt +
+                        (opt == "--out" ? " (check writes nothing)" : " (an option of mapmaker run)"));
+    };
+    const std::string name = s.substr(0, s.find('='));
+    if ((name == "--out" && !out_ok) ||
+        (!run_ok && (name == "--resume" || name == "--strict" || name == "--retry-failed" || name == "--reuse")))
+      throw not_here(name);
     if (s == "--help" || s == "-h") p.help = true;
     else if (s == "--set") p.sets.push_back(value(s));
     else if (s.rfind("--set=", 0) == 0) p.sets.push_back(s.substr(6));
-    else if (allow_out && s == "--out") p.out = non_empty_out(value(s));
-    else if (allow_out && s.rfind("--out=", 0) == 0) p.out = non_empty_out(s.substr(6));
-    else if (allow_out && s == "--resume") p.resume = true;
-    else if (allow_out && s == "--strict") p.strict = true;
-    else if (allow_out && s == "--retry-failed") p.retry_failed = true;
-    else if (allow_out && s == "--reuse") p.reuse.push_back(result_folder(s, value(s)));
+    else if (s == "--out") set_once(p.out, s, non_empty_out(value(s)));
+    else if (s.rfind("--out=", 0) == 0) set_once(p.out, "--out", non_empty_out(s.substr(6)));
+    else if (s == "--resume") p.resume = true;
+    else if (s == "--strict") p.strict = true;
+    else if (s == "--retry-failed") p.retry_failed = true;
+    else if (s == "--reuse") p.reuse.push_back(result_folder(s, value(s)));
     else if (s == "--force") p.force = true;
-    else if (s == "--memory-limit") p.memory_limit_gib = parse_gib(s, value(s));
-    else if (s.rfind("--memory-limit=", 0) == 0) p.memory_limit_gib = parse_gib("--memory-limit", s.substr(15));
-    else if (!s.empty() && s[0] == '-') throw UsageError("unknown option " + s);
+    else if (name == "--memory-limit") {
+      if (memory_limit_seen) throw UsageError("--memory-limit given twice: give it once");
+      memory_limit_seen = true;
+      p.memory_limit_gib = parse_gib(name, s == name ? value(s) : s.substr(name.size() + 1));
+    } else if (!s.empty() && s[0] == '-') throw UsageError("unknown option " + s);
     else if (p.file.empty()) p.file = s;
     else throw UsageError("unexpected argument " + s + " (one experiment file per call)");
   }
@@ -381,8 +404,8 @@ int cmd_fit_noise(const std::vector<std::string>& a, std::size_t i, const Commun
       if (comm.rank() == 0) std::fputs(kFitNoiseHelp, stdout);
       return 0;
     }
-    if (s == "--out") r.out = value(s);
-    else if (s == "--map") r.map = value(s);
+    if (s == "--out") set_once(r.out, s, value(s));
+    else if (s == "--map") set_once(r.map, s, value(s));
     else if (s == "--fmax-hz") r.fmax_hz = parse_positive(s, value(s), "a positive number of Hz");
     else if (!s.empty() && s[0] == '-') throw UsageError("unknown option " + s);
     else if (r.dir.empty()) r.dir = s;
@@ -503,17 +526,17 @@ int cli_main(const std::vector<std::string>& args, const Communicator& comm) {
     if (i >= args.size()) throw UsageError("missing a command (run, check, export or fit-noise)");
     cmd = args[i];
     if (cmd == "run") {
-      const Parsed p = parse_command_args(args, i + 1, true);
+      const Parsed p = parse_command_args(args, i + 1, Takes::run);
       if (p.help) return first ? std::fputs(kRunHelp, stdout), 0 : 0;
       return cmd_run(p, comm);
     }
     if (cmd == "check") {
-      const Parsed p = parse_command_args(args, i + 1, false);
+      const Parsed p = parse_command_args(args, i + 1, Takes::check);
       if (p.help) return first ? std::fputs(kCheckHelp, stdout), 0 : 0;
       return cmd_check(p, comm);
     }
     if (cmd == "export") {
-      const Parsed p = parse_command_args(args, i + 1, true);
+      const Parsed p = parse_command_args(args, i + 1, Takes::export_);
       if (p.help) return first ? std::fputs(kExportHelp, stdout), 0 : 0;
       return cmd_export(p, comm);
     }

@@ -7,11 +7,13 @@
 #include <healpix_cxx/planck_rng.h>
 #include <healpix_cxx/powspec.h>
 
+#include <cmath>
 #include <fstream>
 #include <memory>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace mm::sim {
 
@@ -30,8 +32,20 @@ PowerSpectra read_camb_spectra(const std::string& path, int lmax) {
     double l, tt, ee, bb, te;
     if (!(ls >> l >> tt >> ee >> bb >> te))
       throw std::runtime_error(path + ":" + std::to_string(lineno) + ": expected 5 columns L TT EE BB TE");
+    if (!std::isfinite(l) || l < 0 || l > 1e9)
+      throw std::runtime_error(path + ":" + std::to_string(lineno) + ": L = " + std::to_string(l) +
+                               " is not a multipole");
     const int ell = static_cast<int>(l);
-    if (ell < 2 || ell > lmax) continue;  // no monopole or dipole in the sky
+    if (ell < 2 || ell > lmax) continue;
+    // A power spectrum: D_ℓ TT, EE, BB finite and >= 0 (a negative one makes
+    // a sky of NaN, found only after the synthesis).
+    for (const auto& [name, d] : {std::pair{"TT", tt}, std::pair{"EE", ee}, std::pair{"BB", bb}})
+      if (!(d >= 0) || !std::isfinite(d))
+        throw std::runtime_error(path + ":" + std::to_string(lineno) + ": D_ell " + name + " = " +
+                                 std::to_string(d) + " at L = " + std::to_string(ell) + ": must be finite and >= 0");
+    if (!std::isfinite(te))
+      throw std::runtime_error(path + ":" + std::to_string(lineno) + ": D_ell TE is not finite at L = " +
+                               std::to_string(ell));  // no monopole or dipole in the sky
     const double to_cl = 2 * std::numbers::pi / (ell * (ell + 1.0)) * 1e-12;  // D_ℓ μK² → C_ℓ K²
     const auto e = static_cast<std::size_t>(ell);
     s.tt[e] = tt * to_cl;

@@ -11,9 +11,12 @@ std::vector<double> inverse_noise_row(const PowerSpectrum& psd, double sample_ra
                                       const InverseNoiseRowOptions& options) {
   if (n == 0) throw std::invalid_argument("inverse_noise_row: empty interval");
   if (!(sample_rate_hz > 0)) throw std::invalid_argument("inverse_noise_row: sample rate must be > 0");
+  // The band is clipped to the interval (lags ≥ n never meet a sample), and so
+  // is the spectrum's grid: 4λ_T points for a λ_T of 2³¹ on a short interval
+  // would be 64 GiB for nothing (issue 31).
   const std::size_t lam = std::min(options.lambda_t, n - 1);
   std::size_t m = 1;
-  while (m < std::max(n, 4 * options.lambda_t)) m <<= 1;
+  while (m < std::max(n, 4 * lam)) m <<= 1;
   const double t_samp = 1.0 / sample_rate_hz;
 
   FftBuffer buf(m);

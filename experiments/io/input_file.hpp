@@ -14,4 +14,10 @@ namespace mm::exp {
 // denied", "is 52.4 MB, more than …".
 std::string input_file_problem(const std::string& path, std::uintmax_t max_bytes = UINTMAX_MAX);
 
+// The whole text of a small input file, checked as above on the descriptor it
+// is read from, so a file swapped or made unreadable after a check cannot
+// reach a parser as "bad file": on failure returns "" and sets why (else
+// clears it), with the OS's reason for a failed read.
+std::string read_input_file(const std::string& path, std::uintmax_t max_bytes, std::string& why);
+
 }  // namespace mm::exp

@@ -3,6 +3,7 @@
 #include <bit>
 #include <cctype>
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -61,8 +62,11 @@ std::vector<std::size_t> parse_shape(const std::string& path, const std::string&
     if (!std::isdigit(static_cast<unsigned char>(text[i])))
       fail(path, "header shape " + text + " is not a tuple of sizes");
     std::size_t v = 0;
-    while (i + 1 < text.size() && std::isdigit(static_cast<unsigned char>(text[i])))
-      v = 10 * v + static_cast<std::size_t>(text[i++] - '0');
+    while (i + 1 < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) {
+      const auto d = static_cast<std::size_t>(text[i++] - '0');
+      if (v > (SIZE_MAX - d) / 10) fail(path, "header shape " + text + " has a size beyond 2^64: a damaged file?");
+      v = 10 * v + d;
+    }
     shape.push_back(v);
   }
   return shape;
@@ -201,7 +205,14 @@ NpyHeader read_npy_header(const std::string& path) {
   if (fortran != "False") fail(path, "fortran_order is " + fortran + ", expected True or False");
   h.shape = parse_shape(path, shape);
   h.data_offset = kMagicSize + 2 + len_bytes + header_len;
-  const std::size_t want = h.data_offset + h.size() * item_size(h.type);
+  // The bytes the shape needs, without wrapping: a shape whose product passes
+  // 2⁶⁴ would otherwise seem to fit a small file.
+  std::size_t want = item_size(h.type);
+  for (const std::size_t d : h.shape)
+    if (__builtin_mul_overflow(want, d, &want))
+      fail(path, "header shape " + h.shape_text() + " needs more than 2^64 bytes: a damaged file?");
+  if (__builtin_add_overflow(want, h.data_offset, &want))
+    fail(path, "header shape " + h.shape_text() + " needs more than 2^64 bytes: a damaged file?");
   const auto have = static_cast<std::size_t>(std::filesystem::file_size(path));
   if (have < want)
     fail(path, "holds " + std::to_string(have) + " bytes, the " + to_descr(h.type) + " array of shape " +

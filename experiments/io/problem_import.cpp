@@ -13,6 +13,7 @@
 #include "experiments/run/time_domain_arrays.hpp"
 #include "experiments/run/validate_problem.hpp"
 #include "experiments/spec/yaml_section.hpp"
+#include "experiments/spec/yaml_tree.hpp"
 #include "sim/scan.hpp"
 #include "solver/pointing_builder.hpp"
 
@@ -101,15 +102,13 @@ InputSpec read_manifest(const std::string& dir) {
   in.dir = dir;
   in.manifest = (fs::path(dir) / "manifest.yaml").string();
   const std::string& m = in.manifest;
-  if (const std::string why = input_file_problem(m, 16'000'000); !why.empty())
+  std::string why;
+  in.manifest_text = read_input_file(m, 16'000'000, why);
+  if (!why.empty())
     throw SpecError(m, "", why == "no such file" ? "no such file (input.dir must hold an export's manifest.yaml)" : why);
-  in.manifest_text = file_text(m);
-  YAML::Node root;
-  try {
-    root = YAML::Load(in.manifest_text);
-  } catch (const YAML::Exception& e) {
-    throw SpecError(m, "", "not valid YAML: " + e.msg + " (line " + std::to_string(e.mark.line + 1) + ")");
-  }
+  // One document, no key twice, no alias bomb: as an experiment file (a
+  // hand-edited manifest's second `tod:` would otherwise be silently ignored).
+  const YAML::Node root = parse_yaml_document(in.manifest_text, m, "a manifest");
   YamlSection s(root, "", m);
   if (!root.IsMap()) throw SpecError(m, "", "expected a mapping at the top level");
   const std::string format = s.get<std::string>("format", "");

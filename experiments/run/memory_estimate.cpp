@@ -72,7 +72,9 @@ MemoryEstimate estimate_memory(const RunSpec& run, const OutputSpec& output, int
   // N⁻¹'s FFTs at the overlap-save length L the solver will choose: one
   // buffer of L reals and L/2 + 1 complex bins a thread, FFTW's plans for L
   // (about 16 B a point), and each interval's real spectrum (L/2 + 1) and row.
-  const auto lambda = static_cast<std::size_t>(std::max(0, run.solver.lambda_t));
+  // The band is clipped to the interval, as the solver clips it (band_toeplitz.cpp).
+  const auto lambda = std::min(static_cast<std::size_t>(std::max(0, run.solver.lambda_t)),
+                               static_cast<std::size_t>(std::max(1.0, longest)) - 1);
   const double fft_length = static_cast<double>(
       run.solver.fft_block > 0 ? static_cast<std::size_t>(run.solver.fft_block)
                                : BandToeplitz::choose_block_length(static_cast<std::size_t>(longest), lambda));

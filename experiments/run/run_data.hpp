@@ -17,10 +17,6 @@
 
 namespace mm::exp {
 
-// The realisation key of the "previous system" an a posteriori coarse space is
-// extracted from: far from any Monte-Carlo index, so never one of the solved ones.
-constexpr uint64_t kPriorRealisation = uint64_t{1} << 40;
-
 struct RunData {
   Problem pb;
   std::vector<std::vector<double>> bs;  // (realisations) b = Pᵀ N⁻¹ d of each realisation

@@ -406,6 +406,11 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
                      "again)", run.index, n_runs, run.label, hash);
       else
         spdlog::info("run {}/{}: {}: resumed from journal/{}.tsv, skipped", run.index, n_runs, run.label, hash);
+      // Only the process that read the journal holds the entry's rows.
+      if (const std::string then = group_writer && !rec->solves.empty() ? rec->solves.front().row[column_of("threads")] : "-";
+          then != "-" && then != std::to_string(run.solver.threads))
+        spdlog::info("run {}: its entry was solved with {} threads, this process has {}: taken as is (the threads "
+                     "change the map's sums in the last bits only)", run.index, then, run.solver.threads);
       ++out.resumed_runs;
     } else {
       rec = solve_and_record(run, cx, hash, text);
@@ -438,7 +443,8 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
                  n_runs - out.resumed_runs);
   if (!writer) return out;
   for (const auto& what : out.not_converged) spdlog::warn("not converged: {}", what);
-  for (const auto& what : out.failed) spdlog::error("failed: {}", what);
+  // Failed runs were logged as they failed; the CLI lists them once more at
+  // the end, and Python returns them: not a third time here.
   // The sweep is complete: its outputs are staged beside the folder and
   // swapped in together (output_staging.hpp), so the folder holds the previous
   // complete result until the new one is, whole.

@@ -2,14 +2,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <mutex>
+#include <set>
 #include <sstream>
 
 #include "experiments/io/input_file.hpp"
 #include "experiments/io/problem_import.hpp"
 #include "experiments/modes/noise_fit_table.hpp"
 #include "experiments/spec/yaml_section.hpp"
+#include "experiments/spec/yaml_tree.hpp"
+#include "sim/cmb_sky.hpp"
 
 namespace mm::exp {
 
@@ -83,6 +88,29 @@ std::string resolve_file(YamlSection& s, const std::string& key, const std::stri
   if (!fs::is_regular_file(found)) s.fail(key, "not a regular file: " + found);
   if (fs::file_size(found) == 0) s.fail(key, "empty file: " + found);
   return found;
+}
+
+// The C_ℓ table read as the sky will read it, so that a table of comments, a
+// binary file or one shorter than lmax is refused by `check` (exit 2), not by
+// the run. Read once per file and lmax: a sweep parses each run's sky.
+void check_cl_table(YamlSection& s, const std::string& path, int lmax) {
+  static std::mutex mutex;  // Python threads may load experiments at once
+  static std::set<std::pair<std::string, int>> good;
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (good.count({path, lmax})) return;
+  try {
+    sim::read_camb_spectra(path, lmax);
+  } catch (const std::exception& e) {
+    bool short_table = false;  // a good table that stops below lmax: sky.lmax is the key to change
+    try {
+      sim::read_camb_spectra(path, 2);
+      short_table = true;
+    } catch (const std::exception&) {
+    }
+    if (short_table) s.fail("lmax", std::string("beyond the C_ℓ table: ") + e.what());
+    s.fail("cl_file", std::string("not a usable C_ℓ table: ") + e.what());
+  }
+  good.insert({path, lmax});
 }
 
 // scan.flags: the simulated glitches and cuts (sim/sample_flags.hpp).
@@ -247,6 +275,13 @@ NoiseSpec parse_noise(YamlSection s) {
                       : FkneeCycle::circle_and_repetition;
   n.realisation = s.get<uint64_t>("realisation", n.realisation);
   n.realisations = s.int_at_least("realisations", n.realisations, 1);
+  // Neither realisation + k nor an a posteriori prior's 2⁴⁰ + realisation
+  // may wrap past 2⁶⁴ − 1 (to a realisation already drawn, issue 31).
+  const uint64_t most = UINT64_MAX - kPriorRealisation - static_cast<uint64_t>(n.realisations - 1);
+  if (n.realisation > most)
+    s.fail("realisation", "must be at most " + std::to_string(most) +
+                              " (2^64 - 1 - 2^40 - (noise.realisations - 1): the prior solves' noise is realisation "
+                              "2^40 + r), got " + std::to_string(n.realisation));
   s.finish();
   return n;
 }
@@ -261,7 +296,10 @@ SkySpec parse_sky(YamlSection s, const std::string& data_root) {
   k.fwhm_arcmin = s.non_negative("fwhm_arcmin", k.fwhm_arcmin);
   k.seed = s.get<uint64_t>("seed", k.seed);
   k.cl_file = s.get<std::string>("cl_file", k.cl_file);
-  if (k.enabled) k.cl_file = resolve_file(s, "cl_file", k.cl_file, data_root);
+  if (k.enabled) {
+    k.cl_file = resolve_file(s, "cl_file", k.cl_file, data_root);
+    check_cl_table(s, k.cl_file, k.lmax > 0 ? k.lmax : 2 * k.nside);
+  }
   s.finish();
   return k;
 }
@@ -314,6 +352,15 @@ SolverSpec parse_solver(YamlSection s) {
                             ", got " + std::to_string(v.fft_block));
   v.fft_planning = s.one_of("fft_planning", v.fft_planning, {"estimate", "measure", "patient"});
   v.fft_wisdom = s.get<std::string>("fft_wisdom", v.fft_wisdom);
+  if (!v.fft_wisdom.empty()) {
+    // The file is written there after a run: a folder that does not exist
+    // would make every run plan again, silently (issue 31).
+    const fs::path folder = fs::path(v.fft_wisdom).parent_path();
+    std::error_code ec;
+    if (!folder.empty() && !fs::is_directory(folder, ec))
+      s.fail("fft_wisdom", "its folder " + folder.string() + (fs::exists(folder, ec) ? " is not a folder" : " does not exist") +
+                               ": the wisdom file could never be written there, got " + v.fft_wisdom);
+  }
   // auto (0): chosen per process at start-up (experiments/spec/thread_count.hpp).
   if (s.has("threads") && s.raw("threads").IsScalar() && s.raw("threads").Scalar() == "auto") {
     v.threads = 0;
@@ -392,6 +439,7 @@ void apply_override(YAML::Node& root, const std::string& assignment, const std::
   } catch (const YAML::Exception& e) {
     throw SpecError(file, path, "value is not valid YAML: " + e.msg);
   }
+  check_yaml_tree(value, "--set " + assignment, path);  // a key twice, or an alias bomb, in the value
   // Sweep keys are whole key paths: "sweep.noise.fknee_hz" sets sweep["noise.fknee_hz"].
   if (path.rfind("sweep.", 0) == 0 && path.size() > 6) {
     YAML::Node sweep = root["sweep"];
@@ -424,6 +472,38 @@ void refuse_unused_scan_sections(const YAML::Node& root, const ExperimentSpec& s
                       "given, but no run uses a " + std::string(section == "grid" ? "grid" : "circle") +
                           " scan (scan.type is " + types + " in every run): remove it or change scan.type");
   }
+}
+
+// A swept section's mappings are merged into the section, so a swept
+// section and a swept key inside it may be crossed (solver: [{…}, {…}] with
+// solver.lambda_t), unless a mapping sets that key too: then which value a
+// run gets would depend on the axes' order, and it is refused (issue 31).
+void refuse_key_set_twice(const std::vector<std::string>& keys, const std::vector<std::string>& paths,
+                          const std::vector<std::vector<YAML::Node>>& values, const std::string& file) {
+  for (std::size_t a = 0; a < keys.size(); ++a)
+    for (std::size_t b = 0; b < keys.size(); ++b) {
+      if (a == b || keys[b].rfind(keys[a] + ".", 0) != 0) continue;
+      const auto rest = split_path(keys[b].substr(keys[a].size() + 1));
+      for (const YAML::Node& v : values[a]) {
+        // Node::reset rebinds (operator= would write into the tree), and a
+        // const lookup adds no key.
+        YAML::Node n;
+        n.reset(v);
+        bool found = true;
+        for (const auto& part : rest) {
+          const YAML::Node& here = n;
+          if (!here.IsMap() || !here[part].IsDefined()) {
+            found = false;
+            break;
+          }
+          n.reset(here[part]);
+        }
+        if (found)
+          throw SpecError(file, paths[b],
+                          "also set by the swept section " + paths[a] + " (its value " + scalar_text(v) +
+                              "): sweep each key once");
+      }
+    }
 }
 
 }  // namespace
@@ -480,6 +560,10 @@ ExperimentSpec parse_experiment(YAML::Node root, const std::string& file, const 
     std::vector<std::vector<YAML::Node>> points;  // (points) × (keys) values
   };
   std::vector<Axis> axes;
+  std::vector<std::string> zipped;  // the keys of sweep.zip, for the messages
+  std::vector<std::string> swept_paths;  // sweep.KEY or sweep.zip.KEY of each swept key
+  std::vector<std::vector<YAML::Node>> swept_values;
+  auto in_zip = [&](const std::string& k) { return std::find(zipped.begin(), zipped.end(), k) != zipped.end(); };
   auto checked_values = [&](const std::string& key, const YAML::Node& list, const std::string& kpath) {
     const auto parts = split_path(key);
     if (parts.empty() || std::any_of(parts.begin(), parts.end(), [](const std::string& p) { return p.empty(); }))
@@ -491,8 +575,16 @@ ExperimentSpec parse_experiment(YAML::Node root, const std::string& file, const 
       throw SpecError(file, kpath, "with input.dir the data come from the files: only solver keys can be swept");
     if (!list.IsSequence() || list.size() == 0)
       throw SpecError(file, kpath, "expected a non-empty list of values, got " + scalar_text(list));
+    // A key swept twice (an axis and sweep.zip) would be set by whichever
+    // axis comes last: refused.
+    for (const auto& k : spec.swept_keys)
+      if (k == key)
+        throw SpecError(file, kpath,
+                        std::string("swept twice (also in ") + (in_zip(k) ? "sweep.zip" : "sweep") + "): sweep each key once");
     spec.swept_keys.push_back(key);
-    return std::vector<YAML::Node>(list.begin(), list.end());
+    swept_paths.push_back(kpath);
+    swept_values.emplace_back(list.begin(), list.end());
+    return swept_values.back();
   };
   if (top.has("sweep")) {
     const YAML::Node sw = root["sweep"];
@@ -517,6 +609,7 @@ ExperimentSpec parse_experiment(YAML::Node root, const std::string& file, const 
                                 std::to_string(zip.points.size()) + ": zipped lists need one length");
           }
           zip.keys.push_back(zkey);
+          zipped.push_back(zkey);
           for (std::size_t p = 0; p < values.size(); ++p) zip.points[p].push_back(values[p]);
         }
         axes.push_back(std::move(zip));
@@ -528,6 +621,7 @@ ExperimentSpec parse_experiment(YAML::Node root, const std::string& file, const 
     }
   }
   top.finish();
+  refuse_key_set_twice(spec.swept_keys, swept_paths, swept_values, file);
 
   // The product is checked before it is formed: 64 keys of 2 values wrap a
   // size_t to 0 runs, and 10¹⁰ runs would be expanded one by one for hours.
@@ -580,78 +674,14 @@ ExperimentSpec parse_experiment(YAML::Node root, const std::string& file, const 
   return spec;
 }
 
-namespace {
-
-// The most nodes an experiment's tree may hold with its aliases expanded: a
-// real description holds a few hundred; a "billion laughs" of nested aliases
-// would hold 10⁹ and take minutes and gigabytes before any other check.
-constexpr std::size_t kMaxExpandedNodes = 1'000'000;
-
-// The walk's state: the nodes from the root down to the current one (an alias
-// to one of them is a cycle, which any walk would follow for ever) and the
-// nodes visited so far, aliases expanded.
-struct TreeWalk {
-  std::vector<YAML::Node> ancestors;
-  std::size_t visited = 0;
-};
-
-// yaml-cpp keeps every pair of a mapping, so a key given twice is seen by
-// iteration, while lookups find only the first: refuse it, naming both lines.
-// Refuses, too, an alias that refers to a node containing it, and a tree
-// whose aliases expand it past kMaxExpandedNodes (issue 31).
-void refuse_duplicate_keys(const YAML::Node& node, const std::string& file, const std::string& path, TreeWalk& walk) {
-  if (!node.IsSequence() && !node.IsMap()) return;
-  const std::string at = "line " + std::to_string(node.Mark().line + 1);
-  for (const auto& a : walk.ancestors)
-    if (a.is(node))
-      throw SpecError(file, path, at + ": an alias refers to a list or mapping that contains it (a cycle)");
-  if (++walk.visited > kMaxExpandedNodes)
-    throw SpecError(file, path, at + ": with its aliases expanded the file holds more than " +
-                                    std::to_string(kMaxExpandedNodes) + " lists and mappings (aliases nested in aliases?)");
-  walk.ancestors.push_back(node);
-  if (node.IsSequence()) {
-    for (std::size_t i = 0; i < node.size(); ++i) refuse_duplicate_keys(node[i], file, path, walk);
-    walk.ancestors.pop_back();
-    return;
-  }
-  std::vector<std::pair<std::string, int>> seen;  // key, line (1-based)
-  for (const auto& kv : node) {
-    const int line = kv.first.Mark().line + 1;
-    // A list or mapping as a key (YAML's "? [a, b]"): no key path can name it.
-    if (!kv.first.IsScalar())
-      throw SpecError(file, path, "line " + std::to_string(line) + ": a key must be a plain name, got a " +
-                                      (kv.first.IsSequence() ? "list" : "mapping"));
-    const std::string key = kv.first.Scalar();
-    const std::string where = path.empty() ? key : path + "." + key;
-    for (const auto& [k, l] : seen)
-      if (!key.empty() && k == key)
-        throw SpecError(file, where,
-                        "given twice, on lines " + std::to_string(l) + " and " + std::to_string(line) + ": keep one");
-    seen.emplace_back(key, line);
-    refuse_duplicate_keys(kv.second, file, where, walk);
-  }
-  walk.ancestors.pop_back();
-}
-
-}  // namespace
-
 ExperimentSpec load_experiment(const std::string& file, const std::vector<std::string>& overrides,
                                const std::string& data_root) {
   // An experiment file is a few kilobytes; 16 MB of YAML would take minutes and gigabytes to parse.
-  if (const std::string why = input_file_problem(file, kMaxExperimentBytes); !why.empty())
+  std::string why;
+  const std::string text = read_input_file(file, kMaxExperimentBytes, why);
+  if (!why.empty())
     throw SpecError(file, "", why == "is a directory, not a regular file" ? "is a directory, not an experiment file" : why);
-  YAML::Node root;
-  try {
-    const std::vector<YAML::Node> documents = YAML::LoadAllFromFile(file);
-    if (documents.size() > 1)
-      throw SpecError(file, "", std::to_string(documents.size()) + " YAML documents (--- separators): an experiment "
-                                "file holds one");
-    root = documents.empty() ? YAML::Node() : documents.front();
-  } catch (const YAML::Exception& e) {
-    throw SpecError(file, "", "not valid YAML: " + e.msg + " (line " + std::to_string(e.mark.line + 1) + ")");
-  }
-  TreeWalk walk;
-  refuse_duplicate_keys(root, file, "", walk);
+  YAML::Node root = parse_yaml_document(text, file, "an experiment file");
   for (const auto& o : overrides) apply_override(root, o, file);
   try {
     return parse_experiment(root, file, data_root);

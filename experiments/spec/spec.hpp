@@ -57,6 +57,11 @@ struct NoiseSpec {
   int realisations = 1;       // right-hand sides solved on the same A: realisation, realisation + 1, …
 };
 
+// The realisation key of the "previous system" an a posteriori coarse space is
+// extracted from: 2⁴⁰ + noise.realisation, far from any Monte-Carlo index,
+// so never one of the solved ones.
+constexpr uint64_t kPriorRealisation = uint64_t{1} << 40;
+
 struct SkySpec {
   bool enabled = true;                               // add the CMB signal P x to the TOD
   std::string cl_file = "data/FFP10_wdipole_lensedCls.dat";  // CAMB D_ℓ table, relative to the repository

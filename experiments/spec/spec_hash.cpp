@@ -105,7 +105,10 @@ std::string canonical_run_text(const RunSpec& run, const OutputSpec& output) {
   l("solver.max_iterations", v.max_iterations)("solver.stagnation_window", v.stagnation_window);
   l("solver.lambda_t", v.lambda_t)("solver.apodize", v.apodize)("solver.rcond_threshold", v.rcond_threshold);
   l("solver.fft_block", v.fft_block)("solver.fft_planning", v.fft_planning)("solver.fft_wisdom", v.fft_wisdom);
-  l("solver.threads", v.threads);
+  // solver.threads is not hashed: like the process count it is where the run
+  // ran, not what it solves, and a --resume on a machine with other cores
+  // should not solve everything again (issue 31). The threads change only
+  // the order of the map's partial sums (round-off); runs.tsv records them.
   l("output.spectrum_steps", output.spectrum_steps)("output.maps", output.maps);
   if (output.products) l("output.products", true);  // older journals' hashes hold
   return l.str();

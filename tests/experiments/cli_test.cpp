@@ -21,6 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
+using mm::test::column;
 using mm::test::mapmaker;
 using mm::test::read_tsv;
 using mm::test::slurp;
@@ -342,13 +343,6 @@ TEST_F(Cli, BadOverrideStopsBeforeAnyWork) {
   EXPECT_FALSE(fs::exists(dir_ / "out"));
 }
 
-// The column of a header row.
-std::size_t column(const std::vector<std::string>& header, const std::string& name) {
-  const auto it = std::find(header.begin(), header.end(), name);
-  EXPECT_NE(it, header.end()) << name;
-  return static_cast<std::size_t>(it - header.begin());
-}
-
 // A beam of 1e6 arcmin gave a NaN sky, reported as a NaN TOD sample, and with
 // every run failed gnuplot's error on the empty plot hid it (issue 31).
 TEST_F(Cli, ANonFiniteSkyNamesItsKeysAndAllRunsFailedDrawNoEmptyPlot) {
@@ -375,12 +369,11 @@ TEST_F(Cli, ANonFiniteSkyNamesItsKeysAndAllRunsFailedDrawNoEmptyPlot) {
 }
 
 TEST_F(Cli, AFailedRunIsRecordedAsItsOutcomeAndTheSweepGoesOn) {
-  // A C_ell table that parses as a file but stops short fails during
-  // simulation: the sweep's second point only.
-  std::ofstream(dir_ / "short.dat") << "# L TT EE BB TE\n2 1 1 1 1\n";
+  // An FFTW wisdom file that is not wisdom is found only when the run builds
+  // its FFT plans: the sweep's second point fails, the others are solved.
+  std::ofstream(dir_ / "bad.w") << "not wisdom\n";
   const auto r = mapmaker({"run", "tiny.yaml", "--out", "out", "--set", "output.plots=false", "--set",
-                           "sweep.sky.cl_file=[" MAPMAKER_SOURCE_ROOT "/data/FFP10_wdipole_lensedCls.dat, short.dat, "
-                           MAPMAKER_SOURCE_ROOT "/data/FFP10_wdipole_lensedCls.dat]"},
+                           "sweep.solver.fft_wisdom=[a.w, bad.w, c.w]"},
                           dir_);
   EXPECT_EQ(r.status, 4) << r.output;
   EXPECT_NE(r.output.find("2 runs failed"), std::string::npos) << r.output;
@@ -390,9 +383,34 @@ TEST_F(Cli, AFailedRunIsRecordedAsItsOutcomeAndTheSweepGoesOn) {
     const bool bad = i == 2 || i == 5;
     EXPECT_EQ(rows[i][column(rows[0], "reason")], bad ? "error" : "converged") << "row " << i;
     if (bad) {
-      EXPECT_NE(rows[i][column(rows[0], "detail")].find("short.dat: table stops at L = 2"), std::string::npos);
+      EXPECT_NE(rows[i][column(rows[0], "detail")].find("bad.w is not FFTW wisdom"), std::string::npos);
     }
   }
+}
+
+// A C_ell table that no sky can be drawn from is refused by `check` and
+// every other command before anything runs (issue 31: a table of comments or
+// of binary passed), naming sky.lmax for a good table that stops short.
+TEST_F(Cli, AnUnusableClTableIsRefusedBeforeAnythingRuns) {
+  std::ofstream(dir_ / "comments.dat") << "# L TT EE BB TE\n# nothing else\n";
+  std::ofstream(dir_ / "binary.dat", std::ios::binary) << std::string("\x7f" "ELF\x02\x01\x01\0\0\0", 10) << "\n";
+  std::ofstream(dir_ / "negative.dat") << "2 -1 1 1 0\n3 1 1 1 0\n";
+  const std::pair<const char*, const char*> cases[] = {
+      {"comments.dat", "sky.cl_file: not a usable C_ℓ table: comments.dat: table stops at L = 0, lmax 64 asked"},
+      {"binary.dat", "sky.cl_file: not a usable C_ℓ table: binary.dat:1: expected 5 columns L TT EE BB TE"},
+      {"negative.dat", "negative.dat:1: D_ell TT = -1.000000 at L = 2: must be finite and >= 0"}};
+  for (const auto& [file, message] : cases) {
+    for (const char* command : {"check", "run"}) {
+      const auto r = mapmaker({command, "tiny.yaml", "--set", std::string("sky.cl_file=") + file}, dir_);
+      EXPECT_EQ(r.status, 2) << command << " " << file << ": " << r.output;
+      EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
+    }
+  }
+  const auto r = mapmaker({"check", "tiny.yaml", "--set", "sky.lmax=7000"}, dir_);
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("sky.lmax: beyond the C_ℓ table: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("table stops at L = 6900, lmax 7000 asked"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "results")) << "run wrote results";
 }
 
 // A self-referencing alias was a stack overflow (SIGSEGV), and nested aliases

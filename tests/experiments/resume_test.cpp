@@ -17,6 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
+using mm::test::column;
 using mm::test::mapmaker;
 using mm::test::read_tsv;
 using mm::test::slurp;
@@ -27,27 +28,26 @@ class Resume : public mm::test::TinyExperimentTest {
 };
 
 // A sweep with a failed run, resumed, gives the tables of an uninterrupted one.
-// The failure: the second run's C_ell table is cut short, so it fails (and is
-// journalled as failed) after the first run's journal entry is written; the
-// table is then mended (same path, so the same spec) and the sweep resumed,
-// first as is (the recorded failure stays), then with --retry-failed.
+// The failure: the second run's FFTW wisdom file is not wisdom, so it fails
+// (and is journalled as failed) after the first run's journal entry is
+// written; the file is then emptied (same path, so the same spec) and the
+// sweep resumed, first as is (the recorded failure stays), then with
+// --retry-failed. (A C_ell table cut short served here until `check` read
+// the table: a file only the run reads is what fails a run, not the parse.)
 TEST_F(Resume, AResumedSweepSkipsFinishedRunsAndMatchesAnUninterruptedOne) {
-  fs::copy_file(MAPMAKER_SOURCE_ROOT "/data/FFP10_wdipole_lensedCls.dat", dir_ / "a.dat");
-  fs::copy_file(MAPMAKER_SOURCE_ROOT "/data/FFP10_wdipole_lensedCls.dat", dir_ / "b.dat");
   std::ofstream(dir_ / "two.yaml") << "name: two\nseed: 5\n"
                                       "scan: {nside: 32, grid: {lines: 24, passes: 2}}\n"
                                       "sky: {nside: 32}\nsolver: {lambda_t: 128}\n"
                                       "output: {maps: true}\n"
-                                      "sweep:\n  sky.cl_file: [a.dat, b.dat]\n";
+                                      "sweep:\n  solver.fft_wisdom: [a.w, b.w]\n";
   const auto full = mapmaker({"run", "two.yaml", "--out", "full"}, dir_);
   ASSERT_EQ(full.status, 0) << full.output;
 
-  fs::copy_file(dir_ / "b.dat", dir_ / "b.good");
-  std::ofstream(dir_ / "b.dat", std::ios::trunc) << "# L TT EE BB TE\n2 1 1 1 1\n";
+  std::ofstream(dir_ / "b.w") << "not wisdom\n";
   const auto broken = mapmaker({"run", "two.yaml", "--out", "res"}, dir_);
   ASSERT_EQ(broken.status, 4) << broken.output;
   EXPECT_EQ(read_tsv(dir_ / "res" / "runs.tsv").size(), 3u);
-  fs::copy_file(dir_ / "b.good", dir_ / "b.dat", fs::copy_options::overwrite_existing);
+  std::ofstream(dir_ / "b.w", std::ios::trunc).flush();  // an empty file: no wisdom yet
 
   const auto kept = mapmaker({"run", "two.yaml", "--out", "res", "--resume"}, dir_);
   EXPECT_EQ(kept.status, 4) << kept.output;
@@ -55,7 +55,7 @@ TEST_F(Resume, AResumedSweepSkipsFinishedRunsAndMatchesAnUninterruptedOne) {
 
   const auto resumed = mapmaker({"run", "two.yaml", "--out", "res", "--resume", "--retry-failed"}, dir_);
   ASSERT_EQ(resumed.status, 0) << resumed.output;
-  EXPECT_NE(resumed.output.find("run 1/2: sky.cl_file=a.dat: resumed from journal/"), std::string::npos)
+  EXPECT_NE(resumed.output.find("run 1/2: solver.fft_wisdom=a.w: resumed from journal/"), std::string::npos)
       << resumed.output;
   EXPECT_NE(resumed.output.find("resume: 1 of 2 runs taken from the journal, 1 solved"), std::string::npos)
       << resumed.output;
@@ -102,19 +102,17 @@ TEST_F(Resume, AResumedSweepSkipsFinishedRunsAndMatchesAnUninterruptedOne) {
 
 // --reuse takes the runs another folder's journal holds with the very same
 // spec, and only successes: here the other folder's second run failed (its
-// C_ell table cut short, then mended), so it is solved; the result matches an
+// FFTW wisdom file not wisdom, then emptied), so it is solved; the result matches an
 // uninterrupted run, and the adopted entry is this folder's own from then on.
 TEST_F(Resume, ReuseTakesIdenticalSuccessfulRunsFromAnotherFoldersJournal) {
-  fs::copy_file(MAPMAKER_SOURCE_ROOT "/data/FFP10_wdipole_lensedCls.dat", dir_ / "a.dat");
-  fs::copy_file(MAPMAKER_SOURCE_ROOT "/data/FFP10_wdipole_lensedCls.dat", dir_ / "b.good");
   std::ofstream(dir_ / "two.yaml") << "name: two\nseed: 5\n"
                                       "scan: {nside: 32, grid: {lines: 24, passes: 2}}\n"
                                       "sky: {nside: 32}\nsolver: {lambda_t: 128}\n"
                                       "output: {maps: true, plots: false}\n"
-                                      "sweep:\n  sky.cl_file: [a.dat, b.dat]\n";
-  std::ofstream(dir_ / "b.dat") << "# L TT EE BB TE\n2 1 1 1 1\n";
+                                      "sweep:\n  solver.fft_wisdom: [a.w, b.w]\n";
+  std::ofstream(dir_ / "b.w") << "not wisdom\n";
   ASSERT_EQ(mapmaker({"run", "two.yaml", "--out", "other"}, dir_).status, 4);
-  fs::copy_file(dir_ / "b.good", dir_ / "b.dat", fs::copy_options::overwrite_existing);
+  std::ofstream(dir_ / "b.w", std::ios::trunc).flush();  // an empty file: no wisdom yet
   const auto full = mapmaker({"run", "two.yaml", "--out", "full"}, dir_);
   ASSERT_EQ(full.status, 0) << full.output;
 
@@ -146,6 +144,28 @@ TEST_F(Resume, ReuseTakesIdenticalSuccessfulRunsFromAnotherFoldersJournal) {
   EXPECT_NE(bad.output.find("--reuse nowhere: not a result folder of mapmaker run (it has no journal/)"),
             std::string::npos)
       << bad.output;
+}
+
+// The thread count is where a run ran, not what it solved: a --resume with
+// other threads takes the entries and says so (issue 31: every run was
+// solved again when OMP_NUM_THREADS changed).
+TEST_F(Resume, AResumeWithOtherThreadsTakesTheEntriesAndSaysSo) {
+  const auto first = mapmaker({"run", "tiny.yaml", "--out", "out", "--set", "output.plots=false", "--set",
+                               "solver.threads=1"},
+                              dir_);
+  ASSERT_EQ(first.status, 0) << first.output;
+  const auto again = mapmaker({"run", "tiny.yaml", "--out", "out", "--resume", "--set", "output.plots=false",
+                               "--set", "solver.threads=2"},
+                              dir_);
+  ASSERT_EQ(again.status, 0) << again.output;
+  EXPECT_NE(again.output.find("resume: 2 of 2 runs taken from the journal, 0 solved"), std::string::npos)
+      << again.output;
+  EXPECT_NE(again.output.find("its entry was solved with 1 threads, this process has 2: taken as is"),
+            std::string::npos)
+      << again.output;
+  const auto rows = read_tsv(dir_ / "out" / "runs.tsv");
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[1][column(rows[0], "threads")], "1");  // the row says what solved it
 }
 
 }  // namespace

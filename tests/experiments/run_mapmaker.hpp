@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -50,6 +51,13 @@ inline std::vector<std::vector<std::string>> read_tsv(const std::filesystem::pat
     rows.push_back(cells);
   }
   return rows;
+}
+
+// The column of a header row.
+inline std::size_t column(const std::vector<std::string>& header, const std::string& name) {
+  const auto it = std::find(header.begin(), header.end(), name);
+  EXPECT_NE(it, header.end()) << name;
+  return static_cast<std::size_t>(it - header.begin());
 }
 
 // A fresh, empty folder per test, removed afterwards: temp/mapmaker_<prefix>_<pid>_<test name>.

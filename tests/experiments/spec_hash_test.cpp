@@ -45,7 +45,7 @@ TEST(SpecHash, ChangesWithEveryKeyThatChangesTheResult) {
   const std::string h = spec_hash(base.runs[0], base.output);
   for (const char* change : {"seed: 2\n", "solver: {tolerance: 1e-7}\n", "solver: {stagnation_window: 50}\n",
                              "noise: {realisation: 3}\n", "scan: {grid: {lines: 64}}\n", "sky: {fwhm_arcmin: 5}\n",
-                             "output: {spectrum_steps: 10}\n", "output: {maps: true}\n", "solver: {threads: 2}\n",
+                             "output: {spectrum_steps: 10}\n", "output: {maps: true}\n",
                              "scan: {detectors: [{psi_deg: 10}]}\n", "scan: {detectors: [{}, {}]}\n",
                              "scan: {detectors: [{offset_deg: [0, 0.1]}]}\n", "scan: {detectors: [{fknee_hz: 0.5}]}\n"}) {
     const auto s = parse(std::string("name: x\n") + change);
@@ -55,9 +55,13 @@ TEST(SpecHash, ChangesWithEveryKeyThatChangesTheResult) {
   // without detectors: the hash of a journal written before them holds.
   const auto d = parse("name: x\nscan: {detectors: [{offset_deg: [0, 0], psi_deg: 0}]}\n");
   EXPECT_EQ(spec_hash(d.runs[0], d.output), h);
-  // Plots are drawn from the tables: not part of a run's identity.
+  // Plots are drawn from the tables: not part of a run's identity. Nor are
+  // the threads, where the run ran (a --resume on other cores takes the
+  // entries: issue 31).
   const auto p = parse("name: x\noutput: {plots: false}\n");
   EXPECT_EQ(spec_hash(p.runs[0], p.output), h);
+  const auto t = parse("name: x\nsolver: {threads: 2}\n");
+  EXPECT_EQ(spec_hash(t.runs[0], t.output), h);
 }
 
 }  // namespace
