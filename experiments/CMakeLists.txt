@@ -23,6 +23,7 @@ add_library(mapmaker_experiments
   run/progress.cpp
   io/file_digest.cpp
   io/fault_injection.cpp
+  io/captured_stderr.cpp
   io/fits_maps.cpp
   io/folder_lock.cpp
   modes/inputs_figure.cpp

@@ -21,6 +21,7 @@
 #include "experiments/modes/noise_filter_figure.hpp"
 #include "experiments/modes/noise_fit_table.hpp"
 #include "experiments/modes/sizes_table.hpp"
+#include "experiments/run/all_or_none.hpp"
 #include "experiments/run/memory_estimate.hpp"
 #include "experiments/run/memory_guard.hpp"
 #include "experiments/run/runner.hpp"
@@ -547,6 +548,9 @@ int cli_main(const std::vector<std::string>& args, const Communicator& comm) {
     if (first) std::fprintf(stderr, "mapmaker: %s\nTry 'mapmaker --help'.\n", e.what());
     return 2;
   } catch (const ResourceError& e) {  // the processes agreed (guard_memory)
+    if (first) std::fprintf(stderr, "mapmaker: error: %s\n", e.what());
+    return 1;
+  } catch (const CollectiveFailure& e) {  // every process threw it alike (all_fail_alike): said once, no abort
     if (first) std::fprintf(stderr, "mapmaker: error: %s\n", e.what());
     return 1;
   } catch (const SpecError& e) {  // every process reads the same file

@@ -10,7 +10,7 @@
 # and the quickest build of the instrumented code on CI's two cores.
 #
 # Leaks: LeakSanitizer is on for the unit tests, which never start MPI. It is
-# off (detect_leaks=0) for the `cli`, `mpi` and `regression` labels, whose mapmaker binary
+# off (detect_leaks=0) for the `cli`, `mpi`, `regression` and `hostile` labels, whose mapmaker binary
 # runs MPI_Init: Open MPI keeps buffers until exit and dlcloses its MCA
 # components in MPI_Finalize, so LeakSanitizer reports ~15 leaks per run with
 # stacks that end in "<unknown module>", which no suppression by library can
@@ -26,6 +26,8 @@ asan="halt_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 cd build-asan
 status=0
-ASAN_OPTIONS="$asan:detect_leaks=1" ctest --output-on-failure -j"$jobs" -LE 'study|bench|cli|mpi|regression|battery' || status=1
-ASAN_OPTIONS="$asan:detect_leaks=0" ctest --output-on-failure -j"$jobs" -L 'cli|mpi|regression' || status=1
+ASAN_OPTIONS="$asan:detect_leaks=1" ctest --output-on-failure -j"$jobs" -LE 'study|bench|cli|mpi|regression|battery|hostile' || status=1
+# The hostile corpus's 10 s a case is for the optimised build: 40 s here.
+MAPMAKER_HOSTILE_LIMIT_S=40 ASAN_OPTIONS="$asan:detect_leaks=0" \
+  ctest --output-on-failure -j"$jobs" -L 'cli|mpi|regression|hostile' || status=1
 exit $status

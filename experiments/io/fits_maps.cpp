@@ -4,6 +4,7 @@
 #include <healpix_cxx/fitshandle.h>
 #include <healpix_cxx/healpix_map.h>
 #include <healpix_cxx/healpix_map_fitsio.h>
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -13,8 +14,10 @@
 #include <exception>
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
+#include "experiments/io/captured_stderr.hpp"
 #include "experiments/io/fault_injection.hpp"
 #include "experiments/io/output_files.hpp"
 
@@ -75,11 +78,14 @@ struct HealpixFitsWriter::State {
   [[noreturn]] void fail(const PlanckError& e, int err, bool closing) {
     static std::vector<fitshandle*> abandoned;
     bool closed = false;  // a write failed before the close: close it once (its descriptor)
-    if (!closing) try {
+    if (!closing) {
+      const CapturedStderr held;  // the close's own error stack
+      try {
         out->close();
         closed = true;
       } catch (const PlanckError&) {
       }
+    }
     if (closed) delete out;
     else abandoned.push_back(out);
     out = nullptr;
@@ -87,6 +93,32 @@ struct HealpixFitsWriter::State {
     std::filesystem::remove(tmp, ignored);  // no partial map left behind
     throw OutputError(path + ": cannot write the FITS map: " + (err != 0 ? std::string(std::strerror(err)) + " (" : "") +
                       "HEALPix: " + e.what() + (err != 0 ? ")" : ""));
+  }
+
+  // Runs f, a HEALPix call, with its stderr held back: on a PlanckError the
+  // held text (CFITSIO's error stack) goes to the debug log and fail() throws
+  // the one-line OutputError; on success anything it printed is passed on.
+  template <class F>
+  void guarded(F&& f, bool closing) {
+    std::optional<PlanckError> error;
+    std::string said;
+    int err = 0;
+    {
+      const CapturedStderr held;
+      errno = 0;
+      try {
+        f();
+      } catch (const PlanckError& e) {
+        err = errno;
+        error = e;
+      }
+      said = held.text();
+    }
+    if (error) {
+      if (!said.empty()) spdlog::debug("{}: HEALPix and CFITSIO said:\n{}", path, said);
+      fail(*error, err, closing);
+    }
+    if (!said.empty()) std::fputs(said.c_str(), stderr);
   }
 };
 
@@ -105,8 +137,7 @@ HealpixFitsWriter::HealpixFitsWriter(const std::string& path, const FitsHeader& 
   std::filesystem::remove(s_->tmp, ignored);  // CFITSIO does not overwrite
   if (const int injected = fault_point("write", s_->tmp); injected != 0) fail_output("write the FITS map", path, injected);
   s_->out = new fitshandle;
-  errno = 0;
-  try {
+  s_->guarded([&] {
     s_->out->create(s_->tmp);
     arr<std::string> cols(names.size());
     for (std::size_t k = 0; k < names.size(); ++k) cols[k] = names[k];
@@ -118,13 +149,12 @@ HealpixFitsWriter::HealpixFitsWriter(const std::string& path, const FitsHeader& 
       const std::string& unit = header.column_units.empty() ? header.units : header.column_units[k];
       if (!unit.empty()) s_->out->set_key("TUNIT" + std::to_string(k + 1), unit, "physical unit");
     }
-  } catch (const PlanckError& e) {
-    s_->fail(e, errno, false);
-  }
+  }, false);
 }
 
 HealpixFitsWriter::~HealpixFitsWriter() {
   if (!s_ || !s_->out) return;
+  const CapturedStderr held;  // an abandoned map: its close's errors are not the user's news
   try {
     s_->out->close();
     delete s_->out;
@@ -144,8 +174,7 @@ void HealpixFitsWriter::write(std::size_t first, std::size_t count, std::span<co
                                 " values, expected pixel " + std::to_string(s_->next) + " on and " +
                                 std::to_string(s_->columns) + " values a pixel");
   s_->buffer.resize(count);
-  errno = 0;
-  try {
+  s_->guarded([&] {
     for (std::size_t k = 0; k < s_->columns; ++k) {
       for (std::size_t i = 0; i < count; ++i) {
         const double v = values[k * count + i];
@@ -154,9 +183,7 @@ void HealpixFitsWriter::write(std::size_t first, std::size_t count, std::span<co
       s_->out->write_column_raw(static_cast<int>(k) + 1, s_->buffer.data(), static_cast<int64>(count),
                                 static_cast<int64>(first));
     }
-  } catch (const PlanckError& e) {
-    s_->fail(e, errno, false);
-  }
+  }, false);
   s_->next += count;
 }
 
@@ -165,12 +192,7 @@ void HealpixFitsWriter::commit() {
   if (s_->next != s_->npix)
     throw std::logic_error("HealpixFitsWriter::commit after " + std::to_string(s_->next) + " of " +
                            std::to_string(s_->npix) + " pixels");
-  errno = 0;
-  try {
-    s_->out->close();  // flushes: a full disk shows here, as an exception, not in a destructor
-  } catch (const PlanckError& e) {
-    s_->fail(e, errno, true);
-  }
+  s_->guarded([&] { s_->out->close(); }, true);  // flushes: a full disk shows here, as an exception, not in a destructor
   delete s_->out;
   s_->out = nullptr;
   const std::string& path = s_->path;

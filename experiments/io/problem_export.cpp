@@ -221,7 +221,16 @@ std::vector<ExportedProblem> export_problems(const ExperimentSpec& spec, const s
   for (const auto& run : spec.runs) {
     spdlog::info("run {}/{}: exporting {}", run.index, spec.runs.size(), run.label);
     const std::string sub = one ? "" : "run" + std::to_string(run.index);
-    out.push_back(export_run(run, spec, skies, sub.empty() ? fs::path(staged.path()) : fs::path(staged.path()) / sub));
+    try {
+      out.push_back(export_run(run, spec, skies, sub.empty() ? fs::path(staged.path()) : fs::path(staged.path()) / sub));
+    } catch (const OutputError& e) {
+      // Named by the file the user asked for, not the hidden staging folder
+      // (/abs/.DIR.staging.PID/tod.npy), which is removed on the way out.
+      std::string what = e.what();
+      if (const auto at = what.find(staged.path()); at != std::string::npos)
+        what.replace(at, staged.path().size(), out_dir);
+      throw OutputError(what + " (" + out_dir + " keeps its previous contents)");
+    }
     out.back().dir = (sub.empty() ? fs::path(out_dir) : fs::path(out_dir) / sub).string();
     spdlog::info("run {}: {} of arrays in {:.2f} s", run.index, human_bytes(out.back().bytes), out.back().seconds);
   }

@@ -88,7 +88,12 @@ RunData prepare_run(const RunSpec& run, const sim::SkyMaps& sky, const Communica
   td.pointing = std::move(share.pointing);
   td.tod = share.tod;
   td.interval_begin = share.scan.interval_begin;
-  td.ninv_rows = inverse_noise_rows(share.scan.interval_begin, share.noise, run.solver, share.scan.first_interval);
+  // A row the solver cannot use is found on the processes holding its
+  // interval only: every process fails the run alike (exit 4 as on one
+  // process, not an MPI_Abort from the one that met it).
+  all_fail_alike(comm, [&] {
+    td.ninv_rows = inverse_noise_rows(share.scan.interval_begin, share.noise, run.solver, share.scan.first_interval);
+  });
   td.lambda_t = static_cast<std::size_t>(run.solver.lambda_t);
   data.pb = assemble_problem(std::move(td), run.solver, comm);
   Problem& pb = data.pb;

@@ -287,20 +287,12 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
   const bool writer = comm.rank() == 0;  // every process computes, process 0 writes
   out.dir = options.out_dir.empty() ? (fs::path("results") / spec.name).string() : options.out_dir;
   // One writer per folder (folder_lock.hpp): process 0 writes, so it holds
-  // the lock; the others learn of a refusal through one reduction.
+  // the lock; the others learn of any refusal (another writer, a lock that is
+  // a symbolic link) with its message, and all stop alike.
   std::optional<FolderLock> lock;
-  std::string lock_refused;
-  double refused = 0;
-  if (writer) {
-    try {
-      lock.emplace(FolderLock::acquire(out.dir, "run"));
-    } catch (const ResourceError& e) {
-      lock_refused = e.what();
-      refused = 1;
-    }
-  }
-  comm.allreduce_sum(std::span<double>(&refused, 1));
-  if (refused > 0) throw ResourceError(writer ? lock_refused : out.dir + " is in use by another writer");
+  all_fail_alike(comm, [&] {
+    if (writer) lock.emplace(FolderLock::acquire(out.dir, "run"));
+  });
   if (writer) {
     // Holding the lock: what a killed writer left (staging folders, temporaries) is removed.
     StagedFolder::remove_stale_staging(out.dir);
