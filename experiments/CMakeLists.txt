@@ -46,6 +46,7 @@ add_library(mapmaker_experiments
   spec/thread_count.cpp
   run/time_domain_arrays.cpp
   spec/spec_hash.cpp
+  spec/sweep_axes.cpp
   spec/knee_frequencies.cpp
   io/tsv_table.cpp
   run/validate_problem.cpp

@@ -12,6 +12,7 @@
 #include "experiments/io/input_file.hpp"
 #include "experiments/io/problem_import.hpp"
 #include "experiments/modes/noise_fit_table.hpp"
+#include "experiments/spec/sweep_axes.hpp"
 #include "experiments/spec/yaml_section.hpp"
 #include "experiments/spec/yaml_tree.hpp"
 #include "sim/cmb_sky.hpp"
@@ -22,8 +23,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The most runs one experiment file may expand to (a sweep's product).
-constexpr std::size_t kMaxSweepRuns = 100'000;
 // The largest experiment file read (real ones are a few kilobytes).
 constexpr std::uintmax_t kMaxExperimentBytes = 16'000'000;
 // The most samples one run's scan may have (80 TB of TOD; the paper's
@@ -35,14 +34,6 @@ std::string fmt_number(double v) {
   std::ostringstream os;
   os << v;
   return os.str();
-}
-
-std::vector<std::string> split_path(const std::string& path) {
-  std::vector<std::string> parts;
-  std::stringstream ss(path);
-  std::string p;
-  while (std::getline(ss, p, '.')) parts.push_back(p);
-  return parts;
 }
 
 // Sets root[a][b]… = value, creating maps on the way.
@@ -412,13 +403,6 @@ void apply_input(RunSpec& r, const InputSpec& in, const std::string& file) {
                                                   ", got " + std::to_string(fb));
 }
 
-std::string scalar_text(const YAML::Node& n) {
-  if (n.IsScalar()) return n.Scalar();
-  YAML::Emitter e;
-  e << YAML::Flow << n;
-  return e.c_str();
-}
-
 }  // namespace
 
 std::string case_of(const std::string& scan_type) {
@@ -474,38 +458,6 @@ void refuse_unused_scan_sections(const YAML::Node& root, const ExperimentSpec& s
   }
 }
 
-// A swept section's mappings are merged into the section, so a swept
-// section and a swept key inside it may be crossed (solver: [{…}, {…}] with
-// solver.lambda_t), unless a mapping sets that key too: then which value a
-// run gets would depend on the axes' order, and it is refused (issue 31).
-void refuse_key_set_twice(const std::vector<std::string>& keys, const std::vector<std::string>& paths,
-                          const std::vector<std::vector<YAML::Node>>& values, const std::string& file) {
-  for (std::size_t a = 0; a < keys.size(); ++a)
-    for (std::size_t b = 0; b < keys.size(); ++b) {
-      if (a == b || keys[b].rfind(keys[a] + ".", 0) != 0) continue;
-      const auto rest = split_path(keys[b].substr(keys[a].size() + 1));
-      for (const YAML::Node& v : values[a]) {
-        // Node::reset rebinds (operator= would write into the tree), and a
-        // const lookup adds no key.
-        YAML::Node n;
-        n.reset(v);
-        bool found = true;
-        for (const auto& part : rest) {
-          const YAML::Node& here = n;
-          if (!here.IsMap() || !here[part].IsDefined()) {
-            found = false;
-            break;
-          }
-          n.reset(here[part]);
-        }
-        if (found)
-          throw SpecError(file, paths[b],
-                          "also set by the swept section " + paths[a] + " (its value " + scalar_text(v) +
-                              "): sweep each key once");
-      }
-    }
-}
-
 }  // namespace
 
 ExperimentSpec parse_experiment(YAML::Node root, const std::string& file, const std::string& data_root) {
@@ -553,94 +505,12 @@ ExperimentSpec parse_experiment(YAML::Node root, const std::string& file, const 
   base.remove("input");
   top.get<uint64_t>("seed", 1);  // marks the run-level keys as known to this section
   for (const char* s : {"scan", "noise", "sky", "solver"}) top.section(s);
-  // One axis per swept key, crossed with the others; a zip group is one axis
-  // whose points set several keys together.
-  struct Axis {
-    std::vector<std::string> keys;
-    std::vector<std::vector<YAML::Node>> points;  // (points) × (keys) values
-  };
-  std::vector<Axis> axes;
-  std::vector<std::string> zipped;  // the keys of sweep.zip, for the messages
-  std::vector<std::string> swept_paths;  // sweep.KEY or sweep.zip.KEY of each swept key
-  std::vector<std::vector<YAML::Node>> swept_values;
-  auto in_zip = [&](const std::string& k) { return std::find(zipped.begin(), zipped.end(), k) != zipped.end(); };
-  auto checked_values = [&](const std::string& key, const YAML::Node& list, const std::string& kpath) {
-    const auto parts = split_path(key);
-    if (parts.empty() || std::any_of(parts.begin(), parts.end(), [](const std::string& p) { return p.empty(); }))
-      throw SpecError(file, kpath, "expected a key path such as noise.fknee_hz, got '" + key + "'");
-    const auto& head = parts.front();
-    if (head != "scan" && head != "noise" && head != "sky" && head != "solver" && head != "seed")
-      throw SpecError(file, kpath, "only scan, noise, sky, solver keys and seed can be swept");
-    if (input.enabled() && head != "solver")
-      throw SpecError(file, kpath, "with input.dir the data come from the files: only solver keys can be swept");
-    if (!list.IsSequence() || list.size() == 0)
-      throw SpecError(file, kpath, "expected a non-empty list of values, got " + scalar_text(list));
-    // A key swept twice (an axis and sweep.zip) would be set by whichever
-    // axis comes last: refused.
-    for (const auto& k : spec.swept_keys)
-      if (k == key)
-        throw SpecError(file, kpath,
-                        std::string("swept twice (also in ") + (in_zip(k) ? "sweep.zip" : "sweep") + "): sweep each key once");
-    spec.swept_keys.push_back(key);
-    swept_paths.push_back(kpath);
-    swept_values.emplace_back(list.begin(), list.end());
-    return swept_values.back();
-  };
-  if (top.has("sweep")) {
-    const YAML::Node sw = root["sweep"];
-    if (!sw.IsMap()) throw SpecError(file, "sweep", "expected a mapping of key path → list of values");
-    if (sw.size() == 0) throw SpecError(file, "sweep", "is empty: leave it out for a single run");
-    for (const auto& kv : sw) {
-      const std::string key = kv.first.as<std::string>();
-      if (key == "zip") {
-        if (!kv.second.IsMap() || kv.second.size() == 0)
-          throw SpecError(file, "sweep.zip", "expected a mapping of key paths → lists of one length, varied together");
-        Axis zip;
-        std::string first;
-        for (const auto& z : kv.second) {
-          const std::string zkey = z.first.as<std::string>();
-          const auto values = checked_values(zkey, z.second, "sweep.zip." + zkey);
-          if (zip.keys.empty()) {
-            zip.points.resize(values.size());
-            first = zkey;
-          } else if (values.size() != zip.points.size()) {
-            throw SpecError(file, "sweep.zip." + zkey,
-                            "has " + std::to_string(values.size()) + " values, sweep.zip." + first + " has " +
-                                std::to_string(zip.points.size()) + ": zipped lists need one length");
-          }
-          zip.keys.push_back(zkey);
-          zipped.push_back(zkey);
-          for (std::size_t p = 0; p < values.size(); ++p) zip.points[p].push_back(values[p]);
-        }
-        axes.push_back(std::move(zip));
-        continue;
-      }
-      Axis a{{key}, {}};
-      for (const auto& v : checked_values(key, kv.second, "sweep." + key)) a.points.push_back({v});
-      axes.push_back(std::move(a));
-    }
-  }
+  const SweepAxes sweep = top.has("sweep") ? parse_sweep_axes(root["sweep"], file, input.enabled()) : SweepAxes{};
+  spec.swept_keys = sweep.keys;
   top.finish();
-  refuse_key_set_twice(spec.swept_keys, swept_paths, swept_values, file);
-
-  // The product is checked before it is formed: 64 keys of 2 values wrap a
-  // size_t to 0 runs, and 10¹⁰ runs would be expanded one by one for hours.
-  std::size_t total = 1;
-  for (const auto& a : axes) {
-    if (a.points.size() > kMaxSweepRuns / total) {
-      double runs = 1;
-      for (const auto& b : axes) runs *= static_cast<double>(b.points.size());
-      char text[32];
-      std::snprintf(text, sizeof text, "%.3g", runs);
-      throw SpecError(file, "sweep",
-                      "gives " + std::string(text) + " runs (" + std::to_string(axes.size()) +
-                          " swept keys), more than " + std::to_string(kMaxSweepRuns) +
-                          " in one file: split the sweep over several files");
-    }
-    total *= a.points.size();
-  }
+  const std::vector<SweepAxis>& axes = sweep.axes;
   std::vector<std::size_t> idx(axes.size(), 0);
-  for (std::size_t k = 0; k < total; ++k) {
+  for (std::size_t k = 0; k < sweep.runs; ++k) {
     YAML::Node tree = YAML::Clone(base);
     std::string label;
     for (std::size_t a = 0; a < axes.size(); ++a)

@@ -1,5 +1,6 @@
 #include "experiments/spec/yaml_tree.hpp"
 
+#include <sstream>
 #include <utility>
 #include <vector>
 
@@ -54,6 +55,21 @@ void walk_tree(const YAML::Node& node, const std::string& file, const std::strin
 }
 
 }  // namespace
+
+std::vector<std::string> split_path(const std::string& path) {
+  std::vector<std::string> parts;
+  std::stringstream ss(path);
+  std::string p;
+  while (std::getline(ss, p, '.')) parts.push_back(p);
+  return parts;
+}
+
+std::string scalar_text(const YAML::Node& n) {
+  if (n.IsScalar()) return n.Scalar();
+  YAML::Emitter e;
+  e << YAML::Flow << n;
+  return e.c_str();
+}
 
 void check_yaml_tree(const YAML::Node& root, const std::string& file, const std::string& path) {
   TreeWalk walk;

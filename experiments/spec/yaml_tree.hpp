@@ -7,8 +7,15 @@
 #include <yaml-cpp/yaml.h>
 
 #include <string>
+#include <vector>
 
 namespace mm::exp {
+
+// "noise.fknee_hz" → {"noise", "fknee_hz"}; an empty part stays (".x" → {"", "x"}).
+std::vector<std::string> split_path(const std::string& path);
+
+// A node as the user wrote it: a scalar's text, a list or mapping in flow style.
+std::string scalar_text(const YAML::Node& n);
 
 // The most lists and mappings a tree may hold with its aliases expanded: a
 // real description holds a few hundred; a "billion laughs" of nested aliases
