@@ -27,7 +27,8 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 cd build-asan
 status=0
 ASAN_OPTIONS="$asan:detect_leaks=1" ctest --output-on-failure -j"$jobs" -LE 'study|bench|cli|mpi|regression|battery|hostile' || status=1
-# The hostile corpus's 10 s a case is for the optimised build: 40 s here.
-MAPMAKER_HOSTILE_LIMIT_S=40 ASAN_OPTIONS="$asan:detect_leaks=0" \
+# The hostile corpus's 10 s a case is for the optimised build: 40 s here; its
+# one case that only Open MPI's start meets is skipped (MAPMAKER_SANITIZED).
+MAPMAKER_HOSTILE_LIMIT_S=40 MAPMAKER_SANITIZED=1 ASAN_OPTIONS="$asan:detect_leaks=0" \
   ctest --output-on-failure -j"$jobs" -L 'cli|mpi|regression|hostile' || status=1
 exit $status

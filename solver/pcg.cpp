@@ -104,6 +104,10 @@ SolveResult pcg(const LinearOperator& a, const Preconditioner& m, std::span<cons
   std::vector<double> q_prev(products ? n : 0);
   for (int it = 1; it <= stop.max_iterations; ++it) {
     a.apply(p, q);
+    if (options.keep_directions) {
+      res.directions.push_back(p);
+      res.direction_products.push_back(q);
+    }
     if (products) {
       // v_{it−1} = ±z_{it−1}/√ρ_{it−1} and z_{it−1} = p_{it−1} − β_{it−1} p_{it−2},
       // so A v_{it−1} = ±(q − β_{it−1} q_prev)/√ρ_{it−1} (ρ is still ρ_{it−1} here).

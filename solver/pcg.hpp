@@ -60,6 +60,8 @@ struct SolveResult {
   // own products (A z_i = A p_i − β_i A p_{i−1}), so that A Z_D = (A V) Y
   // costs no A-product. One per iteration done (v_0 … v_{iterations−1}).
   std::vector<std::vector<double>> lanczos_products;
+  // With PcgOptions::keep_directions: p_i and A p_i, one each per iteration.
+  std::vector<std::vector<double>> directions, direction_products;
   // With PcgOptions::invariant: its drift (ResidualInvariant::drift) for the
   // residual each iteration hands to M, after any restoration (iterations + 1
   // entries, like rel_residual), and how many restorations there were.
@@ -110,6 +112,11 @@ class LanczosSink {
 struct PcgOptions {
   bool keep_lanczos_vectors = false;  // costs one pixel vector per iteration
   bool keep_lanczos_products = false; // with keep_lanczos_vectors: one more pixel vector per iteration
+  // Every search direction p_i with its product A p_i as PCG formed it
+  // (two pixel vectors per iteration): a basis whose products hold exactly,
+  // whatever the preconditioner or an invariant's restorations did to the
+  // Lanczos recurrence (a Monte-Carlo series' refinement of Z, ritz.hpp).
+  bool keep_directions = false;
   // Starting guess (n values), or none for x₀ = 0. A guess costs one
   // A-product for r₀ = b − A x₀; the residuals stay relative to ‖b‖. An
   // optional, not an empty span: a process holding no pixels passes an empty

@@ -305,13 +305,19 @@ void lanczos_grams_local(const std::vector<std::vector<double>>& v, const std::v
 
 RitzSpace lanczos_rayleigh_ritz(const SolveResult& r, const BlockDiagonal& bd, const PixelDomain& domain,
                                 const RitzSelection& select) {
-  const std::size_t m = r.lanczos_vectors.size();
-  if (m == 0 || r.lanczos_products.size() < m)
+  if (r.lanczos_vectors.empty() || r.lanczos_products.size() < r.lanczos_vectors.size())
     throw std::invalid_argument(
         "lanczos_rayleigh_ritz: the PCG result holds no Lanczos vectors and products (keep_lanczos_products)");
-  const std::size_t n = r.lanczos_vectors.front().size();
+  return rayleigh_ritz(r.lanczos_vectors, r.lanczos_products, bd, domain, select);
+}
+
+RitzSpace rayleigh_ritz(const std::vector<std::vector<double>>& basis, const std::vector<std::vector<double>>& products,
+                        const BlockDiagonal& bd, const PixelDomain& domain, const RitzSelection& select) {
+  const std::size_t m = basis.size();
+  if (m == 0 || products.size() != m) throw std::invalid_argument("rayleigh_ritz: needs a basis and its products A v");
+  const std::size_t n = basis.front().size();
   Eigen::MatrixXd g, h;
-  lanczos_grams_local(r.lanczos_vectors, r.lanczos_products, m, bd, domain, g, h);
+  lanczos_grams_local(basis, products, m, bd, domain, g, h);
   const auto md = static_cast<Eigen::Index>(m);
   std::vector<double> both(2 * m * m);
   Eigen::Map<Eigen::MatrixXd>(both.data(), md, md) = g;
@@ -339,7 +345,7 @@ RitzSpace lanczos_rayleigh_ritz(const SolveResult& r, const BlockDiagonal& bd, c
     kept.push_back(b * eig.eigenvectors().col(i));
     out.values.push_back(theta(i));
   }
-  out.z = ritz_vectors(r.lanczos_vectors, kept, domain, &r.lanczos_products, &out.az, &out.has_az);
+  out.z = ritz_vectors(basis, kept, domain, &products, &out.az, &out.has_az);
   // Residuals of the unit Ritz vectors u: ‖M (A u) − θ u‖.
   std::vector<double> t(n);
   for (std::size_t j = 0; j < kept.size(); ++j) {

@@ -113,4 +113,13 @@ RitzSpace regenerated_lanczos_ritz(const SolveResult& first, const LinearOperato
 RitzSpace lanczos_rayleigh_ritz(const SolveResult& pcg_result, const BlockDiagonal& bd, const PixelDomain& domain,
                                 const RitzSelection& select);
 
+// The same Rayleigh–Ritz on any basis V with its products A V (one vector
+// each, equal lengths): lanczos_rayleigh_ritz's V is a PCG solve's Lanczos
+// vectors; a Monte-Carlo series' refinement (solver.refine_solves) takes a
+// coarse space Z with its A Z and a later solve's search directions p with
+// their A p, so that the Ritz vectors of span{Z, P} improve on Z with no
+// A-product. Collective.
+RitzSpace rayleigh_ritz(const std::vector<std::vector<double>>& basis, const std::vector<std::vector<double>>& products,
+                        const BlockDiagonal& bd, const PixelDomain& domain, const RitzSelection& select);
+
 }  // namespace mm

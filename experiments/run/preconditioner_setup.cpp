@@ -27,6 +27,36 @@ bool dependent_columns(const CoarseSpace& z, const PixelDomain& domain) {
   return v(0) <= 1e-12 * v(r - 1);
 }
 
+// TwoLevel on Z (with A Z when has_az: no A-product), and what runs.tsv
+// reports of it, into out.
+void build_two_level(PreconditionerSetup& out, const Problem& pb, const SolverSpec& spec, CoarseSpace z,
+                     std::vector<double> az, bool has_az) {
+  const auto variant = spec.variant == "adef2" ? DeflationVariant::adef2 : DeflationVariant::adef1;
+  const auto storage = coarse_storage_from_string(spec.coarse_storage);
+  auto tl = !has_az ? TwoLevel::build(*pb.bd, std::move(z), *pb.a, variant, storage)
+                       : TwoLevel::build_with_products(*pb.bd, std::move(z), std::move(az), *pb.a, variant, storage);
+  out.a_products += tl->setup().az_a_products;
+  out.dim_z = tl->coarse_space().dim();
+  if (tl->setup().dropped_columns > 0)
+    spdlog::info("coarse space: {} of its {} Ritz vectors were nearly dependent on the others and dropped; dim Z = {}",
+                 tl->setup().dropped_columns, out.dim_z + tl->setup().dropped_columns, out.dim_z);
+  if (static_cast<std::size_t>(tl->setup().e_rank) < out.dim_z)
+    spdlog::warn("coarse space: E = Zᵀ A Z has rank {} for dim Z = {} (dependent columns, e.g. intervals that "
+                 "observe the same pixels alike); its pseudo-inverse is used",
+                 tl->setup().e_rank, out.dim_z);
+  out.az_s = tl->setup().az_s;
+  out.factor_s = tl->setup().factor_s;
+  out.correction_s = tl->setup().correction_s;
+  out.storage = to_string(tl->storage());
+  out.storage_reason = tl->setup().storage_reason;
+  out.coarse_gain = tl->setup().coarse_gain;
+  if (variant == DeflationVariant::adef2 && spec.start == "deflated")
+    out.guard = std::make_unique<DeflationGuard>(*tl, *pb.a);
+  out.m = tl.get();
+  out.two_level = tl.get();
+  out.owned = std::move(tl);
+}
+
 }  // namespace
 
 CoarseSpace a_priori_space(const Problem& pb, const SolverSpec& spec, std::string& columns) {
@@ -87,7 +117,6 @@ PreconditionerSetup setup_preconditioner(const Problem& pb, const SolverSpec& sp
   const auto t0 = std::chrono::steady_clock::now();
   out.coarse_space = spec.coarse_space;
   if (spec.coarse_space == "a_posteriori_restart") return out;  // M_BD until the solve harvests Z_D (runner)
-  const auto variant = spec.variant == "adef2" ? DeflationVariant::adef2 : DeflationVariant::adef1;
   const RitzSelection select{spec.eps_tol, static_cast<std::size_t>(spec.rank)};
   CoarseSpace z;
   std::vector<double> az;  // A Z from the Krylov basis' products, when kept (has_az)
@@ -155,29 +184,49 @@ PreconditionerSetup setup_preconditioner(const Problem& pb, const SolverSpec& sp
     az = std::move(rs.az);
     has_az = rs.has_az;
   }
-  const auto storage = coarse_storage_from_string(spec.coarse_storage);
-  auto tl = !has_az ? TwoLevel::build(*pb.bd, std::move(z), *pb.a, variant, storage)
-                       : TwoLevel::build_with_products(*pb.bd, std::move(z), std::move(az), *pb.a, variant, storage);
-  out.a_products += tl->setup().az_a_products;
-  out.dim_z = tl->coarse_space().dim();
-  if (tl->setup().dropped_columns > 0)
-    spdlog::info("coarse space: {} of its {} Ritz vectors were nearly dependent on the others and dropped; dim Z = {}",
-                 tl->setup().dropped_columns, out.dim_z + tl->setup().dropped_columns, out.dim_z);
-  if (static_cast<std::size_t>(tl->setup().e_rank) < out.dim_z)
-    spdlog::warn("coarse space: E = Zᵀ A Z has rank {} for dim Z = {} (dependent columns, e.g. intervals that "
-                 "observe the same pixels alike); its pseudo-inverse is used",
-                 tl->setup().e_rank, out.dim_z);
-  out.az_s = tl->setup().az_s;
-  out.factor_s = tl->setup().factor_s;
-  out.correction_s = tl->setup().correction_s;
-  out.storage = to_string(tl->storage());
-  out.storage_reason = tl->setup().storage_reason;
-  out.coarse_gain = tl->setup().coarse_gain;
-  if (variant == DeflationVariant::adef2 && spec.start == "deflated")
-    out.guard = std::make_unique<DeflationGuard>(*tl, *pb.a);
-  out.m = tl.get();
-  out.two_level = tl.get();
-  out.owned = std::move(tl);
+  build_two_level(out, pb, spec, std::move(z), std::move(az), has_az);
+  out.setup_s = seconds_since(t0);
+  return out;
+}
+
+PreconditionerSetup refine_preconditioner(const Problem& pb, const SolverSpec& spec, const PreconditionerSetup& pre,
+                                          const SolveResult& solve) {
+  const TwoLevel* tl = pre.two_level;
+  const std::size_t n = pb.domain->size();
+  if (!tl || tl->coarse_space().dense_values().size() != n * tl->coarse_space().dim() || solve.directions.empty())
+    throw std::logic_error("refine_preconditioner: needs a dense two-level Z_D and a solve's directions");
+  const auto t0 = std::chrono::steady_clock::now();
+  // Z_D as TwoLevel holds it (orthonormalised, coarse_basis.hpp), and its
+  // A Z_D = M_BD⁻¹ (Z_D − C) from the stored C = Z_D − M_BD A Z_D: the
+  // block-diagonal product, no A-product.
+  const std::span<const double> z = tl->coarse_space().dense_values();
+  std::vector<std::vector<double>> basis, products;
+  for (std::size_t j = 0; j < tl->coarse_space().dim(); ++j) {
+    basis.emplace_back(z.begin() + static_cast<long>(j * n), z.begin() + static_cast<long>((j + 1) * n));
+    std::vector<double> d = tl->correction_column(j);
+    for (std::size_t i = 0; i < n; ++i) d[i] = basis.back()[i] - d[i];
+    products.emplace_back(n);
+    pb.bd->apply_blocks(d, products.back());
+  }
+  basis.insert(basis.end(), solve.directions.begin(), solve.directions.end());
+  products.insert(products.end(), solve.direction_products.begin(), solve.direction_products.end());
+  // Every pair below eps_tol (at most rank): by the minimax principle span{Z_D, P}
+  // has at least as many as Z_D. Keeping only dim Z of them did no better
+  // (docs/performance.md, "Refining Z_D along the series").
+  RitzSpace rs = rayleigh_ritz(basis, products, *pb.bd, *pb.domain, {spec.eps_tol, static_cast<std::size_t>(spec.rank)});
+  PreconditionerSetup out;
+  out.coarse_space = spec.coarse_space;
+  if (rs.z.dim() == 0) {  // Z_D is in the basis, so its pairs below eps_tol stay below it: round-off aside
+    out.m = pb.bd.get();
+    out.fallback = "the refined space has no Ritz value below solver.eps_tol: fell back to M_BD, dim Z = 0";
+    return out;
+  }
+  out.coarse_columns = "ritz";
+  out.ritz_values = rs.values;
+  out.ritz_residuals = rs.residuals;
+  out.prior_iterations = static_cast<int>(basis.size());
+  out.ritz_s = seconds_since(t0);
+  build_two_level(out, pb, spec, std::move(rs.z), std::move(rs.az), rs.has_az);
   out.setup_s = seconds_since(t0);
   return out;
 }

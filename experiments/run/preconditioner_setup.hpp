@@ -68,6 +68,15 @@ PreconditionerSetup setup_preconditioner(const Problem& pb, const SolverSpec& sp
 PcgOptions solve_options(const SolverSpec& spec, const PreconditionerSetup& pre, bool bd_first,
                          std::span<const double> b, std::vector<double>& x0);
 
+// A Monte-Carlo series' refinement of a_posteriori_cg's Z_D (solver.refine_solves):
+// the Rayleigh–Ritz pairs of (A, M_BD⁻¹) on span{Z_D, the search directions
+// of `solve`} (made with PcgOptions::keep_directions), those below eps_tol
+// (at most rank) as the new Z_D, with A Z_D from the products kept and from
+// TwoLevel's C: no A-product. The later solves' iterations fall as Z_D's vectors converge
+// (docs/performance.md, "What limits the reuse"). Collective.
+PreconditionerSetup refine_preconditioner(const Problem& pb, const SolverSpec& spec, const PreconditionerSetup& pre,
+                                          const SolveResult& solve);
+
 // a_posteriori_restart's options, from solver.harvest_iterations, eps_tol,
 // rank, variant and coarse_storage.
 RestartOptions restart_options(const SolverSpec& spec);

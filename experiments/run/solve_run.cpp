@@ -356,7 +356,10 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
                       sv.max_iterations);
     InterruptibleProgress progress(line, cx.options.check_interrupt);
     std::vector<double> x0;  // the deflated start: Zᵀ r₀ = 0 (docs/two_level.md)
-    const PcgOptions popt = solve_options(sv, pre, bd_first, data.bs[ks], x0);
+    PcgOptions popt = solve_options(sv, pre, bd_first, data.bs[ks], x0);
+    // solver.refine_solves: this two-level solve's directions refine Z_D for the next.
+    const bool refines = cg_from_first && k >= 1 && k <= sv.refine_solves && pre.two_level && k + 1 < n_rhs;
+    popt.keep_directions = refines;
     // A restarted solve starts from M_BD each time (pre then only reports
     // the previous restart's harvest and holds no preconditioner).
     const Preconditioner& m = bd_first || restart ? static_cast<const Preconditioner&>(*pb.bd) : *pre.m;
@@ -443,6 +446,13 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
     for (double r : res.rel_residual) out.history.push_back(fmt_double(r));
     for (double d : res.invariant_drift) out.coarse_drift.push_back(fmt_double(d));
     rec.solves.push_back(std::move(out));
+    if (refines) {  // after the row: it reports the space this solve used
+      const std::size_t before_dim = pre.dim_z;
+      pre = refine_preconditioner(pb, sv, pre, res);
+      spdlog::info("run {}: coarse space refined on span(Z_D, the {} directions of solve {}): dimension {} → {}, "
+                   "{:.2f} s, no A-product",
+                   run.index, res.directions.size(), k + 1, before_dim, pre.dim_z, pre.setup_s);
+    }
   }
   phases.end_phase("solve");
   return rec;

@@ -324,6 +324,12 @@ SolverSpec parse_solver(YamlSection s) {
   if (v.prior_vectors == "regenerated" && v.coarse_space != "a_posteriori_cg")
     s.fail("prior_vectors", "regenerated is for coarse_space a_posteriori_cg (the Lanczos vectors of a PCG prior), "
                             "got coarse_space \"" + v.coarse_space + "\"");
+  v.refine_solves = s.int_at_least("refine_solves", v.refine_solves, 0);
+  if (!two_level) v.refine_solves = 0;  // as coarse_space: a sweep over the preconditioner shares it
+  if (v.refine_solves > 0 && (v.coarse_space != "a_posteriori_cg" || !v.az_from_krylov))
+    s.fail("refine_solves", "refines the coarse space a_posteriori_cg with az_from_krylov: true (its A Z_D from the "
+                            "Krylov products), got coarse_space \"" + v.coarse_space + "\"" +
+                                (v.az_from_krylov ? "" : " and az_from_krylov: false"));
   v.reference_tolerance = s.non_negative("reference_tolerance", v.reference_tolerance);
   if (v.reference_tolerance >= 1)
     s.fail("reference_tolerance", "must be < 1, got " + fmt_number(v.reference_tolerance));

@@ -89,6 +89,11 @@ struct SolverSpec {
                                        // iteration, two with az_from_krylov) | regenerated (a second, identical solve
                                        // regenerates them and Z_D = V Y is accumulated: dim Z vectors held; T_m's pairs)
   int harvest_iterations = 100;       // a_posteriori_restart: M_BD iterations before Z_D is harvested and PCG restarted
+  // a_posteriori_cg in a series (noise.realisations > 1): after each of the
+  // first refine_solves two-level solves, Z_D is replaced by the Ritz vectors
+  // of span{Z_D, that solve's search directions} (two pixel vectors per
+  // iteration held during those solves; no A-product). 0: Z_D stays the first solve's.
+  int refine_solves = 0;
   double reference_tolerance = 0;     // > 0: also solve with M_BD to this tolerance and report the map error against it
   double tolerance = 1e-6;            // stop on ‖b − A x‖/‖b‖ below this
   double prior_tolerance = 0;         // a_posteriori_cg: its prior PCG solve stops below this; 0: tolerance / 3

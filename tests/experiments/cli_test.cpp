@@ -163,6 +163,51 @@ TEST_F(Cli, EverySolveOfARestartedMonteCarloSeriesHarvestsItsOwnCoarseSpace) {
   }
 }
 
+// solver.refine_solves: Z_D of a Monte-Carlo series refined after solves 2
+// and 3 on span{Z_D, their directions}. Every solve still converges, with
+// A-DEF2's invariant held, to the maps of the same series solved with M_BD
+// (the map errors agree to the tolerance's digits); the log names each
+// refinement, and dim Z never falls (minimax: span{Z_D, P} has at least Z_D's
+// pairs below eps_tol). Iterations are not asserted: on this small grid the
+// refined series takes 51-52 where the plain one takes 49-50
+// (docs/performance.md, "Refining Z_D along the series").
+TEST_F(Cli, ARefinedMonteCarloSeriesGivesTheMapsOfMbd) {
+  std::ofstream(dir_ / "mc.yaml") << "name: mc\nseed: 5\n"
+                                     "scan: {nside: 32, grid: {lines: 24, passes: 2}}\n"
+                                     "sky: {nside: 32, cl_file: " MAPMAKER_SOURCE_ROOT "/data/FFP10_wdipole_lensedCls.dat}\n"
+                                     "noise: {realisations: 5, fknee_hz: 2}\noutput: {plots: false}\n"
+                                     "solver: {lambda_t: 128, tolerance: 1e-10, preconditioner: two_level,"
+                                     " coarse_space: a_posteriori_cg, eps_tol: 0.5}\n";
+  auto series = [&](const std::string& out, const std::string& set) {
+    const auto t = mapmaker({"run", "mc.yaml", "--out", out, "--set", set}, dir_);
+    EXPECT_EQ(t.status, 0) << t.output;
+    return std::make_pair(read_tsv(dir_ / out / "runs.tsv"), t.output);
+  };
+  const auto [refined, log] = series("refined", "solver.refine_solves=2");
+  const auto plain = series("plain", "solver.refine_solves=0").first;
+  const auto bd = series("bd", "solver.preconditioner=bd").first;
+  ASSERT_EQ(refined.size(), 6u);
+  EXPECT_NE(log.find("coarse space refined on span(Z_D, the "), std::string::npos) << log;
+  EXPECT_NE(log.find("directions of solve 3): dimension"), std::string::npos) << log;
+  const auto& h = refined[0];
+  for (std::size_t k = 1; k <= 5; ++k) {
+    EXPECT_EQ(refined[k][column(h, "converged")], "true") << k;
+    if (k > 1) EXPECT_LE(std::stod(refined[k][column(h, "max_coarse_drift")]), 1e-8) << k;  // the first is M_BD's
+    for (const char* err : {"map_err_i_uk", "map_err_qu_uk"})
+      EXPECT_NEAR(std::stod(refined[k][column(h, err)]), std::stod(bd[k][column(h, err)]),
+                  1e-6 * std::stod(bd[k][column(h, err)]))
+          << err << " " << k;
+  }
+  for (std::size_t k = 3; k <= 5; ++k)
+    EXPECT_GE(std::stoi(refined[k][column(h, "dim_z")]), std::stoi(refined[k - 1][column(h, "dim_z")])) << k;
+  EXPECT_GT(std::stoi(refined[4][column(h, "dim_z")]), std::stoi(plain[4][column(h, "dim_z")]));
+  EXPECT_EQ(refined[2][column(h, "iterations")], plain[2][column(h, "iterations")]);  // before any refinement
+  EXPECT_EQ(mapmaker({"check", "mc.yaml", "--set", "solver.refine_solves=1", "--set", "solver.coarse_space=a_priori"},
+                     dir_)
+                .status,
+            2);
+}
+
 TEST_F(Cli, SpectrumStudyWritesExtremeEigenvaluesAndTheirPlot) {
   const auto r = mapmaker({"run", "tiny.yaml", "--out", "sp", "--set", "output.spectrum_steps=60", "--set",
                            "sweep.noise.fknee_hz=[1.0]", "--set", "sweep.solver.preconditioner=[none, bd]"},

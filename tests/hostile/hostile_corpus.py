@@ -47,11 +47,12 @@ CIRCLES = TINY.replace("grid: {lines: 24, passes: 2}", "type: small_circles")
 
 class Case:
     def __init__(self, name, args, status, message=None, files=None, setup=None, env=None, fsize_kib=None,
-                 stdout=None, one_line=True, ranks=1):
+                 stdout=None, one_line=True, ranks=1, sanitized=True):
         self.name, self.args, self.status, self.message = name, args, status, message
         self.files = files or {"tiny.yaml": TINY}
         self.setup, self.env, self.fsize_kib, self.stdout = setup, env or {}, fsize_kib, stdout
         self.one_line, self.ranks = one_line, ranks
+        self.sanitized = sanitized  # False: skipped under scripts/test-sanitized.sh (MAPMAKER_SANITIZED)
 
 
 # --- the user's files around each case, and their snapshot ---------------------
@@ -363,9 +364,10 @@ def tables_and_limits():
     yield Case("limit/fsize_export", ["export", "tiny.yaml", "--out", "out", "--set", "scan.grid.lines=240"], {1},
                "out/weights.npy: cannot write: File too large", fsize_kib=8 * 1024)
     # Below that Open MPI's own start fails, with its own text: the warning
-    # before it names the limit.
+    # before it names the limit. (Under AddressSanitizer PMIx's failing
+    # start asks malloc for 2⁶⁴ − 29 bytes, in libpmix, and ASan aborts.)
     yield Case("limit/fsize_below_mpi", ["check", "tiny.yaml"], {1}, "the file size limit (ulimit -f) is 2048 KiB",
-               fsize_kib=2 * 1024, one_line=False)
+               fsize_kib=2 * 1024, one_line=False, sanitized=False)
     yield Case("limit/memory_refused", ["run", "tiny.yaml", "--out", "out", "--memory-limit", "0.001"], {1},
                "memory")
     yield Case("limit/sigma2_underflow", ["run", "tiny.yaml", "--out", "out", "--set", "noise.sigma2_k2=1e-300"], {4},
@@ -487,7 +489,8 @@ def main():
     scratch = tempfile.mkdtemp(prefix="mapmaker_hostile_")
     try:
         EXPORT = make_export(scratch)
-        cases = [c for c in all_cases() if FILTER in c.name]
+        sanitized = os.environ.get("MAPMAKER_SANITIZED") == "1"
+        cases = [c for c in all_cases() if FILTER in c.name and (c.sanitized or not sanitized)]
         names = [c.name for c in cases]
         assert len(names) == len(set(names)), "two cases share a name"
         failures = []

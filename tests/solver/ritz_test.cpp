@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "solver/block_diagonal.hpp"
 #include "solver/ritz_accumulator.hpp"
@@ -171,6 +172,63 @@ TEST(LanczosRayleighRitz, HoldsEachConvergedEigenvalueOnceWhereTmHoldsGhosts) {
   EXPECT_LT(rr.all_values.size(), tm.all_values.size());  // the dependent directions are dropped
   EXPECT_GE(rr.all_values.front(), ev(0) - 1e-8 * top);
   EXPECT_LE(rr.all_values.back(), top + 1e-8 * top);
+}
+
+// A Monte-Carlo series' refinement (solver.refine_solves): a coarse space
+// from a short solve, then a second right-hand side solved with it, whose
+// search directions p come with their products A p exactly (keep_directions).
+// Rayleigh–Ritz on span{Z, P} gives pairs at least as good as Z's own: by the
+// minimax principle its smallest values are at most those of span{Z}, and the
+// eigenvalues they approach come out closer; its A Z is A applied to Z.
+TEST(RayleighRitz, OnACoarseSpaceAndALaterSolvesDirectionsRefinesItsPairs) {
+  Fixture f;
+  PcgOptions first_opt;
+  first_opt.keep_lanczos_vectors = true;
+  first_opt.keep_lanczos_products = true;
+  const auto first = pcg(*f.pb.a, f.bd, f.b, *f.pb.domain, {1e-2, 1000}, nullptr, first_opt);
+  const Eigen::VectorXd ev = f.dense_eigenvalues();
+  const double top = ev(ev.size() - 1), eps = 0.5 * (ev(2) + ev(3));
+  RitzSpace z0 = lanczos_rayleigh_ritz(first, f.bd, *f.pb.domain, {eps, 0});
+  ASSERT_GE(z0.z.dim(), 1u);
+  const std::vector<double> before = z0.values;
+  const std::size_t n = f.pb.a->rows(), r = z0.z.dim();
+  std::vector<std::vector<double>> basis, products;
+  for (std::size_t j = 0; j < r; ++j) {
+    basis.push_back(z0.z.column(j));
+    products.emplace_back(z0.az.begin() + static_cast<long>(j * n), z0.az.begin() + static_cast<long>((j + 1) * n));
+  }
+  auto tl = TwoLevel::build_with_products(f.bd, std::move(z0.z), std::move(z0.az), *f.pb.a, DeflationVariant::adef2);
+  PcgOptions opt;
+  opt.keep_directions = true;
+  const auto second = pcg(*f.pb.a, *tl, test::random_vector(n, 9), *f.pb.domain, {1e-8, 1000}, nullptr, opt);
+  ASSERT_TRUE(second.converged());
+  ASSERT_EQ(second.directions.size(), static_cast<std::size_t>(second.iterations));
+  std::vector<double> ap(n);
+  for (std::size_t i = 0; i < second.directions.size(); ++i) {
+    f.pb.a->apply(second.directions[i], ap);
+    for (std::size_t k = 0; k < n; ++k) ASSERT_EQ(second.direction_products[i][k], ap[k]) << i;
+  }
+  basis.insert(basis.end(), second.directions.begin(), second.directions.end());
+  products.insert(products.end(), second.direction_products.begin(), second.direction_products.end());
+  const RitzSpace refined = rayleigh_ritz(basis, products, f.bd, *f.pb.domain, {eps, 0});
+  ASSERT_GE(refined.z.dim(), r);
+  std::vector<double> au(n);
+  for (std::size_t j = 0; j < r; ++j) {
+    EXPECT_LE(refined.values[j], before[j] + 1e-12 * top) << j;
+    EXPECT_LE(std::abs(refined.values[j] - ev(static_cast<Eigen::Index>(j))),
+              std::abs(before[j] - ev(static_cast<Eigen::Index>(j))) + 1e-12 * top)
+        << j;
+    f.pb.a->apply(refined.z.column(j), au);
+    for (std::size_t i = 0; i < n; ++i) ASSERT_NEAR(refined.az[j * n + i], au[i], 1e-9 * top) << i;
+  }
+  double error_before = 0, error_after = 0;
+  for (std::size_t j = 0; j < r; ++j) {
+    error_before += std::abs(before[j] - ev(static_cast<Eigen::Index>(j)));
+    error_after += std::abs(refined.values[j] - ev(static_cast<Eigen::Index>(j)));
+  }
+  std::printf("Ritz value errors: %.3e from the first solve, %.3e refined (%zu pairs)\n", error_before, error_after, r);
+  EXPECT_LT(error_after, 0.1 * error_before);  // not a vacuous refinement: the first solve's pairs were rough
+  EXPECT_THROW(rayleigh_ritz(basis, {}, f.bd, *f.pb.domain, {eps, 0}), std::invalid_argument);
 }
 
 TEST(LanczosRayleighRitz, RefusesAResultWithoutLanczosProducts) {
