@@ -291,7 +291,16 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
   // a symbolic link) with its message, and all stop alike.
   std::optional<FolderLock> lock;
   all_fail_alike(comm, [&] {
-    if (writer) lock.emplace(FolderLock::acquire(out.dir, "run"));
+    if (!writer) return;
+    lock.emplace(FolderLock::acquire(out.dir, "run"));
+    // The journal is written into and cleaned: through a symbolic link that
+    // would be a folder outside --out, the user's (issue 31).
+    const fs::path journal = fs::path(out.dir) / "journal";
+    std::error_code ec;
+    const fs::file_status st = fs::symlink_status(journal, ec);
+    if (fs::is_symlink(st) || (fs::exists(st) && !fs::is_directory(st)))
+      throw OutputError(journal.string() + (fs::is_symlink(st) ? " is a symbolic link" : " is not a folder") +
+                        ": the journal must be a folder of the result's own; remove it");
   });
   if (writer) {
     // Holding the lock: what a killed writer left (staging folders, temporaries) is removed.
@@ -401,8 +410,9 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
       // Only the process that read the journal holds the entry's rows.
       if (const std::string then = group_writer && !rec->solves.empty() ? rec->solves.front().row[column_of("threads")] : "-";
           then != "-" && then != std::to_string(run.solver.threads))
-        spdlog::info("run {}: its entry was solved with {} threads, this process has {}: taken as is (the threads "
-                     "change the map's sums in the last bits only)", run.index, then, run.solver.threads);
+        spdlog::info("run {}: its entry was solved with {} thread{}, this process has {}: taken as is (the threads "
+                     "change the map's sums in the last bits only)", run.index, then, then == "1" ? "" : "s",
+                     run.solver.threads);
       ++out.resumed_runs;
     } else {
       rec = solve_and_record(run, cx, hash, text);

@@ -281,6 +281,63 @@ std::size_t column_of(const char* name) {
   return static_cast<std::size_t>(std::find(c.begin(), c.end(), name) - c.begin());
 }
 
+namespace {
+
+// What one solve's runs.tsv row is made of, gathered by solve_run.
+struct SolveFacts {
+  const RunSpec& run;
+  const RunData& data;
+  const Problem& pb;
+  const PreconditionerSetup& pre;  // the preconditioner this solve used
+  const SolveResult& res;
+  int ranks;
+  int k, n_rhs;  // this solve's realisation within the run, and how many
+  bool imported, restart, posterior, two_level;
+  std::string preconditioner, label;
+  double err_i, err_qu, ref_err, solve_s, iter_s, kappa;
+  // ms per A-product of de-pointing, FFTs, pointing and the reduction, then per M application.
+  std::array<std::string, 5> per_call_ms;
+};
+
+// The runs.tsv row of one solve (run_columns' order), its memory columns
+// left "-" for the caller (record_memory).
+std::vector<std::string> solve_row(const SolveFacts& f) {
+  const RunSpec& run = f.run;
+  const SolverSpec& sv = run.solver;
+  const PreconditionerSetup& pre = f.pre;
+  const SolveResult& res = f.res;
+  const double setup_s = f.data.operators_s + pre.setup_s;
+  // An imported problem has no scan type, polariser or knee frequency: "-" (its scan column says input).
+  std::vector<std::string> row = {
+      "", f.imported ? "-" : case_of(run.scan.type), f.imported ? "input" : run.scan.type,
+      f.imported ? "-" : sim::to_string(run.scan.polariser), f.preconditioner,
+      f.two_level ? pre.coarse_space : "none", f.two_level ? sv.variant : "-",
+      std::to_string(f.two_level ? pre.dim_z : 0), f.posterior || f.restart ? fmt_double(sv.eps_tol) : "-",
+      std::to_string(sv.lambda_t), f.imported ? "-" : join_values(run.noise.fknee_list, 8),
+      std::to_string(f.data.intervals), std::to_string(f.ranks), std::to_string(sv.threads),
+      std::to_string(f.data.samples), std::to_string(f.pb.domain->n_global_pixels()),
+      std::to_string(f.pb.excluded_pixels), std::to_string(run.noise.realisation + static_cast<uint64_t>(f.k)),
+      std::to_string(res.iterations), res.converged() ? "true" : "false", to_string(res.reason),
+      fmt_double(res.rel_residual.back()), fmt_double(res.true_rel_residual), fmt_double(f.err_i),
+      fmt_double(f.err_qu), fmt_double(f.ref_err), fmt_seconds(f.data.sim_s), fmt_seconds(setup_s),
+      fmt_seconds(pre.setup_s), fmt_double(pre.a_products), fmt_seconds(setup_s / f.n_rhs), fmt_seconds(f.solve_s),
+      fmt_double(f.iter_s)};
+  row.insert(row.end(), f.per_call_ms.begin(), f.per_call_ms.end());
+  const std::vector<std::string> rest = {
+      f.two_level ? join_values(pre.ritz_values, 8) : "-", f.two_level ? join_values(pre.ritz_residuals, 8) : "-",
+      fmt_double(f.kappa), f.label, detail_text(pre.fallback, res.detail), fmt_seconds(pre.prior_s),
+      fmt_seconds(pre.ritz_s), fmt_seconds(pre.az_s), fmt_seconds(pre.factor_s), fmt_seconds(pre.correction_s)};
+  row.insert(row.end(), rest.begin(), rest.end());
+  row.resize(column_of("coarse_storage"), "-");  // the memory columns between
+  const auto coarse = coarse_cells(pre, res, f.two_level);
+  row.insert(row.end(), coarse.begin(), coarse.end());
+  const auto regime = regime_cells(run, f.imported);
+  row.insert(row.end(), regime.begin(), regime.end());
+  return row;
+}
+
+}  // namespace
+
 RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string& hash, MemoryPhases& phases,
                     std::optional<ImportCounts>& imported_counts) {
   const ExperimentSpec& spec = cx.spec;
@@ -416,33 +473,13 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
     else if (!res.detail.empty())
       spdlog::warn("run {} ({}): {}", run.index, label, res.detail);
     const bool two_level = !bd_first && pre.dim_z > 0;
-    const double setup_s = data.operators_s + pre.setup_s;
-    // An imported problem has no scan type, polariser or knee frequency: "-" (its scan column says input).
-    out.row = {"", imported ? "-" : case_of(run.scan.type), imported ? "input" : run.scan.type,
-               imported ? "-" : sim::to_string(run.scan.polariser),
-               restart && two_level ? std::string("two_level") : m.name(), two_level ? pre.coarse_space : "none", two_level ? sv.variant : "-",
-               std::to_string(two_level ? pre.dim_z : 0), posterior || restart ? fmt_double(sv.eps_tol) : "-",
-               std::to_string(sv.lambda_t), imported ? "-" : join_values(run.noise.fknee_list, 8),
-               std::to_string(data.intervals),
-               std::to_string(comm.size()), std::to_string(sv.threads), std::to_string(data.samples),
-               std::to_string(pb.domain->n_global_pixels()), std::to_string(pb.excluded_pixels),
-               std::to_string(run.noise.realisation + static_cast<uint64_t>(k)), std::to_string(res.iterations),
-               res.converged() ? "true" : "false", to_string(res.reason), fmt_double(res.rel_residual.back()),
-               fmt_double(res.true_rel_residual), fmt_double(err_i), fmt_double(err_qu), fmt_double(ref_err),
-               fmt_seconds(data.sim_s), fmt_seconds(setup_s), fmt_seconds(pre.setup_s), fmt_double(pre.a_products),
-               fmt_seconds(setup_s / n_rhs), fmt_seconds(solve_s), fmt_double(iter_s),
-               per_product_ms(after.depoint_s, before.depoint_s), per_product_ms(after.fft_s, before.fft_s),
-               per_product_ms(after.point_s, before.point_s), per_product_ms(after.reduce_s, before.reduce_s),
-               restart ? "nan" : fmt_double(1e3 * timed.seconds() / std::max(1, timed.applications())),
-               two_level ? join_values(pre.ritz_values, 8) : "-", two_level ? join_values(pre.ritz_residuals, 8) : "-",
-               fmt_double(kappa), label, detail_text(pre.fallback, res.detail), fmt_seconds(pre.prior_s),
-               fmt_seconds(pre.ritz_s), fmt_seconds(pre.az_s), fmt_seconds(pre.factor_s), fmt_seconds(pre.correction_s)};
-    // The memory columns between, filled in by the caller (record_memory).
-    out.row.resize(column_of("coarse_storage"), "-");
-    const auto coarse = coarse_cells(pre, res, two_level);
-    out.row.insert(out.row.end(), coarse.begin(), coarse.end());
-    const auto regime = regime_cells(run, imported);
-    out.row.insert(out.row.end(), regime.begin(), regime.end());
+    const SolveFacts facts{run, data, pb, pre, res, comm.size(), k, n_rhs, imported, restart, posterior, two_level,
+                           restart && two_level ? std::string("two_level") : m.name(), label, err_i, err_qu, ref_err,
+                           solve_s, iter_s, kappa,
+                           {per_product_ms(after.depoint_s, before.depoint_s), per_product_ms(after.fft_s, before.fft_s),
+                            per_product_ms(after.point_s, before.point_s), per_product_ms(after.reduce_s, before.reduce_s),
+                            restart ? "nan" : fmt_double(1e3 * timed.seconds() / std::max(1, timed.applications()))}};
+    out.row = solve_row(facts);
     for (double r : res.rel_residual) out.history.push_back(fmt_double(r));
     for (double d : res.invariant_drift) out.coarse_drift.push_back(fmt_double(d));
     rec.solves.push_back(std::move(out));

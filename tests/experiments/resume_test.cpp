@@ -160,7 +160,7 @@ TEST_F(Resume, AResumeWithOtherThreadsTakesTheEntriesAndSaysSo) {
   ASSERT_EQ(again.status, 0) << again.output;
   EXPECT_NE(again.output.find("resume: 2 of 2 runs taken from the journal, 0 solved"), std::string::npos)
       << again.output;
-  EXPECT_NE(again.output.find("its entry was solved with 1 threads, this process has 2: taken as is"),
+  EXPECT_NE(again.output.find("its entry was solved with 1 thread, this process has 2: taken as is"),
             std::string::npos)
       << again.output;
   const auto rows = read_tsv(dir_ / "out" / "runs.tsv");

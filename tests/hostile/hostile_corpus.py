@@ -291,6 +291,17 @@ def result_folders():
                    "symbolic link", setup=lock_link)
         yield Case(f"folder/{command}_lock_is_a_fifo", [command, "tiny.yaml", "--out", "out"], {1},
                    "not a plain file", setup=lock_fifo)
+    def linked(name, target):
+        def setup(d):
+            os.makedirs(os.path.join(d, "out"))
+            os.symlink(os.path.join(d, "mine", target), os.path.join(d, "out", name))
+        return setup
+    # Outputs through a symbolic link the user left in --out: the journal
+    # folder is refused; the tables are replaced (renamed over), not followed.
+    yield Case("folder/journal_is_a_symlink", ["run", "tiny.yaml", "--out", "out"], {1},
+               "out/journal is a symbolic link", setup=linked("journal", "notes"))
+    yield Case("folder/runs_tsv_is_a_symlink", ["run", "tiny.yaml", "--out", "out"], {0},
+               setup=linked("runs.tsv", "precious.txt"))
     def reexport(d):
         subprocess.run([MAPMAKER, "export", "tiny.yaml", "--out", "out"], cwd=d, capture_output=True, check=True)
         with open(os.path.join(d, "out", "my_backup.npy"), "w") as f:
