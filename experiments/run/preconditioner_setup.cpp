@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 
 #include <chrono>
+#include <iterator>
 
 #include "experiments/io/tsv_table.hpp"
 #include "solver/clock.hpp"
@@ -190,7 +191,7 @@ PreconditionerSetup setup_preconditioner(const Problem& pb, const SolverSpec& sp
 }
 
 PreconditionerSetup refine_preconditioner(const Problem& pb, const SolverSpec& spec, const PreconditionerSetup& pre,
-                                          const SolveResult& solve) {
+                                          SolveResult& solve) {
   const TwoLevel* tl = pre.two_level;
   const std::size_t n = pb.domain->size();
   if (!tl || tl->coarse_space().dense_values().size() != n * tl->coarse_space().dim() || solve.directions.empty())
@@ -208,8 +209,13 @@ PreconditionerSetup refine_preconditioner(const Problem& pb, const SolverSpec& s
     products.emplace_back(n);
     pb.bd->apply_blocks(d, products.back());
   }
-  basis.insert(basis.end(), solve.directions.begin(), solve.directions.end());
-  products.insert(products.end(), solve.direction_products.begin(), solve.direction_products.end());
+  // Moved, not copied: the directions are the refinement's largest memory.
+  basis.insert(basis.end(), std::make_move_iterator(solve.directions.begin()),
+               std::make_move_iterator(solve.directions.end()));
+  products.insert(products.end(), std::make_move_iterator(solve.direction_products.begin()),
+                  std::make_move_iterator(solve.direction_products.end()));
+  solve.directions.clear();
+  solve.direction_products.clear();
   // Every pair below eps_tol (at most rank): by the minimax principle span{Z_D, P}
   // has at least as many as Z_D. Keeping only dim Z of them did no better
   // (docs/performance.md, "Refining Z_D along the series").

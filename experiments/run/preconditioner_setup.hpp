@@ -70,12 +70,13 @@ PcgOptions solve_options(const SolverSpec& spec, const PreconditionerSetup& pre,
 
 // A Monte-Carlo series' refinement of a_posteriori_cg's Z_D (solver.refine_solves):
 // the Rayleigh–Ritz pairs of (A, M_BD⁻¹) on span{Z_D, the search directions
-// of `solve`} (made with PcgOptions::keep_directions), those below eps_tol
+// of `solve`} (made with PcgOptions::keep_directions; they are moved out of
+// it), those below eps_tol
 // (at most rank) as the new Z_D, with A Z_D from the products kept and from
 // TwoLevel's C: no A-product. The later solves' iterations fall as Z_D's vectors converge
 // (docs/performance.md, "What limits the reuse"). Collective.
 PreconditionerSetup refine_preconditioner(const Problem& pb, const SolverSpec& spec, const PreconditionerSetup& pre,
-                                          const SolveResult& solve);
+                                          SolveResult& solve);  // its directions are moved out
 
 // a_posteriori_restart's options, from solver.harvest_iterations, eps_tol,
 // rank, variant and coarse_storage.

@@ -484,11 +484,11 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
     for (double d : res.invariant_drift) out.coarse_drift.push_back(fmt_double(d));
     rec.solves.push_back(std::move(out));
     if (refines) {  // after the row: it reports the space this solve used
-      const std::size_t before_dim = pre.dim_z;
+      const std::size_t before_dim = pre.dim_z, directions = res.directions.size();
       pre = refine_preconditioner(pb, sv, pre, res);
       spdlog::info("run {}: coarse space refined on span(Z_D, the {} directions of solve {}): dimension {} → {}, "
                    "{:.2f} s, no A-product",
-                   run.index, res.directions.size(), k + 1, before_dim, pre.dim_z, pre.setup_s);
+                   run.index, directions, k + 1, before_dim, pre.dim_z, pre.setup_s);
     }
   }
   phases.end_phase("solve");
