@@ -119,13 +119,16 @@ TEST(LanczosRitz, DeflatingTheSmallestRitzVectorsCutsIterations) {
   EXPECT_LT(with_tl.iterations, with_bd.iterations);
 }
 
-// A PCG solve run long past convergence, with its Lanczos vectors and products.
-SolveResult long_pcg(const Fixture& f) {
+// A PCG solve of f.b to tol, with its Lanczos vectors and products.
+SolveResult lanczos_pcg(const Fixture& f, double tol) {
   PcgOptions opt;
   opt.keep_lanczos_vectors = true;
   opt.keep_lanczos_products = true;
-  return pcg(*f.pb.a, f.bd, f.b, *f.pb.domain, {1e-12, 1000}, nullptr, opt);
+  return pcg(*f.pb.a, f.bd, f.b, *f.pb.domain, {tol, 1000}, nullptr, opt);
 }
+
+// The same run long past convergence.
+SolveResult long_pcg(const Fixture& f) { return lanczos_pcg(f, 1e-12); }
 
 TEST(LanczosRayleighRitz, GivesTheSmallEigenpairsOfMbdAWithTrueResidualsAndProducts) {
   Fixture f;
@@ -182,10 +185,7 @@ TEST(LanczosRayleighRitz, HoldsEachConvergedEigenvalueOnceWhereTmHoldsGhosts) {
 // eigenvalues they approach come out closer; its A Z is A applied to Z.
 TEST(RayleighRitz, OnACoarseSpaceAndALaterSolvesDirectionsRefinesItsPairs) {
   Fixture f;
-  PcgOptions first_opt;
-  first_opt.keep_lanczos_vectors = true;
-  first_opt.keep_lanczos_products = true;
-  const auto first = pcg(*f.pb.a, f.bd, f.b, *f.pb.domain, {1e-2, 1000}, nullptr, first_opt);
+  const auto first = lanczos_pcg(f, 1e-2);
   const Eigen::VectorXd ev = f.dense_eigenvalues();
   const double top = ev(ev.size() - 1), eps = 0.5 * (ev(2) + ev(3));
   RitzSpace z0 = lanczos_rayleigh_ritz(first, f.bd, *f.pb.domain, {eps, 0});
@@ -251,10 +251,7 @@ TEST(LanczosRitz, RefusesAResultWithoutLanczosVectors) {
 // agreeing bit for bit.
 TEST(RegeneratedLanczosRitz, GivesTheSpaceOfTheKeptVectorsWithoutHoldingThem) {
   Fixture f;
-  PcgOptions opt;
-  opt.keep_lanczos_vectors = true;
-  opt.keep_lanczos_products = true;
-  const auto kept = pcg(*f.pb.a, f.bd, f.b, *f.pb.domain, {1e-8, 1000}, nullptr, opt);
+  const auto kept = lanczos_pcg(f, 1e-8);
   const auto first = pcg(*f.pb.a, f.bd, f.b, *f.pb.domain, {1e-8, 1000});
   ASSERT_TRUE(first.converged());
   ASSERT_GT(first.iterations, static_cast<int>(RitzAccumulator::kBlock));  // at least one whole block
