@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -45,14 +46,21 @@ std::string healpix_map_script(const MapRaster& r, const MapProjection& p, const
     s << "set size ratio " << static_cast<double>(h) / w << "\nset xlabel 'longitude'\nset ylabel 'latitude'\n"
       << "set xrange [" << p.x_hi() << ":" << p.x_lo() << "]\nset yrange [" << p.y_lo() << ":" << p.y_hi() << "]\n";
   }
+  // Unobserved cells show the grey of the projection's area behind the
+  // values, which are NaN (transparent) there: one object, where a grey
+  // `with rgbalpha` layer of every cell took 2.4 of the 3.4 s a map PNG cost.
+  char grey[8];
+  std::snprintf(grey, sizeof grey, "#%02x%02x%02x", unseen_grey_level, unseen_grey_level, unseen_grey_level);
+  if (p.full_sky())
+    s << "set object 1 ellipse at 0,0 size 4,2 behind fillcolor rgb '" << grey << "' fillstyle solid 1.0 noborder\n";
+  else
+    s << "set object 1 rectangle from " << p.x_lo() << "," << p.y_lo() << " to " << p.x_hi() << "," << p.y_hi()
+      << " behind fillcolor rgb '" << grey << "' fillstyle solid 1.0 noborder\n";
   std::ostringstream image;
   image << quote(raster_name) << " binary array=(" << w << "," << h << ") format='%float%float' dx="
         << (p.x_hi() - p.x_lo()) / w << " dy=" << (p.y_hi() - p.y_lo()) / h << " origin=(" << p.x_lo() << ","
         << p.y_lo() << ")";
-  const int grey = unseen_grey_level;
-  s << "plot " << image.str() << " using (" << grey << "):(" << grey << "):(" << grey
-    << "):($2 == 1 ? 255 : 0) with rgbalpha, \\\n     " << image.str()
-    << " using ($2 == 2 ? $1 : NaN) with image, \\\n     " << graticule_plot_clause << "\n";
+  s << "plot " << image.str() << " using ($2 == 2 ? $1 : NaN) with image, \\\n     " << graticule_plot_clause << "\n";
   return s.str();
 }
 

@@ -59,9 +59,18 @@ TEST(HealpixMapScript, UnseenCellsAreDrawnGreyUnderTheValues) {
   const auto map = sky(16);
   const auto proj = MapProjection::mollweide(0, 200);
   const std::string s = healpix_map_script(rasterize(map, proj, false), proj, {"t", "μK", false, 200}, "a.png", "a.bin");
-  EXPECT_NE(s.find("using (189):(189):(189):($2 == 1 ? 255 : 0) with rgbalpha"), std::string::npos) << s;
+  // The projection's area in grey (0xbd = 189) behind the values, which are
+  // NaN, so transparent, on unobserved cells: Mollweide's ellipse here, a
+  // patch's box below. One object, not a grey layer of every cell.
+  EXPECT_NE(s.find("set object 1 ellipse at 0,0 size 4,2 behind fillcolor rgb '#bdbdbd'"), std::string::npos) << s;
   EXPECT_NE(s.find("using ($2 == 2 ? $1 : NaN) with image"), std::string::npos);
-  EXPECT_LT(s.find("with rgbalpha"), s.find("with image"));
+  EXPECT_EQ(s.find("rgbalpha"), std::string::npos);
+  const double rad = 3.14159265358979 / 180;
+  const auto patch = MapProjection::lonlat_box(10 * rad, 20 * rad, -5 * rad, 5 * rad, 200);
+  const std::string b =
+      healpix_map_script(rasterize(map, patch, false), patch, {"t", "μK", false, 200}, "a.png", "a.bin");
+  EXPECT_NE(b.find("set object 1 rectangle from "), std::string::npos) << b;
+  EXPECT_NE(b.find("behind fillcolor rgb '#bdbdbd'"), std::string::npos) << b;
 }
 
 TEST(HealpixMapScript, HitsUseTheSequentialPaletteOnALogScale) {
