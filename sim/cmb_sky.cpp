@@ -36,7 +36,7 @@ PowerSpectra read_camb_spectra(const std::string& path, int lmax) {
       throw std::runtime_error(path + ":" + std::to_string(lineno) + ": L = " + std::to_string(l) +
                                " is not a multipole");
     const int ell = static_cast<int>(l);
-    if (ell < 2 || ell > lmax) continue;
+    if (ell < 2 || ell > lmax) continue;  // no monopole or dipole in the sky
     // A power spectrum: D_ℓ TT, EE, BB finite and >= 0 (a negative one makes
     // a sky of NaN, found only after the synthesis).
     for (const auto& [name, d] : {std::pair{"TT", tt}, std::pair{"EE", ee}, std::pair{"BB", bb}})
@@ -45,7 +45,7 @@ PowerSpectra read_camb_spectra(const std::string& path, int lmax) {
                                  std::to_string(d) + " at L = " + std::to_string(ell) + ": must be finite and >= 0");
     if (!std::isfinite(te))
       throw std::runtime_error(path + ":" + std::to_string(lineno) + ": D_ell TE is not finite at L = " +
-                               std::to_string(ell));  // no monopole or dipole in the sky
+                               std::to_string(ell));
     const double to_cl = 2 * std::numbers::pi / (ell * (ell + 1.0)) * 1e-12;  // D_ℓ μK² → C_ℓ K²
     const auto e = static_cast<std::size_t>(ell);
     s.tt[e] = tt * to_cl;

@@ -43,11 +43,14 @@ std::string input_file_problem(const std::string& path, std::uintmax_t max_bytes
 }
 
 std::string read_input_file(const std::string& path, std::uintmax_t max_bytes, std::string& why) {
-  why = input_file_problem(path, max_bytes);  // "no such file" and the kind named as every input is
-  if (!why.empty()) return "";
+  // Opened once; its descriptor is then checked and read. Where it cannot be
+  // opened, input_file_problem says why as for every input ("no such file",
+  // "is a socket, …", the OS reason).
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) {
-    why = std::string("cannot be read: ") + std::strerror(errno);
+    const int err = errno;
+    why = input_file_problem(path, max_bytes);
+    if (why.empty()) why = std::string("cannot be read: ") + std::strerror(err);
     return "";
   }
   struct stat st {};

@@ -208,10 +208,9 @@ NpyHeader read_npy_header(const std::string& path) {
   // The bytes the shape needs, without wrapping: a shape whose product passes
   // 2⁶⁴ would otherwise seem to fit a small file.
   std::size_t want = item_size(h.type);
-  for (const std::size_t d : h.shape)
-    if (__builtin_mul_overflow(want, d, &want))
-      fail(path, "header shape " + h.shape_text() + " needs more than 2^64 bytes: a damaged file?");
-  if (__builtin_add_overflow(want, h.data_offset, &want))
+  bool wraps = false;
+  for (const std::size_t d : h.shape) wraps = wraps || __builtin_mul_overflow(want, d, &want);
+  if (wraps || __builtin_add_overflow(want, h.data_offset, &want))
     fail(path, "header shape " + h.shape_text() + " needs more than 2^64 bytes: a damaged file?");
   const auto have = static_cast<std::size_t>(std::filesystem::file_size(path));
   if (have < want)

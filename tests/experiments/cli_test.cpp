@@ -192,7 +192,9 @@ TEST_F(Cli, ARefinedMonteCarloSeriesGivesTheMapsOfMbd) {
   const auto& h = refined[0];
   for (std::size_t k = 1; k <= 5; ++k) {
     EXPECT_EQ(refined[k][column(h, "converged")], "true") << k;
-    if (k > 1) EXPECT_LE(std::stod(refined[k][column(h, "max_coarse_drift")]), 1e-8) << k;  // the first is M_BD's
+    if (k > 1) {  // the first is M_BD's
+      EXPECT_LE(std::stod(refined[k][column(h, "max_coarse_drift")]), 1e-8) << k;
+    }
     for (const char* err : {"map_err_i_uk", "map_err_qu_uk"})
       EXPECT_NEAR(std::stod(refined[k][column(h, err)]), std::stod(bd[k][column(h, err)]),
                   1e-6 * std::stod(bd[k][column(h, err)]))

@@ -16,6 +16,7 @@
 #include "experiments/io/problem_import.hpp"
 #include "experiments/run/validate_problem.hpp"
 #include "run_mapmaker.hpp"
+#include "tiny_experiment.hpp"
 
 namespace {
 
@@ -36,13 +37,9 @@ class Export : public mm::test::ScratchDirTest {
   Export() : ScratchDirTest("export") {}
   void SetUp() override {
     ScratchDirTest::SetUp();
-    std::ofstream(dir_ / "tiny.yaml") << "name: tiny\n"
-                                         "seed: 5\n"
-                                         "scan: {nside: 32, polariser: fast, grid: {lines: 24, passes: 2}}\n"
-                                         "sky: {nside: 32, cl_file: " MAPMAKER_SOURCE_ROOT "/data/FFP10_wdipole_lensedCls.dat}\n"
-                                         "solver: {lambda_t: 128, coarse_space: a_priori}\n"
-                                         "output: {plots: false, maps: true}\n"
-                                         "sweep:\n  noise.fknee_hz: [0.5, 1.0]\n";
+    std::ofstream(dir_ / "tiny.yaml") << mm::test::tiny_yaml("{lambda_t: 128, coarse_space: a_priori}",
+                                                             "output: {plots: false, maps: true}\n"
+                                                             "sweep:\n  noise.fknee_hz: [0.5, 1.0]\n");
   }
   std::string at(const char* name) const { return (dir_ / name).string(); }
 };

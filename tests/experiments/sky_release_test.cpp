@@ -11,6 +11,7 @@
 #include <fstream>
 
 #include "run_mapmaker.hpp"
+#include "tiny_experiment.hpp"
 
 namespace {
 
@@ -22,12 +23,7 @@ class SkyRelease : public mm::test::ScratchDirTest {
   SkyRelease() : ScratchDirTest("sky_release") {}
   void SetUp() override {
     ScratchDirTest::SetUp();
-    std::ofstream(dir_ / "tiny.yaml") << "name: tiny\n"
-                                         "seed: 5\n"
-                                         "scan: {nside: 32, polariser: fast, grid: {lines: 24, passes: 2}}\n"
-                                         "sky: {nside: 32, cl_file: " MAPMAKER_SOURCE_ROOT "/data/FFP10_wdipole_lensedCls.dat}\n"
-                                         "solver: {lambda_t: 128}\n"
-                                         "output: {plots: false}\n";
+    std::ofstream(dir_ / "tiny.yaml") << mm::test::tiny_yaml("{lambda_t: 128}", "output: {plots: false}\n");
   }
   // The map-error cells of every row of a run's runs.tsv.
   std::vector<std::vector<std::string>> map_errors(const char* out, std::vector<std::string> sets) const {
