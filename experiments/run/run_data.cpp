@@ -67,7 +67,8 @@ sim::Observation simulate_observation(const RunSpec& run, const sim::SkyMaps& sk
 }
 
 RunData prepare_run(const RunSpec& run, const sim::SkyMaps& sky, const Communicator& comm, bool with_prior,
-                    MemoryPhases* phases, const std::function<void()>& sky_used, SkyHolders holders) {
+                    MemoryPhases* phases, const std::function<void()>& sky_used, SkyHolders holders,
+                    const std::vector<bool>& solved) {
   if (run.input.enabled()) return prepare_imported_run(run, comm, phases);
   RunData data;
   const auto t_sim = std::chrono::steady_clock::now();
@@ -100,19 +101,26 @@ RunData prepare_run(const RunSpec& run, const sim::SkyMaps& sky, const Communica
   pb.total_intervals = data.intervals;
   data.truth = input_at(share, pb.domain->sky_pixels());
   std::vector<double>().swap(share.sky_at_pixels);
-  // Every right-hand side from one TOD buffer: take a realisation out, put the next in.
+  // Every right-hand side from one TOD buffer: take a realisation out, put the
+  // next one solved in (the TOD's last bits then depend on which came before:
+  // a share of the series differs from the whole series by round-off only).
   data.bs.push_back(pb.b);
   data.binned_bs.push_back(pb.binned_b);
   const auto& begin = share.scan.interval_begin;
+  uint64_t in_tod = run.noise.realisation;
   for (int k = 1; k < run.noise.realisations; ++k) {
+    data.bs.emplace_back();
+    data.binned_bs.emplace_back();
+    if (!solved.empty() && !solved[static_cast<std::size_t>(k)]) continue;
     const uint64_t r = run.noise.realisation + static_cast<uint64_t>(k);
     if (run.noise.enabled) {
-      sim::add_noise(share.tod, begin, share.scan.first_interval, share.noise, run.seed, r - 1, -1.0);
+      sim::add_noise(share.tod, begin, share.scan.first_interval, share.noise, run.seed, in_tod, -1.0);
       sim::add_noise(share.tod, begin, share.scan.first_interval, share.noise, run.seed, r, +1.0);
     }
-    data.bs.emplace_back(pb.domain->size());
+    in_tod = r;
+    data.bs.back().resize(pb.domain->size());
     pb.a->rhs(share.tod, data.bs.back());
-    data.binned_bs.push_back(binned_rhs(pb, share.tod));
+    data.binned_bs.back() = binned_rhs(pb, share.tod);
   }
   if (with_prior) {
     // The prior's noise-only TOD takes the signal's buffer: it is not needed again.

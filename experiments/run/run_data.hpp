@@ -19,7 +19,7 @@ namespace mm::exp {
 
 struct RunData {
   Problem pb;
-  std::vector<std::vector<double>> bs;  // (realisations) b = Pᵀ N⁻¹ d of each realisation
+  std::vector<std::vector<double>> bs;  // (realisations) b = Pᵀ N⁻¹ d of each realisation solved, else empty
   std::vector<std::vector<double>> binned_bs;  // (realisations) Pᵀ diag(N⁻¹) d, for the binned maps
   std::vector<double> prior_b;          // b of a noise-only realisation, when asked for
   std::size_t samples = 0, intervals = 0;  // of the whole scan, over all processes
@@ -37,10 +37,13 @@ struct RunData {
 // phases: where given, the phases "scan" and "noise" (or "read") and
 // "operators" are ended on it as they end. sky_used: where given, called once
 // `sky` is no longer read (after the scan, before the noise), so that the
-// caller may free it then.
+// caller may free it then. solved: (realisations) which realisations get a
+// right-hand side, the first always (empty: all); the others' bs and
+// binned_bs are left empty and their noise is never drawn (a share of a
+// Monte-Carlo series under mpi.groups).
 RunData prepare_run(const RunSpec& run, const sim::SkyMaps& sky, const Communicator& comm, bool with_prior,
                     MemoryPhases* phases = nullptr, const std::function<void()>& sky_used = {},
-                    SkyHolders holders = SkyHolders::every_process);
+                    SkyHolders holders = SkyHolders::every_process, const std::vector<bool>& solved = {});
 
 // This process's share of the run's observation, realisation
 // run.noise.realisation: what `run` solves and `export` writes.

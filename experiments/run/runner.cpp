@@ -227,8 +227,8 @@ void world_barrier(const Communicator& comm) {
 
 // Solves one run on cx.comm and records its outcome, a failure included,
 // with its memory (largest process) and identity.
-RunRecord solve_and_record(const RunSpec& run, const RunContext& cx, const std::string& hash,
-                           const std::string& text) {
+RunRecord solve_and_record(const RunSpec& run, const RunContext& cx, const std::string& hash, const std::string& text,
+                           const RealisationShare& share) {
   const Communicator& comm = cx.comm;
   const int n_runs = static_cast<int>(cx.spec.runs.size());
   spdlog::info("run {}/{}: {}", run.index, n_runs, run.label);
@@ -239,7 +239,7 @@ RunRecord solve_and_record(const RunSpec& run, const RunContext& cx, const std::
   std::optional<ImportCounts> imported_counts;
   std::optional<RunRecord> rec;
   try {
-    rec = solve_run(run, cx, hash, phases, imported_counts);
+    rec = solve_run(run, cx, hash, phases, imported_counts, share);
   } catch (const Interrupted&) {
     throw;  // asked to stop: no outcome of this run, the sweep ends
   } catch (const OutputError&) {
@@ -267,6 +267,64 @@ RunRecord solve_and_record(const RunSpec& run, const RunContext& cx, const std::
   rec->spec_hash = hash;
   rec->spec_text = text;
   return std::move(*rec);
+}
+
+// How many groups share the realisations of this run (mpi.groups): all of
+// them, up to one realisation each, for a Monte-Carlo series whose solves do
+// not depend on one another once its coarse space is made; 1 (the run dealt
+// whole to one group) otherwise. A series that refines Z_D solve by solve
+// (solver.refine_solves) stays whole.
+int realisation_groups(const RunSpec& run, int groups) {
+  const SolverSpec& sv = run.solver;
+  if (groups <= 1 || run.noise.realisations <= 1) return 1;
+  if (sv.preconditioner == "two_level" && sv.coarse_space == "a_posteriori_cg" && sv.refine_solves > 0) return 1;
+  return std::min(groups, run.noise.realisations);
+}
+
+// The journal name of group g's part of a run whose realisations `sharing`
+// groups solved: <hash>.part<g>of<sharing>.
+std::string part_hash(const std::string& hash, int g, int sharing) {
+  return hash + ".part" + std::to_string(g) + "of" + std::to_string(sharing);
+}
+
+// The entry of a run whose realisations `sharing` groups solved, put together
+// by process 0 once every group is done: the parts read, their solves put
+// back in order of realisation (solve k is the (k / sharing)-th of part
+// k mod sharing; each group's maps were written under the run's own names),
+// written as the run's entry, and the parts removed. A part that records a
+// failure is the run's outcome.
+RunRecord merge_parts(const std::string& dir, const RunSpec& run, const std::string& hash, const std::string& text,
+                      int sharing) {
+  std::vector<RunRecord> parts;
+  for (int g = 0; g < sharing; ++g) {
+    std::string why;
+    std::optional<RunRecord> part = read_journal_entry(dir, part_hash(hash, g, sharing), text, run_columns().size(),
+                                                       column_of("sample_rate_hz"), why);
+    if (!part)
+      throw std::runtime_error("run " + std::to_string(run.index) + ": the part group " + std::to_string(g) +
+                               " wrote cannot be read (" + why + ")");
+    parts.push_back(std::move(*part));
+  }
+  RunRecord rec;
+  const auto failed = std::find_if(parts.begin(), parts.end(), [](const RunRecord& p) { return records_failure(p); });
+  if (failed != parts.end()) {
+    rec = std::move(*failed);
+  } else {
+    const auto n = static_cast<std::size_t>(run.noise.realisations), groups = static_cast<std::size_t>(sharing);
+    for (std::size_t k = 0; k < n; ++k) {
+      RunRecord& part = parts[k % groups];
+      if (k / groups >= part.solves.size())
+        throw std::runtime_error("run " + std::to_string(run.index) + ": group " + std::to_string(k % groups) +
+                                 "'s part holds " + std::to_string(part.solves.size()) + " solves, not realisation " +
+                                 std::to_string(k));
+      rec.solves.push_back(std::move(part.solves[k / groups]));
+    }
+  }
+  rec.spec_hash = hash;
+  rec.spec_text = text;
+  write_journal_entry(dir, rec);
+  for (int g = 0; g < sharing; ++g) remove_output(journal_entry_path(dir, part_hash(hash, g, sharing)));
+  return rec;
 }
 
 }  // namespace
@@ -325,10 +383,12 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
   const int n_runs = static_cast<int>(spec.runs.size());
   std::vector<std::pair<int, std::string>> legend;
   int solve_id = 0;
-  // mpi.groups: the processes split into groups, each solving the runs
-  // i ≡ its number (mod groups) on its own communicator; each group's process
-  // 0 writes the journal entries and maps of its runs, and process 0 of all
-  // builds the tables from the journal once every group is done.
+  // mpi.groups: the processes split into groups, each on its own
+  // communicator. The realisations of a Monte-Carlo series are shared out
+  // over the groups (realisation_groups); the other runs are dealt to them in
+  // turn. Each group's process 0 writes the journal entries (or its part of
+  // a series') and maps of what it solved, and process 0 of all builds the
+  // tables from the journal once every group is done.
   const int groups = spec.mpi_groups;
   if (groups > comm.size())
     throw SpecError(spec.source_file, "mpi.groups",
@@ -346,6 +406,7 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
     draw_maps = false;
   }
   const RunContext cx{spec, options, gcomm, out.dir, skies, draw_maps};
+  const RunContext world_cx{spec, options, comm, out.dir, skies, draw_maps};  // for a series all groups share
   const std::size_t converged_col = column_of("converged"), reason_col = column_of("reason"),
                     label_col = column_of("label"), detail_col = column_of("detail");
   // (journal file, its name in the result): the maps and map plots the result copies.
@@ -393,14 +454,20 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
   };
 
   std::vector<std::optional<RunRecord>> records(spec.runs.size());  // the runs this process's group solved
+  std::vector<int> sharing(spec.runs.size()), dealt_to(spec.runs.size(), 0);  // groups sharing a series; whose a run is
+  int dealt = 0;
   for (std::size_t i = 0; i < spec.runs.size(); ++i) {
     const RunSpec& run = spec.runs[i];
-    if (static_cast<int>(i % static_cast<std::size_t>(groups)) != my_group) continue;
+    sharing[i] = realisation_groups(run, groups);
+    if (sharing[i] == 1) dealt_to[i] = dealt++ % groups;
+    if (sharing[i] == 1 && dealt_to[i] != my_group) continue;
     if (options.check_interrupt) options.check_interrupt();
     const std::string text = canonical_run_text(run, spec.output);
     const std::string hash = spec_hash(run, spec.output);
     std::optional<RunRecord>& rec = records[i];
-    if (options.resume || !options.reuse_dirs.empty()) rec = resumable(run, cx, hash, text);
+    // A shared series is looked up by process 0 of all, for every group alike.
+    if (options.resume || !options.reuse_dirs.empty()) rec = resumable(run, sharing[i] > 1 ? world_cx : cx, hash, text);
+    if (!rec && sharing[i] > 1 && my_group >= sharing[i]) continue;  // fewer realisations than groups: none here
     if (rec) {
       if (group_writer && records_failure(*rec))
         spdlog::warn("run {}/{}: {}: its recorded failure is taken from journal/{}.tsv (--retry-failed solves it "
@@ -414,8 +481,12 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
                      "change the map's sums in the last bits only)", run.index, then, then == "1" ? "" : "s",
                      run.solver.threads);
       ++out.resumed_runs;
+    } else if (sharing[i] > 1) {
+      RunRecord part = solve_and_record(run, cx, hash, text, {my_group, sharing[i]});
+      part.spec_hash = part_hash(hash, my_group, sharing[i]);
+      if (group_writer) write_journal_entry(out.dir, part);  // process 0 puts the parts together (merge_parts)
     } else {
-      rec = solve_and_record(run, cx, hash, text);
+      rec = solve_and_record(run, cx, hash, text, {});
       if (group_writer) write_journal_entry(out.dir, *rec);  // the run is complete: --resume may skip it from now on
     }
     if (groups == 1) {  // into the tables now: a long sweep's runs.tsv.partial shows its progress
@@ -428,9 +499,12 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
     for (std::size_t i = 0; writer && i < spec.runs.size(); ++i) {
       const RunSpec& run = spec.runs[i];
       const std::string text = canonical_run_text(run, spec.output), hash = spec_hash(run, spec.output);
-      if (!records[i]) {
-        spdlog::info("run {}/{}: {}: solved by group {} of {}", run.index, n_runs, run.label,
-                     i % static_cast<std::size_t>(groups), groups);
+      if (!records[i] && sharing[i] > 1) {
+        spdlog::info("run {}/{}: {}: its {} realisations solved by groups 0 to {} of {}", run.index, n_runs, run.label,
+                     run.noise.realisations, sharing[i] - 1, groups);
+        records[i] = merge_parts(out.dir, run, hash, text, sharing[i]);
+      } else if (!records[i]) {
+        spdlog::info("run {}/{}: {}: solved by group {} of {}", run.index, n_runs, run.label, dealt_to[i], groups);
         std::string why;
         records[i] = usable_entry(out.dir, cx, hash, text, why);
         if (!records[i])

@@ -339,7 +339,7 @@ std::vector<std::string> solve_row(const SolveFacts& f) {
 }  // namespace
 
 RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string& hash, MemoryPhases& phases,
-                    std::optional<ImportCounts>& imported_counts) {
+                    std::optional<ImportCounts>& imported_counts, const RealisationShare& share) {
   const ExperimentSpec& spec = cx.spec;
   const Communicator& comm = cx.comm;
   const bool writer = comm.rank() == 0;
@@ -379,7 +379,9 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
     if (cx.draw_maps) input_i = run_sky.i;
     if (!next_run_shares_sky(spec, run)) cx.skies.release();
   };
-  RunData data = prepare_run(run, run_sky, comm, posterior && !cg_from_first, &phases, sky_used, holders);
+  std::vector<bool> solved(static_cast<std::size_t>(n_rhs));
+  for (int k = 0; k < n_rhs; ++k) solved[static_cast<std::size_t>(k)] = share.records(k) || (cg_from_first && k == 0);
+  RunData data = prepare_run(run, run_sky, comm, posterior && !cg_from_first, &phases, sky_used, holders, solved);
   Problem& pb = data.pb;
   if (imported) {
     double runs = static_cast<double>(PixelRuns::count(pb.pointing->pixel_index()));
@@ -406,6 +408,7 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
 
   for (int k = 0; k < n_rhs; ++k) {
     const auto ks = static_cast<std::size_t>(k);
+    if (!solved[ks]) continue;  // another group's
     const bool bd_first = cg_from_first && k == 0;
     const std::string label = solve_label(run, ks);
     const auto t_solve = std::chrono::steady_clock::now();
@@ -446,6 +449,7 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
       spdlog::info("run {}: coarse space a_posteriori_cg of dimension {} from the first solve, {:.2f} s", run.index,
                    pre.dim_z, pre.setup_s);
     }
+    if (!share.records(k)) continue;  // solved for its Z_D only: group 0 records it
     const double ref_err = reference_error(pb, sv, data.bs[ks], res.x, run.index);
     SolveRecord out;
     // Figure 1: extreme Ritz values of M A for the preconditioner this solve used.

@@ -41,11 +41,21 @@ std::string detail_text(const std::string& fallback, const std::string& stop_det
 // Position of a column in run_columns().
 std::size_t column_of(const char* name);
 
-// Simulates and solves one run; returns what it adds to the outputs (maps
-// already written, beside its journal entry, by each group's process 0). imported: for an
-// import, what its arrays turned out to hold (for the memory estimate), set
-// once its problem is assembled.
+// Which realisations of a run's Monte-Carlo series this group solves and
+// records (mpi.groups): k ≡ group (mod groups). A series whose Z_D comes from
+// its first solve (a_posteriori_cg) has realisation 0 solved by every group,
+// each for its own Z_D, and recorded by group 0 only.
+struct RealisationShare {
+  int group = 0, groups = 1;
+  bool records(int k) const { return k % groups == group; }
+};
+
+// Simulates and solves one run, or this group's share of its realisations;
+// returns what it adds to the outputs, its solves in order of realisation
+// (maps already written, beside its journal entry, by each group's process
+// 0). imported: for an import, what its arrays turned out to hold (for the
+// memory estimate), set once its problem is assembled.
 RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string& hash, MemoryPhases& phases,
-                    std::optional<ImportCounts>& imported_counts);
+                    std::optional<ImportCounts>& imported_counts, const RealisationShare& share = {});
 
 }  // namespace mm::exp

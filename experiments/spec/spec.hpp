@@ -166,8 +166,8 @@ struct ExperimentSpec {
   std::string resolved_yaml; // the description as run: the file's tree with the --set overrides applied
   OutputSpec output;
   // mpi.groups: under mpirun the processes split into this many groups, each
-  // solving its share of the sweep's runs (run i on group i mod groups);
-  // results do not depend on it (experiments/run/runner.hpp).
+  // solving its share of the sweep's runs and of each Monte-Carlo series'
+  // realisations; results do not depend on it (experiments/run/runner.cpp).
   int mpi_groups = 1;
   std::vector<std::string> swept_keys;
   std::vector<RunSpec> runs;  // the sweep's cartesian product, first key slowest

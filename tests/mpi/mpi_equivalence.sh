@@ -5,7 +5,7 @@
 #     the two-level preconditioners (6 intervals shared out);
 #  2. flagged samples change nothing in that either;
 #  2a. nor do several detectors (scan.detectors), nor mpi.groups (the runs
-#      shared out over process groups);
+#      shared out over process groups, and a Monte-Carlo series' realisations);
 #  2b. more processes than intervals (a one-interval scan on 3 processes: two hold
 #     no data and still take part in every reduction) changes nothing;
 #  3. an export of the 6-interval problem, imported on 1 and 3 processes (each
@@ -93,6 +93,58 @@ assert worst < 1e-9, worst
 print("ok: mpi.groups=2 maps against one process, largest relative difference %.3e" % worst)
 PY
 fi
+
+# mpi.groups on Monte-Carlo series (issue 32): the realisations of a run are
+# shared out over the groups (realisation k by group k mod G; under
+# a_posteriori_cg every group solves realisation 0 for its own Z_D): 3
+# processes in 2 groups, and 3 groups for 2 realisations (one group idle),
+# give one process's iterations and residuals, and its maps within 1e-9.
+shared=(--set noise.realisations=5 --set output.maps=true --set 'sweep.solver=[{preconditioner: bd, lambda_t: 128, tolerance: 1.0e-8}, {preconditioner: two_level, coarse_space: a_posteriori_cg, eps_tol: 0.5, lambda_t: 128, tolerance: 1.0e-8}]')
+run 1 mc1 "$src/tests/mpi/tiny_circles.yaml" "${shared[@]}"
+log=$(timeout 300 "$mpiexec" --oversubscribe --mca pml ob1 --mca btl self,vader -np 3 "$mapmaker" run \
+  "$src/tests/mpi/tiny_circles.yaml" "${shared[@]}" --set mpi.groups=2 --out "$work/mcgrp" 2>&1 >/dev/null)
+for r in 1 2; do
+  grep -q "run $r/2: .*: its 5 realisations solved by groups 0 to 1 of 2" <<<"$log" ||
+    { echo "FAIL: run $r's realisations were not shared by the 2 groups: $log"; exit 1; }
+done
+! ls "$work/mcgrp/journal" | grep -q '\.part' || { echo "FAIL: parts left in the journal: $(ls "$work/mcgrp/journal")"; exit 1; }
+same mc1 mcgrp
+log=$(timeout 300 "$mpiexec" --oversubscribe --mca pml ob1 --mca btl self,vader -np 3 "$mapmaker" run \
+  "$src/tests/mpi/tiny_circles.yaml" "${shared[@]}" --set mpi.groups=2 --out "$work/mcgrp" --resume 2>&1 >/dev/null)
+grep -q "resume: 2 of 2 runs taken from the journal, 0 solved" <<<"$log" ||
+  { echo "FAIL: the merged entries of the shared series were not resumed: $log"; exit 1; }
+two=(--set noise.realisations=2 --set output.maps=true --set 'sweep.solver=[{preconditioner: two_level, coarse_space: a_posteriori_cg, eps_tol: 0.5, lambda_t: 128, tolerance: 1.0e-8}]')
+run 1 mc2one "$src/tests/mpi/tiny_circles.yaml" "${two[@]}"
+run 3 mc2grp "$src/tests/mpi/tiny_circles.yaml" "${two[@]}" --set mpi.groups=3
+same mc2one mc2grp
+# A series that refines Z_D solve by solve depends on its order: it is dealt
+# whole to one group (run 2 to group 1). Its Rayleigh–Ritz steps carry the
+# process count's round-off further (residuals within about 1e-5 relative on
+# 2 processes against 1, from the deflated start's 5e-9 on), so the residuals
+# are not compared here, only the iterations and the maps.
+refined='{preconditioner: two_level, coarse_space: a_posteriori_cg, eps_tol: 0.5, lambda_t: 128, tolerance: 1.0e-8, refine_solves'
+series=(--set noise.realisations=4 --set output.maps=true --set "sweep.solver=[$refined: 1}, $refined: 2}]")
+run 1 ref1 "$src/tests/mpi/tiny_circles.yaml" "${series[@]}"
+log=$(timeout 300 "$mpiexec" --oversubscribe --mca pml ob1 --mca btl self,vader -np 3 "$mapmaker" run \
+  "$src/tests/mpi/tiny_circles.yaml" "${series[@]}" --set mpi.groups=2 --out "$work/refgrp" 2>&1 >/dev/null)
+grep -q "run 2/2: .*: solved by group 1 of 2" <<<"$log" || { echo "FAIL: the refined series was not dealt whole: $log"; exit 1; }
+cmp -s <(cut -f1,5,6,8,19,20 "$work/ref1/runs.tsv") <(cut -f1,5,6,8,19,20 "$work/refgrp/runs.tsv") ||
+  { echo "FAIL: the refined series' iterations differ in groups"; exit 1; }
+/usr/bin/python3 - "$work" <<'PY'
+import sys, healpy as hp, numpy as np
+work = sys.argv[1]
+for a, b, n in (("mc1", "mcgrp", 10), ("mc2one", "mc2grp", 2), ("ref1", "refgrp", 8)):
+    worst = 0
+    for k in range(1, n + 1):
+        x = hp.read_map(f"{work}/{a}/run{k}_map.fits", field=None, dtype=None)
+        y = hp.read_map(f"{work}/{b}/run{k}_map.fits", field=None, dtype=None)
+        seen = x[0] != hp.UNSEEN
+        assert np.array_equal(seen, y[0] != hp.UNSEEN), (b, k)
+        worst = max(worst, np.max(np.abs(x[:, seen] - y[:, seen])) / np.max(np.abs(x[:, seen])))
+    assert worst < 1e-9, (b, worst)
+    print("ok: %s, %d maps of series in groups against one process, largest relative difference %.3e" % (b, n, worst))
+PY
+
 set +e
 msg=$(timeout 120 "$mpiexec" --oversubscribe --mca pml ob1 --mca btl self,vader -np 2 "$mapmaker" run \
   "$src/tests/mpi/tiny_circles.yaml" --set mpi.groups=3 --out "$work/toomany" 2>&1)
