@@ -276,11 +276,13 @@ int main(int argc, char** argv) {
       const double ns_scan = static_cast<double>(sc.n_samples());
       std::vector<sim::NoiseParams> nps(sc.n_intervals(), {rs.noise.sigma2_k2, rs.noise.fknee_hz, rs.scan.sample_rate_hz});
       std::vector<double> tod(sc.n_samples(), 0.0);
-      const bench::Timing tn =
-          bench::time_median([&] { sim::add_noise(tod, sc, nps, 1, 0); }, std::max(1, settings.repeats / 3));
       const std::string v = std::string(type) + " intervals=" + std::to_string(sc.n_intervals());
       rows.push_back({"scan generation (pointing)", v, 1, sc.n_samples(), tg.median_s / ns_scan * 1e9, "", 0});
-      rows.push_back({"noise generation", v, 1, sc.n_samples(), tn.median_s / ns_scan * 1e9, "", 0});
+      for (int threads : {1, 2}) {  // the draws and the spectrum's scaling are threaded (sim/noise.hpp)
+        const bench::Timing tn = bench::time_median([&] { sim::add_noise(tod, sc, nps, 1, 0, 1.0, threads); },
+                                                    std::max(1, settings.repeats / 3));
+        rows.push_back({"noise generation", v, threads, sc.n_samples(), tn.median_s / ns_scan * 1e9, "", 0});
+      }
       rows.push_back({"simulated data held (pixel, angle, TOD)", std::string(type) + " bytes per sample", 1,
                       sc.n_samples(),
                       static_cast<double>(sc.pixels.capacity() * 8 + sc.psi_rad.capacity() * 8 + tod.size() * 8) / ns_scan,

@@ -12,4 +12,4 @@ add_library(mapmaker_sim
 target_include_directories(mapmaker_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mapmaker_sim
   PUBLIC PkgConfig::HEALPIX PkgConfig::CFITSIO
-  PRIVATE mapmaker_fftw Eigen3::Eigen mapmaker_warnings)
+  PRIVATE mapmaker_fftw Eigen3::Eigen OpenMP::OpenMP_CXX mapmaker_warnings)

@@ -28,7 +28,7 @@ std::vector<double> simulate_noise(const NoiseParams& params, std::size_t n, con
 }
 
 void add_simulated_noise(const NoiseParams& params, std::span<double> out, const RandomStream& stream,
-                         double weight) {
+                         double weight, int threads) {
   const std::size_t n = out.size();
   if (n == 0) return;
   std::size_t m = 2;
@@ -36,7 +36,14 @@ void add_simulated_noise(const NoiseParams& params, std::span<double> out, const
   double* buf = fftw_alloc_real(m);
   fftw_complex* spec = fftw_alloc_complex(m / 2 + 1);
   if (!buf || !spec) throw std::bad_alloc();
-  for (std::size_t i = 0; i < m / 2; ++i) stream.normal_pair(i, buf[2 * i], buf[2 * i + 1]);
+  // Box–Muller's log, sqrt and sincos are the largest part of a draw (about
+  // 30 % of a Monte-Carlo set-up's profile, perf): shared over the threads.
+  const auto pairs = static_cast<std::ptrdiff_t>(m / 2);
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
+  for (std::ptrdiff_t i = 0; i < pairs; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    stream.normal_pair(u, buf[2 * u], buf[2 * u + 1]);
+  }
 
   // One plan at a time: a plan of 2^21 points holds about 35 MiB, as much as
   // both buffers, and the second is made once the first is gone (ESTIMATE
@@ -48,7 +55,10 @@ void add_simulated_noise(const NoiseParams& params, std::span<double> out, const
   // Unit white noise has PSD t_samp; scale each bin by sqrt(P(f) / t_samp).
   const double t_samp = 1.0 / params.sample_rate_hz;
   const double norm = 1.0 / static_cast<double>(m);  // FFTW transforms are unnormalised
-  for (std::size_t k = 0; k <= m / 2; ++k) {
+  const auto bins = static_cast<std::ptrdiff_t>(m / 2 + 1);
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
+  for (std::ptrdiff_t kk = 0; kk < bins; ++kk) {
+    const auto k = static_cast<std::size_t>(kk);
     const double f = static_cast<double>(k) / (static_cast<double>(m) * t_samp);
     const double p = params.psd(f);
     const double g = std::isinf(p) ? 0.0 : std::sqrt(p / t_samp) * norm;

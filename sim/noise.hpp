@@ -31,8 +31,11 @@ struct NoiseParams {
 // finite value there), so each M-sample draw has zero mean.
 std::vector<double> simulate_noise(const NoiseParams& params, std::size_t n, const RandomStream& stream);
 // out += weight · the same n = out.size() samples, added straight from the
-// FFT buffer: no n-sample vector of its own.
+// FFT buffer: no n-sample vector of its own. threads: OpenMP threads for the
+// Gaussian draws and the spectrum's scaling, each value a pure function of
+// its index, so that any thread count gives the same bits (the FFTs stay on
+// one thread for that reason).
 void add_simulated_noise(const NoiseParams& params, std::span<double> out, const RandomStream& stream,
-                         double weight = 1.0);
+                         double weight = 1.0, int threads = 1);
 
 }  // namespace mm::sim

@@ -11,20 +11,21 @@ constexpr uint64_t kNoisePurpose = 0x6e6f697365;  // "noise"
 }
 
 void add_noise(std::span<double> tod, const Scan& scan, const std::vector<NoiseParams>& noise, uint64_t seed,
-               uint64_t realisation, double weight) {
+               uint64_t realisation, double weight, int threads) {
   if (tod.size() != scan.n_samples())
     throw std::invalid_argument("add_noise: TOD or noise models do not match the scan");
-  add_noise(tod, scan.interval_begin, scan.first_interval, noise, seed, realisation, weight);
+  add_noise(tod, scan.interval_begin, scan.first_interval, noise, seed, realisation, weight, threads);
 }
 
 void add_noise(std::span<double> tod, std::span<const std::size_t> interval_begin, std::size_t first_interval,
-               const std::vector<NoiseParams>& noise, uint64_t seed, uint64_t realisation, double weight) {
+               const std::vector<NoiseParams>& noise, uint64_t seed, uint64_t realisation, double weight,
+               int threads) {
   if (interval_begin.empty() || tod.size() != interval_begin.back() || noise.size() + 1 != interval_begin.size())
     throw std::invalid_argument("add_noise: TOD or noise models do not match the scan");
   for (std::size_t j = 0; j + 1 < interval_begin.size(); ++j) {
     const std::size_t b = interval_begin[j], e = interval_begin[j + 1];
     add_simulated_noise(noise[j], tod.subspan(b, e - b),
-                        RandomStream(seed, realisation, first_interval + j, kNoisePurpose), weight);
+                        RandomStream(seed, realisation, first_interval + j, kNoisePurpose), weight, threads);
   }
 }
 

@@ -31,13 +31,15 @@ struct TodOptions {
 // it takes a realisation out again, so one TOD buffer can serve a Monte-Carlo
 // series of right-hand sides.  tod: (n_samples).
 void add_noise(std::span<double> tod, const Scan& scan, const std::vector<NoiseParams>& noise, uint64_t seed,
-               uint64_t realisation, double weight = 1.0);
+               uint64_t realisation, double weight = 1.0, int threads = 1);
 
 // The same for a share known by its intervals alone (its samples consumed
 // into the pointing as they were simulated). interval_begin: (n_intervals + 1)
 // offsets from 0; first_interval: interval 0's index in the whole scan.
+// threads: for each interval's draw (sim/noise.hpp; the bits do not depend on it).
 void add_noise(std::span<double> tod, std::span<const std::size_t> interval_begin, std::size_t first_interval,
-               const std::vector<NoiseParams>& noise, uint64_t seed, uint64_t realisation, double weight = 1.0);
+               const std::vector<NoiseParams>& noise, uint64_t seed, uint64_t realisation, double weight = 1.0,
+               int threads = 1);
 
 // tod[t] = (P x)_t of the samples of one block: I_p, plus Q_p cos 2ψ_t + U_p sin 2ψ_t
 // for n_stokes 3, in that order of additions, which the streamed simulation

@@ -114,8 +114,8 @@ MemoryEstimate estimate_memory(const RunSpec& run, const OutputSpec& output, int
   // most max_iterations), then the Rayleigh–Ritz basis adds Z_D and A Z_D
   // (at most that many again, bounded like the prior's basis).
   if (sv.coarse_space == "a_posteriori_cg" && sv.refine_solves > 0 && run.noise.realisations > 1) {
-    const double m = sv.max_iterations + 1.0;
-    krylov = std::max(krylov, 4 * m * vec + 4 * m * m * 8);
+    const double kept = sv.max_iterations + 1.0;
+    krylov = std::max(krylov, 4 * kept * vec + 4 * kept * kept * 8);
   }
   // The spectrum study runs after the solve (the coarse space's basis is gone).
   const double steps = output.spectrum_steps;

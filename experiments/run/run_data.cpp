@@ -107,6 +107,7 @@ RunData prepare_run(const RunSpec& run, const sim::SkyMaps& sky, const Communica
   data.bs.push_back(pb.b);
   data.binned_bs.push_back(pb.binned_b);
   const auto& begin = share.scan.interval_begin;
+  const int threads = std::max(1, run.solver.threads);  // the draws' (same bits for any count)
   uint64_t in_tod = run.noise.realisation;
   for (int k = 1; k < run.noise.realisations; ++k) {
     data.bs.emplace_back();
@@ -114,8 +115,8 @@ RunData prepare_run(const RunSpec& run, const sim::SkyMaps& sky, const Communica
     if (!solved.empty() && !solved[static_cast<std::size_t>(k)]) continue;
     const uint64_t r = run.noise.realisation + static_cast<uint64_t>(k);
     if (run.noise.enabled) {
-      sim::add_noise(share.tod, begin, share.scan.first_interval, share.noise, run.seed, in_tod, -1.0);
-      sim::add_noise(share.tod, begin, share.scan.first_interval, share.noise, run.seed, r, +1.0);
+      sim::add_noise(share.tod, begin, share.scan.first_interval, share.noise, run.seed, in_tod, -1.0, threads);
+      sim::add_noise(share.tod, begin, share.scan.first_interval, share.noise, run.seed, r, +1.0, threads);
     }
     in_tod = r;
     data.bs.back().resize(pb.domain->size());
@@ -126,7 +127,7 @@ RunData prepare_run(const RunSpec& run, const sim::SkyMaps& sky, const Communica
     // The prior's noise-only TOD takes the signal's buffer: it is not needed again.
     std::fill(share.tod.begin(), share.tod.end(), 0.0);
     sim::add_noise(share.tod, begin, share.scan.first_interval, share.noise, run.seed,
-                   kPriorRealisation + run.noise.realisation);
+                   kPriorRealisation + run.noise.realisation, 1.0, threads);
     data.prior_b.resize(pb.domain->size());
     pb.a->rhs(share.tod, data.prior_b);
   }

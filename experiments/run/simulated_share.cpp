@@ -83,7 +83,7 @@ SimulatedShare simulate_share(const RunSpec& run, const sim::SkyMaps& sky, const
   out.noise = noise_models(run, out.scan.first_interval, out.scan.n_intervals());
   if (run.noise.enabled)
     sim::add_noise(out.tod, out.scan.interval_begin, out.scan.first_interval, out.noise, run.seed,
-                   run.noise.realisation);
+                   run.noise.realisation, 1.0, std::max(1, run.solver.threads));
   if (phases) phases->end_phase("noise");
   return out;
 }

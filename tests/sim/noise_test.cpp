@@ -178,6 +178,22 @@ TEST(Noise, SameKeyGivesIdenticalNoise) {
   EXPECT_EQ(a, b);
 }
 
+TEST(Noise, AnyThreadCountGivesTheSameBits) {
+  // The draws and the spectrum's scaling are shared over threads, each value a
+  // pure function of its index: 1, 2 and 3 threads add the same noise, with
+  // α ≠ 2 and a floor so that every branch of the PSD is taken.
+  const NoiseParams params{.sigma2_k2 = 8.8e-10, .fknee_hz = 0.7, .sample_rate_hz = 50.0, .alpha = 1.7, .fmin_hz = 0.01};
+  const std::size_t n = 70001;  // odd, and not a power of two: a ragged last chunk per thread
+  std::vector<double> one(n, 1.0);
+  add_simulated_noise(params, one, RandomStream(3, 1, 4, 9), -0.5, 1);
+  for (int threads : {2, 3}) {
+    std::vector<double> more(n, 1.0);
+    add_simulated_noise(params, more, RandomStream(3, 1, 4, 9), -0.5, threads);
+    EXPECT_EQ(more, one) << threads << " threads";
+  }
+  EXPECT_NE(one, std::vector<double>(n, 1.0));
+}
+
 TEST(Noise, ChangingAnyKeyComponentGivesIndependentNoise) {
   // White noise, so independent draws have |correlation| ~ 1/√n.
   const NoiseParams params{.sigma2_k2 = 1.0, .fknee_hz = 0.0, .sample_rate_hz = 50.0};
