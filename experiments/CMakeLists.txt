@@ -36,6 +36,7 @@ add_library(mapmaker_experiments
   run/make_scan.cpp
   run/map_products.cpp
   run/run_journal.cpp
+  run/run_maps.cpp
   run/simulated_share.cpp
   run/sky_at_pixels.cpp
   run/runner.cpp

@@ -27,6 +27,7 @@
 #include "experiments/run/problem.hpp"
 #include "experiments/run/progress.hpp"
 #include "experiments/run/run_data.hpp"
+#include "experiments/run/run_maps.hpp"
 #include "experiments/run/scan_coverage.hpp"
 #include "experiments/run/sky_cache.hpp"
 #include "experiments/run/timed_preconditioner.hpp"
@@ -92,58 +93,6 @@ double spectrum_study(const Problem& pb, const Preconditioner& m, std::span<cons
   return v.back() / v.front();
 }
 
-// output.maps with output.plots: PNGs of I for one solve, in μK, drawn by process 0:
-// the input sky at the solved pixels, the solved map and their difference. The
-// mean of the difference over the solved pixels is taken out of the last two,
-// because 1/f noise leaves the I monopole almost unconstrained (as in
-// map_err_i_uk, which is the RMS of the difference map drawn). The FITS file
-// keeps the solution as solved. Files: <tag>_{input,map,residual}_i.png. solved_i: (12 nside²), NaN outside the solved
-// pixels; input_i: (12 nside²), the pixelised input sky.
-std::vector<std::string> draw_map_pngs(const fs::path& dir, const std::string& tag, const std::vector<double>& solved_i,
-                                       const std::vector<double>& input_i, const std::string& label) {
-  double sum = 0;
-  std::size_t n = 0;
-  for (std::size_t s = 0; s < solved_i.size(); ++s)
-    if (std::isfinite(solved_i[s])) {
-      sum += solved_i[s] - input_i[s];
-      ++n;
-    }
-  const double offset = n > 0 ? sum / static_cast<double>(n) : 0.0;
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  std::vector<double> in(solved_i.size(), nan), sol(solved_i.size(), nan), diff(solved_i.size(), nan);
-  for (std::size_t s = 0; s < solved_i.size(); ++s)
-    if (std::isfinite(solved_i[s])) {
-      in[s] = 1e6 * input_i[s];
-      sol[s] = 1e6 * (solved_i[s] - offset);
-      diff[s] = sol[s] - in[s];
-    }
-  const std::vector<std::pair<std::string, std::string>> views{
-      {"_input_i.png", "input sky I at the solved pixels (" + label + ")"},
-      {"_map_i.png", "solved map I, mean offset removed (" + label + ")"},
-      {"_residual_i.png", "solved − input I, mean removed (" + label + ")"}};
-  const std::vector<const std::vector<double>*> maps{&in, &sol, &diff};  // 600 px wide: three per solve
-  // Drawn in a temporary folder and renamed into dir, so dir never holds a
-  // PNG cut short (a killed writer's folder is removed by the next one).
-  const fs::path drawing = temporary_path((dir / "drawing").string());
-  remove_output(drawing.string());
-  if (const int injected = fault_point("mkdir", drawing.string()); injected != 0)
-    fail_output("create the folder", drawing.string(), injected);
-  std::error_code ec;
-  fs::create_directory(drawing, ec);
-  if (ec) fail_output("create the folder", drawing.string(), ec.value());
-  std::vector<std::string> written;
-  for (std::size_t v = 0; v < views.size(); ++v) {
-    const std::string png = tag + views[v].first;
-    if (const int injected = fault_point("plot", (drawing / png).string()); injected != 0)
-      fail_output("draw", (drawing / png).string(), injected);
-    plots::render_healpix_map(*maps[v], (drawing / png).string(), {views[v].second, "μK", false, 600});
-    rename_output((drawing / png).string(), (dir / png).string());
-    written.push_back(png);
-  }
-  remove_output(drawing.string());
-  return written;
-}
-
 // The solve's progress, then the interrupt check (RunnerOptions::check_interrupt).
 class InterruptibleProgress final : public IterationObserver {
  public:
@@ -198,31 +147,6 @@ std::vector<std::string> regime_cells(const RunSpec& run, bool imported) {
                                   static_cast<double>(sc.circles.samples_per_revolution);
   const std::string layout = grid ? "-" : sc.circles.layout == sim::CircleLayout::consecutive ? "consecutive" : "spread";
   return {fmt_double(sc.sample_rate_hz), fmt_double(speed), layout, build_commit()};
-}
-
-// Solve x's map, with its products under output.products, into the journal
-// as `path`, and its plots beside it (tag) where drawn; returns the file's
-// digest on the writer, "" elsewhere. Collective: every process contributes
-// its pixels, a chunk at a time (fits_maps.hpp), so no full-sky copy is made
-// but the I map the plots need.
-std::string write_run_map(const RunContext& cx, const RunSpec& run, const Problem& pb, std::span<const double> x,
-                          std::span<const double> binned_b, const std::string& path, const std::string& tag,
-                          const std::vector<double>& input_i, const std::string& label) {
-  const bool writer = cx.comm.rank() == 0;
-  const auto ns = static_cast<std::size_t>(pb.domain->n_stokes());
-  MapProducts extras;
-  ProductFile file{{.nside = run.scan.nside, .units = "K_CMB", .columns = ns}, {{x, ns}}};
-  if (cx.spec.output.products) {
-    extras = map_products(pb, binned_b);
-    file = product_file(pb, x, extras, run.scan.nside);
-  }
-  if (writer) fs::create_directories(fs::path(path).parent_path());
-  std::vector<double> map_i;  // the full-sky I, for the map plots only
-  write_solved_pixels_fits(path, file.header, *pb.domain, file.sources, writer, cx.draw_maps ? &map_i : nullptr);
-  if (!writer) return "";
-  // Drawn beside the journal's map, copied with it under the run's number.
-  if (cx.draw_maps) draw_map_pngs(fs::path(path).parent_path(), tag, map_i, input_i, label);
-  return file_digest(path);
 }
 
 // What the log says of a run's assembled problem: its flagged samples, the
@@ -338,21 +262,21 @@ std::vector<std::string> solve_row(const SolveFacts& f) {
 
 }  // namespace
 
-RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string& hash, MemoryPhases& phases,
-                    std::optional<ImportCounts>& imported_counts, const RealisationShare& share) {
-  const ExperimentSpec& spec = cx.spec;
+// What a run solves from: its problem and right-hand sides, the input sky at
+// this process's solved pixels (the map error's) and its I map (the map
+// plots', process 0).
+struct RunInputs {
+  RunData data;
+  std::vector<double> truth, input_i;  // (n_pixels × n_stokes) and (12 nside²), or empty
+};
+
+// The run's problem simulated (or read) on cx.comm, with the right-hand sides
+// of the realisations `solved` (and the prior's with with_prior).
+RunInputs prepare_inputs(const RunSpec& run, const RunContext& cx, bool with_prior, const std::vector<bool>& solved,
+                         MemoryPhases& phases, std::optional<ImportCounts>& imported_counts) {
   const Communicator& comm = cx.comm;
   const bool writer = comm.rank() == 0;
-  const int n_runs = static_cast<int>(spec.runs.size());
-  RunRecord rec;
-  const SolverSpec& sv = run.solver;
-  const bool posterior = sv.coarse_space == "a_posteriori" || sv.coarse_space == "a_posteriori_cg";
-  const int n_rhs = run.noise.realisations;
-  // Monte-Carlo with a_posteriori_cg: the first solve (M_BD) yields Z_D for the others.
-  const bool cg_from_first = sv.coarse_space == "a_posteriori_cg" && n_rhs > 1;
-  // a_posteriori_restart: each solve harvests its own Z_D (deflated_restart.hpp).
-  const bool restart = sv.preconditioner == "two_level" && sv.coarse_space == "a_posteriori_restart";
-
+  RunInputs in;
   // The map error needs the input sky only at this process's solved pixels,
   // and the map plots (process 0) its I map: only these are kept (issue 17).
   // An import brings its own sky, read in blocks once its arrays are assembled
@@ -371,30 +295,112 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
     });
   const sim::SkyMaps& run_sky = *held_sky;
   if (!imported) phases.end_phase("sky");  // synthesised above unless the run before left it
-  std::vector<double> truth, input_i;  // (n_pixels × n_stokes) and (12 nside²), or empty
   // The simulation keeps the sky at its pixels: the full maps go as soon as
   // the signal is made, unless the next run of the sweep simulates from them
   // (the I map stays for the map plots).
   const auto sky_used = [&] {
-    if (cx.draw_maps) input_i = run_sky.i;
-    if (!next_run_shares_sky(spec, run)) cx.skies.release();
+    if (cx.draw_maps) in.input_i = run_sky.i;
+    if (!next_run_shares_sky(cx.spec, run)) cx.skies.release();
   };
-  std::vector<bool> solved(static_cast<std::size_t>(n_rhs));
-  for (int k = 0; k < n_rhs; ++k) solved[static_cast<std::size_t>(k)] = share.records(k) || (cg_from_first && k == 0);
-  RunData data = prepare_run(run, run_sky, comm, posterior && !cg_from_first, &phases, sky_used, holders, solved);
-  Problem& pb = data.pb;
+  in.data = prepare_run(run, run_sky, comm, with_prior, &phases, sky_used, holders, solved);
+  const Problem& pb = in.data.pb;
   if (imported) {
     double runs = static_cast<double>(PixelRuns::count(pb.pointing->pixel_index()));
     comm.allreduce_sum(std::span<double>(&runs, 1));
     imported_counts = ImportCounts{pb.observed_pixels, pb.pointing->n_stokes() != 3 || pb.pointing->weights_in_table(),
                                    static_cast<std::size_t>(runs)};
     InputSkyAtPixels sky = read_input_sky(run.input, pb.domain->sky_pixels(), cx.draw_maps);
-    truth = std::move(sky.at_pixels);
-    input_i = std::move(sky.i);
+    in.truth = std::move(sky.at_pixels);
+    in.input_i = std::move(sky.i);
   } else {
-    truth = std::move(data.truth);
+    in.truth = std::move(in.data.truth);
   }
-  log_problem(run, pb, data.samples);
+  log_problem(run, pb, in.data.samples);
+  return in;
+}
+
+// How one solve of a run went, as solve_run measured it.
+struct SolveOutcome {
+  const SolveResult& res;
+  const Preconditioner& m;  // the preconditioner it used
+  int k;                    // its realisation within the run
+  bool bd_first;            // the M_BD solve that gives the series its Z_D
+  double solve_s;
+  // ms per A-product of de-pointing, FFTs, pointing and the reduction, then per M application.
+  std::array<std::string, 5> per_call_ms;
+};
+
+// One solve's record: its spectrum study (the run's first solve, with
+// output.spectrum_steps), its map written (output.maps), its map errors
+// logged, its runs.tsv row and histories.
+SolveRecord record_solve(const RunSpec& run, const RunContext& cx, const std::string& hash, const RunInputs& in,
+                         const PreconditionerSetup& pre, const SolveOutcome& o) {
+  const SolverSpec& sv = run.solver;
+  const ExperimentSpec& spec = cx.spec;
+  const RunData& data = in.data;
+  const Problem& pb = data.pb;
+  const SolveResult& res = o.res;
+  const auto ks = static_cast<std::size_t>(o.k);
+  const std::string label = solve_label(run, ks);
+  const bool imported = run.input.enabled();
+  const bool posterior = sv.coarse_space == "a_posteriori" || sv.coarse_space == "a_posteriori_cg";
+  const bool restart = sv.preconditioner == "two_level" && sv.coarse_space == "a_posteriori_restart";
+  const double ref_err = reference_error(pb, sv, data.bs[ks], res.x, run.index);
+  SolveRecord out;
+  // Figure 1: extreme Ritz values of M A for the preconditioner this solve used.
+  double kappa = std::nan("");
+  if (spec.output.spectrum_steps > 0 && o.k == 0) {
+    TsvTable spectrum({"run", "which", "index", "value"});
+    kappa = spectrum_study(pb, o.m, data.bs[0], spec.output.spectrum_steps, 0, spectrum);
+    spdlog::info("run {}: condition number of M A about {:.3e} ({} Arnoldi steps)", run.index, kappa,
+                 spec.output.spectrum_steps);
+    for (const auto& row : spectrum.rows()) out.spectrum.push_back({row[1], row[2], row[3]});
+    char kap[32];
+    std::snprintf(kap, sizeof kap, "%.3g", kappa);
+    out.kappa = kap;
+  }
+  if (spec.output.maps)
+    out.map_digest = write_run_map(cx, run, pb, res.x, data.binned_bs[ks], journal_map_path(cx.dir, hash, ks),
+                                   map_png_tag(hash, ks), in.input_i, label);
+  const auto [err_i, err_qu] = rms_difference_uk(*pb.domain, res.x, in.truth);
+  const double iter_s = res.iterations > 0 ? o.solve_s / (res.iterations + 1) : 0.0;  // +1: the final true residual
+  spdlog::info("run {}: {} after {} iterations, residual {:.3e} (true {:.3e}), {:.2f} s, map error I {:.3f} uK",
+               run.index, to_string(res.reason), res.iterations, res.rel_residual.back(), res.true_rel_residual,
+               o.solve_s, err_i);
+  if (!res.converged())
+    spdlog::warn("run {} ({}) did not converge: {}: {}", run.index, label, to_string(res.reason), res.detail);
+  else if (!res.detail.empty())
+    spdlog::warn("run {} ({}): {}", run.index, label, res.detail);
+  const bool two_level = !o.bd_first && pre.dim_z > 0;
+  const SolveFacts facts{run, data, pb, pre, res, cx.comm.size(), o.k, run.noise.realisations, imported, restart,
+                         posterior, two_level, restart && two_level ? std::string("two_level") : o.m.name(), label,
+                         err_i, err_qu, ref_err, o.solve_s, iter_s, kappa, o.per_call_ms};
+  out.row = solve_row(facts);
+  for (double r : res.rel_residual) out.history.push_back(fmt_double(r));
+  for (double d : res.invariant_drift) out.coarse_drift.push_back(fmt_double(d));
+  return out;
+}
+
+RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string& hash, MemoryPhases& phases,
+                    std::optional<ImportCounts>& imported_counts, const RealisationShare& share) {
+  const ExperimentSpec& spec = cx.spec;
+  const Communicator& comm = cx.comm;
+  const bool writer = comm.rank() == 0;
+  const int n_runs = static_cast<int>(spec.runs.size());
+  RunRecord rec;
+  const SolverSpec& sv = run.solver;
+  const bool posterior = sv.coarse_space == "a_posteriori" || sv.coarse_space == "a_posteriori_cg";
+  const int n_rhs = run.noise.realisations;
+  // Monte-Carlo with a_posteriori_cg: the first solve (M_BD) yields Z_D for the others.
+  const bool cg_from_first = sv.coarse_space == "a_posteriori_cg" && n_rhs > 1;
+  // a_posteriori_restart: each solve harvests its own Z_D (deflated_restart.hpp).
+  const bool restart = sv.preconditioner == "two_level" && sv.coarse_space == "a_posteriori_restart";
+
+  std::vector<bool> solved(static_cast<std::size_t>(n_rhs));
+  for (int k = 0; k < n_rhs; ++k) solved[static_cast<std::size_t>(k)] = share.records(k) || (cg_from_first && k == 0);
+  RunInputs in = prepare_inputs(run, cx, posterior && !cg_from_first, solved, phases, imported_counts);
+  RunData& data = in.data;
+  Problem& pb = data.pb;
 
   PreconditionerSetup pre;
   if (!cg_from_first) {
@@ -450,43 +456,11 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
                    pre.dim_z, pre.setup_s);
     }
     if (!share.records(k)) continue;  // solved for its Z_D only: group 0 records it
-    const double ref_err = reference_error(pb, sv, data.bs[ks], res.x, run.index);
-    SolveRecord out;
-    // Figure 1: extreme Ritz values of M A for the preconditioner this solve used.
-    double kappa = std::nan("");
-    if (spec.output.spectrum_steps > 0 && k == 0) {
-      TsvTable spectrum({"run", "which", "index", "value"});
-      kappa = spectrum_study(pb, m, data.bs[0], spec.output.spectrum_steps, 0, spectrum);
-      spdlog::info("run {}: condition number of M A about {:.3e} ({} Arnoldi steps)", run.index, kappa,
-                   spec.output.spectrum_steps);
-      for (const auto& row : spectrum.rows()) out.spectrum.push_back({row[1], row[2], row[3]});
-      char kap[32];
-      std::snprintf(kap, sizeof kap, "%.3g", kappa);
-      out.kappa = kap;
-    }
-    if (spec.output.maps)
-      out.map_digest = write_run_map(cx, run, pb, res.x, data.binned_bs[ks], journal_map_path(cx.dir, hash, ks),
-                                     map_png_tag(hash, ks), input_i, label);
-    const auto [err_i, err_qu] = rms_difference_uk(*pb.domain, res.x, truth);
-    const double iter_s = res.iterations > 0 ? solve_s / (res.iterations + 1) : 0.0;  // +1: the final true residual
-    spdlog::info("run {}: {} after {} iterations, residual {:.3e} (true {:.3e}), {:.2f} s, map error I {:.3f} uK",
-                 run.index, to_string(res.reason), res.iterations, res.rel_residual.back(), res.true_rel_residual,
-                 solve_s, err_i);
-    if (!res.converged())
-      spdlog::warn("run {} ({}) did not converge: {}: {}", run.index, label, to_string(res.reason), res.detail);
-    else if (!res.detail.empty())
-      spdlog::warn("run {} ({}): {}", run.index, label, res.detail);
-    const bool two_level = !bd_first && pre.dim_z > 0;
-    const SolveFacts facts{run, data, pb, pre, res, comm.size(), k, n_rhs, imported, restart, posterior, two_level,
-                           restart && two_level ? std::string("two_level") : m.name(), label, err_i, err_qu, ref_err,
-                           solve_s, iter_s, kappa,
-                           {per_product_ms(after.depoint_s, before.depoint_s), per_product_ms(after.fft_s, before.fft_s),
-                            per_product_ms(after.point_s, before.point_s), per_product_ms(after.reduce_s, before.reduce_s),
-                            restart ? "nan" : fmt_double(1e3 * timed.seconds() / std::max(1, timed.applications()))}};
-    out.row = solve_row(facts);
-    for (double r : res.rel_residual) out.history.push_back(fmt_double(r));
-    for (double d : res.invariant_drift) out.coarse_drift.push_back(fmt_double(d));
-    rec.solves.push_back(std::move(out));
+    const std::array<std::string, 5> per_call_ms{
+        per_product_ms(after.depoint_s, before.depoint_s), per_product_ms(after.fft_s, before.fft_s),
+        per_product_ms(after.point_s, before.point_s), per_product_ms(after.reduce_s, before.reduce_s),
+        restart ? "nan" : fmt_double(1e3 * timed.seconds() / std::max(1, timed.applications()))};
+    rec.solves.push_back(record_solve(run, cx, hash, in, pre, {res, m, k, bd_first, solve_s, per_call_ms}));
     if (refines) {  // after the row: it reports the space this solve used
       const std::size_t before_dim = pre.dim_z, directions = res.directions.size();
       pre = refine_preconditioner(pb, sv, pre, res);
