@@ -37,6 +37,7 @@ add_library(mapmaker_experiments
   run/map_products.cpp
   run/run_journal.cpp
   run/run_maps.cpp
+  run/series_parts.cpp
   run/simulated_share.cpp
   run/sky_at_pixels.cpp
   run/runner.cpp

@@ -28,6 +28,7 @@
 #include "experiments/run/problem.hpp"
 #include "experiments/run/progress.hpp"
 #include "experiments/run/run_journal.hpp"
+#include "experiments/run/series_parts.hpp"
 #include "experiments/run/sky_cache.hpp"
 #include "experiments/run/solve_run.hpp"
 #include "experiments/spec/parse_spec.hpp"
@@ -93,11 +94,6 @@ void record_memory(RunRecord& rec, double peak_bytes, double private_bytes, doub
     s.row[estimate_col] = fmt_double(std::round(estimate_bytes / mib));
     s.row[phases_col] = phases;
   }
-}
-
-// Whether a journalled run is a recorded failure (failure_record below).
-bool records_failure(const RunRecord& rec) {
-  return !rec.solves.empty() && rec.solves.front().row[column_of("reason")] == "error";
 }
 
 // The record of a run that failed: one row with reason "error" and the
@@ -267,64 +263,6 @@ RunRecord solve_and_record(const RunSpec& run, const RunContext& cx, const std::
   rec->spec_hash = hash;
   rec->spec_text = text;
   return std::move(*rec);
-}
-
-// How many groups share the realisations of this run (mpi.groups): all of
-// them, up to one realisation each, for a Monte-Carlo series whose solves do
-// not depend on one another once its coarse space is made; 1 (the run dealt
-// whole to one group) otherwise. A series that refines Z_D solve by solve
-// (solver.refine_solves) stays whole.
-int realisation_groups(const RunSpec& run, int groups) {
-  const SolverSpec& sv = run.solver;
-  if (groups <= 1 || run.noise.realisations <= 1) return 1;
-  if (sv.preconditioner == "two_level" && sv.coarse_space == "a_posteriori_cg" && sv.refine_solves > 0) return 1;
-  return std::min(groups, run.noise.realisations);
-}
-
-// The journal name of group g's part of a run whose realisations `sharing`
-// groups solved: <hash>.part<g>of<sharing>.
-std::string part_hash(const std::string& hash, int g, int sharing) {
-  return hash + ".part" + std::to_string(g) + "of" + std::to_string(sharing);
-}
-
-// The entry of a run whose realisations `sharing` groups solved, put together
-// by process 0 once every group is done: the parts read, their solves put
-// back in order of realisation (solve k is the (k / sharing)-th of part
-// k mod sharing; each group's maps were written under the run's own names),
-// written as the run's entry, and the parts removed. A part that records a
-// failure is the run's outcome.
-RunRecord merge_parts(const std::string& dir, const RunSpec& run, const std::string& hash, const std::string& text,
-                      int sharing) {
-  std::vector<RunRecord> parts;
-  for (int g = 0; g < sharing; ++g) {
-    std::string why;
-    std::optional<RunRecord> part = read_journal_entry(dir, part_hash(hash, g, sharing), text, run_columns().size(),
-                                                       column_of("sample_rate_hz"), why);
-    if (!part)
-      throw std::runtime_error("run " + std::to_string(run.index) + ": the part group " + std::to_string(g) +
-                               " wrote cannot be read (" + why + ")");
-    parts.push_back(std::move(*part));
-  }
-  RunRecord rec;
-  const auto failed = std::find_if(parts.begin(), parts.end(), [](const RunRecord& p) { return records_failure(p); });
-  if (failed != parts.end()) {
-    rec = std::move(*failed);
-  } else {
-    const auto n = static_cast<std::size_t>(run.noise.realisations), groups = static_cast<std::size_t>(sharing);
-    for (std::size_t k = 0; k < n; ++k) {
-      RunRecord& part = parts[k % groups];
-      if (k / groups >= part.solves.size())
-        throw std::runtime_error("run " + std::to_string(run.index) + ": group " + std::to_string(k % groups) +
-                                 "'s part holds " + std::to_string(part.solves.size()) + " solves, not realisation " +
-                                 std::to_string(k));
-      rec.solves.push_back(std::move(part.solves[k / groups]));
-    }
-  }
-  rec.spec_hash = hash;
-  rec.spec_text = text;
-  write_journal_entry(dir, rec);
-  for (int g = 0; g < sharing; ++g) remove_output(journal_entry_path(dir, part_hash(hash, g, sharing)));
-  return rec;
 }
 
 }  // namespace

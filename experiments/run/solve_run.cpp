@@ -205,6 +205,10 @@ std::size_t column_of(const char* name) {
   return static_cast<std::size_t>(std::find(c.begin(), c.end(), name) - c.begin());
 }
 
+bool records_failure(const RunRecord& rec) {
+  return !rec.solves.empty() && rec.solves.front().row[column_of("reason")] == "error";
+}
+
 namespace {
 
 // What one solve's runs.tsv row is made of, gathered by solve_run.

@@ -41,6 +41,10 @@ std::string detail_text(const std::string& fallback, const std::string& stop_det
 // Position of a column in run_columns().
 std::size_t column_of(const char* name);
 
+// Whether a run's record is a recorded failure: one row whose reason is
+// "error" (the runner's failure_record).
+bool records_failure(const RunRecord& rec);
+
 // Which realisations of a run's Monte-Carlo series this group solves and
 // records (mpi.groups): k ≡ group (mod groups). A series whose Z_D comes from
 // its first solve (a_posteriori_cg) has realisation 0 solved by every group,
