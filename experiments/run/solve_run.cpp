@@ -395,8 +395,9 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
   const SolverSpec& sv = run.solver;
   const bool posterior = sv.coarse_space == "a_posteriori" || sv.coarse_space == "a_posteriori_cg";
   const int n_rhs = run.noise.realisations;
-  // Monte-Carlo with a_posteriori_cg: the first solve (M_BD) yields Z_D for the others.
-  const bool cg_from_first = sv.coarse_space == "a_posteriori_cg" && n_rhs > 1;
+  // Monte-Carlo with a_posteriori_cg: the first solve (M_BD) yields Z_D for
+  // the others, unless solver.series_prior asks for a noise-only prior.
+  const bool cg_from_first = sv.coarse_space == "a_posteriori_cg" && n_rhs > 1 && sv.series_prior == "first_solve";
   // a_posteriori_restart: each solve harvests its own Z_D (deflated_restart.hpp).
   const bool restart = sv.preconditioner == "two_level" && sv.coarse_space == "a_posteriori_restart";
 
@@ -427,8 +428,11 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
     InterruptibleProgress progress(line, cx.options.check_interrupt);
     std::vector<double> x0;  // the deflated start: Zᵀ r₀ = 0 (docs/two_level.md)
     PcgOptions popt = solve_options(sv, pre, bd_first, data.bs[ks], x0);
-    // solver.refine_solves: this two-level solve's directions refine Z_D for the next.
-    const bool refines = cg_from_first && k >= 1 && k <= sv.refine_solves && pre.two_level && k + 1 < n_rhs;
+    // solver.refine_solves: this two-level solve's directions refine Z_D for
+    // the next (the series' first two-level solve is realisation 1 or 0).
+    const int first_two_level = cg_from_first ? 1 : 0;
+    const bool refines = sv.coarse_space == "a_posteriori_cg" && pre.two_level && k >= first_two_level &&
+                         k < first_two_level + sv.refine_solves && k + 1 < n_rhs;
     popt.keep_directions = refines;
     // A restarted solve starts from M_BD each time (pre then only reports
     // the previous restart's harvest and holds no preconditioner).

@@ -330,6 +330,11 @@ SolverSpec parse_solver(YamlSection s) {
     s.fail("refine_solves", "refines the coarse space a_posteriori_cg with az_from_krylov: true (its A Z_D from the "
                             "Krylov products), got coarse_space \"" + v.coarse_space + "\"" +
                                 (v.az_from_krylov ? "" : " and az_from_krylov: false"));
+  v.series_prior = s.one_of("series_prior", v.series_prior, {"first_solve", "noise"});
+  if (!two_level) v.series_prior = "first_solve";  // as coarse_space: a sweep over the preconditioner shares it
+  if (v.series_prior != "first_solve" && v.coarse_space != "a_posteriori_cg")
+    s.fail("series_prior", "chooses where a_posteriori_cg's Z_D comes from in a series, got coarse_space \"" +
+                               v.coarse_space + "\"");
   v.reference_tolerance = s.non_negative("reference_tolerance", v.reference_tolerance);
   if (v.reference_tolerance >= 1)
     s.fail("reference_tolerance", "must be < 1, got " + fmt_number(v.reference_tolerance));

@@ -94,6 +94,11 @@ struct SolverSpec {
   // of span{Z_D, that solve's search directions} (two pixel vectors per
   // iteration held during those solves; no A-product). 0: Z_D stays the first solve's.
   int refine_solves = 0;
+  // a_posteriori_cg in a series: where Z_D comes from. first_solve: the
+  // series' first solve (with M_BD, to tolerance); noise: a prior M_BD solve
+  // of a noise-only right-hand side to prior_tolerance, made before the
+  // series, whose every realisation is then solved two-level.
+  std::string series_prior = "first_solve";
   double reference_tolerance = 0;     // > 0: also solve with M_BD to this tolerance and report the map error against it
   double tolerance = 1e-6;            // stop on ‖b − A x‖/‖b‖ below this
   double prior_tolerance = 0;         // a_posteriori_cg: its prior PCG solve stops below this; 0: tolerance / 3

@@ -103,6 +103,7 @@ std::string canonical_run_text(const RunSpec& run, const OutputSpec& output) {
   if (v.prior_tolerance != 0) l("solver.prior_tolerance", v.prior_tolerance);
   if (v.prior_vectors != "kept") l("solver.prior_vectors", v.prior_vectors);  // older journals' hashes hold
   if (v.refine_solves != 0) l("solver.refine_solves", v.refine_solves);
+  if (v.series_prior != "first_solve") l("solver.series_prior", v.series_prior);
   l("solver.max_iterations", v.max_iterations)("solver.stagnation_window", v.stagnation_window);
   l("solver.lambda_t", v.lambda_t)("solver.apodize", v.apodize)("solver.rcond_threshold", v.rcond_threshold);
   l("solver.fft_block", v.fft_block)("solver.fft_planning", v.fft_planning)("solver.fft_wisdom", v.fft_wisdom);

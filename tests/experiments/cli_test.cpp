@@ -210,6 +210,44 @@ TEST_F(Cli, ARefinedMonteCarloSeriesGivesTheMapsOfMbd) {
             2);
 }
 
+TEST_F(Cli, ASeriesFromANoiseOnlyPriorSolvesEveryRealisationTwoLevel) {
+  // solver.series_prior: noise: Z_D from a noise-only prior solve made before
+  // the series, so the first realisation is two-level too; the maps are
+  // M_BD's, and a deeper prior (prior_tolerance) gives a larger Z_D.
+  std::ofstream(dir_ / "mc.yaml") << "name: mc\nseed: 5\n"
+                                     "scan: {nside: 32, grid: {lines: 24, passes: 2}}\n"
+                                     "sky: {nside: 32, cl_file: " MAPMAKER_SOURCE_ROOT "/data/FFP10_wdipole_lensedCls.dat}\n"
+                                     "noise: {realisations: 3, fknee_hz: 2}\noutput: {plots: false}\n"
+                                     "solver: {lambda_t: 128, tolerance: 1e-10, preconditioner: two_level,"
+                                     " coarse_space: a_posteriori_cg, eps_tol: 0.5, series_prior: noise}\n";
+  auto series = [&](const std::string& out, const std::string& set) {
+    const auto t = mapmaker({"run", "mc.yaml", "--out", out, "--set", set}, dir_);
+    EXPECT_EQ(t.status, 0) << t.output;
+    return read_tsv(dir_ / out / "runs.tsv");
+  };
+  const auto shallow = series("shallow", "solver.prior_tolerance=1e-6");
+  const auto deep = series("deep", "solver.prior_tolerance=1e-12");
+  const auto bd = series("bd", "solver.preconditioner=bd");
+  const auto first = series("first", "solver.series_prior=first_solve");
+  ASSERT_EQ(deep.size(), 4u);
+  const auto& h = deep[0];
+  for (std::size_t k = 1; k <= 3; ++k) {
+    EXPECT_EQ(deep[k][column(h, "converged")], "true") << k;
+    EXPECT_GT(std::stoi(deep[k][column(h, "dim_z")]), 0) << k;  // the first realisation too
+    EXPECT_LT(std::stoi(deep[k][column(h, "iterations")]), std::stoi(bd[k][column(h, "iterations")])) << k;
+    EXPECT_GT(std::stoi(deep[k][column(h, "dim_z")]), std::stoi(shallow[k][column(h, "dim_z")])) << k;
+    for (const char* err : {"map_err_i_uk", "map_err_qu_uk"})
+      EXPECT_NEAR(std::stod(deep[k][column(h, err)]), std::stod(bd[k][column(h, err)]),
+                  1e-6 * std::stod(bd[k][column(h, err)]))
+          << err << " " << k;
+  }
+  EXPECT_EQ(first[1][column(h, "dim_z")], "0");  // the first solve's own M_BD
+  EXPECT_NE(deep[1][column(h, "spec_hash")], first[1][column(h, "spec_hash")]);
+  const auto refused = mapmaker({"check", "mc.yaml", "--set", "solver.coarse_space=a_priori"}, dir_);
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_NE(refused.output.find("solver.series_prior"), std::string::npos) << refused.output;
+}
+
 TEST_F(Cli, SpectrumStudyWritesExtremeEigenvaluesAndTheirPlot) {
   const auto r = mapmaker({"run", "tiny.yaml", "--out", "sp", "--set", "output.spectrum_steps=60", "--set",
                            "sweep.noise.fknee_hz=[1.0]", "--set", "sweep.solver.preconditioner=[none, bd]"},
