@@ -392,7 +392,9 @@ ExperimentOutputs run_experiment(const ExperimentSpec& spec, const RunnerOptions
   };
 
   std::vector<std::optional<RunRecord>> records(spec.runs.size());  // the runs this process's group solved
-  std::vector<int> sharing(spec.runs.size()), dealt_to(spec.runs.size(), 0);  // groups sharing a series; whose a run is
+  // Per run: how many groups share its realisations, and for a run dealt
+  // whole, the group it goes to.
+  std::vector<int> sharing(spec.runs.size()), dealt_to(spec.runs.size(), 0);
   int dealt = 0;
   for (std::size_t i = 0; i < spec.runs.size(); ++i) {
     const RunSpec& run = spec.runs[i];
