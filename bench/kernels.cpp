@@ -2,6 +2,8 @@
 
 #include <omp.h>
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -127,6 +129,30 @@ std::vector<Row> two_level_rows(const exp::Problem& pb, const std::vector<std::s
       out.push_back({"two-level A-DEF1 application", "dim_z=" + std::to_string(d) + " " + to_string(storage), 1, n,
                      t.median_s * per, "A*x", ta.median_s * per});
     }
+  }
+  // The application's dense part for a block of s right-hand sides (issue 32,
+  // item 1): y = Cᵀ R and C Y with C (np × d) in double, one matrix–matrix
+  // product each for the block against s = 1's two matrix–vector products;
+  // per right-hand side and sample, beside A·x.
+  if (!dims.empty()) {
+    const auto d = static_cast<Eigen::Index>(dims.back()), rows = static_cast<Eigen::Index>(np);
+    Eigen::MatrixXd c(rows, d);
+    for (Eigen::Index j = 0; j < d; ++j)
+      for (Eigen::Index i = 0; i < rows; ++i) c(i, j) = std::cos(0.001 * static_cast<double>((j + 1) * i));
+    const int eigen_threads = Eigen::nbThreads();
+    Eigen::setNbThreads(1);  // one thread, as the rows above
+    for (const Eigen::Index block : {1, 2, 4, 8, 16}) {
+      Eigen::MatrixXd rs = Eigen::MatrixXd::Ones(rows, block), y(d, block), back(rows, block);
+      const Timing t = time_median(
+          [&] {
+            y.noalias() = c.transpose() * rs;
+            back.noalias() = c * y;
+          },
+          s.repeats);
+      out.push_back({"coarse products C^T R, C Y per RHS", "dim_z=" + std::to_string(d) + " block=" + std::to_string(block), 1,
+                     n, t.median_s / static_cast<double>(block) * per, "A*x", ta.median_s * per});
+    }
+    Eigen::setNbThreads(eigen_threads);
   }
   return out;
 }
