@@ -216,6 +216,20 @@ PreconditionerSetup refine_preconditioner(const Problem& pb, const SolverSpec& s
                   std::make_move_iterator(solve.direction_products.end()));
   solve.directions.clear();
   solve.direction_products.clear();
+  // The directions' norms fall with the residual, over as many orders of
+  // magnitude as the solve converged: as unit vectors (the same span) the
+  // Gram matrix's dependency cut (kKrylovDependent) measures dependence, not
+  // scale, and its round-off is that of unit columns.
+  const std::size_t first = tl->coarse_space().dim();
+  std::vector<double> norms(basis.size() - first);
+  for (std::size_t i = 0; i < norms.size(); ++i) norms[i] = pb.domain->local_dot(basis[first + i], basis[first + i]);
+  pb.domain->comm().allreduce_sum(norms);
+  for (std::size_t i = 0; i < norms.size(); ++i) {
+    if (!(norms[i] > 0)) continue;
+    const double scale = 1.0 / std::sqrt(norms[i]);
+    for (double& x : basis[first + i]) x *= scale;
+    for (double& x : products[first + i]) x *= scale;
+  }
   // Every pair below eps_tol (at most rank): by the minimax principle span{Z_D, P}
   // has at least as many as Z_D. Keeping only dim Z of them did no better
   // (docs/performance.md, "Refining Z_D along the series").

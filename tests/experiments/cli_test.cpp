@@ -204,6 +204,10 @@ TEST_F(Cli, ARefinedMonteCarloSeriesGivesTheMapsOfMbd) {
     EXPECT_GE(std::stoi(refined[k][column(h, "dim_z")]), std::stoi(refined[k - 1][column(h, "dim_z")])) << k;
   EXPECT_GT(std::stoi(refined[4][column(h, "dim_z")]), std::stoi(plain[4][column(h, "dim_z")]));
   EXPECT_EQ(refined[2][column(h, "iterations")], plain[2][column(h, "iterations")]);  // before any refinement
+  // After two refinements the solves take fewer iterations than on the first
+  // solve's Z_D (with the directions unscaled they took more: 51–52 against 49–50).
+  for (std::size_t k = 4; k <= 5; ++k)
+    EXPECT_LT(std::stoi(refined[k][column(h, "iterations")]), std::stoi(plain[k][column(h, "iterations")])) << k;
   EXPECT_EQ(mapmaker({"check", "mc.yaml", "--set", "solver.refine_solves=1", "--set", "solver.coarse_space=a_priori"},
                      dir_)
                 .status,

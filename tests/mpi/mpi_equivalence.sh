@@ -118,18 +118,16 @@ run 1 mc2one "$src/tests/mpi/tiny_circles.yaml" "${two[@]}"
 run 3 mc2grp "$src/tests/mpi/tiny_circles.yaml" "${two[@]}" --set mpi.groups=3
 same mc2one mc2grp
 # A series that refines Z_D solve by solve depends on its order: it is dealt
-# whole to one group (run 2 to group 1). Its Rayleigh–Ritz steps carry the
-# process count's round-off further (residuals within about 1e-5 relative on
-# 2 processes against 1, from the deflated start's 5e-9 on), so the residuals
-# are not compared here, only the iterations and the maps.
+# whole to one group (run 1 to group 0's 2 processes, run 2 to group 1's
+# one). Its Rayleigh–Ritz steps on unit directions give the residuals of one
+# process (before the directions were scaled, 3.4e-6 apart).
 refined='{preconditioner: two_level, coarse_space: a_posteriori_cg, eps_tol: 0.5, lambda_t: 128, tolerance: 1.0e-8, refine_solves'
 series=(--set noise.realisations=4 --set output.maps=true --set "sweep.solver=[$refined: 1}, $refined: 2}]")
 run 1 ref1 "$src/tests/mpi/tiny_circles.yaml" "${series[@]}"
 log=$(timeout 300 "$mpiexec" --oversubscribe --mca pml ob1 --mca btl self,vader -np 3 "$mapmaker" run \
   "$src/tests/mpi/tiny_circles.yaml" "${series[@]}" --set mpi.groups=2 --out "$work/refgrp" 2>&1 >/dev/null)
 grep -q "run 2/2: .*: solved by group 1 of 2" <<<"$log" || { echo "FAIL: the refined series was not dealt whole: $log"; exit 1; }
-cmp -s <(cut -f1,5,6,8,19,20 "$work/ref1/runs.tsv") <(cut -f1,5,6,8,19,20 "$work/refgrp/runs.tsv") ||
-  { echo "FAIL: the refined series' iterations differ in groups"; exit 1; }
+same ref1 refgrp
 /usr/bin/python3 - "$work" <<'PY'
 import sys, healpy as hp, numpy as np
 work = sys.argv[1]
