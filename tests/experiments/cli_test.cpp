@@ -163,21 +163,30 @@ TEST_F(Cli, EverySolveOfARestartedMonteCarloSeriesHarvestsItsOwnCoarseSpace) {
   }
 }
 
+// A small grid's Monte-Carlo series for the two-level series tests:
+// `realisations` right-hand sides, a_posteriori_cg (eps_tol 0.5, and the
+// solver keys in `extra`, ", key: value" each) solved to 1e-10.
+void write_series_yaml(const fs::path& file, int realisations, const std::string& extra) {
+  std::ofstream(file) << "name: mc\nseed: 5\n"
+                         "scan: {nside: 32, grid: {lines: 24, passes: 2}}\n"
+                         "sky: {nside: 32, cl_file: " MAPMAKER_SOURCE_ROOT "/data/FFP10_wdipole_lensedCls.dat}\n"
+                         "noise: {realisations: "
+                      << realisations
+                      << ", fknee_hz: 2}\noutput: {plots: false}\n"
+                         "solver: {lambda_t: 128, tolerance: 1e-10, preconditioner: two_level,"
+                         " coarse_space: a_posteriori_cg, eps_tol: 0.5"
+                      << extra << "}\n";
+}
+
 // solver.refine_solves: Z_D of a Monte-Carlo series refined after solves 2
 // and 3 on span{Z_D, their directions}. Every solve still converges, with
 // A-DEF2's invariant held, to the maps of the same series solved with M_BD
 // (the map errors agree to the tolerance's digits); the log names each
 // refinement, and dim Z never falls (minimax: span{Z_D, P} has at least Z_D's
-// pairs below eps_tol). Iterations are not asserted: on this small grid the
-// refined series takes 51-52 where the plain one takes 49-50
+// pairs below eps_tol); once refined, the solves take fewer iterations
 // (docs/performance.md, "Refining Z_D along the series").
 TEST_F(Cli, ARefinedMonteCarloSeriesGivesTheMapsOfMbd) {
-  std::ofstream(dir_ / "mc.yaml") << "name: mc\nseed: 5\n"
-                                     "scan: {nside: 32, grid: {lines: 24, passes: 2}}\n"
-                                     "sky: {nside: 32, cl_file: " MAPMAKER_SOURCE_ROOT "/data/FFP10_wdipole_lensedCls.dat}\n"
-                                     "noise: {realisations: 5, fknee_hz: 2}\noutput: {plots: false}\n"
-                                     "solver: {lambda_t: 128, tolerance: 1e-10, preconditioner: two_level,"
-                                     " coarse_space: a_posteriori_cg, eps_tol: 0.5}\n";
+  write_series_yaml(dir_ / "mc.yaml", 5, "");
   auto series = [&](const std::string& out, const std::string& set) {
     const auto t = mapmaker({"run", "mc.yaml", "--out", out, "--set", set}, dir_);
     EXPECT_EQ(t.status, 0) << t.output;
@@ -218,12 +227,7 @@ TEST_F(Cli, ASeriesFromANoiseOnlyPriorSolvesEveryRealisationTwoLevel) {
   // solver.series_prior: noise: Z_D from a noise-only prior solve made before
   // the series, so the first realisation is two-level too; the maps are
   // M_BD's, and a deeper prior (prior_tolerance) gives a larger Z_D.
-  std::ofstream(dir_ / "mc.yaml") << "name: mc\nseed: 5\n"
-                                     "scan: {nside: 32, grid: {lines: 24, passes: 2}}\n"
-                                     "sky: {nside: 32, cl_file: " MAPMAKER_SOURCE_ROOT "/data/FFP10_wdipole_lensedCls.dat}\n"
-                                     "noise: {realisations: 3, fknee_hz: 2}\noutput: {plots: false}\n"
-                                     "solver: {lambda_t: 128, tolerance: 1e-10, preconditioner: two_level,"
-                                     " coarse_space: a_posteriori_cg, eps_tol: 0.5, series_prior: noise}\n";
+  write_series_yaml(dir_ / "mc.yaml", 3, ", series_prior: noise");
   auto series = [&](const std::string& out, const std::string& set) {
     const auto t = mapmaker({"run", "mc.yaml", "--out", out, "--set", set}, dir_);
     EXPECT_EQ(t.status, 0) << t.output;
