@@ -12,8 +12,8 @@ namespace mm::py_api {
 
 SolveSession::SolveSession(exp::Problem pb, const exp::SolverSpec& spec, std::vector<double> prior_b)
     : pb_(std::move(pb)), spec_(spec) {
-  const bool posterior = spec_.coarse_space == "a_posteriori" || spec_.coarse_space == "a_posteriori_cg";
-  restart_ = spec_.preconditioner == "two_level" && spec_.coarse_space == "a_posteriori_restart";
+  const bool posterior = spec_.a_posteriori();
+  restart_ = spec_.harvests();
   coarse_from_first_ = spec_.coarse_space == "a_posteriori_cg" && prior_b.empty();
   if (posterior && prior_b.empty() && !coarse_from_first_)
     throw std::invalid_argument("coarse_space = \"" + spec_.coarse_space +

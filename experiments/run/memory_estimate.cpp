@@ -87,9 +87,8 @@ MemoryEstimate estimate_memory(const RunSpec& run, const OutputSpec& output, int
   // One pixel vector (x, r, b, a basis vector, a column of Z).
   const double vec = pixels * n_stokes * 8;
   const SolverSpec& sv = run.solver;
-  const bool posterior = sv.coarse_space == "a_posteriori" || sv.coarse_space == "a_posteriori_cg";  // a prior b
-  const bool cg_from_first =
-      sv.coarse_space == "a_posteriori_cg" && run.noise.realisations > 1 && sv.series_prior == "first_solve";
+  const bool posterior = sv.a_posteriori();  // a prior b
+  const bool cg_from_first = sv.z_from_first_solve(run.noise.realisations);
   // Beside each b its Pᵀ diag(N⁻¹) d for the binned map (map_products.hpp).
   m.rhs_bytes = vec * (run.noise.realisations - 1 + (posterior && !cg_from_first ? 1 : 0) + run.noise.realisations);
   // a_posteriori: Arnoldi basis of krylov_steps + 1 vectors and the Hessenberg

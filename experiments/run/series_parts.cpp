@@ -15,7 +15,7 @@ namespace mm::exp {
 int realisation_groups(const RunSpec& run, int groups) {
   const SolverSpec& sv = run.solver;
   if (groups <= 1 || run.noise.realisations <= 1) return 1;
-  if (sv.preconditioner == "two_level" && sv.coarse_space == "a_posteriori_cg" && sv.refine_solves > 0) return 1;
+  if (sv.refine_solves > 0) return 1;  // parse_spec allows it with two_level a_posteriori_cg only
   return std::min(groups, run.noise.realisations);
 }
 

@@ -347,8 +347,7 @@ SolveRecord record_solve(const RunSpec& run, const RunContext& cx, const std::st
   const auto ks = static_cast<std::size_t>(o.k);
   const std::string label = solve_label(run, ks);
   const bool imported = run.input.enabled();
-  const bool posterior = sv.coarse_space == "a_posteriori" || sv.coarse_space == "a_posteriori_cg";
-  const bool restart = sv.preconditioner == "two_level" && sv.coarse_space == "a_posteriori_restart";
+  const bool posterior = sv.a_posteriori(), restart = sv.harvests();
   const double ref_err = reference_error(pb, sv, data.bs[ks], res.x, run.index);
   SolveRecord out;
   // Figure 1: extreme Ritz values of M A for the preconditioner this solve used.
@@ -393,13 +392,12 @@ RunRecord solve_run(const RunSpec& run, const RunContext& cx, const std::string&
   const int n_runs = static_cast<int>(spec.runs.size());
   RunRecord rec;
   const SolverSpec& sv = run.solver;
-  const bool posterior = sv.coarse_space == "a_posteriori" || sv.coarse_space == "a_posteriori_cg";
+  const bool posterior = sv.a_posteriori();
   const int n_rhs = run.noise.realisations;
   // Monte-Carlo with a_posteriori_cg: the first solve (M_BD) yields Z_D for
   // the others, unless solver.series_prior asks for a noise-only prior.
-  const bool cg_from_first = sv.coarse_space == "a_posteriori_cg" && n_rhs > 1 && sv.series_prior == "first_solve";
-  // a_posteriori_restart: each solve harvests its own Z_D (deflated_restart.hpp).
-  const bool restart = sv.preconditioner == "two_level" && sv.coarse_space == "a_posteriori_restart";
+  const bool cg_from_first = sv.z_from_first_solve(n_rhs);
+  const bool restart = sv.harvests();
 
   std::vector<bool> solved(static_cast<std::size_t>(n_rhs));
   for (int k = 0; k < n_rhs; ++k) solved[static_cast<std::size_t>(k)] = share.records(k) || (cg_from_first && k == 0);

@@ -72,6 +72,16 @@ struct SkySpec {
 };
 
 struct SolverSpec {
+  // Z_D from a Krylov run on a "previous system" (a_posteriori, a_posteriori_cg).
+  bool a_posteriori() const { return coarse_space == "a_posteriori" || coarse_space == "a_posteriori_cg"; }
+  // a_posteriori_restart: each solve harvests its own Z_D (solver/deflated_restart.hpp).
+  bool harvests() const { return preconditioner == "two_level" && coarse_space == "a_posteriori_restart"; }
+  // A Monte-Carlo series of `realisations` whose Z_D comes from its own first
+  // (M_BD) solve: a_posteriori_cg with series_prior first_solve.
+  bool z_from_first_solve(int realisations) const {
+    return coarse_space == "a_posteriori_cg" && realisations > 1 && series_prior == "first_solve";
+  }
+
   std::string preconditioner = "bd";  // none (plain CG) | bd | two_level
   std::string coarse_space = "none";  // two_level: a_priori | a_posteriori | a_posteriori_cg | a_posteriori_restart
   int rank = 0;                       // a_priori: interval groups (0 = one per interval); a posteriori: cap on dim Z (0 = none)

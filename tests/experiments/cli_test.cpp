@@ -163,19 +163,14 @@ TEST_F(Cli, EverySolveOfARestartedMonteCarloSeriesHarvestsItsOwnCoarseSpace) {
   }
 }
 
-// A small grid's Monte-Carlo series for the two-level series tests:
+// tiny.yaml's grid as a Monte-Carlo series for the two-level series tests:
 // `realisations` right-hand sides, a_posteriori_cg (eps_tol 0.5, and the
 // solver keys in `extra`, ", key: value" each) solved to 1e-10.
 void write_series_yaml(const fs::path& file, int realisations, const std::string& extra) {
-  std::ofstream(file) << "name: mc\nseed: 5\n"
-                         "scan: {nside: 32, grid: {lines: 24, passes: 2}}\n"
-                         "sky: {nside: 32, cl_file: " MAPMAKER_SOURCE_ROOT "/data/FFP10_wdipole_lensedCls.dat}\n"
-                         "noise: {realisations: "
-                      << realisations
-                      << ", fknee_hz: 2}\noutput: {plots: false}\n"
-                         "solver: {lambda_t: 128, tolerance: 1e-10, preconditioner: two_level,"
-                         " coarse_space: a_posteriori_cg, eps_tol: 0.5"
-                      << extra << "}\n";
+  std::ofstream(file) << mm::test::tiny_yaml("{lambda_t: 128, tolerance: 1e-10, preconditioner: two_level, "
+                                             "coarse_space: a_posteriori_cg, eps_tol: 0.5" + extra + "}",
+                                             "noise: {realisations: " + std::to_string(realisations) +
+                                                 ", fknee_hz: 2}\noutput: {plots: false}\n");
 }
 
 // solver.refine_solves: Z_D of a Monte-Carlo series refined after solves 2

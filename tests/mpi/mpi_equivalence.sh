@@ -48,6 +48,30 @@ same() {  # same OUT_A OUT_B
 }
 # Rows with the ranks column as given.
 ranks_are() { awk -F'\t' -v want="$2" 'NR > 1 && $13 != want { bad = 1 } END { exit bad }' "$work/$1/runs.tsv"; }
+# A run on NP processes whose log (stderr) is printed, stdout dropped.
+logged_run() {  # logged_run NP OUT ARGS...
+  local np=$1 out=$2
+  shift 2
+  timeout 300 "$mpiexec" --oversubscribe --mca pml ob1 --mca btl self,vader -np "$np" "$mapmaker" run "$@" \
+    --out "$work/$out" 2>&1 >/dev/null
+}
+# Maps run1 … runN of two results: the same pixels seen, values within 1e-9
+# relative (healpy).
+maps_agree() {  # maps_agree OUT_A OUT_B N
+  /usr/bin/python3 - "$work/$1" "$work/$2" "$3" <<'PY'
+import sys, healpy as hp, numpy as np
+a, b, n = sys.argv[1], sys.argv[2], int(sys.argv[3])
+worst = 0
+for k in range(1, n + 1):
+    x = hp.read_map(f"{a}/run{k}_map.fits", field=None, dtype=None)
+    y = hp.read_map(f"{b}/run{k}_map.fits", field=None, dtype=None)
+    seen = x[0] != hp.UNSEEN
+    assert np.array_equal(seen, y[0] != hp.UNSEEN), k
+    worst = max(worst, np.max(np.abs(x[:, seen] - y[:, seen])) / np.max(np.abs(x[:, seen])))
+assert worst < 1e-9, worst
+print("ok: %d maps of %s against %s, largest relative difference %.3e" % (n, b.rsplit("/", 1)[1], a.rsplit("/", 1)[1], worst))
+PY
+}
 
 for np in 1 2 3; do run "$np" "np$np" "$src/tests/mpi/tiny_circles.yaml"; done
 ranks_are np3 3 || { echo "FAIL: runs.tsv does not record 3 ranks"; exit 1; }
@@ -70,29 +94,14 @@ same flag1 flag3
 # mpi.groups: 3 processes in 2 groups (of 2 and 1), the sweep's runs shared
 # out between them, give the runs of one process; their maps agree to 1e-9
 # (read with healpy where Debian's python3 has it).
-log=$(timeout 300 "$mpiexec" --oversubscribe --mca pml ob1 --mca btl self,vader -np 3 "$mapmaker" run \
-  "$src/tests/mpi/tiny_circles.yaml" --set mpi.groups=2 --set output.maps=true --out "$work/grp3" 2>&1 >/dev/null)
+log=$(logged_run 3 grp3 "$src/tests/mpi/tiny_circles.yaml" --set mpi.groups=2 --set output.maps=true)
 # Group 1 solved runs 2 and 4: process 0 took them from the journal.
 for r in 2 4; do
   grep -q "run $r/5: .*: solved by group 1 of 2" <<<"$log" || { echo "FAIL: run $r was not solved by group 1: $log"; exit 1; }
 done
 run 1 map1 "$src/tests/mpi/tiny_circles.yaml" --set output.maps=true
 same np1 grp3
-if /usr/bin/python3 -c 'import healpy' 2>/dev/null; then
-  /usr/bin/python3 - "$work/map1" "$work/grp3" <<'PY'
-import sys, healpy as hp, numpy as np
-a, b = sys.argv[1:]
-worst = 0
-for k in range(1, 6):
-    x = hp.read_map(f"{a}/run{k}_map.fits", field=None, dtype=None)
-    y = hp.read_map(f"{b}/run{k}_map.fits", field=None, dtype=None)
-    seen = x[0] != hp.UNSEEN
-    assert np.array_equal(seen, y[0] != hp.UNSEEN), k
-    worst = max(worst, np.max(np.abs(x[:, seen] - y[:, seen])) / np.max(np.abs(x[:, seen])))
-assert worst < 1e-9, worst
-print("ok: mpi.groups=2 maps against one process, largest relative difference %.3e" % worst)
-PY
-fi
+if /usr/bin/python3 -c 'import healpy' 2>/dev/null; then maps_agree map1 grp3 5; fi
 
 # mpi.groups on Monte-Carlo series (issue 32): the realisations of a run are
 # shared out over the groups (realisation k by group k mod G; under
@@ -101,16 +110,14 @@ fi
 # give one process's iterations and residuals, and its maps within 1e-9.
 shared=(--set noise.realisations=5 --set output.maps=true --set 'sweep.solver=[{preconditioner: bd, lambda_t: 128, tolerance: 1.0e-8}, {preconditioner: two_level, coarse_space: a_posteriori_cg, eps_tol: 0.5, lambda_t: 128, tolerance: 1.0e-8}]')
 run 1 mc1 "$src/tests/mpi/tiny_circles.yaml" "${shared[@]}"
-log=$(timeout 300 "$mpiexec" --oversubscribe --mca pml ob1 --mca btl self,vader -np 3 "$mapmaker" run \
-  "$src/tests/mpi/tiny_circles.yaml" "${shared[@]}" --set mpi.groups=2 --out "$work/mcgrp" 2>&1 >/dev/null)
+log=$(logged_run 3 mcgrp "$src/tests/mpi/tiny_circles.yaml" "${shared[@]}" --set mpi.groups=2)
 for r in 1 2; do
   grep -q "run $r/2: .*: its 5 realisations solved by groups 0 to 1 of 2" <<<"$log" ||
     { echo "FAIL: run $r's realisations were not shared by the 2 groups: $log"; exit 1; }
 done
 ! ls "$work/mcgrp/journal" | grep -q '\.part' || { echo "FAIL: parts left in the journal: $(ls "$work/mcgrp/journal")"; exit 1; }
 same mc1 mcgrp
-log=$(timeout 300 "$mpiexec" --oversubscribe --mca pml ob1 --mca btl self,vader -np 3 "$mapmaker" run \
-  "$src/tests/mpi/tiny_circles.yaml" "${shared[@]}" --set mpi.groups=2 --out "$work/mcgrp" --resume 2>&1 >/dev/null)
+log=$(logged_run 3 mcgrp "$src/tests/mpi/tiny_circles.yaml" "${shared[@]}" --set mpi.groups=2 --resume)
 grep -q "resume: 2 of 2 runs taken from the journal, 0 solved" <<<"$log" ||
   { echo "FAIL: the merged entries of the shared series were not resumed: $log"; exit 1; }
 two=(--set noise.realisations=2 --set output.maps=true --set 'sweep.solver=[{preconditioner: two_level, coarse_space: a_posteriori_cg, eps_tol: 0.5, lambda_t: 128, tolerance: 1.0e-8}]')
@@ -124,24 +131,12 @@ same mc2one mc2grp
 refined='{preconditioner: two_level, coarse_space: a_posteriori_cg, eps_tol: 0.5, lambda_t: 128, tolerance: 1.0e-8, refine_solves'
 series=(--set noise.realisations=4 --set output.maps=true --set "sweep.solver=[$refined: 1}, $refined: 2}]")
 run 1 ref1 "$src/tests/mpi/tiny_circles.yaml" "${series[@]}"
-log=$(timeout 300 "$mpiexec" --oversubscribe --mca pml ob1 --mca btl self,vader -np 3 "$mapmaker" run \
-  "$src/tests/mpi/tiny_circles.yaml" "${series[@]}" --set mpi.groups=2 --out "$work/refgrp" 2>&1 >/dev/null)
+log=$(logged_run 3 refgrp "$src/tests/mpi/tiny_circles.yaml" "${series[@]}" --set mpi.groups=2)
 grep -q "run 2/2: .*: solved by group 1 of 2" <<<"$log" || { echo "FAIL: the refined series was not dealt whole: $log"; exit 1; }
 same ref1 refgrp
-/usr/bin/python3 - "$work" <<'PY'
-import sys, healpy as hp, numpy as np
-work = sys.argv[1]
-for a, b, n in (("mc1", "mcgrp", 10), ("mc2one", "mc2grp", 2), ("ref1", "refgrp", 8)):
-    worst = 0
-    for k in range(1, n + 1):
-        x = hp.read_map(f"{work}/{a}/run{k}_map.fits", field=None, dtype=None)
-        y = hp.read_map(f"{work}/{b}/run{k}_map.fits", field=None, dtype=None)
-        seen = x[0] != hp.UNSEEN
-        assert np.array_equal(seen, y[0] != hp.UNSEEN), (b, k)
-        worst = max(worst, np.max(np.abs(x[:, seen] - y[:, seen])) / np.max(np.abs(x[:, seen])))
-    assert worst < 1e-9, (b, worst)
-    print("ok: %s, %d maps of series in groups against one process, largest relative difference %.3e" % (b, n, worst))
-PY
+maps_agree mc1 mcgrp 10
+maps_agree mc2one mc2grp 2
+maps_agree ref1 refgrp 8
 
 set +e
 msg=$(timeout 120 "$mpiexec" --oversubscribe --mca pml ob1 --mca btl self,vader -np 2 "$mapmaker" run \
